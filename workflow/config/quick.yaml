@@ -1,0 +1,44 @@
+# Quick profile: small enough for CI. The analytic experiments are cheap, so they keep the thesis settings. Every value reaches a script through a rule's params:.
+profile: quick
+results_dir: results            # outputs go to <results_dir>/<profile>/
+
+robot:                          # ARBORIS simplearm (§4.1, Fig 4.1)
+  lengths: [0.50, 0.40, 0.20]   # m
+  masses: [1.0, 0.8, 0.2]       # kg
+  gravity: 9.81                 # m/s², along -y
+
+sim:
+  dt: 0.01                      # s, "10 milliseconds in all simulations" (§4.1)
+
+control:
+  sv_tol: 1.0e-6                # singular values at or below this are truncated (Eq. 1.28-1.30)
+  damping: 0.0                  # > 0 switches to damped least squares (Chiaverini 1997)
+
+ch4:
+  models: [analytic]            # kinematic models run in chapter 4 (later: lwpr, xcsf)
+  seeds: [0]                    # one job per seed; the analytic runs are deterministic
+  under:                        # §4.3.1, Fig 4.3
+    kp: 5.0                     # s⁻¹
+    duration: 22.0              # s
+    start: [0.10, 1.00]         # m, ξ1 initial
+    goal: [0.20, 0.50]          # m, ξ1†
+    precision: 0.01             # m, the goal switches when reached
+    ik_guess: [0.0, 0.6, 0.6]   # rad, initial guess of the IK placing ξ1 at `start`
+    windows: [[0.0, 2.0], [2.0, 4.0], [6.0, 8.0], [20.0, 22.0]]   # s, Fig 4.3 (a)-(d)
+  full:                         # §4.3.2, Fig 4.4-4.5
+    kp: 5.0
+    duration: 10.0
+    task1_goal: [0.20, 0.50]    # m, end-effector
+    task2_goals: [0.10, 0.30]   # m, wrist x, alternately
+    precision: 0.01             # m
+    initial_distance: 0.65      # m, initial end-effector error (§4.3.2)
+    initial_posture: [0.0, 0.6, 0.6]   # rad; q1 is solved so that the error is initial_distance
+    settle_time: 1.0            # s, task-1 errors are judged after this
+  over:                         # §4.3.3, Fig 4.6-4.7
+    kp: 5.0
+    duration: 10.0
+    task1_goal: [0.20, 0.50]
+    task2_goal: [0.45, 0.25]    # m, wrist, incompatible with task 1
+    initial_distance: 0.65
+    initial_posture: [0.0, 0.6, 0.6]
+    settle_time: 1.0
