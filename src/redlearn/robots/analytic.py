@@ -64,6 +64,16 @@ class AnalyticArm:
         fid = self._frame_id(frame)
         return pin.getFrameJacobian(self.model, self.data, fid, _LWA)[:2, :].copy()
 
+    def position_jacobian(self, q: np.ndarray, frame: str = "ee") -> tuple[np.ndarray, np.ndarray]:
+        """Both (x, y) and the 2×n Jacobian of ``frame``, from one kinematics pass."""
+        q = self._check_q(q)
+        self._kinematics(q)
+        fid = self._frame_id(frame)
+        return (
+            self.data.oMf[fid].translation[:2].copy(),
+            pin.getFrameJacobian(self.model, self.data, fid, _LWA)[:2, :].copy(),
+        )
+
     def positions(self, q: np.ndarray) -> dict[str, np.ndarray]:
         """Every named frame's (x, y), plus the base at the origin, in chain order."""
         return {name: self.position(q, name) for name in self.arm.frame_names}

@@ -1,0 +1,225 @@
+"""The control loops of Algorithms 3 and 4 (§3.1.3), and their velocity-level variant.
+
+Each step:
+  1. ν_i* = controller_i(ξ_i†(t), ξ_i(t))                    desired operational velocities (Eq. 3.6)
+  2. q̇* = J1⁺ν1* + (J2 P_J1)⁺(ν2* − J2 J1⁺ ν1*)             projection method (Eq. 3.7, Alg. 3)
+     or q̇* = [J1; J2]⁻¹ [ν1*; ν2*]                          extended Jacobian (Eq. 3.8, Alg. 4)
+  3. q̈* = (q̇* − q̇)/dt                                      desired joint acceleration
+  4. τ = ID(q, q̇, q̈*)                                       desired torques
+  5. simulator step
+A velocity-controlled backend (chapter 5) takes q̇* directly. Models learn from each step's
+(q, q̇, q̈, τ, ξ) through their ``observe`` method.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from tqdm.auto import tqdm
+
+from redlearn.control import linalg
+from redlearn.control.models import DynamicsModel, StepSample, TaskModel
+from redlearn.control.task_controllers import TaskController
+
+METHODS = ("projection", "extended")
+
+
+@dataclass
+class Task:
+    """One controlled point: its model, which components of its position are constrained, its
+    goal source and its controller. Tasks are given to the loop in priority order."""
+
+    name: str
+    model: TaskModel
+    goal: object  # FixedGoal | GoalSequence | MovingReference (anything with .reference)
+    controller: TaskController
+    components: tuple[int, ...] = (0, 1)
+
+    @property
+    def frame(self) -> str:
+        return self.model.frame
+
+    @property
+    def dim(self) -> int:
+        return len(self.components)
+
+
+@dataclass
+class ExternalForce:
+    """A world force applied at a point of a link during [t_on, t_off) (chapter 6)."""
+
+    force: np.ndarray
+    link: int = -1
+    point: np.ndarray | None = None
+    t_on: float = 0.0
+    t_off: float = np.inf
+
+    def active(self, t: float) -> bool:
+        return self.t_on <= t < self.t_off
+
+
+@dataclass
+class Record:
+    """Time series of a run, one row per control step (state at t, command applied at t)."""
+
+    t: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    tau: np.ndarray
+    qd_des: np.ndarray
+    frames: dict[str, np.ndarray]
+    goals: list[np.ndarray]
+    errors: list[np.ndarray]
+    tasks: list[str] = field(default_factory=list)
+
+
+class ControlLoop:
+    """Algorithm 3 (``method="projection"``) or Algorithm 4 (``method="extended"``).
+
+    Args:
+        backend: a simulator (``state``, ``frame_positions``, ``step``, ``dt``).
+        tasks: tasks in priority order.
+        dynamics: inverse-dynamics model; None for a velocity-controlled backend.
+        method: "projection" (Eq. 3.7, extended to k tasks) or "extended" (Eq. 3.8).
+        record_frames: frames whose measured positions are recorded.
+        sv_tol, damping: see :mod:`redlearn.control.linalg`.
+        external_force: optional force applied by the simulator (chapter 6).
+    """
+
+    def __init__(
+        self,
+        backend,
+        tasks: Sequence[Task],
+        dynamics: DynamicsModel | None = None,
+        method: str = "projection",
+        record_frames: Sequence[str] = (),
+        sv_tol: float = linalg.DEFAULT_TOL,
+        damping: float = 0.0,
+        external_force: ExternalForce | None = None,
+    ) -> None:
+        if method not in METHODS:
+            raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+        if not tasks:
+            raise ValueError("at least one task is needed")
+        if sv_tol <= 0 or damping < 0:
+            raise ValueError("sv_tol must be > 0 and damping >= 0")
+        self.backend = backend
+        self.tasks = list(tasks)
+        self.dynamics = dynamics
+        self.method = method
+        self.sv_tol = float(sv_tol)
+        self.damping = float(damping)
+        self.external_force = external_force
+        self.dt = backend.dt
+        frames: list[str] = []
+        for name in [t.frame for t in self.tasks] + list(record_frames):
+            if name not in frames:
+                frames.append(name)
+        self.frames = frames
+        self._task_rows = [frames.index(t.frame) for t in self.tasks]
+        self._dims = np.array([t.dim for t in self.tasks], dtype=np.int64)
+        # contiguous component ranges become slices (rows of a C-contiguous J stay contiguous)
+        self._selectors = [
+            slice(t.components[0], t.components[-1] + 1)
+            if list(t.components) == list(range(t.components[0], t.components[-1] + 1))
+            else np.asarray(t.components)
+            for t in self.tasks
+        ]
+        self._learners = [
+            m for m in [t.model for t in self.tasks] + [dynamics]
+            if m is not None and getattr(m, "learns", True)
+        ]
+
+    # ------------------------------------------------------------------ one step
+    def desired_velocity(
+        self, q: np.ndarray, xi_meas: np.ndarray, t: float, qd: np.ndarray
+    ) -> tuple[np.ndarray, list[np.ndarray], list[np.ndarray]]:
+        """Steps 1-2: desired operational velocities and the joint velocity resolving them."""
+        Js, nus, goals, xis = [], [], [], []
+        for task, row, sel in zip(self.tasks, self._task_rows, self._selectors, strict=True):
+            xi = xi_meas[row, sel]
+            ref = task.goal.reference(xi, t)
+            J = task.model.predict(q)[1][sel]
+            nu = task.controller.command(
+                ref, xi, J @ qd if task.controller.needs_velocity else None, self.dt
+            )
+            Js.append(J)
+            nus.append(nu)
+            goals.append(ref.position)
+            xis.append(xi)
+        if len(self.tasks) == 1:
+            qd_des = linalg.pinv(Js[0], self.sv_tol, self.damping) @ nus[0]
+        elif self.method == "extended":
+            if len(self.tasks) == 2:
+                qd_des = linalg.extended(Js[0], nus[0], Js[1], nus[1], self.sv_tol, self.damping)
+            else:
+                qd_des = linalg.pinv(np.vstack(Js), self.sv_tol, self.damping) @ np.concatenate(nus)
+        elif len(self.tasks) == 2:
+            qd_des = linalg.prioritized(Js[0], nus[0], Js[1], nus[1], self.sv_tol, self.damping)
+        else:
+            qd_des = linalg.prioritized_stack(
+                np.ascontiguousarray(np.vstack(Js)), np.concatenate(nus), self._dims,
+                self.sv_tol, self.damping,
+            )
+        return qd_des, goals, xis
+
+    def step(self, t: float) -> tuple:
+        q, qd = self.backend.state()
+        xi_meas = self.backend.frame_positions(self.frames)
+        qd_des, goals, xis = self.desired_velocity(q, xi_meas, t, qd)
+        force = self.external_force
+        if self.dynamics is None:
+            tau = None
+            self.backend.step(qd_des)
+        else:
+            qdd_des = (qd_des - qd) / self.dt
+            tau = self.dynamics.torques(q, qd, qdd_des)
+            if force is not None and force.active(t):
+                self.backend.step(tau, force=force.force, force_link=force.link,
+                                  force_point=force.point)
+            else:
+                self.backend.step(tau)
+        if self._learners:
+            _, qd_next = self.backend.state()
+            sample = StepSample(
+                t, q, qd, (qd_next - qd) / self.dt, tau,
+                {f: xi_meas[i] for i, f in enumerate(self.frames)},
+            )
+            for m in self._learners:
+                m.observe(sample)
+        return q, qd, tau, qd_des, xi_meas, goals, xis
+
+    # ------------------------------------------------------------------ a run
+    def run(self, duration: float, progress: bool = False, desc: str = "control") -> Record:
+        n_steps = int(round(duration / self.dt))
+        if n_steps <= 0:
+            raise ValueError(f"duration must cover at least one step, got {duration}")
+        n = self.backend.n
+        rec_t = np.arange(n_steps) * self.dt
+        rec_q = np.empty((n_steps, n))
+        rec_qd = np.empty((n_steps, n))
+        rec_tau = np.full((n_steps, n), np.nan)
+        rec_qdd = np.empty((n_steps, n))
+        rec_frames = np.empty((n_steps, len(self.frames), 2))
+        rec_goals = [np.empty((n_steps, t.dim)) for t in self.tasks]
+        rec_xi = [np.empty((n_steps, t.dim)) for t in self.tasks]
+        for k in tqdm(range(n_steps), desc=desc, disable=not progress, mininterval=1.0):
+            q, qd, tau, qd_des, xi_meas, goals, xis = self.step(rec_t[k])
+            rec_q[k] = q
+            rec_qd[k] = qd
+            if tau is not None:
+                rec_tau[k] = tau
+            rec_qdd[k] = qd_des
+            rec_frames[k] = xi_meas
+            for i in range(len(self.tasks)):
+                rec_goals[i][k] = goals[i]
+                rec_xi[i][k] = xis[i]
+        return Record(
+            t=rec_t, q=rec_q, qd=rec_qd, tau=rec_tau, qd_des=rec_qdd,
+            frames={f: rec_frames[:, i] for i, f in enumerate(self.frames)},
+            goals=rec_goals,
+            errors=[np.linalg.norm(g - x, axis=1) for g, x in zip(rec_goals, rec_xi, strict=True)],
+            tasks=[t.name for t in self.tasks],
+        )

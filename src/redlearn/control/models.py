@@ -1,0 +1,85 @@
+"""The two model interfaces the control loop uses, and their analytic implementations.
+
+* A *task model* gives the task position and Jacobian of one controlled point,
+  [ξ̂, Ĵ] = predict(q) (§3.1.1, the forward kinematics and its derivative).
+* A *dynamics model* gives the torques τ = ID(q, q̇, q̈) (Eq. 1.17, Algorithms 3-5).
+
+Both can learn from what the loop observes: after every step they receive a
+:class:`StepSample` (q, q̇, q̈, τ, ξ). Learnt models (LWPR, XCSF) implement the same methods, so
+they plug into the loop without touching it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+from redlearn.robots.analytic import AnalyticArm
+
+
+@dataclass(frozen=True)
+class StepSample:
+    """What the loop observed over one step: the state at t, the acceleration that the step
+    produced, the torques applied (None for a velocity-controlled robot) and the measured task
+    positions at t."""
+
+    t: float
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+    tau: np.ndarray | None
+    xi: dict[str, np.ndarray]
+
+
+@runtime_checkable
+class TaskModel(Protocol):
+    """Forward kinematics of one point: position (m,) and Jacobian (m, n) at q."""
+
+    frame: str
+
+    def predict(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]: ...
+
+    def observe(self, sample: StepSample) -> None: ...
+
+
+@runtime_checkable
+class DynamicsModel(Protocol):
+    """Inverse dynamics τ = ID(q, q̇, q̈)."""
+
+    def torques(self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> np.ndarray: ...
+
+    def observe(self, sample: StepSample) -> None: ...
+
+
+class AnalyticTaskModel:
+    """Exact forward kinematics and Jacobian of a frame, from Pinocchio."""
+
+    learns = False
+
+    def __init__(self, arm: AnalyticArm, frame: str) -> None:
+        arm._frame_id(frame)  # fail early on an unknown frame
+        self.arm = arm
+        self.frame = frame
+
+    def predict(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return self.arm.position_jacobian(q, self.frame)
+
+    def observe(self, sample: StepSample) -> None:
+        """The analytic model does not learn."""
+
+
+class AnalyticDynamics:
+    """Exact inverse dynamics (RNEA), the model chapter 4 assumes known."""
+
+    learns = False
+
+    def __init__(self, arm: AnalyticArm) -> None:
+        self.arm = arm
+
+    def torques(self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> np.ndarray:
+        return self.arm.inverse_dynamics(q, qd, qdd)
+
+    def observe(self, sample: StepSample) -> None:
+        """The analytic model does not learn."""

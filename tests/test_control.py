@@ -1,0 +1,278 @@
+"""Pseudo-inverses, projectors, redundancy resolution, controllers and the control loop."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.linalg import null_space
+
+from redlearn.control import (
+    AnalyticDynamics,
+    AnalyticTaskModel,
+    ControlLoop,
+    FixedGoal,
+    GoalSequence,
+    Task,
+    TaskController,
+    circle_reference,
+    extended,
+    local_optimization,
+    nullspace_projector,
+    pinv,
+    prioritized,
+    prioritized_stack,
+)
+from redlearn.control.ik import solve_ik
+from redlearn.control.task_controllers import Reference, as_gain
+from redlearn.robots import AnalyticArm, thesis_arm
+from redlearn.sim import KinematicBackend, PyBulletArm
+
+RNG = np.random.default_rng(11)
+
+
+@pytest.fixture(scope="module")
+def analytic() -> AnalyticArm:
+    return AnalyticArm(thesis_arm())
+
+
+def constrained_lsq(J1, nu1, J2, nu2):
+    """Independent reference for Eq. 3.7: minimum-norm q̇ minimising ‖J2 q̇ − ν2‖ among the
+    minimisers of ‖J1 q̇ − ν1‖, by an explicit null-space basis and lstsq."""
+    q1 = np.linalg.lstsq(J1, nu1, rcond=None)[0]
+    N = null_space(J1)
+    if N.shape[1] == 0:
+        return q1
+    z = np.linalg.lstsq(J2 @ N, nu2 - J2 @ q1, rcond=None)[0]
+    return q1 + N @ z
+
+
+# ----------------------------------------------------------------------------- linear algebra
+def test_pinv_matches_numpy_on_full_rank():
+    for shape in [(2, 3), (3, 3), (1, 3), (3, 2)]:
+        J = RNG.normal(size=shape)
+        np.testing.assert_allclose(pinv(J), np.linalg.pinv(J), atol=1e-12)
+
+
+def test_projector_properties(analytic):
+    for _ in range(10):
+        J = analytic.jacobian(RNG.uniform(-np.pi, np.pi, 3), "ee")
+        P = nullspace_projector(J)
+        np.testing.assert_allclose(J @ P, 0, atol=1e-12)  # J P = 0
+        np.testing.assert_allclose(P @ P, P, atol=1e-12)  # P² = P
+        np.testing.assert_allclose(P, P.T, atol=1e-12)  # P = Pᵀ
+        assert np.trace(P) == pytest.approx(1.0)  # rank n − m
+        # Eq. 1.31 gives the same projector away from singularities
+        np.testing.assert_allclose(P, np.eye(3) - pinv(J) @ J, atol=1e-10)
+
+
+def test_rank_loss_at_singular_configuration(analytic):
+    """The straight arm (q = 0) is singular for the end-effector: rank 1."""
+    J = analytic.jacobian(np.zeros(3), "ee")
+    assert np.linalg.matrix_rank(J) == 1
+    Jp = pinv(J)
+    assert np.all(np.isfinite(Jp))
+    np.testing.assert_allclose(J @ Jp @ J, J, atol=1e-12)  # Moore-Penrose conditions
+    np.testing.assert_allclose(Jp @ J @ Jp, Jp, atol=1e-12)
+    P = nullspace_projector(J)
+    assert np.trace(P) == pytest.approx(2.0)  # the null space grew to dimension 2
+    np.testing.assert_allclose(J @ P, 0, atol=1e-12)
+    # nearly singular: truncation drops the tiny singular value instead of amplifying it
+    J_near = J + np.array([[0, 0, 0], [0, 0, 1e-9]])
+    assert np.abs(pinv(J_near, 1e-6)).max() < 10
+    assert np.abs(pinv(J_near, 1e-12)).max() > 1e6
+
+
+def test_damped_least_squares():
+    J = RNG.normal(size=(2, 3))
+    np.testing.assert_allclose(pinv(J, 1e-6, 1e-9), pinv(J), atol=1e-8)
+    lam = 0.1
+    expected = J.T @ np.linalg.inv(J @ J.T + lam**2 * np.eye(2))
+    np.testing.assert_allclose(pinv(J, 1e-6, lam), expected, atol=1e-12)
+    singular = np.array([[1.0, 0, 0], [1.0, 0, 0]])
+    assert np.abs(pinv(singular, 1e-6, lam)).max() <= 1 / (2 * lam) + 1e-12
+
+
+def test_prioritized_compatible_achieves_both(analytic):
+    for _ in range(10):
+        q = RNG.uniform(-np.pi, np.pi, 3)
+        J1, J2 = analytic.jacobian(q, "ee"), analytic.jacobian(q, "wrist")[:1]
+        nu1, nu2 = RNG.normal(size=2), RNG.normal(size=1)
+        qd = prioritized(J1, nu1, J2, nu2)
+        np.testing.assert_allclose(J1 @ qd, nu1, atol=1e-10)
+        np.testing.assert_allclose(J2 @ qd, nu2, atol=1e-10)
+
+
+def test_prioritized_incompatible_matches_constrained_lsq(analytic):
+    for _ in range(10):
+        q = RNG.uniform(-np.pi, np.pi, 3)
+        J1, J2 = analytic.jacobian(q, "ee"), analytic.jacobian(q, "wrist")
+        nu1, nu2 = RNG.normal(size=2), RNG.normal(size=2)
+        qd = prioritized(J1, nu1, J2, nu2)
+        np.testing.assert_allclose(J1 @ qd, nu1, atol=1e-10)  # task 1 exactly
+        np.testing.assert_allclose(qd, constrained_lsq(J1, nu1, J2, nu2), atol=1e-9)
+        # any other solution keeping task 1 does no better on task 2
+        N = null_space(J1)
+        for _ in range(5):
+            other = qd + N @ RNG.normal(size=N.shape[1])
+            assert np.linalg.norm(J2 @ other - nu2) >= np.linalg.norm(J2 @ qd - nu2) - 1e-12
+
+
+def test_prioritized_stack_hierarchy():
+    n = 6
+    Js = [RNG.normal(size=(2, n)), RNG.normal(size=(2, n)), RNG.normal(size=(3, n))]
+    nus = [RNG.normal(size=2), RNG.normal(size=2), RNG.normal(size=3)]
+    J, nu = np.vstack(Js), np.concatenate(nus)
+    qd = prioritized_stack(J, nu, np.array([2, 2, 3]))
+    np.testing.assert_allclose(Js[0] @ qd, nus[0], atol=1e-10)
+    np.testing.assert_allclose(Js[1] @ qd, nus[1], atol=1e-10)  # 4 ≤ 6: still compatible
+    ref = constrained_lsq(np.vstack(Js[:2]), np.concatenate(nus[:2]), Js[2], nus[2])
+    np.testing.assert_allclose(qd, ref, atol=1e-9)
+    # with two tasks it is Eq. 3.7
+    two = prioritized_stack(np.vstack(Js[:2]), np.concatenate(nus[:2]), np.array([2, 2]))
+    np.testing.assert_allclose(two, prioritized(Js[0], nus[0], Js[1], nus[1]), atol=1e-10)
+
+
+def test_extended_equals_projection_in_square_compatible_case(analytic):
+    for _ in range(10):
+        q = RNG.uniform(-np.pi, np.pi, 3)
+        J1, J2 = analytic.jacobian(q, "ee"), analytic.jacobian(q, "wrist")[:1]
+        if abs(np.linalg.det(np.vstack([J1, J2]))) < 1e-3:
+            continue
+        nu1, nu2 = RNG.normal(size=2), RNG.normal(size=1)
+        np.testing.assert_allclose(extended(J1, nu1, J2, nu2), prioritized(J1, nu1, J2, nu2),
+                                   atol=1e-9)
+        np.testing.assert_allclose(extended(J1, nu1, J2, nu2),
+                                   np.linalg.solve(np.vstack([J1, J2]), np.r_[nu1, nu2]),
+                                   atol=1e-9)
+
+
+def test_local_optimization_keeps_the_task_and_descends(analytic):
+    q = np.array([0.3, 0.8, -0.5])
+    J = analytic.jacobian(q, "ee")
+    nu = np.array([0.1, -0.05])
+    grad = 2 * q  # Q(q) = ‖q‖²
+    qd = local_optimization(J, nu, grad, -0.5)
+    np.testing.assert_allclose(J @ qd, nu, atol=1e-12)
+    qd0 = pinv(J) @ nu
+    assert grad @ qd < grad @ qd0  # α < 0 lowers Q compared with plain RMRC
+
+
+# ----------------------------------------------------------------------------- controllers
+def test_controllers():
+    ref = Reference(np.array([1.0, 2.0]), np.array([0.5, 0.0]), np.zeros(2))
+    xi = np.array([0.0, 1.0])
+    p = TaskController(2, kp=5.0)
+    np.testing.assert_allclose(p.command(ref, xi), [5.0, 5.0])  # Eq. 1.18 / 3.6
+    pd = TaskController(2, kp=5.0, kd=[1.0, 2.0])
+    np.testing.assert_allclose(pd.command(ref, xi, np.zeros(2)), [5.5, 5.0])  # Eq. 1.19
+    pid = TaskController(2, kp=0.0, ki=2.0)
+    pid.command(ref, xi, dt=0.1)
+    np.testing.assert_allclose(pid.command(ref, xi, dt=0.1), [0.4, 0.4])  # Eq. 1.20
+    ff = TaskController(2, kp=1.0, feedforward=True)
+    np.testing.assert_allclose(ff.command(ref, xi), [1.5, 1.0])  # Eq. 1.21
+    with pytest.raises(ValueError):
+        as_gain([[1.0, 2.0], [0.0, 1.0]], 2, "kp")  # not symmetric
+    with pytest.raises(ValueError):
+        as_gain(-1.0, 2, "kp")
+    with pytest.raises(ValueError):
+        pd.command(ref, xi)  # PD needs ν
+
+
+def test_goal_sequence_switches_at_precision():
+    seq = GoalSequence([[0.0], [1.0]], precision=0.01)
+    assert seq.reference(np.array([0.5]), 0.0).position[0] == 0.0
+    assert seq.reference(np.array([0.005]), 0.1).position[0] == 1.0
+    assert seq.reference(np.array([0.995]), 0.2).position[0] == 0.0  # cyclic
+    assert [s.index for s in seq.switches] == [0, 1]
+    with pytest.raises(ValueError):
+        GoalSequence([[0.0]], precision=0.0)
+
+
+def test_circle_reference_derivatives():
+    ref = circle_reference([0.1, 0.2, 0.3], 0.05, 4.0, plane=(1, 2))
+    h = 1e-6
+    r0 = ref.reference(None, 1.0)
+    fd = (ref.reference(None, 1.0 + h).position - ref.reference(None, 1.0 - h).position) / (2 * h)
+    np.testing.assert_allclose(r0.velocity, fd, atol=1e-8)
+    assert np.linalg.norm(r0.position[1:] - [0.2, 0.3]) == pytest.approx(0.05)
+
+
+# ----------------------------------------------------------------------------- the loop
+def test_exact_dynamics_make_the_arm_follow_the_desired_velocity(analytic):
+    """With exact ID, q̈* = (q̇* − q̇)/dt gives q̇(t + dt) = q̇* (Algorithm 3)."""
+    arm = analytic.arm
+    with PyBulletArm(arm, q0=np.array([0.2, 0.5, 0.5])) as sim:
+        task = Task("ee", AnalyticTaskModel(analytic, "ee"), FixedGoal([0.2, 0.5]),
+                    TaskController(2, kp=5.0))
+        loop = ControlLoop(sim, [task], AnalyticDynamics(analytic))
+        for k in range(20):
+            _, _, _, qd_des, *_ = loop.step(k * sim.dt)
+            np.testing.assert_allclose(sim.state()[1], qd_des, atol=1e-9)
+
+
+def test_hierarchy_respected_in_the_loop(analytic):
+    """Over-constrained: task 1 converges as if alone; task 2 cannot disturb it."""
+    arm = analytic.arm
+    q0 = np.array([0.0, 0.6, 0.6])
+    errs = {}
+    for second in (False, True):
+        with PyBulletArm(arm, q0=q0) as sim:
+            tasks = [Task("ee", AnalyticTaskModel(analytic, "ee"), FixedGoal([0.2, 0.5]),
+                          TaskController(2, kp=5.0))]
+            if second:
+                tasks.append(Task("wrist", AnalyticTaskModel(analytic, "wrist"),
+                                  FixedGoal([0.45, 0.25]), TaskController(2, kp=5.0)))
+            rec = ControlLoop(sim, tasks, AnalyticDynamics(analytic)).run(2.0)
+        errs[second] = rec.errors[0]
+    # in continuous time task 1's error decays as e^{-Kp t} whatever task 2 does; the 10 ms
+    # discretisation leaves a second-order coupling only (under 1 % of the error here)
+    np.testing.assert_allclose(errs[True], errs[False], rtol=0.01, atol=1e-4)
+    assert errs[True][-1] < 1e-3
+
+
+def test_velocity_backend_loop(analytic):
+    be = KinematicBackend(3, analytic.position, q0=np.array([0.2, 0.5, 0.5]))
+    task = Task("ee", AnalyticTaskModel(analytic, "ee"), FixedGoal([0.2, 0.6]),
+                TaskController(2, kp=5.0))
+    rec = ControlLoop(be, [task], dynamics=None).run(2.0)
+    assert rec.errors[0][-1] < 1e-3 and np.all(np.isnan(rec.tau))
+
+
+def test_models_observe_each_step(analytic):
+    class Spy(AnalyticTaskModel):
+        learns = True
+
+        def __init__(self, *a):
+            super().__init__(*a)
+            self.samples = []
+
+        def observe(self, sample):
+            self.samples.append(sample)
+
+    spy = Spy(analytic, "ee")
+    with PyBulletArm(analytic.arm, q0=np.array([0.2, 0.5, 0.5])) as sim:
+        loop = ControlLoop(sim, [Task("ee", spy, FixedGoal([0.2, 0.6]), TaskController(2))],
+                           AnalyticDynamics(analytic))
+        loop.run(0.1)
+    assert len(spy.samples) == 10
+    s = spy.samples[3]
+    np.testing.assert_allclose(s.xi["ee"], analytic.position(s.q, "ee"), atol=1e-12)
+    np.testing.assert_allclose(analytic.inverse_dynamics(s.q, s.qd, s.qdd), s.tau, atol=1e-8)
+
+
+def test_ik_places_the_point(analytic):
+    q = solve_ik(AnalyticTaskModel(analytic, "ee").predict, np.array([0.1, 1.0]),
+                 np.array([0.0, 0.6, 0.6]))
+    np.testing.assert_allclose(analytic.position(q, "ee"), [0.1, 1.0], atol=1e-12)
+    with pytest.raises(RuntimeError):
+        solve_ik(AnalyticTaskModel(analytic, "ee").predict, np.array([2.0, 0.0]), np.ones(3))
+
+
+def test_loop_rejects_bad_settings(analytic):
+    with PyBulletArm(analytic.arm) as sim:
+        task = Task("ee", AnalyticTaskModel(analytic, "ee"), FixedGoal([0.2, 0.5]),
+                    TaskController(2))
+        with pytest.raises(ValueError):
+            ControlLoop(sim, [task], method="pseudo")
+        with pytest.raises(ValueError):
+            ControlLoop(sim, [])

@@ -1,0 +1,20 @@
+"""Snakemake script: one §4.3 case for one (model, seed). All logic is in redlearn."""
+
+import contextlib
+from pathlib import Path
+
+from redlearn.experiments import ch4
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with open(smk.log[0], "w") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
+    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    result = ch4.run_case(
+        smk.params.case_name,
+        setup,
+        dict(smk.params.case),
+        model=smk.wildcards.model,
+        seed=smk.params.seed,
+        out_dir=Path(smk.output.metrics).parent,
+    )
+    for key, value in result.metrics.items():
+        print(f"{key} = {value['value']:.6g} {value['unit']}")
