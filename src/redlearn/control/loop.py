@@ -1,7 +1,7 @@
 """The control loops of Algorithms 3 and 4 (§3.1.3), and their velocity-level variant.
 
 Each step:
-  1. ν_i* = controller_i(ξ_i†(t), ξ_i(t))                    desired operational velocities (Eq. 3.6)
+  1. ν_i* = controller_i(ξ_i†(t), ξ_i(t))                    desired task velocities (Eq. 3.6)
   2. q̇* = J1⁺ν1* + (J2 P_J1)⁺(ν2* − J2 J1⁺ ν1*)             projection method (Eq. 3.7, Alg. 3)
      or q̇* = [J1; J2]⁻¹ [ν1*; ν2*]                          extended Jacobian (Eq. 3.8, Alg. 4)
   3. q̈* = (q̇* − q̇)/dt                                      desired joint acceleration

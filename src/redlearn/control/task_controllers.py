@@ -26,7 +26,9 @@ def as_gain(gain: float | Sequence[float] | np.ndarray, dim: int, name: str) -> 
     elif g.ndim == 1:
         g = np.diag(g)
     if g.shape != (dim, dim):
-        raise ValueError(f"gain {name} must be a scalar, {dim} values or {dim}x{dim}, got {g.shape}")
+        raise ValueError(
+            f"gain {name} must be a scalar, {dim} values or {dim}x{dim}, got {g.shape}"
+        )
     if not np.all(np.isfinite(g)):
         raise ValueError(f"gain {name} must be finite")
     if not np.allclose(g, g.T):

@@ -19,6 +19,7 @@ Each returns a :class:`CaseResult` (a time-series table, extra tables, metrics k
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -81,11 +82,25 @@ class CaseResult:
     info: dict[str, Any] = field(default_factory=dict)
 
 
-def _kinematic_models(model: str, analytic: AnalyticArm, seed: int) -> dict[str, Any]:
-    """The task models of the run: analytic (Pinocchio) here; learnt ones plug in here."""
+#: makes fresh task models for one run: frame name -> TaskModel (``"ee"``, ``"wrist"``)
+ModelFactory = Callable[[], dict[str, Any]]
+
+
+def _kinematic_models(
+    model: str, analytic: AnalyticArm, factory: ModelFactory | None
+) -> dict[str, Any]:
+    """The task models of a run: analytic (Pinocchio), or learnt ones made by ``factory``."""
+    if factory is not None:
+        models = factory()
+        missing = {"ee", "wrist"} - set(models)
+        if missing:
+            raise ValueError(f"the {model} model factory gave no model for {sorted(missing)}")
+        return models
     if model == "analytic":
         return {f: AnalyticTaskModel(analytic, f) for f in ("ee", "wrist")}
-    raise ValueError(f"unknown kinematic model {model!r}; available: {MODELS}")
+    raise ValueError(
+        f"unknown kinematic model {model!r} without a model factory; built in: {MODELS}"
+    )
 
 
 def _metric(value: float, unit: str) -> dict[str, Any]:
@@ -130,12 +145,13 @@ def _loop(setup: Setup, analytic: AnalyticArm, sim: PyBulletArm, tasks, method: 
 
 # ------------------------------------------------------------------------ §4.3.1
 def run_under(
-    setup: Setup, params: dict, model: str = "analytic", seed: int = 0, progress: bool = False
+    setup: Setup, params: dict, model: str = "analytic", seed: int = 0, progress: bool = False,
+    factory: ModelFactory | None = None,
 ) -> CaseResult:
     """Under-constrained reaching (§4.3.1, Fig 4.3)."""
     arm = setup.arm()
     analytic = AnalyticArm(arm)
-    models = _kinematic_models(model, analytic, seed)
+    models = _kinematic_models(model, analytic, factory)
     start = np.asarray(params["start"], float)
     goal = np.asarray(params["goal"], float)
     q0 = solve_ik(AnalyticTaskModel(analytic, "ee").predict, start, np.asarray(params["ik_guess"]))
@@ -169,7 +185,8 @@ def run_under(
 
 # ------------------------------------------------------------------------ §4.3.2
 def run_full(
-    setup: Setup, params: dict, model: str = "analytic", seed: int = 0, progress: bool = False
+    setup: Setup, params: dict, model: str = "analytic", seed: int = 0, progress: bool = False,
+    factory: ModelFactory | None = None,
 ) -> CaseResult:
     """Fully constrained case, projection and extended Jacobian (§4.3.2, Fig 4.4-4.5)."""
     arm = setup.arm()
@@ -183,7 +200,7 @@ def run_full(
     tables, metrics, max_err = [], {}, {}
     pre = f"ch4.full.{model}"
     for method in ("projection", "extended"):
-        models = _kinematic_models(model, analytic, seed)
+        models = _kinematic_models(model, analytic, factory)
         kp = float(params["kp"])
         t1 = Task("ee", models["ee"], FixedGoal(g1), TaskController(2, kp=kp))
         seq = GoalSequence([[x] for x in params["task2_goals"]], float(params["precision"]))
@@ -213,12 +230,13 @@ def run_full(
 
 # ------------------------------------------------------------------------ §4.3.3
 def run_over(
-    setup: Setup, params: dict, model: str = "analytic", seed: int = 0, progress: bool = False
+    setup: Setup, params: dict, model: str = "analytic", seed: int = 0, progress: bool = False,
+    factory: ModelFactory | None = None,
 ) -> CaseResult:
     """Over-constrained case, projection method (§4.3.3, Fig 4.6-4.7)."""
     arm = setup.arm()
     analytic = AnalyticArm(arm)
-    models = _kinematic_models(model, analytic, seed)
+    models = _kinematic_models(model, analytic, factory)
     g1 = np.asarray(params["task1_goal"], float)
     g2 = np.asarray(params["task2_goal"], float)
     q0 = posture_at_distance(
@@ -268,13 +286,19 @@ def write_case(result: CaseResult, out_dir: str | Path) -> dict[str, Path]:
     return paths
 
 
-def write_figures(result: CaseResult, params: dict, out_dir: str | Path) -> list[Path]:
-    """The thesis figures of a case, as PNG and PDF (Fig 4.3; 4.4-4.5; 4.6-4.7)."""
+def write_figures(
+    result: CaseResult, params: dict, out_dir: str | Path,
+    reference: pd.DataFrame | None = None,
+) -> list[Path]:
+    """The thesis figures of a case, as PNG and PDF (Fig 4.3; 4.4-4.5; 4.6-4.7). A
+    ``reference`` time series (the analytic run) is drawn beside a learnt-model run."""
     from redlearn.experiments import ch4_figures as figs
 
     out = Path(out_dir)
     ts = result.timeseries
     runs = {result.model: ts}
+    if reference is not None and result.model != "analytic":
+        runs = {"analytic": reference, result.model: ts}
     paths: list[Path] = []
     if result.case == "under":
         fig = figs.fig_under(runs, params["windows"], [params["start"], params["goal"]],
@@ -309,12 +333,14 @@ def write_figures(result: CaseResult, params: dict, out_dir: str | Path) -> list
 
 def run_case(
     case: str, setup: Setup, params: dict, model: str, seed: int, out_dir: str | Path,
-    progress: bool = False,
+    progress: bool = False, factory: ModelFactory | None = None,
+    reference: pd.DataFrame | None = None,
 ) -> CaseResult:
     """Run one case of §4.3 and store its tables, metrics and figures in ``out_dir``."""
     if case not in CASES:
         raise ValueError(f"unknown chapter 4 case {case!r}; known: {tuple(CASES)}")
-    result = CASES[case](setup, params, model=model, seed=seed, progress=progress)
+    result = CASES[case](setup, params, model=model, seed=seed, progress=progress,
+                         factory=factory)
     write_case(result, out_dir)
-    write_figures(result, params, out_dir)
+    write_figures(result, params, out_dir, reference)
     return result

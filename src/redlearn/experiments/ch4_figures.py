@@ -149,8 +149,12 @@ def fig_over_errors(
     """Fig 4.7: errors of task 1 (plain) and task 2 (dashed), with the geometric optimum."""
     fig, (ax0, ax1) = plt.subplots(2, 1, figsize=(6.4, 5.0), sharex=True)
     for label, ts in runs.items():
-        ax0.semilogy(ts.t, ts.err1, "-", color=TASK1, lw=1.2, label=f"task 1 ({label})")
-        ax1.plot(ts.t, ts.err2, "--", color=TASK2, lw=1.2, label=f"task 2 ({label})")
+        faint = len(runs) > 1 and label == "analytic"
+        kw = {"lw": 0.9 if faint else 1.3, "alpha": 0.6 if faint else 1.0}
+        ax0.semilogy(ts.t, ts.err1, ":" if faint else "-", color="0.4" if faint else TASK1,
+                     label=f"task 1 ({label})", **kw)
+        ax1.plot(ts.t, ts.err2, ":" if faint else "--", color="0.4" if faint else TASK2,
+                 label=f"task 2 ({label})", **kw)
     ax0.axhline(precision, color="k", lw=0.8, ls=":", label="precision 0.01 m")
     ax1.axhline(optimum, color="0.3", lw=0.8, ls=":",
                 label=f"geometric optimum {optimum:.4f} m")

@@ -63,7 +63,7 @@ class PlanarArm:
         object.__setattr__(self, "lengths", lengths)
         object.__setattr__(self, "masses", masses)
         if not self.frame_names:
-            names = FRAME_NAMES_3 if len(lengths) == 3 else FRAME_NAMES_2 if len(lengths) == 2 else ()
+            names = {3: FRAME_NAMES_3, 2: FRAME_NAMES_2}.get(len(lengths), ())
             if not names:
                 names = tuple(f"end{i + 1}" for i in range(len(lengths) - 1)) + ("ee",)
             object.__setattr__(self, "frame_names", names)

@@ -1,0 +1,50 @@
+# redlearn: make reproduce [PROFILE=quick] | make test | make lint | make venv | make clean
+SHELL := bash
+.SHELLFLAGS := -eu -o pipefail -c
+.DEFAULT_GOAL := reproduce
+
+PROFILE ?= full
+PYTHON ?= python3.11
+VENV := .venv
+STAMP := $(VENV)/.stamp
+BIN := $(VENV)/bin
+RESULTS = $(shell $(BIN)/python -c "from redlearn.paths import results_path; \
+	print(results_path('.', '$(PROFILE)'))")
+
+.PHONY: reproduce test unit e2e venv lint clean
+
+# The venv is (re)installed when missing or older than pyproject.toml.
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --upgrade pip
+	$(BIN)/python -m pip install -e ".[dev]"
+	touch $(STAMP)
+
+venv: $(STAMP)
+
+## reproduce: run the pipeline of PROFILE (cores from profiles/default), then its report.
+reproduce: $(STAMP)
+	$(BIN)/snakemake --configfile workflow/config/$(PROFILE).yaml
+	$(BIN)/snakemake --configfile workflow/config/$(PROFILE).yaml --report $(RESULTS)/report.html
+	@echo "report: $(RESULTS)/report.html   ledger: $(RESULTS)/claims.md"
+
+## test: unit tests, then the quick profile end to end in a copy of the tree, then the gate.
+test: unit
+	tools/e2e.sh quick
+
+unit: $(STAMP)
+	@xdist=$$($(BIN)/python -c "import xdist" 2>/dev/null && echo "-n auto" || true); \
+	rc=0; $(BIN)/python -m pytest $$xdist tests/ || rc=$$?; \
+	if [ $$rc -eq 5 ]; then echo "make test: pytest collected no tests" >&2; fi; \
+	exit $$rc
+
+e2e: $(STAMP)
+	tools/e2e.sh quick
+
+lint: $(STAMP)
+	$(BIN)/ruff check .
+	$(BIN)/python notebooks/build_notebooks.py --check
+
+clean:
+	rm -rf results .snakemake .pytest_cache .ruff_cache
+	find . -path ./$(VENV) -prune -o -name __pycache__ -type d -prune -exec rm -rf {} +

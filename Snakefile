@@ -1,0 +1,58 @@
+"""redlearn: the replication pipeline of Salaün (2010), one chapter rule file at a time.
+
+    snakemake                                          # full profile, cores from profiles/default
+    snakemake --configfile workflow/config/quick.yaml  # quick profile
+    snakemake ch4                                      # one chapter
+
+`--configfile` on the command line is merged over full.yaml key by key: its values win, and
+keys it leaves out keep their full.yaml value (then the schema's default).
+"""
+
+import re
+import sys
+from pathlib import Path
+
+from snakemake.exceptions import WorkflowError
+
+from redlearn.config import ConfigError, validate_config
+
+
+configfile: "workflow/config/full.yaml"
+
+
+# Stop here, before any job, if a value is wrong; the message names the key (ch4.under.kp).
+try:
+    validate_config(config, Path(workflow.basedir) / "workflow/schemas/config.schema.yaml")
+except ConfigError as exc:
+    raise WorkflowError(str(exc)) from None
+
+PROFILE = config["profile"]
+RESULTS = f'{config["results_dir"]}/{PROFILE}'
+RUN_METRICS = []  # per-run metrics.json files; every chapter rule file extends it
+CHAPTER_TARGETS = {}  # chapter number -> its output files; every chapter rule file fills it
+# chapter number -> models the profile runs there (claims of other models are `not_run`)
+CHAPTER_MODELS = {
+    int(key[2:]): list(section["models"])
+    for key, section in config.items()
+    if re.fullmatch(r"ch\d+", key) and "models" in section
+}
+PYTHON = sys.executable  # the interpreter running Snakemake (the project's venv)
+
+
+report: "workflow/report/workflow.rst"
+
+
+rule all:
+    """Every output: each chapter's targets, the ledger and the executed notebooks."""
+    default_target: True
+    input:
+        lambda wc: [
+            *rules.aggregate_metrics.output,
+            *rules.claims.output,
+            *NOTEBOOKS.values(),
+            *(f for files in CHAPTER_TARGETS.values() for f in files),
+        ],
+
+
+include: "workflow/rules/ch4.smk"
+include: "workflow/rules/ledger.smk"

@@ -1,0 +1,266 @@
+"""Write the reader notebooks from the cell sources below: python notebooks/build_notebooks.py
+
+The notebooks are generated so that a review reads plain Python and Markdown, not JSON. They
+are committed without outputs; the pipeline executes them with papermill into
+``results/<profile>/notebooks/``. Pass ``--check`` to fail when a committed notebook differs
+from what this script would write.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import nbformat
+from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
+
+HERE = Path(__file__).resolve().parent
+
+
+def md(text: str) -> nbformat.NotebookNode:
+    return new_markdown_cell(text.strip())
+
+
+def code(text: str, tags: list[str] | None = None) -> nbformat.NotebookNode:
+    cell = new_code_cell(text.strip())
+    if tags:
+        cell.metadata["tags"] = tags
+    return cell
+
+
+CH4_CELLS = [
+    md("""
+# Chapter 4 — combining tasks on a 3-DOF planar arm (Salaün 2010, §4.3)
+
+This notebook reads what the pipeline produced for §4.3 of *Learning models to control
+redundancy in robotics*: the under-constrained reaching task (Fig 4.3), the fully constrained
+case solved by two redundancy-resolution methods (Fig 4.4-4.5) and the over-constrained case
+(Fig 4.6-4.7). Each section quotes the thesis, shows the figure made here, the measured numbers
+and one plot rebuilt from the stored time series that you can change.
+
+The thesis ran these experiments with a kinematic model learnt by LWPR; `MODEL = "analytic"`
+uses the exact Jacobians, the baseline for the learnt models. Run the pipeline first
+(`make reproduce PROFILE=quick`), or execute this notebook with
+`papermill notebooks/ch4_task_combination.ipynb out.ipynb -p PROFILE quick`.
+"""),
+    code('''
+PROFILE = "quick"  # which results/<PROFILE>/ to read
+RESULTS = None  # folder of the results; None -> results/<PROFILE> under the project root
+MODEL = "analytic"  # kinematic model whose runs are shown
+''', tags=["parameters"]),
+    code('''
+import json
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import pandas as pd
+from IPython.display import Image, display
+
+PRECISION = 0.01  # m, the thesis's precision requirement (§4.3)
+SETTLE = 1.0  # s, "After 1s, the required precision is obtained" (§4.3.2)
+
+
+def project_root(start=None):
+    """Nearest folder at or above the current one holding the Snakefile."""
+    here = Path(start or Path.cwd()).resolve()
+    for folder in (here, *here.parents):
+        if (folder / "Snakefile").is_file():
+            return folder
+    raise FileNotFoundError("run this notebook inside the redlearn project")
+
+
+ROOT = project_root()
+RESULTS = ROOT / "results" / PROFILE if RESULTS is None else Path(RESULTS)
+if not RESULTS.is_absolute():
+    RESULTS = ROOT / RESULTS
+CH4 = RESULTS / "ch4" / MODEL
+
+
+def seed_dirs(case):
+    """Run folders of a case, one per seed, in seed order."""
+    dirs = sorted(CH4.joinpath(case).glob("seed*"), key=lambda p: int(p.name[4:]))
+    if not dirs:
+        raise FileNotFoundError(f"no runs under {CH4 / case}: run the pipeline first")
+    return dirs
+
+
+def metrics_table(case):
+    """Every metric of every run of a case: one row per (metric, seed)."""
+    rows = []
+    for d in seed_dirs(case):
+        run = json.loads((d / "metrics.json").read_text())
+        for metric_id, m in run["metrics"].items():
+            rows.append({"metric": metric_id, "seed": run["seed"], "value": m["value"],
+                         "unit": m["unit"]})
+    runs = pd.DataFrame(rows)
+    table = runs.pivot(index="metric", columns="seed", values="value").add_prefix("seed ")
+    table.insert(0, "unit", runs.groupby("metric")["unit"].first())
+    return table
+
+
+def show(case, stem, seed_dir=None):
+    """Display a figure the pipeline made (first seed unless told)."""
+    path = (seed_dir or seed_dirs(case)[0]) / f"{stem}.png"
+    print(path.relative_to(ROOT) if path.is_relative_to(ROOT) else path)
+    display(Image(filename=str(path)))
+
+
+print("results:", RESULTS)
+'''),
+    md("""
+## The claims ledger
+
+Every quantitative statement of §4.3 is a row of `claims.csv`: the thesis's value, the
+criterion used here, the mean (and standard deviation over seeds) of the measured value and a
+verdict — `reproduced` when the criterion holds on every run, `partly` on some,
+`not_reproduced` on none. How the thesis's words were turned into numbers is in
+`workflow/config/claims.yaml`.
+"""),
+    code('''
+ledger = pd.read_csv(RESULTS / "claims.csv")
+ledger = ledger[(ledger["chapter"] == 4) & (ledger["model"] == MODEL)]
+ledger[["claim_id", "figure", "thesis_value", "criterion", "reproduced_mean", "n_runs",
+        "verdict"]]
+'''),
+    md("""
+## §4.3.1 Under-constrained case (Fig 4.3)
+
+The end-effector goes from ξ1 = (0.10, 1.00) m to ξ1† = (0.20, 0.50) m and back, the goal
+switching when it is reached, with K_p = 5 s⁻¹ and no secondary task. The thesis: *"the
+precision requirements (errors smaller than 0.01m) in terms of target reaching are met. After
+20s (see Figure 4.3(d)), the precision is improved and the trajectory of the robot trajectory
+is almost linear as one would expect when using a resolved motion rate controller."*
+
+Look at how straight the paths are in each window and at the error when each goal switches.
+"""),
+    code('show("under", "fig4_3")'),
+    code('''
+display(metrics_table("under"))
+reaches = pd.read_csv(seed_dirs("under")[0] / "reaches.csv")
+reaches
+'''),
+    code('''
+# Rebuilt from timeseries.parquet: end-effector error and the straightness of each reach.
+ts = pd.read_parquet(seed_dirs("under")[0] / "timeseries.parquet")
+fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 3.5))
+for method, run in ts.groupby("method"):
+    ax1.plot(run["t"], run["err1"], label=method)
+ax1.axhline(PRECISION, color="k", ls=":", label="precision 0.01 m")
+ax1.set(xlabel="t (s)", ylabel="end-effector error (m)", yscale="log")
+ax1.legend()
+ax2.plot(reaches["reach"], reaches["straightness"] - 1.0, "o-")
+ax2.axhline(0.05, color="k", ls=":", label="claim bound (5 % longer)")
+ax2.set(xlabel="reach", ylabel="path / straight distance - 1", yscale="log",
+        title="excess path length (0 = a straight line)")
+ax2.legend()
+fig.tight_layout()
+'''),
+    md("""
+## §4.3.2 Fully constrained case (Fig 4.4-4.5)
+
+Task 1 holds the end-effector on ξ1† = (0.20, 0.50) m; task 2 moves the wrist alternately to
+x = 0.10 m and x = 0.30 m. Both the projection method and the extended Jacobian are run. The
+thesis: *"there is no major difference in the precision obtained when controlling redundancy
+using an extended Jacobian matrix or using the projector approach. From 0 to 1s, the reference
+task point is not reached yet [...]. After 1s, the required precision is obtained and errors
+are due to the cyclic change of reference point for the second task."*
+
+Compare the two methods' end-effector errors after 1 s with the 0.01 m precision.
+"""),
+    code('''
+show("full", "fig4_4")
+show("full", "fig4_5")
+'''),
+    code('display(metrics_table("full"))'),
+    code('''
+# Rebuilt from timeseries.parquet: task-1 error of both methods after the settling time.
+ts = pd.read_parquet(seed_dirs("full")[0] / "timeseries.parquet")
+fig, ax = plt.subplots(figsize=(8, 3.5))
+for method, run in ts[ts["t"] >= SETTLE].groupby("method"):
+    ax.plot(run["t"], run["err1"], label=method)
+ax.axhline(PRECISION, color="k", ls=":", label="precision 0.01 m")
+ax.set(xlabel="t (s)", ylabel="end-effector error (m)", yscale="log",
+       title="task 1 error after 1 s")
+ax.legend()
+fig.tight_layout()
+'''),
+    md("""
+## §4.3.3 Over-constrained case (Fig 4.6-4.7)
+
+Task 2 now asks the wrist to reach ξ2† = (0.45, 0.25) m, which is incompatible with task 1;
+only the projection method is run. The thesis: *"The controller maintains the distance between
+the end-effector point ξ1 and the desired reference point ξ1† under 0.01m. At the same time,
+the second task is partially achieved [...]. It is achieved with the minimum possible error and
+without inducing any disturbance on the first task: the task hierarchy is respected."*
+
+Check that the task-1 error stays under the precision while the task-2 error settles at the
+geometric optimum (the `task2_gap_to_optimum` metric).
+"""),
+    code('''
+show("over", "fig4_6")
+show("over", "fig4_7")
+'''),
+    code('display(metrics_table("over"))'),
+    code('''
+# Rebuilt from timeseries.parquet: both task errors over time.
+ts = pd.read_parquet(seed_dirs("over")[0] / "timeseries.parquet")
+fig, ax = plt.subplots(figsize=(8, 3.5))
+ax.plot(ts["t"], ts["err1"], label="task 1 (end-effector)")
+ax.plot(ts["t"], ts["err2"], "--", label="task 2 (wrist)")
+ax.axhline(PRECISION, color="k", ls=":", label="precision 0.01 m")
+ax.set(xlabel="t (s)", ylabel="error (m)", yscale="log")
+ax.legend()
+fig.tight_layout()
+'''),
+    md("""
+## Changing things
+
+The numbers above come from `workflow/config/<profile>.yaml`. Change a value there (or pass
+`--config` to Snakemake), rerun `make reproduce PROFILE=quick`: Snakemake reruns only the jobs
+whose parameters changed, and this notebook is executed again on the new results.
+"""),
+]
+
+NOTEBOOKS = {"ch4_task_combination.ipynb": CH4_CELLS}
+
+
+def build(cells: list[nbformat.NotebookNode]) -> nbformat.NotebookNode:
+    """A notebook with the project's kernel metadata."""
+    nb = new_notebook(cells=cells)
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                 "language": "python"}
+    nb.metadata["language_info"] = {"name": "python"}
+    return nb
+
+
+def _text(nb: nbformat.NotebookNode) -> str:
+    return nbformat.writes(nb) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--check", action="store_true",
+                        help="exit 1 if a committed notebook is not what this script writes")
+    args = parser.parse_args(argv)
+    stale = []
+    for name, cells in NOTEBOOKS.items():
+        path = HERE / name
+        nb = build(cells)
+        for i, cell in enumerate(nb.cells):  # stable ids keep the diffs small
+            cell["id"] = f"{path.stem[:20]}-{i:02d}"
+        text = _text(nb)
+        if args.check:
+            if not path.is_file() or path.read_text(encoding="utf-8") != text:
+                stale.append(name)
+        else:
+            path.write_text(text, encoding="utf-8")
+            print(f"wrote {path}")
+    if stale:
+        print(f"out of date (run python notebooks/build_notebooks.py): {stale}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

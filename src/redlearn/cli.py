@@ -1,0 +1,173 @@
+"""``redlearn``: run the pipeline, read the claims ledger, build the report, check a run.
+
+    redlearn run [--profile full] [--chapter 4] [--cores N] [--dry-run] [-- SNAKEMAKE ARGS]
+    redlearn claims [--profile full] [--all-columns]
+    redlearn report [--profile full]
+    redlearn check [--profile full] [--root DIR]
+
+Every command works from anywhere inside the project: the root is the nearest folder above the
+current one that holds the ``Snakefile``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import subprocess
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from redlearn.check import CheckError, run_check
+from redlearn.claims import ClaimsError, read_ledger
+from redlearn.paths import (
+    claims_path,
+    expected_path,
+    find_project_root,
+    profile_config,
+    results_path,
+)
+from redlearn.texttable import format_table
+
+__all__ = ["main", "snakemake_command"]
+
+_SHORT_COLUMNS = ["claim_id", "model", "thesis_value", "criterion", "reproduced_mean",
+                  "reproduced_std", "n_runs", "verdict"]
+
+
+def _root(arg: str | None) -> Path:
+    return find_project_root(arg) if arg else find_project_root()
+
+
+def snakemake_command(profile: str, *extra: str) -> list[str]:
+    """The Snakemake call for ``profile`` (the interpreter running this, so the same venv)."""
+    return [sys.executable, "-m", "snakemake", "--configfile",
+            f"workflow/config/{profile}.yaml", *extra]
+
+
+def _check_profile(root: Path, profile: str) -> None:
+    # Raises FileNotFoundError naming the missing workflow/config/<profile>.yaml.
+    profile_config(root, profile)
+
+
+def _run(args: argparse.Namespace, extra: list[str]) -> int:
+    root = _root(args.root)
+    _check_profile(root, args.profile)
+    opts: list[str] = []
+    if args.cores is not None:
+        opts += ["--cores", str(args.cores)]
+    if args.dry_run:
+        opts.append("--dry-run")
+    targets = [f"ch{n}" for n in args.chapter or []]
+    cmd = snakemake_command(args.profile, *opts, *extra, *targets)
+    print("+", " ".join(cmd[1:]), flush=True)
+    return subprocess.call(cmd, cwd=root)
+
+
+def _report(args: argparse.Namespace, extra: list[str]) -> int:
+    root = _root(args.root)
+    report = (results_path(root, args.profile) / "report.html").relative_to(root)
+    cmd = snakemake_command(args.profile, "--report", str(report), *extra)
+    print("+", " ".join(cmd[1:]), flush=True)
+    rc = subprocess.call(cmd, cwd=root)
+    if rc == 0:
+        print(f"report: {root / report}")
+    return rc
+
+
+def _cell(x: object) -> str:
+    if isinstance(x, float):
+        return "—" if math.isnan(x) else f"{x:.6g}"
+    return str(x)
+
+
+def _claims(args: argparse.Namespace, extra: list[str]) -> int:
+    root = _root(args.root)
+    csv = results_path(root, args.profile) / "claims.csv"
+    if not csv.is_file():
+        print(f"{csv} does not exist: run `redlearn run --profile {args.profile}` first",
+              file=sys.stderr)
+        return 2
+    ledger = read_ledger(csv)
+    columns = list(ledger.columns) if args.all_columns else _SHORT_COLUMNS
+    rows = [[_cell(v) for v in rec] for rec in ledger[columns].itertuples(index=False)]
+    print(format_table(columns, rows, max_width=200 if args.all_columns else 60))
+    counts = ledger["verdict"].value_counts()
+    print("\n" + ", ".join(f"{k}: {v}" for k, v in counts.items()) + f"   ({csv})")
+    return 0
+
+
+def _check(args: argparse.Namespace, extra: list[str]) -> int:
+    root = _root(args.root)
+    results = results_path(root, args.profile)
+    try:
+        rows = run_check(results, expected_path(root, args.profile), claims_path(root))
+    except (CheckError, ClaimsError, FileNotFoundError) as exc:
+        print(f"check: {exc}", file=sys.stderr)
+        return 2
+    header = ["kind", "name", "expected", "got", "result", "detail"]
+    table = [[r.kind, r.name, r.expected, r.got, "ok" if r.ok else "FAIL", r.detail]
+             for r in rows]
+    print(format_table(header, table, max_width=90))
+    failures = [r for r in rows if not r.ok]
+    print(f"\n{len(rows) - len(failures)} passed, {len(failures)} failed ({results})")
+    if not rows:
+        print("check: nothing to check (no must_hold claim, no expected metric)",
+              file=sys.stderr)
+    for r in failures:
+        print(f"FAIL {r.kind} {r.name}: expected {r.expected}, got {r.got} ({r.detail})",
+              file=sys.stderr)
+    return 1 if failures else 0
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="redlearn", description=__doc__.split("\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    def add(name: str, help_: str) -> argparse.ArgumentParser:
+        p = sub.add_parser(name, help=help_)
+        p.add_argument("--profile", default="full",
+                       help="config profile: workflow/config/<profile>.yaml (default: full)")
+        p.add_argument("--root", default=None,
+                       help="project root (default: found from the current folder)")
+        return p
+
+    run = add("run", "run the pipeline (extra Snakemake arguments after --)")
+    run.add_argument("--chapter", type=int, action="append",
+                     help="only this chapter (rule ch<N>); repeatable")
+    run.add_argument("--cores", type=int, default=None,
+                     help="cores (default: from profiles/default)")
+    run.add_argument("--dry-run", "-n", action="store_true", help="only show the jobs")
+    run.set_defaults(func=_run)
+
+    claims = add("claims", "print the claims ledger (claims.csv) of a profile")
+    claims.add_argument("--all-columns", action="store_true", help="every ledger column")
+    claims.set_defaults(func=_claims)
+
+    report = add("report", "build <results>/report.html with snakemake --report")
+    report.set_defaults(func=_report)
+
+    check = add("check", "gate a finished run: must-hold claims and expected metrics")
+    check.set_defaults(func=_check)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``redlearn`` console script."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    extra: list[str] = []
+    if "--" in argv:
+        cut = argv.index("--")
+        argv, extra = argv[:cut], argv[cut + 1:]
+    args = _parser().parse_args(argv)
+    if extra and args.command not in ("run", "report"):
+        _parser().error(f"extra Snakemake arguments are only for run and report: {extra}")
+    try:
+        return int(args.func(args, extra))
+    except FileNotFoundError as exc:
+        print(f"redlearn: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

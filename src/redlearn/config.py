@@ -1,0 +1,139 @@
+"""Validation of the pipeline configuration against ``workflow/schemas/config.schema.yaml``.
+
+The Snakefile calls :func:`validate_config` before any rule is defined, so a bad value stops
+the pipeline before any job runs, with a message naming the key (``ch4.under.kp``).
+Snakemake's own ``snakemake.utils.validate`` fills defaults too, but its message gives the
+path as ``instance['ch4']['under']['kp']`` buried in a long dump of the schema.
+
+``snakemake --config key=value`` parses nested values with YAML's BaseLoader, which makes
+every scalar a string (``--config 'ch4={"under": {"kp": 2}}'`` gives ``'2'``). Strings found
+where the schema expects a number, an integer, a boolean or an array are therefore read
+again as YAML before validation; anything that still has the wrong type is an error.
+"""
+
+from __future__ import annotations
+
+import copy
+from collections.abc import Iterator, Mapping
+from pathlib import Path
+from typing import Any
+
+import jsonschema
+import yaml
+from jsonschema import Draft7Validator, validators
+
+__all__ = ["ConfigError", "load_schema", "validate_config", "key_path"]
+
+
+class ConfigError(ValueError):
+    """A configuration value violates the schema; the message names every offending key."""
+
+
+def load_schema(schema_path: str | Path) -> dict[str, Any]:
+    """Read a JSON schema written in YAML (or JSON)."""
+    with open(schema_path, encoding="utf-8") as fh:
+        schema = yaml.safe_load(fh)
+    if not isinstance(schema, dict):
+        raise ConfigError(f"schema {schema_path} is not a mapping")
+    return schema
+
+
+def key_path(parts: Any) -> str:
+    """Dotted name of a location in the config: ``['ch4', 'seeds', 1]`` -> ``ch4.seeds[1]``."""
+    out = ""
+    for part in parts:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        else:
+            out += f".{part}" if out else str(part)
+    return out or "<root>"
+
+
+def _with_defaults(validator_class: type) -> type:
+    """A validator class that fills ``default`` values of missing properties while it checks."""
+    validate_properties = validator_class.VALIDATORS["properties"]
+
+    def set_defaults(validator, properties, instance, schema) -> Iterator[Any]:
+        if isinstance(instance, dict):
+            for name, subschema in properties.items():
+                if isinstance(subschema, dict) and "default" in subschema:
+                    instance.setdefault(name, copy.deepcopy(subschema["default"]))
+        yield from validate_properties(validator, properties, instance, schema)
+
+    return validators.extend(validator_class, {"properties": set_defaults})
+
+
+_DefaultFillingValidator = _with_defaults(Draft7Validator)
+
+
+def _resolve(schema: Mapping[str, Any], root: Mapping[str, Any]) -> Mapping[str, Any]:
+    """Follow local ``#/definitions/...`` references (the only kind the config schema uses)."""
+    while "$ref" in schema:
+        ref = schema["$ref"]
+        if not ref.startswith("#/"):
+            return schema
+        node: Any = root
+        for part in ref[2:].split("/"):
+            node = node[part]
+        schema = node
+    return schema
+
+
+def _coerce_strings(value: Any, schema: Mapping[str, Any], root: Mapping[str, Any]) -> Any:
+    """Re-read as YAML the strings that ``--config`` produced where a non-string is expected."""
+    schema = _resolve(schema, root)
+    expected = schema.get("type")
+    if isinstance(value, str) and expected in ("number", "integer", "boolean", "array"):
+        try:
+            parsed = yaml.safe_load(value)
+        except yaml.YAMLError:
+            return value
+        if parsed is None or isinstance(parsed, str):
+            return value
+        return _coerce_strings(parsed, schema, root)
+    if isinstance(value, dict) and expected == "object":
+        props = schema.get("properties", {})
+        return {
+            k: _coerce_strings(v, props[k], root) if k in props else v for k, v in value.items()
+        }
+    if isinstance(value, list) and expected == "array" and isinstance(schema.get("items"), dict):
+        return [_coerce_strings(v, schema["items"], root) for v in value]
+    return value
+
+
+def _describe(error: jsonschema.ValidationError) -> list[str]:
+    """One message per offending key, each starting with ``config key '<dotted path>'``."""
+    path = list(error.absolute_path)
+    if error.validator == "additionalProperties" and isinstance(error.instance, dict):
+        allowed = sorted(error.schema.get("properties", {}))
+        extra = sorted(set(error.instance) - set(allowed))
+        return [
+            f"config key '{key_path([*path, key])}': unknown key "
+            f"(allowed here: {', '.join(allowed)})"
+            for key in extra
+        ]
+    if error.validator == "required" and isinstance(error.instance, dict):
+        missing = [k for k in error.validator_value if k not in error.instance]
+        return [f"config key '{key_path([*path, k])}': required but missing" for k in missing]
+    return [f"config key '{key_path(path)}': {error.message}"]
+
+
+def validate_config(config: dict[str, Any], schema_path: str | Path) -> dict[str, Any]:
+    """Validate ``config`` in place, fill the schema's defaults, and return it.
+
+    Raises :class:`ConfigError` listing every violation, each naming its key, e.g.
+    ``config key 'ch4.under.kp': -1 is less than or equal to the minimum of 0``.
+    """
+    schema = load_schema(schema_path)
+    coerced = _coerce_strings(config, schema, schema)
+    config.clear()
+    config.update(coerced)
+    validator = _DefaultFillingValidator(schema)
+    messages: list[str] = []
+    for error in sorted(validator.iter_errors(config), key=lambda e: key_path(e.absolute_path)):
+        messages.extend(_describe(error))
+    if messages:
+        raise ConfigError(
+            f"invalid configuration ({len(messages)} problem(s)):\n  " + "\n  ".join(messages)
+        )
+    return config

@@ -1,0 +1,314 @@
+"""Claims ledger: aggregation, criteria, verdicts, and the `redlearn check` gate."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from pipeline_fakes import ALL_PASS, make_project, run_metrics
+
+from redlearn import cli
+from redlearn.aggregate import (
+    MetricsFormatError,
+    aggregate,
+    read_runs,
+    read_summary,
+    runs_table,
+    write_aggregate,
+)
+from redlearn.check import check_claims, check_metrics, load_expected, run_check
+from redlearn.claims import (
+    LEDGER_COLUMNS,
+    ClaimsError,
+    Criterion,
+    MissingMetricError,
+    evaluate,
+    load_claims,
+    parse_claims,
+    read_ledger,
+    write_ledger,
+)
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def claim(**over) -> dict:
+    base = {
+        "id": "c1", "chapter": 4, "section": "4.3.1", "figure": "Fig 4.3",
+        "statement": "errors smaller than 0.01m", "thesis_value": 0.01, "unit": "m",
+        "metric": "ch4.under.{model}.err", "criterion": {"op": "<=", "value": 0.01},
+        "criterion_text": "error at most 0.01 m", "models": ["analytic"],
+        "must_hold": ["analytic"], "note": "",
+    }
+    base.update(over)
+    return base
+
+
+def runs(values: list[float], metric: str = "ch4.under.analytic.err") -> pd.DataFrame:
+    return pd.DataFrame({
+        "metric_id": metric, "chapter": 4, "case": "under", "model": "analytic",
+        "seed": list(range(len(values))), "value": values, "unit": "m",
+    })
+
+
+def verdict(values: list[float], **over) -> str:
+    ledger = evaluate(parse_claims([claim(**over)]), runs(values))
+    return str(ledger.loc[0, "verdict"])
+
+
+# --------------------------------------------------------------------------- criteria
+@pytest.mark.parametrize(
+    ("crit", "x", "holds"),
+    [
+        ({"op": "<=", "value": 1.0}, 1.0, True),
+        ({"op": "<", "value": 1.0}, 1.0, False),
+        ({"op": ">=", "value": 1.0}, 1.0, True),
+        ({"op": ">", "value": 1.0}, 1.5, True),
+        ({"op": "abs<=", "value": 0.001}, -0.0009, True),
+        ({"op": "abs<=", "value": 0.001}, -0.0011, False),
+        ({"op": "abs<=", "value": 0.001}, 0.0011, False),
+        ({"op": "between", "low": 0.9, "high": 1.1}, 0.9, True),
+        ({"op": "between", "low": 0.9, "high": 1.1}, 1.1, True),
+        ({"op": "between", "low": 0.9, "high": 1.1}, 1.2, False),
+        ({"op": "between", "low": 0.9, "high": 1.1}, 0.8, False),
+        ({"op": "<=", "value": 1.0}, math.nan, False),
+        ({"op": "abs<=", "value": 1.0}, math.nan, False),
+    ],
+)
+def test_criterion(crit: dict, x: float, holds: bool) -> None:
+    assert Criterion.parse(crit, "t").holds(x) is holds
+
+
+@pytest.mark.parametrize(
+    "crit",
+    [{"op": "=="}, {"op": "<=", "value": "a"}, {"op": "between", "low": 2, "high": 1},
+     {"op": "<=", "value": 1, "low": 0}, {"op": "between", "low": 1}],
+)
+def test_bad_criterion_rejected(crit: dict) -> None:
+    with pytest.raises(ClaimsError):
+        Criterion.parse(crit, "t")
+
+
+# --------------------------------------------------------------------------- verdicts
+def test_verdict_all_none_some() -> None:
+    assert verdict([0.005, 0.0099, 0.01]) == "reproduced"
+    assert verdict([0.02, 0.011]) == "not_reproduced"
+    assert verdict([0.005, 0.02]) == "partly"
+    assert verdict([0.005, math.nan]) == "partly"
+    assert verdict([math.nan]) == "not_reproduced"
+
+
+def test_verdict_without_thesis_value_keeps_measurement() -> None:
+    ledger = evaluate(
+        parse_claims([claim(thesis_value=None, criterion=None, must_hold=[])]), runs([3.0, 5.0])
+    )
+    row = ledger.iloc[0]
+    assert row["verdict"] == "no_thesis_value"
+    assert row["reproduced_mean"] == 4.0 and row["n_runs"] == 2
+    assert math.isnan(row["thesis_value"])
+
+
+def test_abs_and_between_verdicts() -> None:
+    assert verdict([-0.0005, 0.0008], criterion={"op": "abs<=", "value": 0.001}) == "reproduced"
+    assert verdict([-0.002, 0.0008], criterion={"op": "abs<=", "value": 0.001}) == "partly"
+    between = {"op": "between", "low": 1.0, "high": 1.05}
+    assert verdict([1.0, 1.04], criterion=between) == "reproduced"
+    assert verdict([0.99, 1.06], criterion=between) == "not_reproduced"
+
+
+def test_values_reported_as_measured() -> None:
+    values = [0.0123456789012345, 0.0234567890123456, 0.00345678901234567]
+    row = evaluate(parse_claims([claim()]), runs(values)).iloc[0]
+    assert row["reproduced_mean"] == float(np.mean(values))
+    assert row["reproduced_std"] == float(np.std(values, ddof=1))
+    assert row["n_runs"] == 3 and row["verdict"] == "partly"
+
+
+def test_missing_metric_raises_naming_it() -> None:
+    claims = parse_claims([claim(models=["analytic", "lwpr"], must_hold=["analytic"])])
+    with pytest.raises(MissingMetricError, match=r"ch4\.under\.lwpr\.err.*lwpr"):
+        evaluate(claims, runs([0.001]))
+
+
+def test_model_not_run_by_profile_is_a_row_not_a_drop() -> None:
+    claims = parse_claims([claim(models=["analytic", "lwpr"], must_hold=["analytic"])])
+    ledger = evaluate(claims, runs([0.001]), chapter_models={4: ["analytic"]})
+    assert list(ledger["model"]) == ["analytic", "lwpr"]
+    assert list(ledger["verdict"]) == ["reproduced", "not_run"]
+    with pytest.raises(MissingMetricError):  # run by the profile but absent: still an error
+        evaluate(claims, runs([0.001]), chapter_models={4: ["analytic", "lwpr"]})
+
+
+def test_ledger_columns_and_files(tmp_path: Path) -> None:
+    ledger = evaluate(parse_claims([claim(), claim(id="c2", statement="a | b")]), runs([0.001]))
+    assert list(ledger.columns) == LEDGER_COLUMNS
+    assert LEDGER_COLUMNS[:12] == ["claim_id", "model", "chapter", "section", "figure",
+                                   "statement", "thesis_value", "criterion", "reproduced_mean",
+                                   "reproduced_std", "n_runs", "verdict"]
+    write_ledger(ledger, tmp_path / "claims.csv", tmp_path / "claims.md")
+    back = read_ledger(tmp_path / "claims.csv")
+    assert back["reproduced_mean"].tolist() == ledger["reproduced_mean"].tolist()
+    md = (tmp_path / "claims.md").read_text()
+    assert "| c1 | analytic |" in md and "a \\| b" in md
+
+
+@pytest.mark.parametrize(
+    "bad",
+    [
+        {"extra_key": 1},
+        {"must_hold": ["lwpr"]},
+        {"metric": "ch4.under.analytic.err"},
+        {"thesis_value": 0.01, "criterion": None},
+        {"thesis_value": None, "criterion": None, "must_hold": ["analytic"]},
+        {"chapter": "four"},
+    ],
+)
+def test_malformed_claims_rejected(bad: dict) -> None:
+    with pytest.raises(ClaimsError):
+        parse_claims([claim(**bad)])
+
+
+def test_duplicate_claim_ids_rejected() -> None:
+    with pytest.raises(ClaimsError, match="twice"):
+        parse_claims([claim(), claim()])
+
+
+def test_shipped_claims_file() -> None:
+    claims = {c.id: c for c in load_claims(ROOT / "workflow" / "config" / "claims.yaml")}
+    expected = {
+        "ch4.under.reach_precision": "ch4.under.{model}.reach_err_max",
+        "ch4.under.straightness_final": "ch4.under.{model}.straightness_final",
+        "ch4.full.task1_err_after_1s.projection": "ch4.full.{model}.projection.task1_err_after_1s",
+        "ch4.full.task1_err_after_1s.extended": "ch4.full.{model}.extended.task1_err_after_1s",
+        "ch4.full.methods_agree": "ch4.full.{model}.methods_err_diff",
+        "ch4.over.task1_err_after_1s": "ch4.over.{model}.task1_err_after_1s",
+        "ch4.over.task2_err_vs_optimum": "ch4.over.{model}.task2_gap_to_optimum",
+    }
+    assert {k: c.metric for k, c in claims.items()} == expected
+    for c in claims.values():
+        assert c.must_hold == ("analytic",) and c.statement
+    assert claims["ch4.over.task2_err_vs_optimum"].criterion == Criterion("abs<=", 0.001)
+    assert claims["ch4.under.straightness_final"].criterion == Criterion("<=", 1.05)
+
+
+# --------------------------------------------------------------------------- aggregation
+def _write_runs(tmp_path: Path, docs: list[dict]) -> list[Path]:
+    paths = []
+    for i, doc in enumerate(docs):
+        p = tmp_path / f"run{i}.json"
+        p.write_text(json.dumps(doc))
+        paths.append(p)
+    return paths
+
+
+def test_aggregate_mean_std_n(tmp_path: Path) -> None:
+    vals = [0.004, 0.006, 0.011]
+    docs = [run_metrics("under", "analytic", s, {"reach_err_max": v, "straightness_final": 1.0})
+            for s, v in enumerate(vals)]
+    summary = write_aggregate(_write_runs(tmp_path, docs), tmp_path / "m.json", tmp_path / "r.csv")
+    e = summary["ch4.under.analytic.reach_err_max"]
+    assert e == {"mean": float(np.mean(vals)), "std": float(np.std(vals, ddof=1)), "n": 3,
+                 "unit": "m"}
+    assert summary["ch4.under.analytic.straightness_final"]["std"] == 0.0
+    assert read_summary(tmp_path / "m.json") == summary
+    table = read_runs(tmp_path / "r.csv")
+    assert list(table.columns) == ["metric_id", "chapter", "case", "model", "seed", "value",
+                                   "unit"]
+    assert table["value"].tolist()[:3] == vals
+    assert set(table["unit"]) == {"m", "1"}  # "1" stays a unit string
+
+
+def test_single_run_std_zero_and_nan_kept(tmp_path: Path) -> None:
+    doc = run_metrics("under", "analytic", 0, {"reach_err_max": None, "straightness_final": 1.2})
+    summary = write_aggregate(_write_runs(tmp_path, [doc]), tmp_path / "m.json", tmp_path / "r.csv")
+    assert math.isnan(summary["ch4.under.analytic.reach_err_max"]["mean"])
+    assert summary["ch4.under.analytic.straightness_final"] == {"mean": 1.2, "std": 0.0, "n": 1,
+                                                               "unit": "1"}
+    assert math.isnan(read_summary(tmp_path / "m.json")["ch4.under.analytic.reach_err_max"]["mean"])
+    assert math.isnan(read_runs(tmp_path / "r.csv")["value"].iloc[0])
+
+
+def test_bad_run_files_rejected(tmp_path: Path) -> None:
+    good = run_metrics("under", "analytic", 0, {"reach_err_max": 0.1, "straightness_final": 1.0})
+    with pytest.raises(MetricsFormatError, match="more than once"):
+        runs_table(_write_runs(tmp_path, [good, good]))
+    wrong_prefix = json.loads(json.dumps(good))
+    wrong_prefix["model"] = "lwpr"
+    with pytest.raises(MetricsFormatError, match="must start with 'ch4.under.lwpr.'"):
+        runs_table(_write_runs(tmp_path, [wrong_prefix]))
+    other = json.loads(json.dumps(good))
+    other["seed"] = 1
+    other["metrics"]["ch4.under.analytic.reach_err_max"]["unit"] = "mm"
+    with pytest.raises(MetricsFormatError, match="several units"):
+        aggregate(runs_table(_write_runs(tmp_path, [good, other])))
+    no_unit = json.loads(json.dumps(good))
+    del no_unit["metrics"]["ch4.under.analytic.reach_err_max"]["unit"]
+    with pytest.raises(MetricsFormatError):
+        runs_table(_write_runs(tmp_path, [no_unit]))
+
+
+# --------------------------------------------------------------------------- check
+def test_check_passes_on_good_run(tmp_path: Path, capsys) -> None:
+    expected = {"ch4.under.analytic.reach_err_max": {"value": 0.00801, "atol": 1e-4,
+                                                     "source": "test"}}
+    root = make_project(tmp_path, ALL_PASS, expected)
+    assert cli.main(["check", "--profile", "quick", "--root", str(root)]) == 0
+    out = capsys.readouterr().out
+    assert "8 passed, 0 failed" in out
+
+
+def test_check_catches_metric_out_of_tolerance(tmp_path: Path) -> None:
+    expected = {
+        "ch4.under.analytic.reach_err_max": {"value": 0.0081, "rtol": 0.01},  # tol 8.1e-5
+        "ch4.over.analytic.task1_err_after_1s": {"value": 0.004, "atol": 0.0},
+        "ch4.over.analytic.nonexistent": {"value": 1.0, "atol": 1.0},
+    }
+    root = make_project(tmp_path, ALL_PASS, expected)
+    rows = check_metrics(load_expected(root / "workflow/config/expected/quick.yaml"),
+                         root / "results/quick/metrics.json")
+    by_name = {r.name: r for r in rows}
+    assert not by_name["ch4.under.analytic.reach_err_max"].ok  # |0.008 - 0.0081| > 8.1e-5
+    assert by_name["ch4.over.analytic.task1_err_after_1s"].ok  # exact, atol 0
+    assert not by_name["ch4.over.analytic.nonexistent"].ok
+    assert by_name["ch4.over.analytic.nonexistent"].got == "absent"
+
+
+def test_check_catches_must_hold_not_reproduced(tmp_path: Path, capsys) -> None:
+    values = dict(ALL_PASS, methods_err_diff=0.004)  # > 0.001: not reproduced
+    root = make_project(tmp_path, values, {})
+    rows = check_claims(load_claims(root / "workflow/config/claims.yaml"),
+                        root / "results/quick/claims.csv")
+    failed = [r.name for r in rows if not r.ok]
+    assert failed == ["ch4.full.methods_agree [analytic]"]
+    assert cli.main(["check", "--profile", "quick", "--root", str(root)]) == 1
+    err = capsys.readouterr().err
+    assert "FAIL claim ch4.full.methods_agree [analytic]" in err
+
+
+def test_check_fails_when_must_hold_row_absent(tmp_path: Path) -> None:
+    root = make_project(tmp_path, ALL_PASS, {})
+    csv = root / "results/quick/claims.csv"
+    ledger = read_ledger(csv)
+    ledger[ledger["claim_id"] != "ch4.under.reach_precision"].to_csv(csv, index=False)
+    rows = run_check(root / "results/quick", root / "workflow/config/expected/quick.yaml",
+                     root / "workflow/config/claims.yaml")
+    bad = [r for r in rows if not r.ok]
+    assert [r.name for r in bad] == ["ch4.under.reach_precision [analytic]"]
+    assert bad[0].got == "absent"
+
+
+def test_check_without_results_is_an_error(tmp_path: Path) -> None:
+    root = make_project(tmp_path, ALL_PASS, {})
+    (root / "results/quick/claims.csv").unlink()
+    assert cli.main(["check", "--profile", "quick", "--root", str(root)]) == 2
+
+
+def test_claims_command_prints_ledger(tmp_path: Path, capsys) -> None:
+    root = make_project(tmp_path, ALL_PASS, {})
+    assert cli.main(["claims", "--profile", "quick", "--root", str(root)]) == 0
+    out = capsys.readouterr().out
+    assert "ch4.over.task2_err_vs_optimum" in out and "reproduced: 7" in out

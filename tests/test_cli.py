@@ -1,0 +1,66 @@
+"""The `redlearn` command: argument handling and the Snakemake calls it makes."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+
+from redlearn import cli
+from redlearn.paths import find_project_root, results_path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture
+def calls(monkeypatch):
+    seen: list[tuple[list[str], Path]] = []
+
+    def fake_call(cmd, cwd=None):
+        seen.append((cmd, Path(cwd)))
+        return 0
+
+    monkeypatch.setattr(cli.subprocess, "call", fake_call)
+    return seen
+
+
+def test_run_builds_snakemake_command(calls, monkeypatch) -> None:
+    monkeypatch.chdir(ROOT / "workflow")  # any folder inside the project
+    rc = cli.main(["run", "--profile", "quick", "--chapter", "4", "--cores", "1", "--dry-run",
+                   "--", "--forceall"])
+    assert rc == 0
+    cmd, cwd = calls[0]
+    assert cwd == ROOT
+    assert cmd[:3] == [sys.executable, "-m", "snakemake"]
+    assert cmd[3:] == ["--configfile", "workflow/config/quick.yaml", "--cores", "1",
+                       "--dry-run", "--forceall", "ch4"]
+
+
+def test_report_path_follows_profile(calls, monkeypatch) -> None:
+    monkeypatch.chdir(ROOT)
+    assert cli.main(["report", "--profile", "quick"]) == 0
+    cmd, _ = calls[0]
+    assert cmd[-2:] == ["--report", "results/quick/report.html"]
+
+
+def test_unknown_profile_is_an_error(calls, monkeypatch, capsys) -> None:
+    monkeypatch.chdir(ROOT)
+    assert cli.main(["run", "--profile", "nope"]) == 2
+    assert "nope.yaml" in capsys.readouterr().err
+    assert calls == []
+
+
+def test_project_root_and_results_path(tmp_path: Path) -> None:
+    assert find_project_root(ROOT / "src" / "redlearn") == ROOT
+    assert results_path(ROOT, "quick") == ROOT / "results" / "quick"
+    with pytest.raises(FileNotFoundError):
+        find_project_root(tmp_path)
+
+
+def test_dry_run_through_snakemake(monkeypatch, capfd) -> None:
+    monkeypatch.chdir(ROOT)
+    args = ["run", "--profile", "quick", "--chapter", "4", "--dry-run", "--", "--forceall"]
+    assert cli.main(args) == 0  # --forceall: list the jobs even when results exist
+    out = capfd.readouterr().out
+    assert "ch4_under" in out and "results/quick/ch4/analytic" in out

@@ -1,0 +1,208 @@
+"""The config schema: shipped profiles validate, bad values stop the pipeline naming the key."""
+
+from __future__ import annotations
+
+import copy
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+import pytest
+import yaml
+
+from redlearn.config import ConfigError, key_path, load_schema, validate_config
+
+ROOT = Path(__file__).resolve().parents[1]
+SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+CONFIGS = ROOT / "workflow" / "config"
+
+
+def load(profile: str) -> dict[str, Any]:
+    return yaml.safe_load((CONFIGS / f"{profile}.yaml").read_text(encoding="utf-8"))
+
+
+def errors_of(cfg: dict[str, Any]) -> str:
+    with pytest.raises(ConfigError) as info:
+        validate_config(cfg, SCHEMA)
+    return str(info.value)
+
+
+@pytest.mark.parametrize("profile", ["quick", "full"])
+def test_shipped_configs_validate_unchanged(profile: str) -> None:
+    cfg = load(profile)
+    before = copy.deepcopy(cfg)
+    assert validate_config(cfg, SCHEMA) == before  # complete files: no default added
+
+
+def test_schema_defaults_are_full_yaml() -> None:
+    assert validate_config({}, SCHEMA) == load("full")
+
+
+def test_defaults_fill_missing_nested_keys() -> None:
+    cfg = load("quick")
+    del cfg["ch4"]["under"]["kp"]
+    del cfg["control"]
+    validate_config(cfg, SCHEMA)
+    assert cfg["ch4"]["under"]["kp"] == 5.0
+    assert cfg["control"] == {"sv_tol": 1.0e-6, "damping": 0.0}
+
+
+def _objects(schema: dict[str, Any], root: dict[str, Any], where: str = "<root>"):
+    if "$ref" in schema:
+        node: Any = root
+        for part in schema["$ref"][2:].split("/"):
+            node = node[part]
+        schema = node
+    if schema.get("type") == "object":
+        yield where, schema
+        for name, sub in schema.get("properties", {}).items():
+            yield from _objects(sub, root, f"{where}.{name}")
+    if isinstance(schema.get("items"), dict):
+        yield from _objects(schema["items"], root, f"{where}[]")
+
+
+def test_every_object_rejects_unknown_keys() -> None:
+    schema = load_schema(SCHEMA)
+    objects = list(_objects(schema, schema))
+    assert len(objects) >= 8
+    for where, obj in objects:
+        assert obj.get("additionalProperties") is False, where
+
+
+def test_negative_gain_names_key() -> None:
+    cfg = load("quick")
+    cfg["ch4"]["under"]["kp"] = -1
+    msg = errors_of(cfg)
+    assert "config key 'ch4.under.kp': -1 is less than or equal to the minimum of 0" in msg
+
+
+@pytest.mark.parametrize(
+    ("section", "key"),
+    [("full", "kp"), ("over", "duration"), ("full", "precision"), ("under", "precision")],
+)
+def test_zero_is_rejected_where_strictly_positive(section: str, key: str) -> None:
+    cfg = load("quick")
+    cfg["ch4"][section][key] = 0
+    assert f"'ch4.{section}.{key}'" in errors_of(cfg)
+
+
+def test_zero_dt_length_mass_rejected() -> None:
+    cfg = load("quick")
+    cfg["sim"]["dt"] = 0.0
+    cfg["robot"]["lengths"][1] = 0.0
+    cfg["robot"]["masses"][2] = -0.2
+    msg = errors_of(cfg)
+    for key in ("sim.dt", "robot.lengths[1]", "robot.masses[2]"):
+        assert f"'{key}'" in msg
+
+
+def test_damping_may_be_zero_not_negative() -> None:
+    cfg = load("quick")
+    cfg["control"]["damping"] = 0.0
+    validate_config(cfg, SCHEMA)
+    cfg["control"]["damping"] = -0.1
+    assert "'control.damping'" in errors_of(cfg)
+    cfg = load("quick")
+    cfg["control"]["sv_tol"] = 0.0
+    assert "'control.sv_tol'" in errors_of(cfg)
+
+
+def test_unknown_key_is_named() -> None:
+    cfg = load("quick")
+    cfg["ch4"]["under"]["kd"] = 1.0
+    cfg["typo_top"] = 3
+    msg = errors_of(cfg)
+    assert "config key 'ch4.under.kd': unknown key" in msg
+    assert "config key 'typo_top': unknown key" in msg
+
+
+def test_wrong_type_is_named() -> None:
+    cfg = load("quick")
+    cfg["ch4"]["full"]["duration"] = "ten seconds"
+    cfg["ch4"]["over"]["task2_goal"] = [0.45]
+    msg = errors_of(cfg)
+    assert "config key 'ch4.full.duration': 'ten seconds' is not of type 'number'" in msg
+    assert "'ch4.over.task2_goal'" in msg
+
+
+@pytest.mark.parametrize(
+    ("seeds", "where"),
+    [([], "ch4.seeds"), ([0, -1], "ch4.seeds[1]"), ([0, 1.5], "ch4.seeds[1]"),
+     ([1, 1], "ch4.seeds")],
+)
+def test_seeds_non_empty_unique_non_negative_integers(seeds: list, where: str) -> None:
+    cfg = load("quick")
+    cfg["ch4"]["seeds"] = seeds
+    assert f"'{where}'" in errors_of(cfg)
+
+
+def test_models_enum() -> None:
+    cfg = load("quick")
+    cfg["ch4"]["models"] = ["analytic", "gpr"]
+    assert "config key 'ch4.models[1]': 'gpr' is not one of" in errors_of(cfg)
+
+
+def test_strings_from_command_line_are_read_as_yaml() -> None:
+    # snakemake --config parses nested values as strings
+    cfg = load("quick")
+    cfg["ch4"]["under"]["kp"] = "2.5"
+    cfg["ch4"]["seeds"] = ["0", "3"]
+    validate_config(cfg, SCHEMA)
+    assert cfg["ch4"]["under"]["kp"] == 2.5
+    assert cfg["ch4"]["seeds"] == [0, 3]
+    cfg["ch4"]["under"]["kp"] = "fast"
+    assert "'ch4.under.kp': 'fast' is not of type 'number'" in errors_of(cfg)
+
+
+def test_key_path() -> None:
+    assert key_path(["ch4", "seeds", 1]) == "ch4.seeds[1]"
+    assert key_path([]) == "<root>"
+
+
+# ------------------------------------------------------------------ through Snakemake
+def _copy_project(dest: Path) -> Path:
+    for name in ("Snakefile", "workflow", "profiles", "notebooks"):
+        src = ROOT / name
+        if src.is_dir():
+            shutil.copytree(src, dest / name, ignore=shutil.ignore_patterns("__pycache__"))
+        else:
+            shutil.copy2(src, dest / name)
+    return dest
+
+
+def _snakemake(cwd: Path, *args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "snakemake", "--cores", "1", *args],
+        cwd=cwd, capture_output=True, text=True, timeout=300,
+    )
+
+
+def test_snakemake_stops_on_bad_config_before_any_job(tmp_path: Path) -> None:
+    project = _copy_project(tmp_path)
+    good = _snakemake(project, "-n", "--configfile", "workflow/config/quick.yaml")
+    assert good.returncode == 0, good.stderr + good.stdout  # the copy itself is sound
+
+    bad = load("quick")
+    bad["ch4"]["under"]["kp"] = -1
+    (project / "bad.yaml").write_text(yaml.safe_dump(bad))
+    # A real run, not a dry run: if validation let this through, jobs would start.
+    proc = _snakemake(project, "--configfile", "bad.yaml")
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert "ch4.under.kp" in out
+    assert "Job stats" not in out and "rule ch4_" not in out
+    assert not (project / "results").exists()
+
+
+def test_command_line_configfile_wins_over_directive(tmp_path: Path) -> None:
+    project = _copy_project(tmp_path)
+    cfg = load("quick")
+    cfg["profile"] = "probe"
+    cfg["ch4"]["seeds"] = [7]
+    (project / "probe.yaml").write_text(yaml.safe_dump(cfg))
+    proc = _snakemake(project, "-n", "--configfile", "probe.yaml")
+    assert proc.returncode == 0, proc.stderr
+    assert "results/probe/ch4/analytic/under/seed7/metrics.json" in proc.stdout
+    assert "seed0" not in proc.stdout and "results/full" not in proc.stdout

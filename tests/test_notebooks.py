@@ -1,0 +1,48 @@
+"""Reader notebooks: generated from build_notebooks.py, parameterised, and runnable."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import nbformat
+from pipeline_fakes import ALL_PASS, make_project
+
+ROOT = Path(__file__).resolve().parents[1]
+NOTEBOOK = ROOT / "notebooks" / "ch4_task_combination.ipynb"
+
+
+def test_notebook_matches_its_generator() -> None:
+    proc = subprocess.run([sys.executable, str(ROOT / "notebooks" / "build_notebooks.py"),
+                           "--check"], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+
+
+def test_first_code_cell_is_parameters() -> None:
+    nb = nbformat.read(NOTEBOOK, as_version=4)
+    first = next(c for c in nb.cells if c.cell_type == "code")
+    assert first.metadata.get("tags") == ["parameters"]
+    assert 'PROFILE = "quick"' in first.source and "RESULTS = None" in first.source
+    assert all(not c.get("outputs") for c in nb.cells if c.cell_type == "code")
+
+
+def test_notebook_runs_on_results_in_the_documented_format(tmp_path: Path) -> None:
+    (tmp_path / "project").mkdir()
+    project = make_project(tmp_path / "project", ALL_PASS, {})
+    (project / "notebooks").mkdir()
+    out = tmp_path / "out.ipynb"
+    # Standalone use: RESULTS left None, found from the cwd (a folder below the root).
+    proc = subprocess.run(
+        [sys.executable, "-m", "papermill", str(NOTEBOOK), str(out), "-k", "python3",
+         "-p", "PROFILE", "quick"],
+        cwd=project / "notebooks", capture_output=True, text=True, timeout=600,
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    nb = nbformat.read(out, as_version=4)
+    images = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs
+              if "image/png" in o.get("data", {})]
+    assert len(images) >= 5 + 3  # the five pipeline figures and three re-plots
+    text = "".join(o.get("text", "") for c in nb.cells if c.cell_type == "code"
+                   for o in c.outputs)
+    assert str(project / "results" / "quick") in text

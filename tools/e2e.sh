@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Run one profile end to end in a temporary copy of the working tree, build its report, then
+# `redlearn check`.
+#   tools/e2e.sh [PROFILE]          (default: quick; KEEP=1 keeps the copy)
+# The copy leaves out .venv, results, .snakemake and .git, so nothing cached is reused; it
+# runs with this tree's venv and imports redlearn from the copy.
+set -euo pipefail
+
+profile="${1:-quick}"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+bin="$root/.venv/bin"
+tmp="$(mktemp -d "${TMPDIR:-/tmp}/redlearn-e2e.XXXXXX")"
+
+finish() {
+    local rc=$?
+    if [[ $rc -eq 0 && "${KEEP:-0}" != 1 ]]; then
+        rm -rf "$tmp"
+    else
+        echo "e2e: copy kept in $tmp" >&2
+    fi
+    exit "$rc"
+}
+trap finish EXIT
+
+tar -C "$root" -c \
+    --exclude=./.venv --exclude=./results --exclude=./.snakemake --exclude=./.git \
+    --exclude='__pycache__' --exclude=./.pytest_cache --exclude=./.ruff_cache . \
+    | tar -C "$tmp" -x
+
+cd "$tmp"
+export PYTHONPATH="$tmp/src${PYTHONPATH:+:$PYTHONPATH}"
+echo "e2e: profile $profile in $tmp"
+"$bin/snakemake" --configfile "workflow/config/$profile.yaml"
+"$bin/redlearn" report --profile "$profile" --root "$tmp"
+"$bin/redlearn" check --profile "$profile" --root "$tmp"

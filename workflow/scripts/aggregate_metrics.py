@@ -1,0 +1,13 @@
+"""Snakemake script: per-run metrics files -> metrics.json and metrics_runs.csv."""
+
+import contextlib
+
+from redlearn.aggregate import write_aggregate
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with open(smk.log[0], "w") as log, contextlib.redirect_stdout(log):
+    summary = write_aggregate(smk.input.runs, smk.output.summary, smk.output.runs)
+    print(f"{len(smk.input.runs)} run files, {len(summary)} metrics")
+    for metric_id, entry in summary.items():
+        print(f"{metric_id} = {entry['mean']:.6g} ± {entry['std']:.3g} {entry['unit']} "
+              f"(n={entry['n']})")

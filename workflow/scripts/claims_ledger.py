@@ -1,0 +1,14 @@
+"""Snakemake script: claims.yaml + per-run values -> claims.csv and claims.md."""
+
+import contextlib
+
+from redlearn.aggregate import read_runs
+from redlearn.claims import evaluate, load_claims, write_ledger
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with open(smk.log[0], "w") as log, contextlib.redirect_stdout(log):
+    runs = read_runs(smk.input.runs)
+    ledger = evaluate(load_claims(smk.input.claims), runs, smk.params.chapter_models)
+    write_ledger(ledger, smk.output.csv, smk.output.md)
+    for row in ledger.itertuples(index=False):
+        print(f"{row.claim_id} [{row.model}]: {row.verdict} (mean {row.reproduced_mean:.6g})")
