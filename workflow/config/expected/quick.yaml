@@ -11,4 +11,112 @@
 #
 # A metric passes when |mean - value| <= atol + rtol * |value|; a listed metric missing from
 # metrics.json fails. These are regression values, not thesis claims (see claims.yaml).
-{}
+#
+# The ch4 analytic entries are deterministic (exact models, PyBullet, fixed initial postures):
+# they were written by tools/expected_from_run.py from a quick run, with rtol 1e-6 and atol
+# 1e-9 to absorb last-digit differences of the floating-point libraries across machines.
+ch4.full.analytic.extended.task1_err_after_1s:
+  value: 0.003129512540147668
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, m)"
+ch4.full.analytic.extended.task1_err_initial:
+  value: 0.6499999999999997
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, m)"
+ch4.full.analytic.extended.task2_reach_err_max:
+  value: 0.009757800017268309
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, m)"
+ch4.full.analytic.extended.task2_switches:
+  value: 17.0
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, 1)"
+ch4.full.analytic.methods_err_diff:
+  value: 2.3722343533982837e-16
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, m)"
+ch4.full.analytic.methods_traj_diff_max:
+  value: 7.28550816809042e-16
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, m)"
+ch4.full.analytic.projection.task1_err_after_1s:
+  value: 0.0031295125401479052
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, m)"
+ch4.full.analytic.projection.task1_err_initial:
+  value: 0.6499999999999997
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, m)"
+ch4.full.analytic.projection.task2_reach_err_max:
+  value: 0.00975780001726817
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, m)"
+ch4.full.analytic.projection.task2_switches:
+  value: 17.0
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, 1)"
+ch4.over.analytic.task1_err_after_1s:
+  value: 0.0038089660672071908
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, m)"
+ch4.over.analytic.task2_err_final:
+  value: 0.15355339059327497
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, m)"
+ch4.over.analytic.task2_err_min:
+  value: 0.15355339059327489
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, m)"
+ch4.over.analytic.task2_err_optimum:
+  value: 0.15355339059327372
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, m)"
+ch4.over.analytic.task2_gap_to_optimum:
+  value: 1.2490009027033011e-15
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, m)"
+ch4.under.analytic.n_reaches:
+  value: 28.0
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, 1)"
+ch4.under.analytic.reach_err_max:
+  value: 0.009984922573238783
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, m)"
+ch4.under.analytic.reach_time_mean:
+  value: 0.7653571428571428
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, s)"
+ch4.under.analytic.straightness_final:
+  value: 1.0000055798372227
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, 1)"
+ch4.under.analytic.straightness_first:
+  value: 1.0000049228672974
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, 1)"
+ch4.under.analytic.straightness_max:
+  value: 1.0000081460225132
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 281937b, analytic models, deterministic (n=1, 1)"
