@@ -28,6 +28,7 @@ except ConfigError as exc:
 
 PROFILE = config["profile"]
 RESULTS = f'{config["results_dir"]}/{PROFILE}'
+MODELS = f"models/{PROFILE}"  # learnt models (bootstraps), regenerated per profile
 RUN_METRICS = []  # per-run metrics.json files; every chapter rule file extends it
 CHAPTER_TARGETS = {}  # chapter number -> its output files; every chapter rule file fills it
 # chapter number -> models the profile runs there (claims of other models are `not_run`)
@@ -55,4 +56,5 @@ rule all:
 
 
 include: "workflow/rules/ch4.smk"
+include: "workflow/rules/ch4_lwpr.smk"
 include: "workflow/rules/ledger.smk"

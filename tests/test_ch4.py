@@ -11,7 +11,7 @@ import yaml
 
 from redlearn.experiments import ch4
 from redlearn.experiments.geometry import posture_at_distance, wrist_optimum
-from redlearn.metrics import nmse, segment_reaches, straightness
+from redlearn.metrics import max_deviation, nmse, segment_reaches, straightness
 from redlearn.robots import AnalyticArm, thesis_arm
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -70,6 +70,9 @@ def test_trajectory_metrics():
     reaches = segment_reaches(t, path, [0.2, 0.5], [0.005, 0.008])
     assert list(reaches.duration.round(9)) == [0.2, 0.3]
     assert reaches.straightness.tolist() == pytest.approx([1.0, 1.0])
+    assert reaches.max_deviation.tolist() == pytest.approx([0.0, 0.0])
+    bow = np.array([[0.0, 0.0], [0.5, 0.03], [1.0, 0.0]])
+    assert max_deviation(bow) == pytest.approx(0.03)
     y = np.array([1.0, 2.0, 3.0])
     assert nmse(y, y) == 0 and nmse(y, np.full(3, 2.0)) == pytest.approx(1.0)
 

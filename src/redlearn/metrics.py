@@ -60,6 +60,18 @@ def straightness(points: np.ndarray) -> float:
     return path_length(points) / d if d > 0 else float("nan")
 
 
+def max_deviation(points: np.ndarray) -> float:
+    """Largest distance of a path's points from the straight segment joining its ends (m)."""
+    points = np.asarray(points, float)
+    a, b = points[0], points[-1]
+    ab = b - a
+    L2 = float(ab @ ab)
+    if L2 == 0:
+        return float(np.max(np.linalg.norm(points - a, axis=1)))
+    s = np.clip((points - a) @ ab / L2, 0.0, 1.0)
+    return float(np.max(np.linalg.norm(points - (a + s[:, None] * ab), axis=1)))
+
+
 def segment_reaches(
     t: np.ndarray, path: np.ndarray, switch_times: Sequence[float],
     switch_errors: Sequence[float],
@@ -82,13 +94,14 @@ def segment_reaches(
                 "path_length": path_length(pts),
                 "straight_distance": float(np.linalg.norm(pts[-1] - pts[0])),
                 "straightness": straightness(pts),
+                "max_deviation": max_deviation(pts),
             }
         )
         start = float(t_end)
     return pd.DataFrame(
         rows,
         columns=["reach", "t_start", "t_end", "duration", "err_end", "path_length",
-                 "straight_distance", "straightness"],
+                 "straight_distance", "straightness", "max_deviation"],
     )
 
 

@@ -13,8 +13,9 @@
 #   must_hold       models for which `redlearn check` (CI) requires verdict `reproduced`
 #   note            how the thesis's words were turned into a number, caveats
 #
-# The thesis ran these experiments with a model learnt by LWPR (§4.3); the `analytic` rows use
-# the exact Jacobians and are the baseline the learnt models will be compared with.
+# The thesis ran the §4.3 experiments with models learnt by LWPR; the `analytic` rows use the
+# exact Jacobians and are the baseline the learnt models are compared with. Only the analytic
+# rows must hold in CI: a learnt-model claim that fails is reported as not reproduced.
 
 - id: ch4.under.reach_precision
   chapter: 4
@@ -27,7 +28,7 @@
   metric: "ch4.under.{model}.reach_err_max"
   criterion: {op: "<=", value: 0.01}
   criterion_text: largest end-effector error at the instants a goal is declared reached
-  models: [analytic]
+  models: [analytic, lwpr]
   must_hold: [analytic]
   note: >-
     A goal is declared reached when the error falls under the precision, so the bound itself
@@ -48,7 +49,7 @@
   metric: "ch4.under.{model}.straightness_final"
   criterion: {op: "<=", value: 1.05}
   criterion_text: path length over straight distance of the last completed reach (1 = a line)
-  models: [analytic]
+  models: [analytic, lwpr]
   must_hold: [analytic]
   note: >-
     The thesis does not quantify "almost linear"; a path at most 5 % longer than the straight
@@ -66,7 +67,7 @@
   metric: "ch4.full.{model}.projection.task1_err_after_1s"
   criterion: {op: "<=", value: 0.01}
   criterion_text: largest end-effector (task 1) error after 1 s, projection method
-  models: [analytic]
+  models: [analytic, lwpr]
   must_hold: [analytic]
   note: >-
     Projection method [Nakamura 1990], Eq. 3.7. The initial error is 0.65 m; errors are judged
@@ -84,7 +85,7 @@
   metric: "ch4.full.{model}.extended.task1_err_after_1s"
   criterion: {op: "<=", value: 0.01}
   criterion_text: largest end-effector (task 1) error after 1 s, extended Jacobian method
-  models: [analytic]
+  models: [analytic, lwpr]
   must_hold: [analytic]
   note: Extended Jacobian [Baillieul 1985], Eq. 3.8 and 4.2.
 
@@ -100,7 +101,7 @@
   metric: "ch4.full.{model}.methods_err_diff"
   criterion: {op: "<=", value: 0.001}
   criterion_text: "|difference| of the two methods' largest task-1 errors after 1 s"
-  models: [analytic]
+  models: [analytic, lwpr]
   must_hold: [analytic]
   note: >-
     "No major difference" is not quantified; a difference of at most 10 % of the 0.01 m
@@ -118,7 +119,7 @@
   metric: "ch4.over.{model}.task1_err_after_1s"
   criterion: {op: "<=", value: 0.01}
   criterion_text: largest end-effector (task 1) error after 1 s, projection method
-  models: [analytic]
+  models: [analytic, lwpr]
   must_hold: [analytic]
   note: >-
     Only the projection method is run in the over-constrained case, as in the thesis (the
@@ -137,9 +138,109 @@
   metric: "ch4.over.{model}.task2_gap_to_optimum"
   criterion: {op: "abs<=", value: 0.001}
   criterion_text: final wrist (task 2) error minus the smallest error possible with ξ1 on ξ1†
-  models: [analytic]
+  models: [analytic, lwpr]
   must_hold: [analytic]
   note: >-
     The optimum is the geometric minimum of the wrist-to-goal distance over the postures that
     keep the end-effector on ξ1†; the thesis gives no number, only "the minimum possible
     error". A gap of at most 0.001 m (10 % of the precision) either way is our reading.
+
+- id: ch4.under.adapts_during_control
+  chapter: 4
+  section: "4.3.1"
+  figure: "Fig 4.3"
+  statement: >-
+    It can be noticed that the learnt model is still adapting during the control phase. Also,
+    the precision requirements (errors smaller than 0.01m) in terms of target reaching are met.
+  thesis_value: null
+  unit: "1"
+  metric: "ch4.under.{model}.deviation_improvement"
+  criterion: {op: ">", value: 0.0}
+  criterion_text: >-
+    largest distance of the end-effector path from the straight segment, over the first two
+    reaches, minus that over the last two: > 0 when the reaches straighten while the model
+    learns
+  models: [lwpr]
+  must_hold: []
+  note: >-
+    The model is bootstrapped on 2000 random samples only, as in the thesis, and keeps learning
+    from the measured end-effector positions during control. The thesis shows the straightening
+    in Fig 4.3 without a number; that the precision is met is the ch4.under.reach_precision row.
+    The path-length ratio (straightness) barely sees a bow of a few centimetres, hence the
+    deviation from the straight segment here; both are in metrics.json.
+
+- id: ch4.bootstrap.rfs_per_output_final
+  chapter: 4
+  section: "4.2.2"
+  figure: "Fig 4.2"
+  statement: >-
+    At the end of each experiment, the number of receptive fields varies between 2000 and 8000
+    for each output depending on the duration of the bootstrap stage.
+  thesis_value: 2000
+  unit: "1"
+  metric: "ch4.bootstrap.{model}.rfs_per_output_final"
+  criterion: {op: between, low: 2000, high: 8000}
+  criterion_text: receptive fields per output model after the whole random bootstrap
+  models: [lwpr]
+  must_hold: []
+  note: >-
+    With the Table 4.1 values the reference LWPR library itself grows about 480 receptive fields
+    per output at 50,000 samples (../shared/reference/lwpr/SPEC.md, "Behaviour worth knowing"),
+    so the thesis's 2000-8000 cannot come from these parameters on this bootstrap; the
+    thesis_value column holds the lower end of its range.
+
+- id: ch4.bootstrap.coverage_5000
+  chapter: 4
+  section: "4.2.2"
+  figure: "Fig 4.2"
+  statement: >-
+    A bootstrap phase with 5000 samples is, in this case, sufficient for LWPR to cover roughly
+    the joint space, having an output, even bad, in each configurations, and to predict a
+    Jacobian matrix.
+  thesis_value: 1.0
+  unit: "1"
+  metric: "ch4.bootstrap.{model}.coverage_5000"
+  criterion: {op: ">=", value: 0.99}
+  criterion_text: >-
+    fraction of held-out random configurations where the model, after 5000 samples, has at
+    least one trustworthy receptive field active (an output and a Jacobian)
+  models: [lwpr]
+  must_hold: []
+  note: '"Roughly" is read as at least 99 % of the joint space.'
+
+- id: ch4.bootstrap.nmse_vel_final
+  chapter: 4
+  section: "4.2.2"
+  figure: "Fig 4.2"
+  statement: the NMSE of the predicted velocity decreases during the random bootstrap
+  thesis_value: null
+  unit: "1"
+  metric: "ch4.bootstrap.{model}.nmse_vel_final"
+  criterion: {op: "<", value: 1.0}
+  criterion_text: NMSE of Ĵ(q)·q̇ on held-out configurations after the whole bootstrap
+  models: [lwpr]
+  must_hold: []
+  note: >-
+    The thesis shows the curve only. The reference library reaches a velocity NMSE of about
+    0.13-0.14 at 50,000 samples with these parameters (SPEC.md).
+
+- id: ch4.tuning.table_4_1
+  chapter: 4
+  section: "4.2.1"
+  figure: "Table 4.1"
+  statement: >-
+    Each parameter is successively tuned experimentally from a set of random data obtained from
+    the system. [...] all parameters are grouped in Table 4.1.
+  thesis_value: 1.0
+  unit: "1"
+  metric: "ch4.tuning.{model}.table_4_1_nmse_ratio"
+  criterion: {op: "<=", value: 1.1}
+  criterion_text: >-
+    velocity NMSE with the Table 4.1 values over that with the values our sweep selects, on
+    the same random data: at most 1.1 if Table 4.1 is (near) optimal
+  models: [lwpr]
+  must_hold: []
+  note: >-
+    The sweep follows §4.2.1 (init_D with update_D off, then w_gen, penalty, init_alpha) on the
+    candidate grids of the profile; which values it picks is in table4_1.csv and the metric
+    ch4.tuning.lwpr.params_matching_table_4_1.

@@ -15,8 +15,37 @@ control:
   damping: 0.0                  # > 0 switches to damped least squares (Chiaverini 1997)
 
 ch4:
-  models: [analytic]            # kinematic models run in chapter 4 (later: lwpr, xcsf)
-  seeds: [0]                    # one job per seed; the analytic runs are deterministic
+  models: [analytic, lwpr]      # kinematic models run in chapter 4 (later: xcsf)
+  seeds: [0]                    # seeds of the analytic runs (deterministic: one is enough)
+  lwpr:                         # LWPR forward-kinematics models (§3.1.1, §4.2-4.3)
+    seeds: [0, 1, 2, 3, 4]      # one bootstrap + control job per seed
+    params:                     # Table 4.1; the other LWPR parameters keep the library defaults
+      norm_in: 6.283185307179586  # 2π
+      init_D: 20.0
+      update_D: true
+      init_alpha: 10000.0
+      w_gen: 0.5
+      penalty: 1.0e-6
+      meta: false               # Table 4.1 does not list it; the reference case fk3_thesis has it off
+    bootstrap_under: 2000       # random samples before §4.3.1 ("we only make bootstrap using 2000 samples")
+    bootstrap_combined: 50000   # random samples before §4.3.2-4.3.3: the Fig 4.2 budget
+    learn_during_control: true  # the models keep learning from the measured positions
+  bootstrap:                    # Fig 4.2 (§4.2.2): NMSE of Ĵ·q̇ and receptive fields vs samples
+    trials: 40                  # one job per trial
+    checkpoints: [100, 200, 500, 1000, 2000, 5000, 10000, 20000, 50000]
+    coverage_at: 5000           # "a bootstrap phase with 5000 samples is ... sufficient"
+    n_test: 2000                # held-out random configurations
+    qdot: 1.0                   # rad/s on every joint
+  tuning:                       # §4.2.1, Table 4.1: one parameter at a time (Klanke et al. 2008)
+    seeds: [0, 1]
+    n_samples: 10000            # random bootstrap samples per candidate
+    n_test: 2000
+    order: [init_D, w_gen, penalty, init_alpha]
+    values:
+      init_D: [5.0, 10.0, 20.0, 40.0, 80.0]
+      w_gen: [0.1, 0.2, 0.3, 0.5, 0.7]
+      penalty: [1.0e-8, 1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4]
+      init_alpha: [10.0, 100.0, 1000.0, 10000.0, 100000.0]
   under:                        # §4.3.1, Fig 4.3
     kp: 5.0                     # s⁻¹
     duration: 22.0              # s

@@ -1,8 +1,36 @@
 # Chapter 4, §4.3: combining tasks on the 3-DOF planar arm (Fig 4.3-4.7).
 # One job per (model, case, seed): results/<profile>/ch4/<model>/<case>/seed<seed>/.
-# Needs from the Snakefile: config, RESULTS, RUN_METRICS, CHAPTER_TARGETS.
+# Needs from the Snakefile: config, RESULTS, MODELS, RUN_METRICS, CHAPTER_TARGETS.
+# Learnt-model runs (lwpr) start from bootstrapped models made in ch4_lwpr.smk.
 
 CH4 = config["ch4"]
+CH4_LEARNT = {"lwpr"}
+
+
+def ch4_seeds(model):
+    """Seeds of a model's runs: the analytic runs are deterministic, learnt ones are not."""
+    return CH4["seeds"] if model == "analytic" else CH4[model]["seeds"]
+
+
+def ch4_budget(case):
+    """Random bootstrap samples of the learnt models used in a case (§4.3)."""
+    return CH4["lwpr"]["bootstrap_under" if case == "under" else "bootstrap_combined"]
+
+
+def _ch4_case_inputs(case):
+    def inputs(wc):
+        if wc.model not in CH4_LEARNT:
+            return {}
+        base = f"{MODELS}/ch4/{wc.model}/seed{wc.seed}"
+        n = ch4_budget(case)
+        ref_seed = CH4["seeds"][0]
+        return {
+            "ee_model": f"{base}/ee_n{n}.npz",
+            "wrist_model": f"{base}/wrist_n{n}.npz",
+            "reference": f"{RESULTS}/ch4/analytic/{case}/seed{ref_seed}/timeseries.parquet",
+        }
+
+    return inputs
 CH4_DIR = f"{RESULTS}/ch4/{{model}}/{{case}}/seed{{seed}}"
 CH4_FIGURES = {
     "under": {"fig4_3": ("Fig 4.3", "4.3.1 Under-constrained")},
@@ -47,6 +75,8 @@ for _case in ("under", "full", "over"):
     rule:
         name:
             f"ch4_{_case}"
+        input:
+            unpack(_ch4_case_inputs(_case)),
         output:
             **_ch4_outputs(_case),
         params:
@@ -56,6 +86,9 @@ for _case in ("under", "full", "over"):
             sim=config["sim"],
             control=config["control"],
             seed=lambda wc: int(wc.seed),
+            learn=lambda wc: (
+                CH4[wc.model]["learn_during_control"] if wc.model in CH4_LEARNT else None
+            ),
         log:
             f"{RESULTS}/logs/ch4/{{model}}/{_case}/seed{{seed}}.log",
         benchmark:
@@ -64,23 +97,23 @@ for _case in ("under", "full", "over"):
             "../scripts/ch4_case.py"
 
 
-CH4_RUN_METRICS = expand(
-    f"{RESULTS}/ch4/{{model}}/{{case}}/seed{{seed}}/metrics.json",
-    model=CH4["models"],
-    case=["under", "full", "over"],
-    seed=CH4["seeds"],
-)
+CH4_RUN_METRICS = [
+    f"{RESULTS}/ch4/{model}/{case}/seed{seed}/metrics.json"
+    for model in CH4["models"]
+    for case in ("under", "full", "over")
+    for seed in ch4_seeds(model)
+]
 RUN_METRICS += CH4_RUN_METRICS
 CHAPTER_TARGETS[4] = CH4_RUN_METRICS + [
-    f"{RESULTS}/ch4/{model}/{case}/seed{seed}/{stem}.png"
+    f"{RESULTS}/ch4/{model}/{case}/seed{seed}/{stem}"
     for model in CH4["models"]
     for case, figs in CH4_FIGURES.items()
-    for stem in figs
-    for seed in CH4["seeds"]
+    for stem in ["timeseries.parquet", *(f"{f}.png" for f in figs)]
+    for seed in ch4_seeds(model)
 ]
 
 
 rule ch4:
     """Every chapter 4 output of this profile."""
     input:
-        CHAPTER_TARGETS[4],
+        lambda wc: CHAPTER_TARGETS[4],

@@ -31,6 +31,35 @@ definitions:
     items: {$ref: "#/definitions/positive"}
     minItems: 1
 
+  seed_list:
+    type: array
+    items:
+      type: integer
+      minimum: 0
+    minItems: 1
+    uniqueItems: true
+  lwpr_params:
+    type: object
+    additionalProperties: false
+    properties:
+      norm_in: {oneOf: [{$ref: "#/definitions/positive"}, {$ref: "#/definitions/positive_list"}]}
+      norm_out: {oneOf: [{$ref: "#/definitions/positive"}, {$ref: "#/definitions/positive_list"}]}
+      init_D: {oneOf: [{$ref: "#/definitions/positive"}, {$ref: "#/definitions/positive_list"}]}
+      init_alpha: {oneOf: [{$ref: "#/definitions/positive"}, {$ref: "#/definitions/positive_list"}]}
+      w_gen: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      w_prune: {type: number, exclusiveMinimum: 0}
+      penalty: {$ref: "#/definitions/nonnegative"}
+      diag_only: {type: boolean}
+      update_D: {type: boolean}
+      meta: {type: boolean}
+      meta_rate: {$ref: "#/definitions/positive"}
+      init_lambda: {type: number, exclusiveMinimum: 0, maximum: 1}
+      final_lambda: {type: number, exclusiveMinimum: 0, maximum: 1}
+      tau_lambda: {type: number, exclusiveMinimum: 0, maximum: 1}
+      init_S2: {$ref: "#/definitions/positive"}
+      add_threshold: {$ref: "#/definitions/positive"}
+      kernel: {type: string, enum: [gaussian, bisquare]}
+
 properties:
   profile:
     description: name of the profile; outputs go to <results_dir>/<profile>/
@@ -100,9 +129,9 @@ properties:
           enum: [analytic, lwpr, xcsf]
         minItems: 1
         uniqueItems: true
-        default: [analytic]
+        default: [analytic, lwpr]
       seeds:
-        description: one job per seed
+        description: seeds of the analytic runs, one job per seed
         type: array
         items:
           type: integer
@@ -110,6 +139,117 @@ properties:
         minItems: 1
         uniqueItems: true
         default: [0]
+
+      lwpr:
+        description: LWPR forward-kinematics models (§3.1.1, §4.2-4.3)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          seeds:
+            description: one bootstrap and one control job per seed
+            $ref: "#/definitions/seed_list"
+            default: [0, 1, 2, 3, 4]
+          params:
+            description: LWPR parameters (Table 4.1); the others keep the library defaults
+            $ref: "#/definitions/lwpr_params"
+            default:
+              norm_in: 6.283185307179586
+              init_D: 20.0
+              update_D: true
+              init_alpha: 10000.0
+              w_gen: 0.5
+              penalty: 1.0e-6
+              meta: false
+          bootstrap_under:
+            description: random samples learnt before §4.3.1
+            type: integer
+            minimum: 1
+            default: 2000
+          bootstrap_combined:
+            description: random samples learnt before §4.3.2-4.3.3 (the Fig 4.2 budget)
+            type: integer
+            minimum: 1
+            default: 50000
+          learn_during_control:
+            description: the models keep learning from the measured positions during control
+            type: boolean
+            default: true
+
+      bootstrap:
+        description: Fig 4.2 (§4.2.2), NMSE of the velocity prediction and receptive fields
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          trials:
+            description: one job per trial
+            type: integer
+            minimum: 1
+            default: 40
+          checkpoints:
+            description: numbers of random samples at which the model is evaluated
+            type: array
+            items: {type: integer, minimum: 1}
+            minItems: 1
+            uniqueItems: true
+            default: [100, 200, 500, 1000, 2000, 5000, 10000, 20000, 50000]
+          coverage_at:
+            description: checkpoint at which the coverage claim is judged (one of checkpoints)
+            type: integer
+            minimum: 1
+            default: 5000
+          n_test:
+            description: held-out random configurations
+            type: integer
+            minimum: 2
+            default: 2000
+          qdot:
+            description: joint velocity on every joint for the velocity NMSE, rad/s
+            $ref: "#/definitions/positive"
+            default: 1.0
+
+      tuning:
+        description: §4.2.1 / Table 4.1, LWPR parameters tuned one at a time
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          seeds:
+            $ref: "#/definitions/seed_list"
+            default: [0, 1]
+          n_samples:
+            type: integer
+            minimum: 1
+            default: 10000
+          n_test:
+            type: integer
+            minimum: 2
+            default: 2000
+          order:
+            description: the parameters swept, in order (init_D first with update_D off)
+            type: array
+            items: {type: string, enum: [init_D, w_gen, penalty, init_alpha]}
+            minItems: 1
+            uniqueItems: true
+            default: [init_D, w_gen, penalty, init_alpha]
+          values:
+            description: candidate values of each swept parameter
+            type: object
+            additionalProperties: false
+            default:
+              init_D: [5.0, 10.0, 20.0, 40.0, 80.0]
+              w_gen: [0.1, 0.2, 0.3, 0.5, 0.7]
+              penalty: [1.0e-8, 1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4]
+              init_alpha: [10.0, 100.0, 1000.0, 10000.0, 100000.0]
+            properties:
+              init_D: {$ref: "#/definitions/positive_list"}
+              w_gen:
+                type: array
+                items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+                minItems: 1
+              penalty: {$ref: "#/definitions/positive_list"}
+              init_alpha: {$ref: "#/definitions/positive_list"}
 
       under:
         description: under-constrained case (§4.3.1, Fig 4.3)

@@ -3,11 +3,19 @@
 import contextlib
 from pathlib import Path
 
-from redlearn.experiments import ch4
+import pandas as pd
+
+from redlearn.experiments import ch4, ch4_lwpr
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with open(smk.log[0], "w") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
     setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    factory, reference = None, None
+    if smk.wildcards.model == "lwpr":
+        factory = ch4_lwpr.lwpr_factory(
+            {"ee": smk.input.ee_model, "wrist": smk.input.wrist_model}, learn=smk.params.learn
+        )
+        reference = pd.read_parquet(smk.input.reference)
     result = ch4.run_case(
         smk.params.case_name,
         setup,
@@ -15,6 +23,8 @@ with open(smk.log[0], "w") as log, contextlib.redirect_stdout(log), contextlib.r
         model=smk.wildcards.model,
         seed=smk.params.seed,
         out_dir=Path(smk.output.metrics).parent,
+        factory=factory,
+        reference=reference,
     )
     for key, value in result.metrics.items():
         print(f"{key} = {value['value']:.6g} {value['unit']}")

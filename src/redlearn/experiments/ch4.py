@@ -178,6 +178,16 @@ def run_under(
             reaches.straightness.iloc[-1] if n_reach else np.nan, "1"),
         f"{pre}.straightness_max": _metric(
             reaches.straightness.max() if n_reach else np.nan, "1"),
+        f"{pre}.straightness_improvement": _metric(
+            reaches.straightness.iloc[0] - reaches.straightness.iloc[-1] if n_reach > 1
+            else np.nan, "1"),
+        f"{pre}.deviation_first": _metric(
+            reaches.max_deviation.iloc[0] if n_reach else np.nan, "m"),
+        f"{pre}.deviation_final": _metric(
+            reaches.max_deviation.iloc[-1] if n_reach else np.nan, "m"),
+        f"{pre}.deviation_improvement": _metric(
+            reaches.max_deviation.iloc[:2].max() - reaches.max_deviation.iloc[-2:].max()
+            if n_reach > 3 else np.nan, "m"),
     }
     return CaseResult("under", model, seed, ts, metrics, {"reaches": reaches},
                       {"q0": q0.tolist()})

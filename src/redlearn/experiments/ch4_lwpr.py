@@ -158,3 +158,111 @@ def lwpr_factory(paths: dict[str, str], learn: bool = True):
                 paths.items()}
 
     return factory
+
+
+# ------------------------------------------------------------------ Fig 4.2 over trials
+def trial_metrics(curve: pd.DataFrame, coverage_at: int) -> dict[str, dict[str, Any]]:
+    """Per-trial metrics of Fig 4.2 for the claims ledger."""
+    last = curve.iloc[-1]
+    at = curve[curve.n_samples == int(coverage_at)]
+    if at.empty:
+        raise ValueError(f"coverage_at={coverage_at} is not one of the checkpoints")
+    at = at.iloc[0]
+    pre = "ch4.bootstrap.lwpr"
+    return {
+        f"{pre}.rfs_per_output_final": {"value": float(last.rfs_mean), "unit": "1"},
+        f"{pre}.nmse_vel_final": {"value": float(last.nmse_vel), "unit": "1"},
+        f"{pre}.nmse_pos_final": {"value": float(last.nmse_pos), "unit": "1"},
+        f"{pre}.n_samples_final": {"value": float(last.n_samples), "unit": "1"},
+        f"{pre}.coverage_5000": {"value": float(at.coverage), "unit": "1"},
+        f"{pre}.nmse_vel_5000": {"value": float(at.nmse_vel), "unit": "1"},
+    }
+
+
+def summarise_trials(curves: Sequence[pd.DataFrame]) -> pd.DataFrame:
+    """Mean and standard deviation over trials at each checkpoint."""
+    allc = pd.concat(curves, ignore_index=True)
+    cols = ["nmse_vel", "nmse_pos", "coverage", "rfs_mean"]
+    g = allc.groupby("n_samples")[cols]
+    out = g.mean().add_suffix("_mean").join(g.std(ddof=1).fillna(0.0).add_suffix("_std"))
+    out["n_trials"] = allc.groupby("n_samples").size()
+    return out.reset_index()
+
+
+def fig_bootstrap(summary: pd.DataFrame):
+    """Fig 4.2: NMSE of the task-space velocity (plain, left) and receptive fields per output
+    (dashed, right) against the number of random samples, mean ± std over trials."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    n = summary.n_samples
+    m, s = summary.nmse_vel_mean, summary.nmse_vel_std
+    ax.plot(n, m, "-o", color="tab:blue", ms=3, label="NMSE of Ĵ(q)·q̇")
+    ax.fill_between(n, np.maximum(m - s, 1e-6), m + s, color="tab:blue", alpha=0.2)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("random samples")
+    ax.set_ylabel("NMSE of the task-space velocity", color="tab:blue")
+    ax2 = ax.twinx()
+    r, rs = summary.rfs_mean_mean, summary.rfs_mean_std
+    ax2.plot(n, r, "--s", color="tab:red", ms=3, label="receptive fields per output")
+    ax2.fill_between(n, r - rs, r + rs, color="tab:red", alpha=0.15)
+    ax2.set_ylabel("receptive fields per output", color="tab:red")
+    ax.grid(alpha=0.3, which="both")
+    trials = int(summary.n_trials.min())
+    ax.set_title(f"Fig 4.2: LWPR random bootstrap (mean ± std over {trials} trials)", fontsize=10)
+    lines = ax.get_lines()[:1] + ax2.get_lines()[:1]
+    ax.legend(lines, [ln.get_label() for ln in lines], fontsize=8, loc="center left")
+    fig.tight_layout()
+    return fig
+
+
+# ------------------------------------------------------------------ Table 4.1
+def run_tuning_stage(
+    analytic: AnalyticArm, frame: str, selected: dict[str, Any], name: str,
+    values: Sequence[Any], n_samples: int, seeds: Sequence[int], n_test: int,
+) -> tuple[pd.DataFrame, dict[str, Any]]:
+    """One stage of §4.2.1: sweep ``name`` from the parameters selected so far; init_D is swept
+    with update_D off (§5.2). Returns the scores and the parameters with the new choice."""
+    overrides = {"update_D": False} if name == "init_D" else None
+    stage = tuning_stage(analytic, frame, selected, name, values, n_samples, seeds, n_test,
+                         overrides)
+    best = select_value(stage)
+    return stage, {**selected, name: float(best)}
+
+
+def tuning_table(
+    analytic: AnalyticArm, frame: str, thesis: dict[str, Any], selected: dict[str, Any],
+    swept: Sequence[str], values: dict[str, Sequence[Any]], n_samples: int,
+    seeds: Sequence[int], n_test: int,
+) -> tuple[pd.DataFrame, dict[str, dict[str, Any]]]:
+    """Table 4.1 next to the swept choice, and the velocity NMSE of both parameter sets on the
+    same data (metrics for the ledger)."""
+    scores = {}
+    for label, params in (("thesis", thesis), ("selected", selected)):
+        nm = []
+        for seed in seeds:
+            model = bootstrap_model(analytic, frame, params, n_samples, seed)
+            Qt = random_configurations(test_rng(seed), n_test)
+            _, Jt = kinematics_dataset(analytic, frame, Qt)
+            nm.append(velocity_nmse(model, Qt, Jt))
+        scores[label] = float(np.mean(nm))
+    rows = [
+        {"parameter": k, "candidates": " ".join(f"{v:g}" for v in values[k]),
+         "selected": selected[k], "thesis_table_4_1": thesis[k],
+         "match": bool(np.isclose(selected[k], thesis[k]))}
+        for k in swept
+    ]
+    table = pd.DataFrame(rows)
+    pre = "ch4.tuning.lwpr"
+    metrics = {
+        f"{pre}.nmse_vel_thesis_params": {"value": scores["thesis"], "unit": "1"},
+        f"{pre}.nmse_vel_selected_params": {"value": scores["selected"], "unit": "1"},
+        f"{pre}.table_4_1_nmse_ratio": {"value": scores["thesis"] / scores["selected"],
+                                        "unit": "1"},
+        f"{pre}.params_matching_table_4_1": {"value": float(table.match.mean()), "unit": "1"},
+    }
+    return table, metrics

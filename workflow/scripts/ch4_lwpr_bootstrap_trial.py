@@ -1,0 +1,24 @@
+"""Snakemake script: one trial of Fig 4.2 (§4.2.2)."""
+
+import contextlib
+import json
+
+from redlearn.experiments import ch4_lwpr
+from redlearn.robots import AnalyticArm, PlanarArm
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with open(smk.log[0], "w") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
+    r, b = smk.params.robot, smk.params.bootstrap
+    analytic = AnalyticArm(PlanarArm(tuple(r["lengths"]), tuple(r["masses"]), r["gravity"]))
+    curve = ch4_lwpr.bootstrap_curve(
+        analytic, "ee", dict(smk.params.lwpr), b["checkpoints"], smk.params.seed, b["n_test"],
+        b["qdot"],
+    )
+    curve.to_csv(smk.output.curve, index=False)
+    payload = {
+        "chapter": 4, "case": "bootstrap", "model": "lwpr", "seed": smk.params.seed,
+        "metrics": ch4_lwpr.trial_metrics(curve, b["coverage_at"]),
+    }
+    with open(smk.output.metrics, "w") as fh:
+        json.dump(payload, fh, indent=2)
+    print(curve.to_string())

@@ -1,0 +1,16 @@
+"""Snakemake script: bootstrap one LWPR forward-kinematics model (§3.1.1) and save it."""
+
+import contextlib
+
+from redlearn.experiments import ch4_lwpr
+from redlearn.robots import AnalyticArm, PlanarArm
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with open(smk.log[0], "w") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
+    r = smk.params.robot
+    analytic = AnalyticArm(PlanarArm(tuple(r["lengths"]), tuple(r["masses"]), r["gravity"]))
+    model = ch4_lwpr.bootstrap_model(
+        analytic, smk.wildcards.frame, dict(smk.params.lwpr), smk.params.n, smk.params.seed
+    )
+    model.save(smk.output[0])
+    print(f"{smk.wildcards.frame}: {smk.params.n} samples, receptive fields {model.n_rfs}")

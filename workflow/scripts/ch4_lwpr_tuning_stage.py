@@ -1,0 +1,26 @@
+"""Snakemake script: one stage of the LWPR tuning of §4.2.1."""
+
+import contextlib
+import json
+
+from redlearn.experiments import ch4_lwpr
+from redlearn.robots import AnalyticArm, PlanarArm
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with open(smk.log[0], "w") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
+    r = smk.params.robot
+    analytic = AnalyticArm(PlanarArm(tuple(r["lengths"]), tuple(r["masses"]), r["gravity"]))
+    if smk.input.previous:
+        with open(smk.input.previous[0]) as fh:
+            selected = json.load(fh)
+    else:
+        selected = dict(smk.params.start)
+    scores, selected = ch4_lwpr.run_tuning_stage(
+        analytic, "ee", selected, smk.wildcards.stage, list(smk.params.values),
+        smk.params.n_samples, list(smk.params.seeds), smk.params.n_test,
+    )
+    scores.to_csv(smk.output.scores, index=False)
+    with open(smk.output.selected, "w") as fh:
+        json.dump(selected, fh, indent=2)
+    print(scores.to_string())
+    print("selected:", selected)

@@ -1,0 +1,27 @@
+"""Snakemake script: Table 4.1, the swept LWPR parameters next to the thesis's."""
+
+import contextlib
+import json
+
+from redlearn.experiments import ch4_lwpr
+from redlearn.robots import AnalyticArm, PlanarArm
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with open(smk.log[0], "w") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
+    r = smk.params.robot
+    analytic = AnalyticArm(PlanarArm(tuple(r["lengths"]), tuple(r["masses"]), r["gravity"]))
+    with open(smk.input.selected) as fh:
+        selected = json.load(fh)
+    table, metrics = ch4_lwpr.tuning_table(
+        analytic, "ee", dict(smk.params.thesis), selected, list(smk.params.order),
+        dict(smk.params.values), smk.params.n_samples, list(smk.params.seeds),
+        smk.params.n_test,
+    )
+    table.to_csv(smk.output.csv, index=False)
+    with open(smk.output.md, "w") as fh:
+        fh.write(table.to_markdown(index=False) + "\n")
+    with open(smk.output.metrics, "w") as fh:
+        json.dump({"chapter": 4, "case": "tuning", "model": "lwpr", "seed": 0,
+                   "metrics": metrics}, fh, indent=2)
+    print(table.to_string())
+    print(json.dumps(metrics, indent=2))
