@@ -88,6 +88,20 @@ def test_pybullet_frames_match_pinocchio(arm, analytic):
             np.testing.assert_allclose(pos, ref, atol=1e-9, rtol=0)
 
 
+def test_pybullet_frame_velocities_are_jacobian_times_qdot(arm, analytic):
+    rng = np.random.default_rng(12)
+    with PyBulletArm(arm) as sim:
+        for _ in range(10):
+            q, qd = rng.uniform(-3, 3, 3), rng.uniform(-2, 2, 3)
+            sim.reset(q, qd)
+            ref = np.array([analytic.jacobian(q, f) @ qd for f in FRAMES])
+            np.testing.assert_allclose(sim.frame_velocities(FRAMES), ref, atol=1e-9, rtol=0)
+    be = KinematicBackend(3, analytic.position, q0=np.zeros(3), frame_jacobian=analytic.jacobian)
+    be.step(np.array([0.1, 0.2, 0.3]))
+    np.testing.assert_allclose(be.frame_velocities(["ee"])[0],
+                               analytic.jacobian(be.state()[0], "ee") @ [0.1, 0.2, 0.3])
+
+
 def test_pybullet_accelerations_match_pinocchio(arm, analytic):
     rng = np.random.default_rng(7)
     with PyBulletArm(arm) as sim:

@@ -16,6 +16,8 @@ class KinematicBackend:
         n: number of joints.
         frame_fk: function (q, frame) -> position of ``frame`` (the analytic forward kinematics
             that plays the role of the robot's sensors).
+        frame_jacobian: optional function (q, frame) -> Jacobian of ``frame``, for the measured
+            task velocities.
         dt: integration step (s).
         q0: initial configuration.
         q_low, q_high: optional joint limits; the configuration is clipped to them (a real
@@ -30,12 +32,14 @@ class KinematicBackend:
         q0: np.ndarray | None = None,
         q_low: np.ndarray | None = None,
         q_high: np.ndarray | None = None,
+        frame_jacobian: Callable[[np.ndarray, str], np.ndarray] | None = None,
     ) -> None:
         if not dt > 0:
             raise ValueError(f"dt must be positive, got {dt}")
         self.n = int(n)
         self.dt = float(dt)
         self._fk = frame_fk
+        self._jac = frame_jacobian
         self.q_low = None if q_low is None else np.asarray(q_low, dtype=float)
         self.q_high = None if q_high is None else np.asarray(q_high, dtype=float)
         self.t = 0.0
@@ -54,6 +58,12 @@ class KinematicBackend:
 
     def frame_positions(self, frames: Sequence[str]) -> np.ndarray:
         return np.array([self._fk(self.q, f) for f in frames])
+
+    def frame_velocities(self, frames: Sequence[str]) -> np.ndarray:
+        """(k, m) task velocities J(q) q̇ of the named frames (needs ``frame_jacobian``)."""
+        if self._jac is None:
+            raise RuntimeError("this backend was built without a frame_jacobian")
+        return np.array([self._jac(self.q, f) @ self.qd for f in frames])
 
     def step(self, qd: np.ndarray) -> None:
         """Apply joint velocities q̇ for one step."""

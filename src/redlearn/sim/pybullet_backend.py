@@ -108,6 +108,15 @@ class PyBulletArm:
         # with their inertial origin at the frame, so their centre of mass is the frame.
         return np.array([s[0][:2] for s in states])
 
+    def frame_velocities(self, frames: Sequence[str]) -> np.ndarray:
+        """(k, 2) x-y linear velocities of the named frames (J(q) q̇, measured)."""
+        idx = [self.frame_index[f] for f in frames]
+        states = p.getLinkStates(
+            self.body, idx, computeLinkVelocity=1, computeForwardKinematics=1,
+            physicsClientId=self.cid,
+        )
+        return np.array([s[6][:2] for s in states])
+
     def point_world(self, link: int, point: np.ndarray) -> np.ndarray:
         """World position (3,) of a point given in the local frame of ``link`` (0-based)."""
         s = p.getLinkState(
