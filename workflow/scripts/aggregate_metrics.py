@@ -1,11 +1,11 @@
 """Snakemake script: per-run metrics files -> metrics.json and metrics_runs.csv."""
 
-import contextlib
 
 from redlearn.aggregate import write_aggregate
+from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with open(smk.log[0], "w") as log, contextlib.redirect_stdout(log):
+with logged(smk.log[0]):
     summary = write_aggregate(smk.input.runs, smk.output.summary, smk.output.runs)
     print(f"{len(smk.input.runs)} run files, {len(summary)} metrics")
     for metric_id, entry in summary.items():

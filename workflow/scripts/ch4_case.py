@@ -1,14 +1,14 @@
 """Snakemake script: one §4.3 case for one (model, seed). All logic is in redlearn."""
 
-import contextlib
 from pathlib import Path
 
 import pandas as pd
 
 from redlearn.experiments import ch4, ch4_lwpr
+from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with open(smk.log[0], "w") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
+with logged(smk.log[0]):
     setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     factory, reference = None, None
     if smk.wildcards.model == "lwpr":

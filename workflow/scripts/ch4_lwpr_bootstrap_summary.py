@@ -1,14 +1,14 @@
 """Snakemake script: Fig 4.2 over all trials (mean ± std)."""
 
-import contextlib
 
 import pandas as pd
 
 from redlearn.experiments import ch4_lwpr
 from redlearn.experiments.ch4_figures import save_figure
+from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with open(smk.log[0], "w") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
+with logged(smk.log[0]):
     summary = ch4_lwpr.summarise_trials([pd.read_csv(p) for p in smk.input])
     summary.to_csv(smk.output.summary, index=False)
     save_figure(ch4_lwpr.fig_bootstrap(summary), smk.output.png[: -len(".png")])

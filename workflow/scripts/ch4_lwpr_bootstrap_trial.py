@@ -1,13 +1,13 @@
 """Snakemake script: one trial of Fig 4.2 (§4.2.2)."""
 
-import contextlib
 import json
 
 from redlearn.experiments import ch4_lwpr
 from redlearn.robots import AnalyticArm, PlanarArm
+from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with open(smk.log[0], "w") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
+with logged(smk.log[0]):
     r, b = smk.params.robot, smk.params.bootstrap
     analytic = AnalyticArm(PlanarArm(tuple(r["lengths"]), tuple(r["masses"]), r["gravity"]))
     curve = ch4_lwpr.bootstrap_curve(

@@ -1,12 +1,12 @@
 """Snakemake script: bootstrap one LWPR forward-kinematics model (§3.1.1) and save it."""
 
-import contextlib
 
 from redlearn.experiments import ch4_lwpr
 from redlearn.robots import AnalyticArm, PlanarArm
+from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with open(smk.log[0], "w") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
+with logged(smk.log[0]):
     r = smk.params.robot
     analytic = AnalyticArm(PlanarArm(tuple(r["lengths"]), tuple(r["masses"]), r["gravity"]))
     model = ch4_lwpr.bootstrap_model(

@@ -1,13 +1,13 @@
 """Snakemake script: one stage of the LWPR tuning of §4.2.1."""
 
-import contextlib
 import json
 
 from redlearn.experiments import ch4_lwpr
 from redlearn.robots import AnalyticArm, PlanarArm
+from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with open(smk.log[0], "w") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
+with logged(smk.log[0]):
     r = smk.params.robot
     analytic = AnalyticArm(PlanarArm(tuple(r["lengths"]), tuple(r["masses"]), r["gravity"]))
     if smk.input.previous:

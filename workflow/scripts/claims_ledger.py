@@ -1,12 +1,12 @@
 """Snakemake script: claims.yaml + per-run values -> claims.csv and claims.md."""
 
-import contextlib
 
 from redlearn.aggregate import read_runs
 from redlearn.claims import evaluate, load_claims, write_ledger
+from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with open(smk.log[0], "w") as log, contextlib.redirect_stdout(log):
+with logged(smk.log[0]):
     runs = read_runs(smk.input.runs)
     ledger = evaluate(load_claims(smk.input.claims), runs, smk.params.chapter_models)
     write_ledger(ledger, smk.output.csv, smk.output.md)
