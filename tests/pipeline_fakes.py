@@ -113,6 +113,7 @@ def make_project(tmp_path: Path, values: dict[str, float], expected: dict) -> Pa
     results = tmp_path / "results" / "quick"
     files = write_ch4_results(results, values=values)
     write_aggregate(files, results / "metrics.json", results / "metrics_runs.csv")
-    ledger = evaluate(load_claims(cfg / "claims.yaml"), read_runs(results / "metrics_runs.csv"))
+    ledger = evaluate(load_claims(cfg / "claims.yaml"), read_runs(results / "metrics_runs.csv"),
+                      chapter_models={4: ["analytic"]})  # the fakes are analytic runs only
     write_ledger(ledger, results / "claims.csv", results / "claims.md")
     return tmp_path

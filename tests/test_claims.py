@@ -188,9 +188,19 @@ def test_shipped_claims_file() -> None:
         "ch4.over.task1_err_after_1s": "ch4.over.{model}.task1_err_after_1s",
         "ch4.over.task2_err_vs_optimum": "ch4.over.{model}.task2_gap_to_optimum",
     }
-    assert {k: c.metric for k, c in claims.items()} == expected
-    for c in claims.values():
-        assert c.must_hold == ("analytic",) and c.statement
+    lwpr_only = {
+        "ch4.under.adapts_during_control": "ch4.under.{model}.deviation_improvement",
+        "ch4.bootstrap.rfs_per_output_final": "ch4.bootstrap.{model}.rfs_per_output_final",
+        "ch4.bootstrap.coverage_5000": "ch4.bootstrap.{model}.coverage_5000",
+        "ch4.bootstrap.nmse_vel_final": "ch4.bootstrap.{model}.nmse_vel_final",
+        "ch4.tuning.table_4_1": "ch4.tuning.{model}.table_4_1_nmse_ratio",
+    }
+    assert {k: c.metric for k, c in claims.items()} == {**expected, **lwpr_only}
+    for k in expected:  # the analytic baseline must hold in CI; learnt models are reported
+        assert claims[k].must_hold == ("analytic",) and claims[k].statement
+        assert "lwpr" in claims[k].models
+    for k in lwpr_only:
+        assert claims[k].must_hold == () and claims[k].models == ("lwpr",)
     assert claims["ch4.over.task2_err_vs_optimum"].criterion == Criterion("abs<=", 0.001)
     assert claims["ch4.under.straightness_final"].criterion == Criterion("<=", 1.05)
 

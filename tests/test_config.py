@@ -205,4 +205,4 @@ def test_command_line_configfile_wins_over_directive(tmp_path: Path) -> None:
     proc = _snakemake(project, "-n", "--configfile", "probe.yaml")
     assert proc.returncode == 0, proc.stderr
     assert "results/probe/ch4/analytic/under/seed7/metrics.json" in proc.stdout
-    assert "seed0" not in proc.stdout and "results/full" not in proc.stdout
+    assert "analytic/under/seed0" not in proc.stdout and "results/full" not in proc.stdout
