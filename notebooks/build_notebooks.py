@@ -31,23 +31,23 @@ def code(text: str, tags: list[str] | None = None) -> nbformat.NotebookNode:
 
 CH4_CELLS = [
     md("""
-# Chapter 4 — combining tasks on a 3-DOF planar arm (Salaün 2010, §4.3)
+# Chapter 4 — learning kinematics and combining tasks on a 3-DOF planar arm (Salaün 2010)
 
-This notebook reads what the pipeline produced for §4.3 of *Learning models to control
-redundancy in robotics*: the under-constrained reaching task (Fig 4.3), the fully constrained
-case solved by two redundancy-resolution methods (Fig 4.4-4.5) and the over-constrained case
-(Fig 4.6-4.7). Each section quotes the thesis, shows the figure made here, the measured numbers
-and one plot rebuilt from the stored time series that you can change.
+This notebook reads what the pipeline produced for chapter 4 of *Learning models to control
+redundancy in robotics*: the LWPR random bootstrap and its tuning (§4.2, Fig 4.2, Table 4.1),
+then the under-constrained reaching task (Fig 4.3), the fully constrained case solved by two
+redundancy-resolution methods (Fig 4.4-4.5) and the over-constrained case (Fig 4.6-4.7), each
+with the exact (`analytic`) Jacobians and with the models learnt by LWPR (`lwpr`), as the
+thesis ran them. Each section quotes the thesis, shows the figures made here, the measured
+numbers per model and one plot rebuilt from the stored tables that you can change.
 
-The thesis ran these experiments with a kinematic model learnt by LWPR; `MODEL = "analytic"`
-uses the exact Jacobians, the baseline for the learnt models. Run the pipeline first
-(`make reproduce PROFILE=quick`), or execute this notebook with
+Run the pipeline first (`make reproduce PROFILE=quick`), or execute this notebook with
 `papermill notebooks/ch4_task_combination.ipynb out.ipynb -p PROFILE quick`.
 """),
     code('''
 PROFILE = "quick"  # which results/<PROFILE>/ to read
 RESULTS = None  # folder of the results; None -> results/<PROFILE> under the project root
-MODEL = "analytic"  # kinematic model whose runs are shown
+MODELS = None  # kinematic models to show; None -> every model the pipeline ran
 ''', tags=["parameters"]),
     code('''
 import json
@@ -55,7 +55,7 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import pandas as pd
-from IPython.display import Image, display
+from IPython.display import Image, Markdown, display
 
 PRECISION = 0.01  # m, the thesis's precision requirement (§4.3)
 SETTLE = 1.0  # s, "After 1s, the required precision is obtained" (§4.3.2)
@@ -74,86 +74,114 @@ ROOT = project_root()
 RESULTS = ROOT / "results" / PROFILE if RESULTS is None else Path(RESULTS)
 if not RESULTS.is_absolute():
     RESULTS = ROOT / RESULTS
-CH4 = RESULTS / "ch4" / MODEL
+CH4 = RESULTS / "ch4"
+if MODELS is None:
+    MODELS = [m for m in ("analytic", "lwpr", "xcsf") if (CH4 / m / "under").is_dir()]
 
 
-def seed_dirs(case):
-    """Run folders of a case, one per seed, in seed order."""
-    dirs = sorted(CH4.joinpath(case).glob("seed*"), key=lambda p: int(p.name[4:]))
+def seed_dirs(case, model):
+    """Run folders of a case for one model, one per seed, in seed order."""
+    dirs = sorted(CH4.joinpath(model, case).glob("seed*"), key=lambda p: int(p.name[4:]))
     if not dirs:
-        raise FileNotFoundError(f"no runs under {CH4 / case}: run the pipeline first")
+        raise FileNotFoundError(f"no runs under {CH4 / model / case}: run the pipeline first")
     return dirs
 
 
 def metrics_table(case):
-    """Every metric of every run of a case: one row per (metric, seed)."""
+    """Every metric of a case, mean ± std over seeds, one column per model."""
     rows = []
-    for d in seed_dirs(case):
-        run = json.loads((d / "metrics.json").read_text())
-        for metric_id, m in run["metrics"].items():
-            rows.append({"metric": metric_id, "seed": run["seed"], "value": m["value"],
-                         "unit": m["unit"]})
+    for model in MODELS:
+        for d in seed_dirs(case, model):
+            run = json.loads((d / "metrics.json").read_text())
+            prefix = f"ch4.{case}.{model}."
+            for metric_id, m in run["metrics"].items():
+                rows.append({"metric": metric_id.removeprefix(prefix), "model": model,
+                             "value": m["value"], "unit": m["unit"]})
     runs = pd.DataFrame(rows)
-    table = runs.pivot(index="metric", columns="seed", values="value").add_prefix("seed ")
+    g = runs.groupby(["metric", "model"])["value"]
+    cell = g.mean().map("{:.4g}".format) + " ± " + g.std(ddof=1).fillna(0).map("{:.2g}".format)
+    cell = cell + " (n=" + g.size().astype(str) + ")"
+    table = cell.unstack("model")
     table.insert(0, "unit", runs.groupby("metric")["unit"].first())
     return table
 
 
-def show(case, stem, seed_dir=None):
-    """Display a figure the pipeline made (first seed unless told)."""
-    path = (seed_dir or seed_dirs(case)[0]) / f"{stem}.png"
+def show(path):
+    """Display a figure the pipeline made."""
     print(path.relative_to(ROOT) if path.is_relative_to(ROOT) else path)
     display(Image(filename=str(path)))
 
 
-print("results:", RESULTS)
+def show_case(case, stem):
+    """The figure of the first seed of each model (learnt runs are drawn beside the
+    analytic one)."""
+    for model in MODELS:
+        show(seed_dirs(case, model)[0] / f"{stem}.png")
+
+
+print("results:", RESULTS, "| models:", MODELS)
 '''),
     md("""
 ## The claims ledger
 
-Every quantitative statement of §4.3 is a row of `claims.csv`: the thesis's value, the
-criterion used here, the mean (and standard deviation over seeds) of the measured value and a
-verdict — `reproduced` when the criterion holds on every run, `partly` on some,
-`not_reproduced` on none. How the thesis's words were turned into numbers is in
-`workflow/config/claims.yaml`.
+Every quantitative statement of chapter 4 is a row of `claims.csv` per model: the thesis's
+value, the criterion used here, the mean (and standard deviation over seeds) of the measured
+value and a verdict — `reproduced` when the criterion holds on every run, `partly` on some,
+`not_reproduced` on none, `no_thesis_value` where the thesis gives no number. How the thesis's
+words were turned into numbers is in `workflow/config/claims.yaml`.
 """),
     code('''
 ledger = pd.read_csv(RESULTS / "claims.csv")
-ledger = ledger[(ledger["chapter"] == 4) & (ledger["model"] == MODEL)]
-ledger[["claim_id", "figure", "thesis_value", "criterion", "reproduced_mean", "n_runs",
-        "verdict"]]
+ledger = ledger[(ledger["chapter"] == 4) & ledger["model"].isin(MODELS)]
+ledger[["claim_id", "model", "figure", "thesis_value", "reproduced_mean", "reproduced_std",
+        "n_runs", "verdict"]]
+'''),
+    md("""
+## §4.2 Initialising the models with LWPR (Fig 4.2, Table 4.1)
+
+One LWPR model per controlled point learns ξ = FK(q) from random configurations
+q ~ U[0, 2π]³; the Jacobian is the derivative of the learnt model (§3.1.1). The thesis:
+*"A bootstrap phase with 5000 samples is, in this case, sufficient for LWPR to cover roughly
+the joint space [...]. At the end of each experiment, the number of receptive fields varies
+between 2000 and 8000 for each output."* The reference LWPR library with the Table 4.1 values
+grows far fewer (about 480 per output at 50,000 samples): compare the right axis below with
+the thesis's range. Table 4.1 is compared with what a parameter-by-parameter sweep selects.
+"""),
+    code('''
+boot = CH4 / "lwpr" / "bootstrap"
+if (boot / "summary.csv").is_file():
+    show(boot / "fig4_2.png")
+    display(pd.read_csv(boot / "summary.csv"))
+    display(Markdown((CH4 / "lwpr" / "tuning" / "table4_1.md").read_text()))
+else:
+    print("this profile ran no LWPR bootstrap")
 '''),
     md("""
 ## §4.3.1 Under-constrained case (Fig 4.3)
 
 The end-effector goes from ξ1 = (0.10, 1.00) m to ξ1† = (0.20, 0.50) m and back, the goal
-switching when it is reached, with K_p = 5 s⁻¹ and no secondary task. The thesis: *"the
-precision requirements (errors smaller than 0.01m) in terms of target reaching are met. After
-20s (see Figure 4.3(d)), the precision is improved and the trajectory of the robot trajectory
-is almost linear as one would expect when using a resolved motion rate controller."*
+switching when it is reached, with K_p = 5 s⁻¹ and no secondary task. The LWPR models start
+from only 2000 random samples and keep learning during control. The thesis: *"It can be noticed
+that the learnt model is still adapting during the control phase. Also, the precision
+requirements (errors smaller than 0.01m) in terms of target reaching are met. After 20s (see
+Figure 4.3(d)), the precision is improved and the trajectory of the robot trajectory is almost
+linear as one would expect when using a resolved motion rate controller."*
 
-Look at how straight the paths are in each window and at the error when each goal switches.
+Look at how the learnt model's paths straighten from window (a) to window (d).
 """),
-    code('show("under", "fig4_3")'),
+    code('show_case("under", "fig4_3")'),
+    code('display(metrics_table("under"))'),
     code('''
-display(metrics_table("under"))
-reaches = pd.read_csv(seed_dirs("under")[0] / "reaches.csv")
-reaches
-'''),
-    code('''
-# Rebuilt from timeseries.parquet: end-effector error and the straightness of each reach.
-ts = pd.read_parquet(seed_dirs("under")[0] / "timeseries.parquet")
-fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 3.5))
-for method, run in ts.groupby("method"):
-    ax1.plot(run["t"], run["err1"], label=method)
-ax1.axhline(PRECISION, color="k", ls=":", label="precision 0.01 m")
-ax1.set(xlabel="t (s)", ylabel="end-effector error (m)", yscale="log")
-ax1.legend()
-ax2.plot(reaches["reach"], reaches["straightness"] - 1.0, "o-")
-ax2.axhline(0.05, color="k", ls=":", label="claim bound (5 % longer)")
-ax2.set(xlabel="reach", ylabel="path / straight distance - 1", yscale="log",
-        title="excess path length (0 = a straight line)")
-ax2.legend()
+# Rebuilt from reaches.csv: how far each reach strays from the straight segment, per model.
+fig, ax = plt.subplots(figsize=(8, 3.5))
+for model in MODELS:
+    for d in seed_dirs("under", model):
+        reaches = pd.read_csv(d / "reaches.csv")
+        col = "max_deviation" if "max_deviation" in reaches else "straightness"
+        ax.plot(reaches["reach"], reaches[col], "o-", ms=3, label=f"{model}, {d.name}")
+ax.set(xlabel="reach", ylabel="largest distance from the straight segment (m)",
+       yscale="log", title="straightening while learning (§4.3.1)")
+ax.legend(fontsize=7)
 fig.tight_layout()
 '''),
     md("""
@@ -166,23 +194,25 @@ using an extended Jacobian matrix or using the projector approach. From 0 to 1s,
 task point is not reached yet [...]. After 1s, the required precision is obtained and errors
 are due to the cyclic change of reference point for the second task."*
 
-Compare the two methods' end-effector errors after 1 s with the 0.01 m precision.
+Compare the two methods' end-effector errors after 1 s with the 0.01 m precision, for the exact
+and for the learnt models.
 """),
     code('''
-show("full", "fig4_4")
-show("full", "fig4_5")
+show_case("full", "fig4_4")
+show_case("full", "fig4_5")
 '''),
     code('display(metrics_table("full"))'),
     code('''
 # Rebuilt from timeseries.parquet: task-1 error of both methods after the settling time.
-ts = pd.read_parquet(seed_dirs("full")[0] / "timeseries.parquet")
 fig, ax = plt.subplots(figsize=(8, 3.5))
-for method, run in ts[ts["t"] >= SETTLE].groupby("method"):
-    ax.plot(run["t"], run["err1"], label=method)
+for model in MODELS:
+    ts = pd.read_parquet(seed_dirs("full", model)[0] / "timeseries.parquet")
+    for method, run in ts[ts["t"] >= SETTLE].groupby("method"):
+        ax.plot(run["t"], run["err1"], label=f"{model}, {method}")
 ax.axhline(PRECISION, color="k", ls=":", label="precision 0.01 m")
 ax.set(xlabel="t (s)", ylabel="end-effector error (m)", yscale="log",
        title="task 1 error after 1 s")
-ax.legend()
+ax.legend(fontsize=7)
 fig.tight_layout()
 '''),
     md("""
@@ -195,22 +225,24 @@ the second task is partially achieved [...]. It is achieved with the minimum pos
 without inducing any disturbance on the first task: the task hierarchy is respected."*
 
 Check that the task-1 error stays under the precision while the task-2 error settles at the
-geometric optimum (the `task2_gap_to_optimum` metric).
+geometric optimum (`task2_gap_to_optimum`). A learnt model can bring the wrist *closer* than the
+optimum only by giving up some of task 1: a negative gap goes with a task-1 error above 0.01 m.
 """),
     code('''
-show("over", "fig4_6")
-show("over", "fig4_7")
+show_case("over", "fig4_6")
+show_case("over", "fig4_7")
 '''),
     code('display(metrics_table("over"))'),
     code('''
 # Rebuilt from timeseries.parquet: both task errors over time.
-ts = pd.read_parquet(seed_dirs("over")[0] / "timeseries.parquet")
 fig, ax = plt.subplots(figsize=(8, 3.5))
-ax.plot(ts["t"], ts["err1"], label="task 1 (end-effector)")
-ax.plot(ts["t"], ts["err2"], "--", label="task 2 (wrist)")
+for model in MODELS:
+    ts = pd.read_parquet(seed_dirs("over", model)[0] / "timeseries.parquet")
+    ax.plot(ts["t"], ts["err1"], label=f"task 1 (end-effector), {model}")
+    ax.plot(ts["t"], ts["err2"], "--", label=f"task 2 (wrist), {model}")
 ax.axhline(PRECISION, color="k", ls=":", label="precision 0.01 m")
 ax.set(xlabel="t (s)", ylabel="error (m)", yscale="log")
-ax.legend()
+ax.legend(fontsize=7)
 fig.tight_layout()
 '''),
     md("""

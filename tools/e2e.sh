@@ -3,7 +3,7 @@
 # `redlearn check`.
 #   tools/e2e.sh [PROFILE]          (default: quick; KEEP=1 keeps the copy)
 # The copy leaves out .venv, results, .snakemake and .git, so nothing cached is reused; it
-# runs with this tree's venv and imports redlearn from the copy.
+# runs with this tree's venv and its editable redlearn (so numba's compiled kernels are reused).
 set -euo pipefail
 
 profile="${1:-quick}"
@@ -28,7 +28,7 @@ tar -C "$root" -c \
     | tar -C "$tmp" -x
 
 cd "$tmp"
-export PYTHONPATH="$tmp/src${PYTHONPATH:+:$PYTHONPATH}"
+# redlearn is imported from the venv (this tree's editable install): its numba caches are reused
 echo "e2e: profile $profile in $tmp"
 "$bin/snakemake" --configfile "workflow/config/$profile.yaml"
 "$bin/redlearn" report --profile "$profile" --root "$tmp"
