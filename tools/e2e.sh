@@ -2,7 +2,7 @@
 # Run one profile end to end in a temporary copy of the working tree, build its report, then
 # `redlearn check`.
 #   tools/e2e.sh [PROFILE]          (default: quick; KEEP=1 keeps the copy)
-# The copy leaves out .venv, results, .snakemake and .git, so nothing cached is reused; it
+# The copy leaves out .venv, results, .snakemake and .git, so no result is reused; it
 # runs with this tree's venv and its editable redlearn (so numba's compiled kernels are reused).
 set -euo pipefail
 
