@@ -1,0 +1,300 @@
+"""Properties of :class:`redlearn.learners.lwpr.LWPR` (thesis §2.1.4; reference SPEC.md).
+
+Speed is measured in ``bench/bench_lwpr.py`` only.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from redlearn.learners import LWPR as LWPRExported
+from redlearn.learners.lwpr import LWPR
+
+L1, L2, L3 = 0.5, 0.4, 0.2
+THESIS = dict(norm_in=2 * np.pi, init_D=20.0, init_alpha=1e4, w_gen=0.5, penalty=1e-6)
+
+
+def fk3(q: np.ndarray) -> np.ndarray:
+    """End-effector position of the thesis' 3-link planar arm, links along +y at q = 0."""
+    a1 = q[:, 0]
+    a2 = a1 + q[:, 1]
+    a3 = a2 + q[:, 2]
+    x = -(L1 * np.sin(a1) + L2 * np.sin(a2) + L3 * np.sin(a3))
+    y = L1 * np.cos(a1) + L2 * np.cos(a2) + L3 * np.cos(a3)
+    return np.stack([x, y], axis=1)
+
+
+@pytest.fixture(scope="module")
+def stream() -> tuple[np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(7)
+    q = rng.uniform(0.0, 2 * np.pi, (1500, 3))
+    return q, fk3(q)
+
+
+@pytest.fixture(scope="module")
+def trained(stream) -> LWPR:
+    q, y = stream
+    return LWPR(3, 2, **THESIS).partial_fit(q, y)
+
+
+def state(m: LWPR) -> tuple[np.ndarray, ...]:
+    return (m._G.copy(), m._F.copy(), m._cnt.copy(), m._stats.copy())
+
+
+def assert_same_state(a: tuple[np.ndarray, ...], m: LWPR) -> None:
+    for x, y in zip(a, state(m), strict=True):
+        np.testing.assert_array_equal(x, y)
+
+
+def test_exported_from_package() -> None:
+    assert LWPRExported is LWPR
+
+
+def test_shapes(trained: LWPR) -> None:
+    x = np.array([1.0, 2.0, 3.0])
+    X = np.tile(x, (4, 1))
+    assert trained.predict(x).shape == (2,)
+    assert trained.predict(X).shape == (4, 2)
+    y, J = trained.predict_J(x)
+    assert y.shape == (2,) and J.shape == (2, 3)
+    Y, JJ = trained.predict_J(X)
+    assert Y.shape == (4, 2) and JJ.shape == (4, 2, 3)
+    np.testing.assert_allclose(Y[0], y, rtol=0, atol=1e-14)
+    yc, conf = trained.predict_conf(X)
+    assert yc.shape == conf.shape == (4, 2) and np.all(conf > 0)
+    assert isinstance(trained.n_rfs, tuple) and len(trained.n_rfs) == 2
+    assert all(isinstance(v, int) and v > 16 for v in trained.n_rfs)  # grew past capacity 16
+
+
+def test_predict_J_matches_finite_differences(trained: LWPR) -> None:
+    rng = np.random.default_rng(1)
+    X = rng.uniform(0.3, 2 * np.pi - 0.3, (20, 3))
+    _, J = trained.predict_J(X)
+    h = 1e-6
+    for i in range(3):
+        e = np.zeros(3)
+        e[i] = h
+        fd = (trained.predict(X + e) - trained.predict(X - e)) / (2 * h)
+        np.testing.assert_allclose(J[:, :, i], fd, rtol=1e-5, atol=1e-6)
+
+
+def test_predict_J_value_equals_predict(trained: LWPR) -> None:
+    X = np.random.default_rng(2).uniform(0, 2 * np.pi, (50, 3))
+    np.testing.assert_allclose(trained.predict_J(X)[0], trained.predict(X), rtol=0, atol=1e-13)
+
+
+def test_learns_fk3(trained: LWPR) -> None:
+    rng = np.random.default_rng(3)
+    q = rng.uniform(0, 2 * np.pi, (500, 3))
+    y = fk3(q)
+    err = np.mean((trained.predict(q) - y) ** 2, axis=0) / np.var(y, axis=0)
+    assert np.all(err < 0.3), err
+
+
+def test_linear_function_recovers_A() -> None:
+    rng = np.random.default_rng(4)
+    A = np.array([[1.5, -0.5, 0.25], [0.3, 2.0, -1.0]])
+    b = np.array([0.7, -0.2])
+    X = rng.uniform(-1, 1, (20000, 3))
+    Y = X @ A.T + b
+    m = LWPR(3, 2, init_D=0.5, w_gen=0.2).partial_fit(X, Y)
+    assert all(n <= 5 for n in m.n_rfs)  # wide fields suffice for a linear map
+    assert np.all(m.receptive_fields(0)["n_reg"] == 3)  # all PLS projections were added
+    Xt = rng.uniform(-0.8, 0.8, (100, 3))
+    Yh, J = m.predict_J(Xt)
+    # incremental PLS with forgetting converges slowly, not to machine precision
+    np.testing.assert_allclose(Yh, Xt @ A.T + b, atol=0.02)
+    np.testing.assert_allclose(J, np.broadcast_to(A, J.shape), atol=0.02)
+    np.testing.assert_allclose(J.mean(axis=0), A, atol=0.015)
+
+
+def test_save_load_round_trip(tmp_path: Path, stream) -> None:
+    q, y = stream
+    m = LWPR(3, 2, **THESIS, meta=True, diag_only=False).partial_fit(q[:800], y[:800])
+    path = tmp_path / "model.npz"
+    m.save(path)
+    m2 = LWPR.load(path)
+    assert m2.n_rfs == m.n_rfs and m2.n_pruned == m.n_pruned and m2.n_data == m.n_data
+    assert m2.params == m.params
+    X = q[800:900]
+    np.testing.assert_array_equal(m2.predict(X), m.predict(X))
+    for a, b in zip(m2.predict_J(X), m.predict_J(X), strict=True):
+        np.testing.assert_array_equal(a, b)
+    # identical continued learning
+    yp1 = np.array([m.update(qq, yy) for qq, yy in zip(q[800:850], y[800:850], strict=True)])
+    yp2 = np.array([m2.update(qq, yy) for qq, yy in zip(q[800:850], y[800:850], strict=True)])
+    np.testing.assert_array_equal(yp1, yp2)
+    m.partial_fit(q[850:], y[850:])
+    m2.partial_fit(q[850:], y[850:])
+    assert m2.n_rfs == m.n_rfs
+    np.testing.assert_array_equal(m2.predict(X), m.predict(X))
+
+
+def test_update_equals_partial_fit(stream) -> None:
+    q, y = stream
+    a = LWPR(3, 2, **THESIS).partial_fit(q[:300], y[:300])
+    b = LWPR(3, 2, **THESIS)
+    yp = np.array([b.update(qq, yy) for qq, yy in zip(q[:300], y[:300], strict=True)])
+    assert a.n_rfs == b.n_rfs
+    np.testing.assert_array_equal(a.predict(q[:50]), b.predict(q[:50]))
+    assert yp.shape == (300, 2) and np.all(np.isfinite(yp))
+    np.testing.assert_array_equal(yp[0], [0.0, 0.0])  # no trustworthy RF yet
+
+
+def test_n_out_2_equals_two_single_output_models(stream) -> None:
+    q, y = stream
+    both = LWPR(3, 2, **THESIS, norm_out=[0.5, 2.0]).partial_fit(q[:700], y[:700])
+    one = [LWPR(3, 1, **THESIS, norm_out=s).partial_fit(q[:700], y[:700, d:d + 1])
+           for d, s in enumerate([0.5, 2.0])]
+    X = q[700:800]
+    Yb, Jb = both.predict_J(X)
+    for d in range(2):
+        Yd, Jd = one[d].predict_J(X)
+        assert both.n_rfs[d] == one[d].n_rfs[0]
+        np.testing.assert_array_equal(Yb[:, d], Yd[:, 0])
+        np.testing.assert_array_equal(Jb[:, d], Jd[:, 0])
+
+
+def test_bisquare_kernel(stream) -> None:
+    q, y = stream
+    m = LWPR(3, 2, **THESIS, kernel="bisquare").partial_fit(q[:1000], y[:1000])
+    assert all(n > 1 for n in m.n_rfs)
+    X = np.random.default_rng(5).uniform(0.5, 2 * np.pi - 0.5, (20, 3))
+    Y, J = m.predict_J(X)
+    assert np.all(np.isfinite(Y)) and np.all(np.isfinite(J))
+    h = 1e-6
+    for i in range(3):
+        e = np.zeros(3)
+        e[i] = h
+        fd = (m.predict(X + e) - m.predict(X - e)) / (2 * h)
+        np.testing.assert_allclose(J[:, :, i], fd, rtol=1e-4, atol=1e-5)
+
+
+def test_init_D_forms_are_equivalent(stream) -> None:
+    q, y = stream
+    forms = [20.0, np.full(3, 20.0), 20.0 * np.eye(3)]
+    models = [LWPR(3, 1, norm_in=2 * np.pi, init_D=f, init_alpha=1e4, w_gen=0.5)
+              .partial_fit(q[:300], y[:300, :1]) for f in forms]
+    preds = [m.predict(q[:40]) for m in models]
+    for p in preds[1:]:
+        np.testing.assert_array_equal(p, preds[0])
+
+
+def test_full_init_D_and_full_metric_learn(stream) -> None:
+    q, y = stream
+    D = np.array([[20.0, 2.0, 0.0], [2.0, 15.0, 1.0], [0.0, 1.0, 25.0]])
+    m = LWPR(3, 2, norm_in=2 * np.pi, init_D=D, init_alpha=250.0, w_gen=0.5, diag_only=False,
+             meta=True).partial_fit(q[:1000], y[:1000])
+    Y = m.predict(q[1000:1200])
+    assert np.all(np.isfinite(Y))
+    rf = m.receptive_fields(0)
+    assert rf["D"].shape == (m.n_rfs[0], 3, 3)
+    np.testing.assert_allclose(rf["D"], np.transpose(rf["D"], (0, 2, 1)))
+    assert np.all(np.linalg.eigvalsh(rf["D"]) > 0)
+
+
+def test_one_input() -> None:
+    rng = np.random.default_rng(6)
+    x = rng.uniform(-2, 2, (2000, 1))
+    y = np.sin(2 * x)
+    m = LWPR(1, 1, init_D=10.0, w_gen=0.2).partial_fit(x, y)
+    xt = np.linspace(-1.8, 1.8, 50)[:, None]
+    assert np.sqrt(np.mean((m.predict(xt) - np.sin(2 * xt)) ** 2)) < 0.05
+
+
+def test_no_receptive_field_predicts_zero() -> None:
+    m = LWPR(2, 1)
+    np.testing.assert_array_equal(m.predict(np.zeros(2)), [0.0])
+    y, J = m.predict_J(np.zeros((3, 2)))
+    assert not y.any() and not J.any()
+    _, conf = m.predict_conf(np.zeros(2))
+    assert conf[0] == pytest.approx(1e20)
+
+
+# -- bad input --------------------------------------------------------------------------------
+@pytest.mark.parametrize(
+    "kwargs",
+    [
+        dict(init_D=-1.0),
+        dict(init_D=np.array([[1.0, 2.0], [2.0, 1.0]])),  # indefinite
+        dict(init_D=np.array([[1.0, 0.5], [0.0, 1.0]])),  # not symmetric
+        dict(init_D=np.ones(3)),  # wrong length
+        dict(init_D=np.nan),
+        dict(init_alpha=-1.0),
+        dict(norm_in=0.0),
+        dict(norm_out=[1.0, 2.0]),
+        dict(kernel="cauchy"),
+        dict(init_lambda=1.5),
+        dict(w_gen=float("inf")),
+    ],
+)
+def test_bad_parameters_raise(kwargs) -> None:
+    with pytest.raises(ValueError):
+        LWPR(2, 1, **kwargs)
+
+
+@pytest.mark.parametrize("n_in", [0, -1, 2.5, True])
+def test_bad_dimensions_raise(n_in) -> None:
+    with pytest.raises(ValueError):
+        LWPR(n_in, 1)
+
+
+def test_bad_samples_raise_and_leave_model_unchanged(trained: LWPR) -> None:
+    before = state(trained)
+    bad_updates = [
+        (np.array([1.0, np.nan, 0.0]), np.zeros(2)),
+        (np.array([1.0, 0.0, 0.0]), np.array([np.inf, 0.0])),
+        (np.zeros(2), np.zeros(2)),
+        (np.zeros(3), np.zeros(3)),
+        (np.zeros((1, 3)), np.zeros(2)),
+    ]
+    for x, y in bad_updates:
+        with pytest.raises(ValueError):
+            trained.update(x, y)
+    X = np.random.default_rng(0).uniform(0, 6, (10, 3))
+    Y = fk3(X)
+    Y[-1, 0] = np.nan
+    with pytest.raises(ValueError):
+        trained.partial_fit(X, Y)
+    with pytest.raises(ValueError):
+        trained.partial_fit(X[:, :2], Y)
+    with pytest.raises(ValueError):
+        trained.partial_fit(X, Y[:5])
+    for bad in (np.array([np.nan, 0.0, 0.0]), np.zeros(4), np.zeros((2, 2)), np.zeros((2, 3, 1))):
+        for fn in (trained.predict, trained.predict_J, trained.predict_conf):
+            with pytest.raises(ValueError):
+                fn(bad)
+    assert_same_state(before, trained)
+
+
+def test_load_bad_files_raise(tmp_path: Path, trained: LWPR) -> None:
+    text = tmp_path / "model.txt"
+    text.write_text("not a model")
+    foreign = tmp_path / "foreign.npz"
+    np.savez(foreign, a=np.arange(3))
+    pickled = tmp_path / "pickled.npy"
+    np.save(pickled, np.array([{"a": 1}], dtype=object), allow_pickle=True)
+    good = tmp_path / "good.npz"
+    trained.save(good)
+    with np.load(good, allow_pickle=False) as data:
+        arrays = {k: data[k] for k in data.files}
+    future = tmp_path / "future.npz"
+    np.savez(future, **{**arrays, "format_version": np.array(99)})
+    truncated = tmp_path / "truncated.npz"
+    np.savez(truncated, **{k: v for k, v in arrays.items() if k != "rf_M"})
+    mismatch = tmp_path / "mismatch.npz"
+    np.savez(mismatch, **{**arrays, "n_rfs": arrays["n_rfs"] + 1})
+    badjson = tmp_path / "badjson.npz"
+    params = json.loads(str(arrays["params_json"]))
+    params["init_D"] = -5.0
+    np.savez(badjson, **{**arrays, "params_json": np.array(json.dumps(params))})
+    for path in (text, foreign, pickled, future, truncated, mismatch, badjson):
+        with pytest.raises(ValueError):
+            LWPR.load(path)
+    with pytest.raises(FileNotFoundError):
+        LWPR.load(tmp_path / "missing.npz")
+    assert LWPR.load(good).n_rfs == trained.n_rfs
