@@ -172,6 +172,19 @@ def test_malformed_claims_rejected(bad: dict) -> None:
         parse_claims([claim(**bad)])
 
 
+def test_qualitative_thesis_value_is_judged_by_its_criterion() -> None:
+    c = parse_claims([claim(thesis_value="drastically decreases",
+                            criterion={"op": "<=", "value": 0.5})])[0]
+    assert c.thesis_value == "drastically decreases"
+    runs = pd.DataFrame({"metric_id": [c.metric_id("analytic")] * 2, "seed": [0, 1],
+                         "value": [0.1, 0.9], "model": "analytic", "chapter": 4,
+                         "case": "under", "unit": "m"})
+    ledger = evaluate([c], runs, chapter_models={4: ["analytic"]})
+    assert ledger.verdict.tolist() == ["partly"]
+    with pytest.raises(ClaimsError):
+        parse_claims([claim(thesis_value="  ")])
+
+
 def test_duplicate_claim_ids_rejected() -> None:
     with pytest.raises(ClaimsError, match="twice"):
         parse_claims([claim(), claim()])

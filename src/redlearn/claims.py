@@ -7,7 +7,10 @@ to every run of every model listed for the claim and gives, per (claim, model):
 * ``reproduced`` when the criterion holds on all runs,
 * ``not_reproduced`` when it holds on none,
 * ``partly`` when it holds on some,
-* ``no_thesis_value`` when the thesis gives only a curve (the measured value is still shown),
+* ``no_thesis_value`` when the thesis gives only a curve (the measured value is still shown).
+
+``thesis_value`` is the thesis's number, or a short quote of a qualitative statement
+("drastically decreases") that the criterion turns into a test, or null for a curve only.
 * ``not_run`` when the profile does not run that model for the claim's chapter.
 
 A metric missing for a model that the profile runs is an error naming it: a row is never
@@ -149,7 +152,9 @@ class Claim:
     section: str
     figure: str
     statement: str
-    thesis_value: float | None
+    #: a number, a short qualitative statement the criterion tests ("decreases"), or None
+    #: where the thesis only shows a curve
+    thesis_value: float | str | None
     unit: str
     metric: str
     criterion: Criterion | None
@@ -197,7 +202,12 @@ def _parse_claim(raw: Any, index: int) -> Claim:
     if "{model}" not in raw["metric"]:
         raise ClaimsError(f"{where}: metric template must contain '{{model}}'")
     thesis = raw.get("thesis_value")
-    thesis_value = None if thesis is None else _number(thesis, f"{where}: thesis_value")
+    if isinstance(thesis, str):
+        thesis_value: float | str | None = thesis.strip()
+        if not thesis_value:
+            raise ClaimsError(f"{where}: thesis_value must not be an empty string")
+    else:
+        thesis_value = None if thesis is None else _number(thesis, f"{where}: thesis_value")
     crit_raw = raw.get("criterion")
     criterion = None if crit_raw is None else Criterion.parse(crit_raw, where)
     if criterion is None and thesis_value is not None:

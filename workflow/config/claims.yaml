@@ -4,7 +4,8 @@
 #   id              unique name
 #   chapter, section, figure   where the thesis makes it
 #   statement       short quote from the thesis (without quotation marks)
-#   thesis_value    the thesis's number, or null where it only shows a curve
+#   thesis_value    the thesis's number; or, for a qualitative statement the criterion turns
+#                   into a test, a short text; or null where it only shows a curve
 #   unit            unit of the metric ("1" = dimensionless)
 #   metric          metric id template; {model} is replaced by each of `models`
 #   criterion       {op: "<=" | ">=" | "<" | ">" | "abs<=", value: x} or {op: between, low: a, high: b}
@@ -152,8 +153,8 @@
   statement: >-
     It can be noticed that the learnt model is still adapting during the control phase. Also,
     the precision requirements (errors smaller than 0.01m) in terms of target reaching are met.
-  thesis_value: null
-  unit: "1"
+  thesis_value: "the trajectories straighten while the model adapts"
+  unit: m
   metric: "ch4.under.{model}.deviation_improvement"
   criterion: {op: ">", value: 0.0}
   criterion_text: >-
