@@ -241,6 +241,7 @@ def test_velocity_backend_loop(analytic):
 def test_models_observe_each_step(analytic):
     class Spy(AnalyticTaskModel):
         learns = True
+        wants_task_velocity = True
 
         def __init__(self, *a):
             super().__init__(*a)
@@ -258,6 +259,25 @@ def test_models_observe_each_step(analytic):
     s = spy.samples[3]
     np.testing.assert_allclose(s.xi["ee"], analytic.position(s.q, "ee"), atol=1e-12)
     np.testing.assert_allclose(analytic.inverse_dynamics(s.q, s.qd, s.qdd), s.tau, atol=1e-8)
+    np.testing.assert_allclose(s.xi_dot["ee"], analytic.jacobian(s.q, "ee") @ s.qd, atol=1e-12)
+
+
+def test_exploration_noise_is_seeded_and_moves_an_untrained_arm(analytic):
+    class Blind(AnalyticTaskModel):
+        def predict(self, q):  # an untrained model: no Jacobian at all
+            return np.zeros(2), np.zeros((2, 3))
+
+    def run(std, seed):
+        with PyBulletArm(analytic.arm, q0=np.array([0.2, 0.5, 0.5])) as sim:
+            task = Task("ee", Blind(analytic, "ee"), FixedGoal([0.2, 0.6]), TaskController(2))
+            return ControlLoop(sim, [task], AnalyticDynamics(analytic), exploration_std=std,
+                               exploration_seed=seed).run(0.5).q
+
+    assert np.ptp(run(0.0, 0), axis=0).max() == 0.0  # Ĵ = 0: the arm never moves
+    moved = run(0.1, 3)
+    assert np.ptp(moved, axis=0).min() > 0
+    np.testing.assert_array_equal(moved, run(0.1, 3))
+    assert not np.array_equal(moved, run(0.1, 4))
 
 
 def test_ik_places_the_point(analytic):

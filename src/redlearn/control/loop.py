@@ -86,6 +86,10 @@ class ControlLoop:
         record_frames: frames whose measured positions are recorded.
         sv_tol, damping: see :mod:`redlearn.control.linalg`.
         external_force: optional force applied by the simulator (chapter 6).
+        exploration_std: standard deviation (rad/s) of Gaussian noise added to q̇* at every
+            step, seeded by ``exploration_seed``: the exploration a model learning from
+            scratch needs (an untrained XCSF predicts Ĵ = 0, so q̇* = 0 and the arm would never
+            move to produce data).
     """
 
     def __init__(
@@ -98,6 +102,8 @@ class ControlLoop:
         sv_tol: float = linalg.DEFAULT_TOL,
         damping: float = 0.0,
         external_force: ExternalForce | None = None,
+        exploration_std: float = 0.0,
+        exploration_seed: int = 0,
     ) -> None:
         if method not in METHODS:
             raise ValueError(f"method must be one of {METHODS}, got {method!r}")
@@ -112,6 +118,10 @@ class ControlLoop:
         self.sv_tol = float(sv_tol)
         self.damping = float(damping)
         self.external_force = external_force
+        if exploration_std < 0:
+            raise ValueError("exploration_std must be >= 0")
+        self.exploration_std = float(exploration_std)
+        self._explore_rng = np.random.default_rng(exploration_seed)
         self.dt = backend.dt
         frames: list[str] = []
         for name in [t.frame for t in self.tasks] + list(record_frames):
@@ -131,6 +141,8 @@ class ControlLoop:
             m for m in [t.model for t in self.tasks] + [dynamics]
             if m is not None and getattr(m, "learns", True)
         ]
+        self._want_velocity = any(getattr(m, "wants_task_velocity", False)
+                                  for m in self._learners)
 
     # ------------------------------------------------------------------ one step
     def desired_velocity(
@@ -168,7 +180,10 @@ class ControlLoop:
     def step(self, t: float) -> tuple:
         q, qd = self.backend.state()
         xi_meas = self.backend.frame_positions(self.frames)
+        xi_vel = self.backend.frame_velocities(self.frames) if self._want_velocity else None
         qd_des, goals, xis = self.desired_velocity(q, xi_meas, t, qd)
+        if self.exploration_std > 0:
+            qd_des = qd_des + self._explore_rng.normal(0.0, self.exploration_std, qd_des.shape)
         force = self.external_force
         if self.dynamics is None:
             tau = None
@@ -186,6 +201,7 @@ class ControlLoop:
             sample = StepSample(
                 t, q, qd, (qd_next - qd) / self.dt, tau,
                 {f: xi_meas[i] for i, f in enumerate(self.frames)},
+                None if xi_vel is None else {f: xi_vel[i] for i, f in enumerate(self.frames)},
             )
             for m in self._learners:
                 m.observe(sample)

@@ -22,8 +22,9 @@ from redlearn.robots.analytic import AnalyticArm
 @dataclass(frozen=True)
 class StepSample:
     """What the loop observed over one step: the state at t, the acceleration that the step
-    produced, the torques applied (None for a velocity-controlled robot) and the measured task
-    positions at t."""
+    produced, the torques applied (None for a velocity-controlled robot), the measured task
+    positions at t and, when a model asks for them (``wants_task_velocity``), the measured task
+    velocities ν = J(q) q̇ at t."""
 
     t: float
     q: np.ndarray
@@ -31,6 +32,7 @@ class StepSample:
     qdd: np.ndarray
     tau: np.ndarray | None
     xi: dict[str, np.ndarray]
+    xi_dot: dict[str, np.ndarray] | None = None
 
 
 @runtime_checkable
