@@ -90,7 +90,7 @@ def seed_dirs(case, model):
 def metrics_table(case):
     """Every metric of a case, mean ± std over seeds, one column per model."""
     rows = []
-    for model in MODELS:
+    for model in case_models(case):
         for d in seed_dirs(case, model):
             run = json.loads((d / "metrics.json").read_text())
             prefix = f"ch4.{case}.{model}."
@@ -112,11 +112,17 @@ def show(path):
     display(Image(filename=str(path)))
 
 
+def case_models(case):
+    """Models that ran a case (XCSF runs the point-to-point task only, §4.4)."""
+    return [m for m in MODELS if (CH4 / m / case).is_dir()]
+
+
 def show_case(case, stem):
     """The figure of the first seed of each model (learnt runs are drawn beside the
     analytic one)."""
-    for model in MODELS:
-        show(seed_dirs(case, model)[0] / f"{stem}.png")
+    for model in case_models(case):
+        path = seed_dirs(case, model)[0] / f"{stem}.png"
+        show(path if path.is_file() else path.with_name("fig4_10.png"))
 
 
 print("results:", RESULTS, "| models:", MODELS)
@@ -174,7 +180,7 @@ Look at how the learnt model's paths straighten from window (a) to window (d).
     code('''
 # Rebuilt from reaches.csv: how far each reach strays from the straight segment, per model.
 fig, ax = plt.subplots(figsize=(8, 3.5))
-for model in MODELS:
+for model in case_models("under"):
     for d in seed_dirs("under", model):
         reaches = pd.read_csv(d / "reaches.csv")
         col = "max_deviation" if "max_deviation" in reaches else "straightness"
@@ -205,7 +211,7 @@ show_case("full", "fig4_5")
     code('''
 # Rebuilt from timeseries.parquet: task-1 error of both methods after the settling time.
 fig, ax = plt.subplots(figsize=(8, 3.5))
-for model in MODELS:
+for model in case_models("full"):
     ts = pd.read_parquet(seed_dirs("full", model)[0] / "timeseries.parquet")
     for method, run in ts[ts["t"] >= SETTLE].groupby("method"):
         ax.plot(run["t"], run["err1"], label=f"{model}, {method}")
@@ -236,7 +242,7 @@ show_case("over", "fig4_7")
     code('''
 # Rebuilt from timeseries.parquet: both task errors over time.
 fig, ax = plt.subplots(figsize=(8, 3.5))
-for model in MODELS:
+for model in case_models("over"):
     ts = pd.read_parquet(seed_dirs("over", model)[0] / "timeseries.parquet")
     ax.plot(ts["t"], ts["err1"], label=f"task 1 (end-effector), {model}")
     ax.plot(ts["t"], ts["err2"], "--", label=f"task 2 (wrist), {model}")
@@ -244,6 +250,47 @@ ax.axhline(PRECISION, color="k", ls=":", label="precision 0.01 m")
 ax.set(xlabel="t (s)", ylabel="error (m)", yscale="log")
 ax.legend(fontsize=7)
 fig.tight_layout()
+'''),
+    md("""
+## §4.4 Learning the velocity kinematics with XCSF (Fig 4.8-4.10)
+
+XCSF learns ν = J(q)·q̇ directly: conditions on q, linear models on q̇, so each classifier's
+model is a local Jacobian (§3.1.2). No bootstrap: the model learns online while the arm reaches
+random goals (ε0 = 0.1, 350 micro-classifiers, compaction from iteration 100,000 of 150,000 in
+the full profile). The thesis: *"after compaction, the prediction error gets very low"*, *"the
+number of macro-classifiers drastically decreases during the compaction stage"*, *"The system
+goes straight to all new goals with different operational gain values"* and, for the
+point-to-point task learnt from scratch, *"After 40 seconds, the trajectories gets straight."*
+
+An empty population predicts Ĵ = 0, which would leave the arm still; a small seeded
+exploration noise on q̇* starts the learning (our choice, see `claims.yaml`).
+"""),
+    code('''
+xdir = CH4 / "xcsf"
+if (xdir / "fig4_8.png").is_file():
+    show(xdir / "fig4_8.png")
+    show(xdir / "fig4_9.png")
+    rows = []
+    for stage in ("reaching", "kp"):
+        for d in sorted((xdir / stage).glob("seed*")):
+            run = json.loads((d / "metrics.json").read_text())
+            for metric_id, m in run["metrics"].items():
+                rows.append({"metric": metric_id, "seed": run["seed"], "value": m["value"]})
+    xm = pd.DataFrame(rows).groupby("metric")["value"].agg(["mean", "std", "count"])
+    display(xm)
+else:
+    print("this profile ran no XCSF")
+'''),
+    code('''
+# Rebuilt from the per-run curves: the MAE of each run around the start of compaction.
+if (xdir / "reaching").is_dir():
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    for d in sorted((xdir / "reaching").glob("seed*")):
+        c = pd.read_csv(d / "curve.csv")
+        ax.plot(c["iteration"], c["mae_x"], lw=0.8, label=d.name)
+    ax.set(xlabel="iteration", ylabel="MAE of ν̂_x (m/s)", title="every run of Fig 4.8")
+    ax.legend(fontsize=6, ncol=4)
+    fig.tight_layout()
 '''),
     md("""
 ## Changing things

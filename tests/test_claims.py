@@ -208,12 +208,25 @@ def test_shipped_claims_file() -> None:
         "ch4.bootstrap.nmse_vel_final": "ch4.bootstrap.{model}.nmse_vel_final",
         "ch4.tuning.table_4_1": "ch4.tuning.{model}.table_4_1_nmse_ratio",
     }
-    assert {k: c.metric for k, c in claims.items()} == {**expected, **lwpr_only}
+    assert {k: c.metric for k, c in claims.items() if not k.startswith("ch4.xcsf.")} == {
+        **expected, **lwpr_only}
     for k in expected:  # the analytic baseline must hold in CI; learnt models are reported
         assert claims[k].must_hold == ("analytic",) and claims[k].statement
         assert "lwpr" in claims[k].models
+    xcsf_only = {
+        "ch4.xcsf.mae_after_compaction":
+            "ch4.xcsf_reaching.{model}.mae_ratio_after_before_compaction",
+        "ch4.xcsf.macro_drop_at_compaction":
+            "ch4.xcsf_reaching.{model}.macro_ratio_after_before_compaction",
+        "ch4.xcsf.no_bootstrap_needed": "ch4.xcsf_reaching.{model}.goal_success_rate",
+        "ch4.xcsf.trajectories_straight_40s": "ch4.under.{model}.deviation_final",
+        "ch4.xcsf.kp_versatility": "ch4.xcsf_kp.{model}.goal_success_rate",
+    }
     for k in lwpr_only:
-        assert claims[k].must_hold == () and claims[k].models == ("lwpr",)
+        assert claims[k].must_hold == ()
+        assert claims[k].models == (("lwpr", "xcsf") if k.startswith("ch4.under") else ("lwpr",))
+    for k, metric in xcsf_only.items():
+        assert claims[k].metric == metric and claims[k].models == ("xcsf",)
     assert claims["ch4.over.task2_err_vs_optimum"].criterion == Criterion("abs<=", 0.001)
     assert claims["ch4.under.straightness_final"].criterion == Criterion("<=", 1.05)
 

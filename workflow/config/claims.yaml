@@ -29,7 +29,7 @@
   metric: "ch4.under.{model}.reach_err_max"
   criterion: {op: "<=", value: 0.01}
   criterion_text: largest end-effector error at the instants a goal is declared reached
-  models: [analytic, lwpr]
+  models: [analytic, lwpr, xcsf]
   must_hold: [analytic]
   note: >-
     A goal is declared reached when the error falls under the precision, so the bound itself
@@ -50,7 +50,7 @@
   metric: "ch4.under.{model}.straightness_final"
   criterion: {op: "<=", value: 1.05}
   criterion_text: path length over straight distance of the last completed reach (1 = a line)
-  models: [analytic, lwpr]
+  models: [analytic, lwpr, xcsf]
   must_hold: [analytic]
   note: >-
     The thesis does not quantify "almost linear"; a path at most 5 % longer than the straight
@@ -161,7 +161,7 @@
     largest distance of the end-effector path from the straight segment, over the first two
     reaches, minus that over the last two: > 0 when the reaches straighten while the model
     learns
-  models: [lwpr]
+  models: [lwpr, xcsf]
   must_hold: []
   note: >-
     The model is bootstrapped on 2000 random samples only, as in the thesis, and keeps learning
@@ -245,3 +245,98 @@
     The sweep follows §4.2.1 (init_D with update_D off, then w_gen, penalty, init_alpha) on the
     candidate grids of the profile; which values it picks is in table4_1.csv and the metric
     ch4.tuning.lwpr.params_matching_table_4_1.
+
+- id: ch4.xcsf.mae_after_compaction
+  chapter: 4
+  section: "4.4"
+  figure: "Fig 4.8"
+  statement: >-
+    Nevertheless, one can see that after compaction, the prediction error gets very low.
+  thesis_value: "the prediction error gets very low after compaction"
+  unit: "1"
+  metric: "ch4.xcsf_reaching.{model}.mae_ratio_after_before_compaction"
+  criterion: {op: "<=", value: 0.5}
+  criterion_text: >-
+    MAE of the predicted x-velocity at the last iteration over that at the start of
+    compaction: at most 0.5 if the error "gets very low"
+  models: [xcsf]
+  must_hold: []
+  note: >-
+    "Very low" is read as at least halved by compaction. The Java XCSF itself, run on the
+    random-sample version of this setting, goes from 0.190 to 0.186 m/s (a ratio of 0.98) with
+    350 classifiers (../shared/reference/xcsf/SPEC.md); the absolute MAE is in metrics.json
+    (ch4.xcsf_reaching.xcsf.mae_x_final).
+
+- id: ch4.xcsf.macro_drop_at_compaction
+  chapter: 4
+  section: "4.4"
+  figure: "Fig 4.8"
+  statement: >-
+    Once the maximum number of micro-classifiers is reached, the number of macro-classifiers
+    drastically decreases during the compaction stage.
+  thesis_value: "the macro-classifiers drastically decrease during compaction"
+  unit: "1"
+  metric: "ch4.xcsf_reaching.{model}.macro_ratio_after_before_compaction"
+  criterion: {op: "<=", value: 0.5}
+  criterion_text: macro-classifiers at the last iteration over those at the start of compaction
+  models: [xcsf]
+  must_hold: []
+  note: >-
+    "Drastically" is read as at least halved. The Java XCSF goes from 327 to 16.8 (SPEC.md).
+
+- id: ch4.xcsf.no_bootstrap_needed
+  chapter: 4
+  section: "4.4"
+  figure: "Fig 4.8"
+  statement: >-
+    In contrast with LWPR, XCSF does not require a random bootstrap stage for convergence.
+  thesis_value: "no bootstrap: the arm reaches its goals while XCSF learns from scratch"
+  unit: "1"
+  metric: "ch4.xcsf_reaching.{model}.goal_success_rate"
+  criterion: {op: ">=", value: 0.9}
+  criterion_text: >-
+    fraction of the random goals reached within 0.01 m (before their timeout) over the whole
+    online run that starts from an empty population
+  models: [xcsf]
+  must_hold: []
+  note: >-
+    An empty XCSF predicts a zero Jacobian, so q̇* = 0 and the arm would never move to produce
+    data: a small seeded exploration noise on q̇* (config ch4.xcsf.reaching.exploration_std) is
+    our addition, the thesis does not say how its runs started. A goal not reached within
+    goal_timeout is replaced and counts as missed.
+
+- id: ch4.xcsf.trajectories_straight_40s
+  chapter: 4
+  section: "4.4"
+  figure: "Fig 4.10"
+  statement: >-
+    there is no bootstrap here and the adaptation is made on-line. After 40 seconds, the
+    trajectories gets straight.
+  thesis_value: "straight after 40 s"
+  unit: m
+  metric: "ch4.under.{model}.deviation_final"
+  criterion: {op: "<=", value: 0.01}
+  criterion_text: >-
+    largest distance of the last completed reach of the 40 s run from the straight segment
+    (at most the 0.01 m precision)
+  models: [xcsf]
+  must_hold: []
+  note: The point-to-point task of §4.3.1 with a model learnt from scratch during the run.
+
+- id: ch4.xcsf.kp_versatility
+  chapter: 4
+  section: "4.4"
+  figure: "Fig 4.9"
+  statement: >-
+    The system goes straight to all new goals with different operational gain values.
+  thesis_value: "all new goals reached, with every gain"
+  unit: "1"
+  metric: "ch4.xcsf_kp.{model}.goal_success_rate"
+  criterion: {op: ">=", value: 0.95}
+  criterion_text: >-
+    fraction of successive random goals reached within 0.01 m (before a 5 s timeout) by the
+    compacted model, frozen, over every K_p of the profile
+  models: [xcsf]
+  must_hold: []
+  note: >-
+    The straightness of those reaches is ch4.xcsf_kp.xcsf.deviation_mean in metrics.json.

@@ -16,7 +16,7 @@ control:
   damping: 0.0                  # > 0 switches to damped least squares (Chiaverini 1997)
 
 ch4:
-  models: [analytic, lwpr]      # kinematic models run in chapter 4 (later: xcsf)
+  models: [analytic, lwpr, xcsf]  # kinematic models run in chapter 4
   seeds: [0]                    # seeds of the analytic runs (deterministic: one is enough)
   lwpr:                         # LWPR forward-kinematics models (§3.1.1, §4.2-4.3)
     seeds: [0, 1]               # one bootstrap + control job per seed
@@ -31,6 +31,30 @@ ch4:
     bootstrap_under: 2000       # random samples before §4.3.1 ("we only make bootstrap using 2000 samples")
     bootstrap_combined: 10000   # random samples before §4.3.2-4.3.3 (full profile: 50000)
     learn_during_control: true  # the models keep learning from the measured positions
+  xcsf:                         # XCSF velocity-kinematics models (§3.1.2, §4.4)
+    seeds: [0, 1, 2]            # full profile: 20 runs
+    params:                     # §4.4; the other XCSF parameters keep the Java defaults
+      max_pop: 350              # micro-classifiers
+      eps0: 0.1
+      offset: 0.0               # no offset: the local models are Jacobians
+      compaction_start: 15000   # iteration (full profile: 100000 of 150000)
+    reaching:                   # Fig 4.8: online learning while reaching random goals
+      iterations: 20000         # one iteration per 10 ms control step (full: 150000)
+      eval_every: 1000
+      n_eval: 500
+      kp: 5.0
+      precision: 0.01
+      goal_timeout: 10.0        # s: a goal not reached by then is replaced (thesis silent)
+      exploration_std: 0.05     # rad/s on q̇*: an empty XCSF predicts Ĵ = 0 (thesis silent)
+    kp_versatility:             # Fig 4.9: the compacted model, frozen, with several gains
+      kps: [2.0, 5.0, 10.0, 20.0]
+      duration: 10.0
+      precision: 0.01
+      goal_timeout: 5.0
+    under:                      # Fig 4.10: §4.3.1's point-to-point task learnt from scratch
+      duration: 40.0
+      windows: [[0.0, 4.0], [4.0, 8.0], [12.0, 16.0], [36.0, 40.0]]
+      exploration_std: 0.05
   bootstrap:                    # Fig 4.2 (§4.2.2): NMSE of Ĵ·q̇ and receptive fields vs samples
     trials: 3                   # one job per trial (full profile: 40)
     checkpoints: [100, 500, 1000, 2000, 5000, 10000]

@@ -4,7 +4,10 @@
 # Learnt-model runs (lwpr) start from bootstrapped models made in ch4_lwpr.smk.
 
 CH4 = config["ch4"]
-CH4_LEARNT = {"lwpr"}
+CH4_LEARNT = {"lwpr", "xcsf"}
+# cases each model runs: XCSF only in the point-to-point task (§4.4, Fig 4.10), as the thesis
+CH4_CASES = {"analytic": ("under", "full", "over"), "lwpr": ("under", "full", "over"),
+             "xcsf": ("under",)}
 
 
 def ch4_seeds(model):
@@ -19,7 +22,7 @@ def ch4_budget(case):
 
 def _ch4_case_inputs(case):
     def inputs(wc):
-        if wc.model not in CH4_LEARNT:
+        if wc.model != "lwpr":
             return {}
         base = f"{MODELS}/ch4/{wc.model}/seed{wc.seed}"
         n = ch4_budget(case)
@@ -50,7 +53,7 @@ wildcard_constraints:
     seed=r"\d+",
 
 
-def _ch4_outputs(case):
+def _ch4_outputs(case, figures=None):
     base = CH4_DIR.replace("{case}", case)
     out = {
         "metrics": f"{base}/metrics.json",
@@ -58,7 +61,7 @@ def _ch4_outputs(case):
     }
     if case == "under":
         out["reaches"] = f"{base}/reaches.csv"
-    for stem, (figure, sub) in CH4_FIGURES[case].items():
+    for stem, (figure, sub) in (figures or CH4_FIGURES[case]).items():
         out[stem] = report(
             f"{base}/{stem}.png",
             caption=f"../report/{stem}.rst",
@@ -70,25 +73,45 @@ def _ch4_outputs(case):
     return out
 
 
-for _case in ("under", "full", "over"):
+def _ch4_case_params(case):
+    """The case's parameters; XCSF's point-to-point run overrides duration, windows and
+    exploration (Fig 4.10)."""
+
+    def params(wc):
+        if wc.model == "xcsf":
+            return {**CH4[case], **CH4["xcsf"]["under"]}
+        return CH4[case]
+
+    return params
+
+
+for _case, _models, _figures in (
+    ("under", "analytic|lwpr", None),
+    ("full", "analytic|lwpr", None),
+    ("over", "analytic|lwpr", None),
+    ("under", "xcsf", {"fig4_10": ("Fig 4.10", "4.4 XCSF")}),
+):
 
     rule:
         name:
-            f"ch4_{_case}"
+            f"ch4_{_case}" + ("_xcsf" if _models == "xcsf" else "")
+        wildcard_constraints:
+            model=_models,
         input:
             unpack(_ch4_case_inputs(_case)),
         output:
-            **_ch4_outputs(_case),
+            **_ch4_outputs(_case, _figures),
         params:
             case_name=_case,
-            case=CH4[_case],
+            case=_ch4_case_params(_case),
             robot=config["robot"],
             sim=config["sim"],
             control=config["control"],
             seed=lambda wc: int(wc.seed),
             learn=lambda wc: (
-                CH4[wc.model]["learn_during_control"] if wc.model in CH4_LEARNT else None
+                CH4[wc.model]["learn_during_control"] if wc.model == "lwpr" else None
             ),
+            xcsf=lambda wc: CH4["xcsf"]["params"] if wc.model == "xcsf" else None,
         log:
             f"{RESULTS}/logs/ch4/{{model}}/{_case}/seed{{seed}}.log",
         benchmark:
@@ -100,15 +123,18 @@ for _case in ("under", "full", "over"):
 CH4_RUN_METRICS = [
     f"{RESULTS}/ch4/{model}/{case}/seed{seed}/metrics.json"
     for model in CH4["models"]
-    for case in ("under", "full", "over")
+    for case in CH4_CASES[model]
     for seed in ch4_seeds(model)
 ]
 RUN_METRICS += CH4_RUN_METRICS
 CHAPTER_TARGETS[4] = CH4_RUN_METRICS + [
     f"{RESULTS}/ch4/{model}/{case}/seed{seed}/{stem}"
     for model in CH4["models"]
-    for case, figs in CH4_FIGURES.items()
-    for stem in ["timeseries.parquet", *(f"{f}.png" for f in figs)]
+    for case in CH4_CASES[model]
+    for stem in [
+        "timeseries.parquet",
+        *(["fig4_10.png"] if model == "xcsf" else [f"{f}.png" for f in CH4_FIGURES[case]]),
+    ]
     for seed in ch4_seeds(model)
 ]
 

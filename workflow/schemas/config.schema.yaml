@@ -129,7 +129,7 @@ properties:
           enum: [analytic, lwpr, xcsf]
         minItems: 1
         uniqueItems: true
-        default: [analytic, lwpr]
+        default: [analytic, lwpr, xcsf]
       seeds:
         description: seeds of the analytic runs, one job per seed
         type: array
@@ -175,6 +175,76 @@ properties:
             description: the models keep learning from the measured positions during control
             type: boolean
             default: true
+
+      xcsf:
+        description: XCSF velocity-kinematics models (§3.1.2, §4.4)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          seeds:
+            description: one run (job) per seed
+            $ref: "#/definitions/seed_list"
+            default: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19]
+          params:
+            description: XCSF parameters (§4.4); the others keep the Java defaults
+            type: object
+            additionalProperties: false
+            default: {max_pop: 350, eps0: 0.1, offset: 0.0, compaction_start: 100000}
+            properties:
+              max_pop: {type: integer, minimum: 2}
+              eps0: {$ref: "#/definitions/positive"}
+              offset: {$ref: "#/definitions/nonnegative"}
+              compaction_start: {type: [integer, "null"], minimum: 0}
+              compaction_type: {type: integer, enum: [1, 2, 3]}
+              condition: {type: string, enum: [rotating, axis]}
+              min_stretch: {$ref: "#/definitions/positive"}
+              cover_range: {$ref: "#/definitions/nonnegative"}
+              beta: {type: number, exclusiveMinimum: 0, maximum: 1}
+              theta_ga: {type: integer, minimum: 0}
+              rls_scale: {$ref: "#/definitions/positive"}
+              closest_match: {type: boolean}
+              n_closest: {type: integer, minimum: 1}
+          reaching:
+            description: Fig 4.8, online learning while reaching random goals
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              iterations: {type: integer, minimum: 1, default: 150000}
+              eval_every: {type: integer, minimum: 1, default: 2500}
+              n_eval: {type: integer, minimum: 2, default: 1000}
+              kp: {$ref: "#/definitions/positive", default: 5.0}
+              precision: {$ref: "#/definitions/positive", default: 0.01}
+              goal_timeout: {$ref: "#/definitions/positive", default: 10.0}
+              exploration_std: {$ref: "#/definitions/nonnegative", default: 0.05}
+          kp_versatility:
+            description: Fig 4.9, the compacted model with several operational gains
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              kps: {$ref: "#/definitions/positive_list", default: [2.0, 5.0, 10.0, 20.0]}
+              duration: {$ref: "#/definitions/positive", default: 20.0}
+              precision: {$ref: "#/definitions/positive", default: 0.01}
+              goal_timeout: {$ref: "#/definitions/positive", default: 5.0}
+          under:
+            description: Fig 4.10, the point-to-point task of §4.3.1 learnt from scratch
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              duration: {$ref: "#/definitions/positive", default: 40.0}
+              windows:
+                type: array
+                minItems: 1
+                items:
+                  type: array
+                  items: {$ref: "#/definitions/nonnegative"}
+                  minItems: 2
+                  maxItems: 2
+                default: [[0.0, 4.0], [4.0, 8.0], [12.0, 16.0], [36.0, 40.0]]
+              exploration_std: {$ref: "#/definitions/nonnegative", default: 0.05}
 
       bootstrap:
         description: Fig 4.2 (§4.2.2), NMSE of the velocity prediction and receptive fields

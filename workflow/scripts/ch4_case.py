@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from redlearn.experiments import ch4, ch4_lwpr
+from redlearn.experiments import ch4, ch4_lwpr, ch4_xcsf
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
@@ -16,6 +16,8 @@ with logged(smk.log[0]):
             {"ee": smk.input.ee_model, "wrist": smk.input.wrist_model}, learn=smk.params.learn
         )
         reference = pd.read_parquet(smk.input.reference)
+    elif smk.wildcards.model == "xcsf":  # from scratch: no bootstrap (§4.4)
+        factory = ch4_xcsf.xcsf_factory(dict(smk.params.xcsf), smk.params.seed)
     result = ch4.run_case(
         smk.params.case_name,
         setup,

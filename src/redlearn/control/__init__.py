@@ -20,13 +20,14 @@ from redlearn.control.task_controllers import (
     FixedGoal,
     GoalSequence,
     MovingReference,
+    RandomGoals,
     TaskController,
     circle_reference,
 )
 
 __all__ = [
     "AnalyticDynamics", "AnalyticTaskModel", "ControlLoop", "DynamicsModel", "ExternalForce",
-    "FixedGoal", "GoalSequence", "MovingReference", "Record", "StepSample", "Task",
+    "FixedGoal", "GoalSequence", "MovingReference", "RandomGoals", "Record", "StepSample", "Task",
     "TaskController", "TaskModel", "circle_reference", "extended", "local_optimization",
     "nullspace_projector", "pinv", "prioritized", "prioritized_stack",
 ]

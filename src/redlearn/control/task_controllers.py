@@ -96,6 +96,45 @@ class GoalSequence:
         return Reference(self.goals[self.index], self._zero, self._zero)
 
 
+@dataclass
+class GoalAttempt:
+    """One goal of a :class:`RandomGoals` sequence and how it ended."""
+
+    t_start: float
+    t_end: float
+    goal: np.ndarray
+    reached: bool
+    error: float
+
+
+class RandomGoals:
+    """A new random goal each time the current one is reached within ``precision`` (§4.4:
+    "Once the task is achieved, a new random task is specified"), or after ``timeout`` s
+    without reaching it (the thesis is silent on unreachable or too slow goals)."""
+
+    def __init__(
+        self, sample: Callable[[], np.ndarray], precision: float, timeout: float = np.inf,
+    ) -> None:
+        if not precision > 0 or not timeout > 0:
+            raise ValueError("precision and timeout must be positive")
+        self._sample = sample
+        self.precision = float(precision)
+        self.timeout = float(timeout)
+        self.attempts: list[GoalAttempt] = []
+        self.goal = np.asarray(sample(), dtype=float)
+        self._t_start = 0.0
+        self._zero = np.zeros_like(self.goal)
+
+    def reference(self, xi: np.ndarray, t: float) -> Reference:
+        err = float(np.linalg.norm(self.goal - xi))
+        reached = err <= self.precision
+        if reached or t - self._t_start >= self.timeout:
+            self.attempts.append(GoalAttempt(self._t_start, t, self.goal, reached, err))
+            self.goal = np.asarray(self._sample(), dtype=float)
+            self._t_start = t
+        return Reference(self.goal, self._zero, self._zero)
+
+
 class MovingReference:
     """A reference trajectory ξ†(t) given by functions of time (chapter 5's circle)."""
 

@@ -136,10 +136,17 @@ def record_table(rec: Record, method: str) -> pd.DataFrame:
     return pd.DataFrame(cols)
 
 
-def _loop(setup: Setup, analytic: AnalyticArm, sim: PyBulletArm, tasks, method: str):
+def _loop(
+    setup: Setup, analytic: AnalyticArm, sim: PyBulletArm, tasks, method: str,
+    params: dict | None = None, seed: int = 0,
+):
+    """Algorithm 3/4 with the exact inverse dynamics; ``params["exploration_std"]`` (rad/s,
+    default 0) adds seeded exploration noise to q̇*, for models learning from scratch."""
     return ControlLoop(
         sim, tasks, AnalyticDynamics(analytic), method=method, record_frames=FRAMES,
         sv_tol=setup.sv_tol, damping=setup.damping,
+        exploration_std=float((params or {}).get("exploration_std", 0.0)),
+        exploration_seed=seed,
     )
 
 
@@ -158,7 +165,7 @@ def run_under(
     goals = GoalSequence([goal, start], float(params["precision"]), cyclic=True)
     task = Task("ee", models["ee"], goals, TaskController(2, kp=float(params["kp"])))
     with PyBulletArm(arm, setup.dt, q0=q0) as sim:
-        rec = _loop(setup, analytic, sim, [task], "projection").run(
+        rec = _loop(setup, analytic, sim, [task], "projection", params, seed).run(
             float(params["duration"]), progress=progress, desc=f"ch4 under {model} s{seed}"
         )
     ts = record_table(rec, "rmrc")
@@ -313,7 +320,10 @@ def write_figures(
     if result.case == "under":
         fig = figs.fig_under(runs, params["windows"], [params["start"], params["goal"]],
                              float(params["precision"]))
-        paths += figs.save_figure(fig, out / "fig4_3")
+        if result.model == "xcsf":  # §4.4: the same task learnt from scratch with XCSF
+            fig.suptitle("Fig 4.10: end-effector trajectories learning with XCSF from scratch",
+                         fontsize=10)
+        paths += figs.save_figure(fig, out / ("fig4_10" if result.model == "xcsf" else "fig4_3"))
     elif result.case == "full":
         proj = ts[ts.method == "projection"].reset_index(drop=True)
         fig = figs.fig_strobe(

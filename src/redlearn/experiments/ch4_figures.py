@@ -61,8 +61,10 @@ def fig_under(
         for g in goals:
             _goal_marker(ax, g, precision)
         ax.set_aspect("equal")
-        ax.set_xlim(-0.05, 0.35)
-        ax.set_ylim(0.40, 1.10)
+        xs = np.concatenate([ts.ee_x for ts in runs.values()] + [[g[0] for g in goals]])
+        ys = np.concatenate([ts.ee_y for ts in runs.values()] + [[g[1] for g in goals]])
+        ax.set_xlim(min(-0.05, xs.min() - 0.03), max(0.35, xs.max() + 0.03))
+        ax.set_ylim(min(0.40, ys.min() - 0.03), max(1.10, ys.max() + 0.03))
         ax.set_title(f"({letters[k]}) {t0:g} s to {t1:g} s", fontsize=9)
         ax.set_xlabel("x (m)")
         ax.grid(alpha=0.3)

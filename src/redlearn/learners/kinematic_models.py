@@ -1,9 +1,14 @@
-"""Learnt forward kinematics as task models for the control loop (§3.1.1, §3.1.3).
+"""Learnt forward kinematics as task models for the control loop (§3.1.1-3.1.3).
 
-:class:`LWPRTaskModel` learns ξ = FK(q) for one controlled point with LWPR, input q mod 2π
-(§3.1.3: "the remainder of the division of q by 2π"), and gives the Jacobian as the derivative
-of the learnt model: [ξ̂, Ĵ] = LWPR_predict(FK_LWPR, q). With ``learn=True`` it keeps learning
-from what the loop observes (the measured position of its point at each step).
+* :class:`LWPRTaskModel` learns ξ = FK(q) for one controlled point with LWPR, input q mod 2π
+  (§3.1.3: "the remainder of the division of q by 2π"), and gives the Jacobian as the
+  derivative of the learnt model: [ξ̂, Ĵ] = LWPR_predict(FK_LWPR, q).
+* :class:`XCSFTaskModel` learns the forward velocity kinematics ν = J(q) q̇ with XCSF, condition
+  z = q mod 2π, prediction input x = q̇, output ν (Eq. 3.1); its classifiers' linear models are
+  local Jacobians, and Ĵ(q) = Σ F_k β_k / Σ F_k (Eq. 3.2-3.5). It predicts no position.
+
+With ``learn=True`` both keep learning from what the loop observes (the measured position, or
+the measured velocity, of their point at each step).
 """
 
 from __future__ import annotations
@@ -35,3 +40,24 @@ class LWPRTaskModel:
     def observe(self, sample: StepSample) -> None:
         if self.learns:
             self.learner.update(wrap_joint(sample.q), sample.xi[self.frame])
+
+
+class XCSFTaskModel:
+    """A task model backed by an XCSF forward-velocity-kinematics model of one frame."""
+
+    wants_task_velocity = True
+
+    def __init__(self, learner, frame: str, learn: bool = True) -> None:
+        self.learner = learner
+        self.frame = frame
+        self.learns = bool(learn)
+        self._no_position = np.full(learner.y_dim, np.nan)
+
+    def predict(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(NaN position — XCSF learns velocities only —, Ĵ(q))."""
+        J = self.learner.predict_J(wrap_joint(np.asarray(q, dtype=float)))
+        return self._no_position, np.ascontiguousarray(J, dtype=float)
+
+    def observe(self, sample: StepSample) -> None:
+        if self.learns:
+            self.learner.update(wrap_joint(sample.q), sample.qd, sample.xi_dot[self.frame])

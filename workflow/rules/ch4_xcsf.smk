@@ -1,0 +1,99 @@
+# Chapter 4, §4.4 with XCSF: online learning while reaching random goals (Fig 4.8, one job per
+# run), the compacted model with several gains (Fig 4.9). Fig 4.10 is rule ch4_under_xcsf.
+# Needs from the Snakefile: config, RESULTS, MODELS, RUN_METRICS, CHAPTER_TARGETS; from
+# ch4.smk: CH4.
+
+CH4_XCSF_DIR = f"{RESULTS}/ch4/xcsf"
+CH4_XCSF = CH4["xcsf"]
+
+
+rule ch4_xcsf_reaching:
+    """Fig 4.8, one run: XCSF learns ν = J(q) q̇ from scratch while the arm reaches goals."""
+    output:
+        curve=f"{CH4_XCSF_DIR}/reaching/seed{{seed}}/curve.csv",
+        goals=f"{CH4_XCSF_DIR}/reaching/seed{{seed}}/goals.csv",
+        metrics=f"{CH4_XCSF_DIR}/reaching/seed{{seed}}/metrics.json",
+        model=f"{MODELS}/ch4/xcsf/seed{{seed}}/ee_reaching.npz",
+    params:
+        xcsf=CH4_XCSF["params"],
+        reaching=CH4_XCSF["reaching"],
+        robot=config["robot"],
+        sim=config["sim"],
+        control=config["control"],
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch4/xcsf/reaching_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch4/xcsf/reaching_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch4_xcsf_reaching.py"
+
+
+rule ch4_xcsf_kp:
+    """Fig 4.9, one run: the compacted model, frozen, reaches goals with several K_p."""
+    input:
+        model=f"{MODELS}/ch4/xcsf/seed{{seed}}/ee_reaching.npz",
+    output:
+        series=f"{CH4_XCSF_DIR}/kp/seed{{seed}}/errors.parquet",
+        goals=f"{CH4_XCSF_DIR}/kp/seed{{seed}}/goals.csv",
+        metrics=f"{CH4_XCSF_DIR}/kp/seed{{seed}}/metrics.json",
+    params:
+        kp=CH4_XCSF["kp_versatility"],
+        robot=config["robot"],
+        sim=config["sim"],
+        control=config["control"],
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch4/xcsf/kp_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch4/xcsf/kp_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch4_xcsf_kp.py"
+
+
+rule ch4_xcsf_summary:
+    """Fig 4.8 over all runs and Fig 4.9 of the first run."""
+    input:
+        curves=expand(f"{CH4_XCSF_DIR}/reaching/seed{{seed}}/curve.csv", seed=CH4_XCSF["seeds"]),
+        kp=f"{CH4_XCSF_DIR}/kp/seed{CH4_XCSF['seeds'][0]}/errors.parquet",
+    output:
+        summary=f"{CH4_XCSF_DIR}/reaching/summary.csv",
+        fig4_8=report(
+            f"{CH4_XCSF_DIR}/fig4_8.png",
+            caption="../report/fig4_8.rst",
+            category="Chapter 4",
+            subcategory="4.4 XCSF",
+            labels={"figure": "Fig 4.8", "model": "xcsf"},
+        ),
+        fig4_8_pdf=f"{CH4_XCSF_DIR}/fig4_8.pdf",
+        fig4_9=report(
+            f"{CH4_XCSF_DIR}/fig4_9.png",
+            caption="../report/fig4_9.rst",
+            category="Chapter 4",
+            subcategory="4.4 XCSF",
+            labels={"figure": "Fig 4.9", "model": "xcsf"},
+        ),
+        fig4_9_pdf=f"{CH4_XCSF_DIR}/fig4_9.pdf",
+    params:
+        compaction_start=CH4_XCSF["params"].get("compaction_start"),
+        precision=CH4_XCSF["kp_versatility"]["precision"],
+    log:
+        f"{RESULTS}/logs/ch4/xcsf/summary.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch4/xcsf/summary.tsv"
+    script:
+        "../scripts/ch4_xcsf_summary.py"
+
+
+if "xcsf" in CH4["models"]:
+    _xcsf_runs = [
+        f"{CH4_XCSF_DIR}/{stage}/seed{s}/metrics.json"
+        for stage in ("reaching", "kp")
+        for s in CH4_XCSF["seeds"]
+    ]
+    RUN_METRICS += _xcsf_runs
+    CHAPTER_TARGETS[4] += _xcsf_runs + [
+        f"{CH4_XCSF_DIR}/fig4_8.png",
+        f"{CH4_XCSF_DIR}/fig4_9.png",
+        f"{CH4_XCSF_DIR}/reaching/summary.csv",
+    ]

@@ -1,0 +1,21 @@
+"""Snakemake script: Fig 4.9 for one run, the compacted XCSF model with several gains."""
+
+import json
+
+from redlearn.experiments import ch4, ch4_xcsf
+from redlearn.learners.xcsf import XCSF
+from redlearn.smk import logged
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    learner = XCSF.load(smk.input.model)
+    series, goals, metrics = ch4_xcsf.run_kp_versatility(
+        setup, learner, dict(smk.params.kp), smk.params.seed
+    )
+    series.to_parquet(smk.output.series, index=False)
+    goals.to_csv(smk.output.goals, index=False)
+    with open(smk.output.metrics, "w") as fh:
+        json.dump({"chapter": 4, "case": "xcsf_kp", "model": "xcsf",
+                   "seed": smk.params.seed, "metrics": metrics}, fh, indent=2)
+    print(goals.to_string())

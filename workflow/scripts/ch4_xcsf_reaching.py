@@ -1,0 +1,20 @@
+"""Snakemake script: one run of Fig 4.8 (§4.4), XCSF learning while reaching random goals."""
+
+import json
+
+from redlearn.experiments import ch4, ch4_xcsf
+from redlearn.smk import logged
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    curve, goals, metrics, learner = ch4_xcsf.run_random_reaching(
+        setup, dict(smk.params.reaching), dict(smk.params.xcsf), smk.params.seed
+    )
+    curve.to_csv(smk.output.curve, index=False)
+    goals.to_csv(smk.output.goals, index=False)
+    learner.save(smk.output.model)
+    with open(smk.output.metrics, "w") as fh:
+        json.dump({"chapter": 4, "case": "xcsf_reaching", "model": "xcsf",
+                   "seed": smk.params.seed, "metrics": metrics}, fh, indent=2)
+    print(curve.to_string())
