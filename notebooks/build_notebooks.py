@@ -293,6 +293,25 @@ if (xdir / "reaching").is_dir():
     fig.tight_layout()
 '''),
     md("""
+## What the thesis left undone: LWPR and XCSF on identical data
+
+§4.5: *"a direct comparison of the performance of LWPR and XCSF is difficult"* — different
+data (a random bootstrap for LWPR, online reaching for XCSF), different error spaces (positions
+for LWPR, velocities for XCSF), different tuning efforts. Here both learners get the same two
+streams and are scored in the same space, the NMSE of Ĵ(q)·q̇, at comparable model sizes; the
+Jacobian learnt directly (XCSF, `xcsf_vel`) is also set against the Jacobian of a learnt
+position model (LWPR, `lwpr_pos`, and XCSF the same way, `xcsf_pos`). The verdicts below are
+computed from the table, not written by hand.
+"""),
+    code('''
+cdir = CH4 / "compare"
+if (cdir / "comparison.csv").is_file():
+    show(cdir / "comparison.png")
+    display(Markdown((cdir / "comparison.md").read_text()))
+else:
+    print("this profile ran no comparison (it needs both lwpr and xcsf)")
+'''),
+    md("""
 ## Changing things
 
 The numbers above come from `workflow/config/<profile>.yaml`. Change a value there (or pass

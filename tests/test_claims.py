@@ -208,7 +208,8 @@ def test_shipped_claims_file() -> None:
         "ch4.bootstrap.nmse_vel_final": "ch4.bootstrap.{model}.nmse_vel_final",
         "ch4.tuning.table_4_1": "ch4.tuning.{model}.table_4_1_nmse_ratio",
     }
-    assert {k: c.metric for k, c in claims.items() if not k.startswith("ch4.xcsf.")} == {
+    assert {k: c.metric for k, c in claims.items()
+            if not k.startswith(("ch4.xcsf.", "ch4.compare."))} == {
         **expected, **lwpr_only}
     for k in expected:  # the analytic baseline must hold in CI; learnt models are reported
         assert claims[k].must_hold == ("analytic",) and claims[k].statement

@@ -340,3 +340,24 @@
   must_hold: []
   note: >-
     The straightness of those reaches is ch4.xcsf_kp.xcsf.deviation_mean in metrics.json.
+
+- id: ch4.compare.xcsf_as_precise_as_lwpr
+  chapter: 4
+  section: "4.5"
+  figure: "comparison (not in the thesis)"
+  statement: >-
+    our preliminary simulations with XCSF tend to show that the algorithm performs very well
+    and requires less tuning effort than LWPR to reach the same satisfactory level of precision
+  thesis_value: "XCSF reaches LWPR's precision"
+  unit: "1"
+  metric: "ch4.compare.{model}.reaching.xcsf_over_lwpr_nmse_reaching"
+  criterion: {op: "<=", value: 1.0}
+  criterion_text: >-
+    velocity NMSE of XCSF (Jacobian learnt directly, the thesis's 350 classifiers) over that of
+    LWPR (Jacobian of a learnt position model), both trained on the same online reaching stream
+    and tested on a held-out reaching run
+  models: [lwpr_vs_xcsf]
+  must_hold: []
+  note: >-
+    The thesis leaves the comparison undone (§4.5, §7.2.1); this is the measurement it calls
+    for. The other data sets and model sizes are in results/<profile>/ch4/compare/.

@@ -54,6 +54,15 @@ ch4:
       duration: 40.0
       windows: [[0.0, 4.0], [4.0, 8.0], [12.0, 16.0], [36.0, 40.0]]
       exploration_std: 0.05
+  compare:                      # §4.5, §7.2.1: LWPR and XCSF on identical data (not in the thesis)
+    seeds: [0, 1, 2, 3, 4]      # one job per seed
+    n_samples: 50000            # samples of each stream (random bootstrap, online reaching)
+    checkpoints: [1000, 2000, 5000, 10000, 20000, 50000]
+    n_test: 2000                # held-out random (q, q̇) and held-out reaching steps
+    kp: 5.0                     # the reaching stream's controller (exact models)
+    precision: 0.01
+    goal_timeout: 10.0
+    xcsf_sizes: [350, 1000]     # max micro-classifiers: the thesis's, and ≈ LWPR's 2 × 480 RFs
   bootstrap:                    # Fig 4.2 (§4.2.2): NMSE of Ĵ·q̇ and receptive fields vs samples
     trials: 40                  # one job per trial
     checkpoints: [100, 200, 500, 1000, 2000, 5000, 10000, 20000, 50000]

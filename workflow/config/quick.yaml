@@ -55,6 +55,15 @@ ch4:
       duration: 40.0
       windows: [[0.0, 4.0], [4.0, 8.0], [12.0, 16.0], [36.0, 40.0]]
       exploration_std: 0.05
+  compare:                      # §4.5, §7.2.1: LWPR and XCSF on identical data (not in the thesis)
+    seeds: [0]                  # one job per seed (full profile: 5)
+    n_samples: 5000             # samples of each stream (full profile: 50000)
+    checkpoints: [1000, 2000, 5000]
+    n_test: 500
+    kp: 5.0
+    precision: 0.01
+    goal_timeout: 10.0
+    xcsf_sizes: [350, 1000]
   bootstrap:                    # Fig 4.2 (§4.2.2): NMSE of Ĵ·q̇ and receptive fields vs samples
     trials: 3                   # one job per trial (full profile: 40)
     checkpoints: [100, 500, 1000, 2000, 5000, 10000]

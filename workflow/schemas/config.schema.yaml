@@ -246,6 +246,29 @@ properties:
                 default: [[0.0, 4.0], [4.0, 8.0], [12.0, 16.0], [36.0, 40.0]]
               exploration_std: {$ref: "#/definitions/nonnegative", default: 0.05}
 
+      compare:
+        description: §4.5 / §7.2.1, LWPR and XCSF on identical data
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          seeds: {$ref: "#/definitions/seed_list", default: [0, 1, 2, 3, 4]}
+          n_samples: {type: integer, minimum: 1, default: 50000}
+          checkpoints:
+            type: array
+            items: {type: integer, minimum: 1}
+            minItems: 1
+            default: [1000, 2000, 5000, 10000, 20000, 50000]
+          n_test: {type: integer, minimum: 2, default: 2000}
+          kp: {$ref: "#/definitions/positive", default: 5.0}
+          precision: {$ref: "#/definitions/positive", default: 0.01}
+          goal_timeout: {$ref: "#/definitions/positive", default: 10.0}
+          xcsf_sizes:
+            type: array
+            items: {type: integer, minimum: 2}
+            minItems: 1
+            default: [350, 1000]
+
       bootstrap:
         description: Fig 4.2 (§4.2.2), NMSE of the velocity prediction and receptive fields
         type: object

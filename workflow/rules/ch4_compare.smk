@@ -1,0 +1,67 @@
+# What the thesis left undone (§4.5, §7.2.1): LWPR and XCSF on identical data, one job per
+# seed, then a table, a figure and who wins where.
+# Needs from the Snakefile: config, RESULTS, RUN_METRICS, CHAPTER_TARGETS, CHAPTER_MODELS;
+# from ch4.smk: CH4.
+
+CH4_COMPARE_DIR = f"{RESULTS}/ch4/compare"
+CH4_COMPARE = CH4["compare"]
+
+
+rule ch4_compare_run:
+    """Every learner on the same random and reaching streams, scored in velocity space."""
+    output:
+        curves=f"{CH4_COMPARE_DIR}/seed{{seed}}/curves.csv",
+        metrics=f"{CH4_COMPARE_DIR}/seed{{seed}}/metrics.json",
+    params:
+        compare=CH4_COMPARE,
+        lwpr=CH4["lwpr"]["params"],
+        xcsf=CH4["xcsf"]["params"],
+        robot=config["robot"],
+        sim=config["sim"],
+        control=config["control"],
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch4/compare/seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch4/compare/seed{{seed}}.tsv"
+    script:
+        "../scripts/ch4_compare_run.py"
+
+
+rule ch4_compare_summary:
+    """The comparison table, figure and verdicts over seeds."""
+    input:
+        expand(f"{CH4_COMPARE_DIR}/seed{{seed}}/curves.csv", seed=CH4_COMPARE["seeds"]),
+    output:
+        table=report(
+            f"{CH4_COMPARE_DIR}/comparison.csv",
+            caption="../report/compare_table.rst",
+            category="Chapter 4",
+            subcategory="4.5 LWPR vs XCSF",
+            labels={"table": "comparison"},
+        ),
+        md=f"{CH4_COMPARE_DIR}/comparison.md",
+        png=report(
+            f"{CH4_COMPARE_DIR}/comparison.png",
+            caption="../report/compare_figure.rst",
+            category="Chapter 4",
+            subcategory="4.5 LWPR vs XCSF",
+            labels={"figure": "comparison"},
+        ),
+        pdf=f"{CH4_COMPARE_DIR}/comparison.pdf",
+    log:
+        f"{RESULTS}/logs/ch4/compare/summary.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch4/compare/summary.tsv"
+    script:
+        "../scripts/ch4_compare_summary.py"
+
+
+if {"lwpr", "xcsf"} <= set(CH4["models"]):
+    CHAPTER_MODELS[4] = [*CHAPTER_MODELS[4], "lwpr_vs_xcsf"]  # the ledger's model name
+    _compare_runs = [f"{CH4_COMPARE_DIR}/seed{s}/metrics.json" for s in CH4_COMPARE["seeds"]]
+    RUN_METRICS += _compare_runs
+    CHAPTER_TARGETS[4] += _compare_runs + [
+        f"{CH4_COMPARE_DIR}/comparison.csv",
+        f"{CH4_COMPARE_DIR}/comparison.png",
+    ]

@@ -1,0 +1,19 @@
+"""Snakemake script: LWPR and XCSF on identical data for one seed (§4.5, §7.2.1)."""
+
+import json
+
+from redlearn.experiments import ch4, ch4_compare
+from redlearn.smk import logged
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    curves, metrics = ch4_compare.run_comparison(
+        setup, dict(smk.params.compare), dict(smk.params.lwpr), dict(smk.params.xcsf),
+        smk.params.seed,
+    )
+    curves.to_csv(smk.output.curves, index=False)
+    with open(smk.output.metrics, "w") as fh:
+        json.dump({"chapter": 4, "case": "compare", "model": "lwpr_vs_xcsf",
+                   "seed": smk.params.seed, "metrics": metrics}, fh, indent=2)
+    print(curves.to_string())
