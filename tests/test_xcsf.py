@@ -387,6 +387,10 @@ def test_loading_a_bad_file_fails_clearly(tmp_path, trained: XCSF) -> None:
     text.write_text("not a model")
     with pytest.raises(ValueError, match="not a saved"):
         XCSF.load(text)
+    npy = tmp_path / "a.npy"
+    np.save(npy, np.zeros(3))
+    with pytest.raises(ValueError, match="not an .npz"):
+        XCSF.load(npy)
     other = tmp_path / "other.npz"
     np.savez(other, a=np.zeros(3))
     with pytest.raises(ValueError, match="no header"):
@@ -463,3 +467,33 @@ def test_defaults_are_the_java_ones() -> None:
     assert p["compaction_start"] is None and p["condition"] == "rotating"
     v = to_vector({**p, "compaction_start": 100_000})
     assert v[25] == 99_999 and v[26] == 99_999  # Java: on from the 100,000th iteration
+
+
+def test_dynamics_setting_learns_an_affine_map() -> None:
+    """The thesis' inverse-dynamics use (§3.2.2, §6.1.2, Eq. 3.10-3.12): z = (q, q̇), x = q̈ with
+    offset 1 so that β = [b | A], closest-classifier matching always, r0min 0.25."""
+    rng = np.random.default_rng(4)
+    n = 6_000
+    Zq = rng.uniform(0, 1, (n, 4))
+    qdd = rng.uniform(-1, 1, (n, 2))
+
+    def tau(z: np.ndarray, a: np.ndarray) -> np.ndarray:
+        A = np.stack([np.stack([1.5 + 0.3 * np.cos(z[:, 1]), 0.2 * np.ones(len(z))], -1),
+                      np.stack([0.2 * np.ones(len(z)), 0.8 + 0.1 * z[:, 0]], -1)], -2)  # fmt: skip
+        b = np.stack([0.5 * z[:, 2] * z[:, 3], np.sin(z[:, 0])], -1)
+        return np.einsum("tij,tj->ti", A, a) + b
+
+    m = XCSF(4, 2, 2, max_pop=300, eps0=0.01, offset=1.0, closest_match=True, min_stretch=0.25,
+             seed=2)  # fmt: skip
+    m.partial_fit(Zq, qdd, tau(Zq, qdd))
+    assert m.closest_matching and not m.condensing
+    zt, at = rng.uniform(0, 1, (500, 4)), rng.uniform(-1, 1, (500, 2))
+    err = np.abs(m.predict(zt, at) - tau(zt, at)).mean()
+    # the local maps b_k + A_k q̈ (constant over each condition) beat a single global one fitted
+    # by least squares (observed ratio ≈ 0.6 with these 6,000 samples)
+    F = np.column_stack([np.ones(n), qdd])
+    coef = np.linalg.lstsq(F, tau(Zq, qdd), rcond=None)[0]
+    base = np.abs(np.column_stack([np.ones(500), at]) @ coef - tau(zt, at)).mean()
+    assert err < 0.75 * base and err < 0.15 * np.abs(tau(zt, at)).mean()
+    assert "beta_0_offset" in m.population().columns
+    assert m.predict_J(zt).shape == (500, 2, 2)
