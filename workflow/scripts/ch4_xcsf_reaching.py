@@ -9,7 +9,8 @@ smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     curve, goals, metrics, learner = ch4_xcsf.run_random_reaching(
-        setup, dict(smk.params.reaching), dict(smk.params.xcsf), smk.params.seed
+        setup, dict(smk.params.reaching), dict(smk.params.xcsf), smk.params.seed,
+        progress=True,  # a tqdm bar in the log: tail -f it to follow a long run
     )
     curve.to_csv(smk.output.curve, index=False)
     goals.to_csv(smk.output.goals, index=False)

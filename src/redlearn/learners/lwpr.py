@@ -39,7 +39,16 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from redlearn.learners import lwpr_io
-from redlearn.learners.lwpr_kernels import W_UPDATE_MIN, all_finite, predict_batch, update_stream
+from redlearn.learners.lwpr_kernels import (
+    UPDATE_FULL,
+    UPDATE_NOT_FINITE,
+    W_UPDATE_MIN,
+    all_finite,
+    predict_batch,
+    predict_one,
+    update_one,
+    update_stream,
+)
 from redlearn.learners.lwpr_layout import (
     C_N_PRUNED,
     C_N_RFS,
@@ -62,6 +71,7 @@ from redlearn.learners.lwpr_layout import (
     P_W_GEN,
     P_W_PRUNE,
     layout,
+    scan_table,
 )
 
 __all__ = ["LWPR", "DEFAULT_CUTOFF"]
@@ -74,6 +84,7 @@ DEFAULT_CUTOFF = 0.0
 unsaid; 0.001 would deviate by ~1e-3 of the output scale)."""
 
 _KERNELS = {"gaussian": KERNEL_GAUSSIAN, "bisquare": KERNEL_BISQUARE}
+_F64 = np.dtype(np.float64)
 _INITIAL_CAPACITY = 16
 
 
@@ -200,7 +211,8 @@ class LWPR:
             "kernel": kernel,
         }
         kcode = _KERNELS[kernel]
-        par = np.zeros(N_SCALAR_PARAMS + n_in + n_out)
+        # scalars, norm_in, norm_out, then init_D, init_M, init_alpha (row-major) for new RFs
+        par = np.zeros(N_SCALAR_PARAMS + n_in + n_out + 3 * n_in * n_in)
         par[P_W_GEN] = w_gen
         par[P_W_PRUNE] = w_prune
         par[P_PENALTY] = penalty
@@ -221,14 +233,20 @@ class LWPR:
         thresholds = [W_UPDATE_MIN, 0.1 * float(w_gen), float(w_gen), float(w_prune)]
         par[P_Q_SKIP] = _q_threshold(0.5 * min(thresholds), kcode)
         par[N_SCALAR_PARAMS:N_SCALAR_PARAMS + n_in] = ni
-        par[N_SCALAR_PARAMS + n_in:] = no
+        par[N_SCALAR_PARAMS + n_in:N_SCALAR_PARAMS + n_in + n_out] = no
+        par[N_SCALAR_PARAMS + n_in + n_out:] = np.concatenate([D0.ravel(), M0.ravel(), A0.ravel()])
         self._par = par
-        self._init = np.stack([D0.ravel(), M0.ravel(), A0.ravel()])
         self._layout = layout(n_in)
         self._G = np.zeros((n_out, _INITIAL_CAPACITY, self._layout.g_size))
         self._F = np.zeros((n_out, _INITIAL_CAPACITY, self._layout.size))
+        self._S = np.zeros((n_out, self._layout.s_size, _INITIAL_CAPACITY))  # scan table
         self._cnt = np.zeros((n_out, 2), dtype=np.int64)
         self._stats = np.zeros(1 + 2 * n_in)  # n_data, mean_x, var_x (raw units)
+        # single-sample fast paths (update, predict, predict_J): accepted input and output shapes
+        self._x_shape = (n_in,)
+        self._y_shape = (n_out,)
+        self._J_shape = (n_out, n_in)
+        self._J_dummy = np.empty(self._J_shape)  # J argument of predict_one when unused
 
     # -- properties -----------------------------------------------------------------------
     @property
@@ -306,14 +324,24 @@ class LWPR:
         F[:, :cap] = self._F
         G = np.zeros((n_out, 2 * cap, self._G.shape[2]))
         G[:, :cap] = self._G
-        self._F, self._G = F, G
+        S = np.zeros((n_out, self._S.shape[1], 2 * cap))
+        S[:, :, :cap] = self._S
+        self._F, self._G, self._S = F, G, S
+
+    def _set_state(self, G: Array, F: Array, counts: Array, pruned: Array, stats: Array) -> None:
+        """Install RF records (e.g. loaded from a file) and rebuild the derived scan table."""
+        self._G, self._F = G, F
+        self._cnt[:, C_N_RFS] = counts
+        self._cnt[:, C_N_PRUNED] = pruned
+        self._stats[:] = stats
+        self._S = scan_table(G, counts, self._n_in)
 
     def _learn(self, X: Array, Y: Array) -> Array:
         Yp = np.empty_like(Y)
         start = 0
         while True:
-            start = update_stream(self._G, self._F, self._cnt, self._par, self._init,
-                                  self._stats, X, Y, Yp, start)
+            start = update_stream(self._G, self._F, self._S, self._cnt, self._par, self._stats,
+                                  X, Y, Yp, start)
             if start >= X.shape[0]:
                 return Yp
             self._grow()
@@ -321,6 +349,20 @@ class LWPR:
     def update(self, x: ArrayLike, y: ArrayLike) -> Array:
         """Learn one sample; return the prediction the reference's ``update`` returns, shape
         (n_out,): the post-update weighted prediction of the trustworthy updated RFs."""
+        # Fast path (the control loop calls this once per step): float64 arrays of the exact
+        # shapes go straight to one compiled call, which also checks finiteness and room for a
+        # new RF; anything else takes the general path below. Same kernel, same results.
+        if (type(x) is np.ndarray and type(y) is np.ndarray and x.dtype == _F64
+                and y.dtype == _F64 and x.shape == self._x_shape and y.shape == self._y_shape
+                and x.flags.c_contiguous and y.flags.c_contiguous):
+            yp = np.empty(self._y_shape)
+            status = update_one(self._G, self._F, self._S, self._cnt, self._par, self._stats,
+                                x, y, yp)
+            if not status:
+                return yp
+            if status == UPDATE_NOT_FINITE:
+                raise ValueError("inputs and outputs must be finite (no NaN or inf)")
+            # UPDATE_FULL: nothing was learnt; the general path grows the arrays
         X, Y = self._check_xy(x, y, single=True)
         return self._learn(X, Y)[0]
 
@@ -350,14 +392,25 @@ class LWPR:
             if not (math.isfinite(cutoff) and cutoff >= 0.0):
                 raise ValueError(f"cutoff must be finite and >= 0, got {cutoff!r}")
             q_cut = _q_threshold(0.5 * cutoff, int(self._par[P_KERNEL]))
-        ok, Yh, J, C = predict_batch(self._G, self._F, self._cnt, self._par, X, cutoff, q_cut,
-                                     mode)
+        ok, Yh, J, C = predict_batch(self._G, self._F, self._S, self._cnt, self._par, X, cutoff,
+                                     q_cut, mode)
         if not ok:
             raise ValueError("inputs must be finite (no NaN or inf)")
         return single, Yh, J, C
 
+    def _fast_single(self, X: Any, cutoff: float) -> bool:
+        """Whether ``X`` can take the single-sample fast path: one C-contiguous float64 sample
+        of the right shape and the default cutoff."""
+        return (type(X) is np.ndarray and X.shape == self._x_shape and X.dtype == _F64
+                and cutoff == DEFAULT_CUTOFF and X.flags.c_contiguous)
+
     def predict(self, X: ArrayLike, *, cutoff: float = DEFAULT_CUTOFF) -> Array:
         """Prediction (thesis Eq. 2.8): (n_out,) for one sample, (t, n_out) for a batch."""
+        if self._fast_single(X, cutoff):  # same kernel as the batch, one compiled call
+            y = np.empty(self._y_shape)
+            if predict_one(self._G, self._F, self._S, self._cnt, self._par, X, 0, y,
+                           self._J_dummy):
+                return y
         single, Yh, _, _ = self._predict(X, cutoff, 0)
         return Yh[0] if single else Yh
 
@@ -366,6 +419,15 @@ class LWPR:
 
         One sample: ``(y (n_out,), J (n_out, n_in))``; a batch: ``((t, n_out), (t, n_out, n_in))``.
         """
+        # Fast path (the control loop calls this once per step): the checks of _fast_single,
+        # fresh outputs, one compiled call (which also checks finiteness); same kernel as the
+        # batch path. A non-finite sample falls through to the general path, which raises.
+        if (type(X) is np.ndarray and X.shape == self._x_shape and X.dtype == _F64
+                and cutoff == DEFAULT_CUTOFF and X.flags.c_contiguous):
+            y = np.empty(self._y_shape)
+            J = np.empty(self._J_shape)
+            if predict_one(self._G, self._F, self._S, self._cnt, self._par, X, 1, y, J):
+                return y, J
         single, Yh, J, _ = self._predict(X, cutoff, 1)
         return (Yh[0], J[0]) if single else (Yh, J)
 

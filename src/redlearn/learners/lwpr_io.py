@@ -124,8 +124,5 @@ def _from_arrays(cls: type[LWPR], a: dict[str, np.ndarray], path: Path) -> LWPR:
     valid = np.arange(cap)[None, :] < counts[:, None]
     if np.any(valid & ((n_reg < 1) | (n_reg > n_in) | (n_reg != np.round(n_reg)))):
         raise ValueError(f"{path}: bad number of PLS projections")
-    model._F, model._G = arr["F"], arr["G"]
-    model._cnt[:, C_N_RFS] = counts
-    model._cnt[:, C_N_PRUNED] = pruned
-    model._stats[:] = stats
+    model._set_state(arr["G"], arr["F"], counts, pruned, stats)
     return model

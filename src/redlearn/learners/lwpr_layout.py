@@ -13,6 +13,12 @@ The compiled kernels thus get a handful of array arguments instead of thirty (nu
 per-argument dispatch cost dominates a single ``predict_J`` call). Capacity doubles when an
 output's RF count reaches it (SPEC.md: the reference has no RF limit).
 
+A third array, the scan table ``S`` of shape ``(n_out, s_size, capacity)``, repeats what the
+distance of every RF needs — centre, D and the trustworthy flag — with one row per value and
+the RFs along each row (``S[d, s_c + i, k]`` is ``c_i`` of RF ``k``), so that the distances of
+all RFs are computed by a vectorised loop over contiguous rows. It is derived data (kept equal
+to the ``G`` entries by the kernels, rebuilt by :func:`scan_table` after loading).
+
 Matrices are row-major ``n_in x n_in`` blocks. The PLS matrices ``U``, ``P``, ``SXresYres`` and
 ``SSXres`` hold projection direction ``j`` in row ``j`` (only the first ``n_reg`` rows are used).
 
@@ -24,6 +30,7 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+import numpy as np
 from numba import njit
 
 # -- scalar parameter vector ------------------------------------------------------------------
@@ -85,6 +92,10 @@ class Layout(NamedTuple):
     SSp: int  # scalar
     n_reg: int  # scalar (integer value)
     size: int  # F record length
+    s_c: int  # scan table rows: centre (n)
+    s_D: int  # D (n*n, row-major)
+    s_trust: int  # trustworthy flag
+    s_size: int  # number of rows of the scan table
 
 
 # (name, record, kind) of every stored field: kind "m" n×n, "v" n, "s" scalar
@@ -137,10 +148,14 @@ def _layout(n: int) -> Layout:
     SSp = sum_e2 + 1
     n_reg = SSp + 1
     size = n_reg + 1
+    s_c = 0
+    s_D = s_c + n
+    s_trust = s_D + n2
+    s_size = s_trust + 1
     return Layout(
         g_c, g_trust, g_D, g_beta0, g_mean_x, g_slope, g_size,
         M, alpha, b, h, var_x, U, P, SXresYres, SSXres, beta, SSs2, SSYres, sum_w, n_data, lam,
-        sum_e_cv2, H, r, sum_e2, SSp, n_reg, size,
+        sum_e_cv2, H, r, sum_e2, SSp, n_reg, size, s_c, s_D, s_trust, s_size,
     )
 
 
@@ -149,3 +164,18 @@ layout = _layout
 
 layout_nb = njit(cache=True)(_layout)
 """Compiled layout, called at the top of each kernel."""
+
+
+def scan_table(G: np.ndarray, counts: np.ndarray, n: int) -> np.ndarray:
+    """The scan table ``S`` (see the module docstring) of the records ``G`` (n_out, cap, g_size)
+    whose first ``counts[d]`` RFs of each output ``d`` are in use."""
+    lay = _layout(n)
+    n_out, cap, _ = G.shape
+    S = np.zeros((n_out, lay.s_size, cap))
+    for d in range(n_out):
+        k = int(counts[d])
+        g = G[d, :k]
+        S[d, lay.s_c:lay.s_c + n, :k] = g[:, lay.g_c:lay.g_c + n].T
+        S[d, lay.s_D:lay.s_D + n * n, :k] = g[:, lay.g_D:lay.g_D + n * n].T
+        S[d, lay.s_trust, :k] = g[:, lay.g_trust]
+    return S
