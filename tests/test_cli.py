@@ -33,8 +33,16 @@ def test_run_builds_snakemake_command(calls, monkeypatch) -> None:
     cmd, cwd = calls[0]
     assert cwd == ROOT
     assert cmd[:3] == [sys.executable, "-m", "snakemake"]
-    assert cmd[3:] == ["--configfile", "workflow/config/quick.yaml", "--cores", "1",
-                       "--dry-run", "--forceall", "ch4"]
+    # targets first: --configfile takes every word up to the next option
+    assert cmd[3:] == ["ch4", "--configfile", "workflow/config/quick.yaml", "--cores", "1",
+                       "--dry-run", "--forceall"]
+
+
+def test_run_without_options_keeps_the_target_out_of_configfile(calls, monkeypatch) -> None:
+    monkeypatch.chdir(ROOT)
+    assert cli.main(["run", "--profile", "quick", "--chapter", "4"]) == 0
+    cmd, _ = calls[0]
+    assert cmd[3:] == ["ch4", "--configfile", "workflow/config/quick.yaml"]
 
 
 def test_report_path_follows_profile(calls, monkeypatch) -> None:

@@ -39,9 +39,10 @@ def _root(arg: str | None) -> Path:
     return find_project_root(arg) if arg else find_project_root()
 
 
-def snakemake_command(profile: str, *extra: str) -> list[str]:
-    """The Snakemake call for ``profile`` (the interpreter running this, so the same venv)."""
-    return [sys.executable, "-m", "snakemake", "--configfile",
+def snakemake_command(profile: str, *extra: str, targets: Sequence[str] = ()) -> list[str]:
+    """The Snakemake call for ``profile`` (the interpreter running this, so the same venv).
+    Targets come first: ``--configfile`` takes every following word up to the next option."""
+    return [sys.executable, "-m", "snakemake", *targets, "--configfile",
             f"workflow/config/{profile}.yaml", *extra]
 
 
@@ -59,7 +60,7 @@ def _run(args: argparse.Namespace, extra: list[str]) -> int:
     if args.dry_run:
         opts.append("--dry-run")
     targets = [f"ch{n}" for n in args.chapter or []]
-    cmd = snakemake_command(args.profile, *opts, *extra, *targets)
+    cmd = snakemake_command(args.profile, *opts, *extra, targets=targets)
     print("+", " ".join(cmd[1:]), flush=True)
     return subprocess.call(cmd, cwd=root)
 
