@@ -1,0 +1,148 @@
+"""Chapter 4 with learnt models (LWPR §4.2-4.3, XCSF §4.4, their comparison), at test size."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from redlearn.control.models import StepSample
+from redlearn.experiments import ch4, ch4_compare, ch4_lwpr, ch4_xcsf
+from redlearn.learners.kinematic_models import LWPRTaskModel, XCSFTaskModel
+from redlearn.robots import AnalyticArm, thesis_arm
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def cfg() -> dict:
+    return yaml.safe_load((ROOT / "workflow/config/quick.yaml").read_text())
+
+
+@pytest.fixture(scope="module")
+def setup(cfg) -> ch4.Setup:
+    return ch4.Setup.from_params(cfg["robot"], cfg["sim"], cfg["control"])
+
+
+@pytest.fixture(scope="module")
+def analytic() -> AnalyticArm:
+    return AnalyticArm(thesis_arm())
+
+
+def test_bootstrap_curve_learns_the_jacobian(analytic, cfg):
+    curve = ch4_lwpr.bootstrap_curve(analytic, "ee", cfg["ch4"]["lwpr"]["params"],
+                                     [200, 3000], seed=0, n_test=300)
+    first, last = curve.iloc[0], curve.iloc[-1]
+    assert last.nmse_vel < 0.5 * first.nmse_vel  # Fig 4.2: the NMSE falls
+    assert last.rfs_mean > first.rfs_mean  # and receptive fields are added
+    assert last.coverage == 1.0
+    m = ch4_lwpr.trial_metrics(curve, 3000)
+    assert m["ch4.bootstrap.lwpr.nmse_vel_final"]["value"] == pytest.approx(last.nmse_vel)
+    with pytest.raises(ValueError, match="coverage_at"):
+        ch4_lwpr.trial_metrics(curve, 1234)
+
+
+def test_tuning_stage_selects_the_lowest_nmse(analytic, cfg):
+    stage, selected = ch4_lwpr.run_tuning_stage(
+        analytic, "ee", dict(cfg["ch4"]["lwpr"]["params"]), "init_D", [5.0, 40.0], 800, [0],
+        200)
+    means = stage.groupby("value").nmse_vel.mean()
+    assert selected["init_D"] == means.idxmin()
+    assert set(stage.parameter) == {"init_D"}
+
+
+def test_lwpr_task_model_wraps_q_and_learns_from_measurements(analytic, cfg):
+    model = ch4_lwpr.bootstrap_model(analytic, "ee", cfg["ch4"]["lwpr"]["params"], 500, 0)
+    tm = LWPRTaskModel(model, "ee")
+    q = np.array([0.3, 0.4, 0.5])
+    y1, J1 = tm.predict(q)
+    y2, J2 = tm.predict(q + 2 * np.pi)  # q mod 2π (§3.1.3)
+    np.testing.assert_allclose(y1, y2)
+    np.testing.assert_allclose(J1, J2)
+    before = model.n_data
+    tm.observe(StepSample(0.0, q, np.zeros(3), np.zeros(3), None,
+                          {"ee": analytic.position(q, "ee")}))
+    assert model.n_data == before + 1
+    tm.learns = False
+    tm.observe(StepSample(0.0, q, np.zeros(3), np.zeros(3), None,
+                          {"ee": analytic.position(q, "ee")}))
+    assert model.n_data == before + 1
+
+
+def test_lwpr_factory_gives_fresh_copies(analytic, cfg, tmp_path):
+    model = ch4_lwpr.bootstrap_model(analytic, "ee", cfg["ch4"]["lwpr"]["params"], 300, 0)
+    model.save(tmp_path / "ee.npz")
+    model.save(tmp_path / "wrist.npz")
+    factory = ch4_lwpr.lwpr_factory({"ee": tmp_path / "ee.npz", "wrist": tmp_path / "wrist.npz"})
+    a, b = factory(), factory()
+    assert a["ee"].learner is not b["ee"].learner
+    q = np.array([0.1, 0.2, 0.3])
+    np.testing.assert_array_equal(a["ee"].predict(q)[1], b["ee"].predict(q)[1])
+
+
+def test_learnt_model_runs_the_under_case(setup, cfg, analytic, tmp_path):
+    model = ch4_lwpr.bootstrap_model(analytic, "ee", cfg["ch4"]["lwpr"]["params"], 2000, 0)
+    model.save(tmp_path / "ee.npz")
+    model.save(tmp_path / "wrist.npz")
+    factory = ch4_lwpr.lwpr_factory({"ee": tmp_path / "ee.npz", "wrist": tmp_path / "wrist.npz"})
+    params = {**cfg["ch4"]["under"], "duration": 4.0, "windows": [[0.0, 2.0], [2.0, 4.0]]}
+    r = ch4.run_case("under", setup, params, "lwpr", 0, tmp_path / "out", factory=factory,
+                     reference=ch4.run_under(setup, params).timeseries)
+    assert r.metrics["ch4.under.lwpr.n_reaches"]["value"] >= 2
+    assert r.metrics["ch4.under.lwpr.reach_err_max"]["value"] <= 0.01
+    assert (tmp_path / "out" / "fig4_3.png").is_file()
+
+
+def test_xcsf_task_model_learns_velocities(analytic, cfg):
+    learner = ch4_xcsf.make_xcsf(cfg["ch4"]["xcsf"]["params"], 0)
+    tm = XCSFTaskModel(learner, "ee")
+    assert tm.wants_task_velocity
+    np.testing.assert_array_equal(tm.predict(np.zeros(3))[1], 0.0)  # empty: Ĵ = 0
+    rng = np.random.default_rng(0)
+    for _ in range(300):
+        q, qd = rng.uniform(0, 2 * np.pi, 3), rng.uniform(-1, 1, 3)
+        tm.observe(StepSample(0.0, q, qd, np.zeros(3), None, {"ee": np.zeros(2)},
+                              {"ee": analytic.jacobian(q, "ee") @ qd}))
+    assert learner.n_micro > 0
+    assert np.all(np.isnan(tm.predict(np.zeros(3))[0]))  # XCSF predicts no position
+    assert np.abs(tm.predict(np.ones(3))[1]).max() > 0
+
+
+def test_random_reaching_from_scratch(setup):
+    params = {"precision": 0.01, "goal_timeout": 10.0, "n_eval": 200, "iterations": 1500,
+              "eval_every": 500, "kp": 5.0, "exploration_std": 0.05}
+    xp = {"max_pop": 100, "eps0": 0.1, "offset": 0.0, "compaction_start": 1000}
+    curve, goals, metrics, learner = ch4_xcsf.run_random_reaching(setup, params, xp, 0)
+    assert list(curve.iteration) == [0, 500, 1000, 1500]
+    assert curve.n_micro.iloc[-1] <= 100
+    assert metrics["ch4.xcsf_reaching.xcsf.goals_attempted"]["value"] == len(goals) > 0
+    # the same seed gives the same run
+    again = ch4_xcsf.run_random_reaching(setup, params, xp, 0)[0]
+    pd.testing.assert_frame_equal(curve, again)
+    ts, att, km = ch4_xcsf.run_kp_versatility(
+        setup, learner, {"kps": [5.0, 10.0], "duration": 2.0, "precision": 0.01,
+                         "goal_timeout": 1.0}, 0)
+    assert set(ts.kp) == {5.0, 10.0}
+    assert 0.0 <= km["ch4.xcsf_kp.xcsf.goal_success_rate"]["value"] <= 1.0
+
+
+def test_comparison_scores_every_learner_in_velocity_space(setup, cfg):
+    params = {"n_samples": 600, "checkpoints": [300, 600], "n_test": 100, "kp": 5.0,
+              "precision": 0.01, "goal_timeout": 10.0, "xcsf_sizes": [50]}
+    curves, metrics = ch4_compare.run_comparison(
+        setup, params, cfg["ch4"]["lwpr"]["params"], cfg["ch4"]["xcsf"]["params"], 0)
+    assert set(curves.learner) == {"lwpr_pos", "xcsf_vel_50", "xcsf_pos_50"}
+    assert set(curves.data) == {"random", "reaching"}
+    assert curves.groupby(["data", "learner"]).size().eq(2).all()
+    table = ch4_compare.summary_table(curves)
+    lines = ch4_compare.verdict_lines(table)
+    for line in lines:  # each verdict names the learner with the lowest NMSE of its row set
+        data = line.split("trained on the ")[1].split(" stream")[0]
+        test = line.split("held-out ")[1].split(" data")[0]
+        sub = table[table.data == data]
+        best = sub.loc[sub[f"nmse_vel_{test}_mean"].idxmin(), "learner"]
+        assert f"{best} wins" in line
+    assert "ch4.compare.lwpr_vs_xcsf.random.lwpr_pos.nmse_vel_random" in metrics
