@@ -19,12 +19,20 @@ seeds; the table gives learning speed (iterations/s, learning only, after warm-u
 Jacobian error ‖Ĵ − J‖_F/‖J‖_F on 2,000 held-out q and MAE of ν on 1,000 held-out (q, q̇), then
 ratios best against best.
 
+Single calls (first section): the control loop calls ``update(q, q̇, ν)`` and ``predict_J(q)``
+once per 10 ms step, q a (3,) float64 array in joint units (``z_low``/``z_high`` = 0, 2π), q̇
+(3,), ν (2,). They are timed at 350 micro-classifiers (µs per call, best of several repeats),
+beside the same sample as a one-row batch (the general path, which single calls used to take)
+and beside the batch paths per sample, all in this process.
+
     .venv/bin/python bench/bench_xcsf.py [--n 150000] [--seeds 2] [--ranges half full]
+    .venv/bin/python bench/bench_xcsf.py --single-only
 """
 
 from __future__ import annotations
 
 import argparse
+import copy
 import json
 import os
 import time
@@ -109,6 +117,72 @@ def run_peer(s: dict, e0: float, seed: int) -> dict:
     }
 
 
+def _best_us(fn, n: int, repeats: int, fresh=None) -> float:  # type: ignore[no-untyped-def]
+    """Best over ``repeats`` of the mean µs per call of fn(k), k < n; ``fresh()`` (untimed)
+    gives the state each repeat starts from (the argument fn gets as ``state``)."""
+    best = float("inf")
+    for _ in range(repeats):
+        state = fresh() if fresh is not None else None
+        t0 = time.perf_counter()
+        for k in range(n):
+            fn(k, state)
+        best = min(best, time.perf_counter() - t0)
+    return best / n * 1e6
+
+
+def single_calls(n_calls: int = 2_000, repeats: int = 7, seed: int = 5) -> dict[str, dict]:
+    """µs per call of update / predict / predict_J on one sample (the control loop's case), the
+    same sample as a one-row batch, and the batch path per sample."""
+    rng = np.random.default_rng(seed)
+    q, qd, nu = proto.kinematics_samples(20_000 + n_calls, rng)
+    m = XCSF(3, 3, 2, max_pop=POP, eps0=0.1, offset=0.0, seed=seed,
+             z_low=np.zeros(3), z_high=np.full(3, 2 * np.pi))  # fmt: skip
+    m.partial_fit(q[:20_000], qd[:20_000], nu[:20_000])
+    Q, QD, NU = q[20_000:], qd[20_000:], nu[20_000:]
+    rows = [np.mod(r, 2 * np.pi) for r in Q]  # fresh (3,) arrays, as the loop passes
+    qds, nus = list(QD), list(NU)
+    one = [(Q[k : k + 1], QD[k : k + 1], NU[k : k + 1]) for k in range(n_calls)]
+
+    def fresh() -> XCSF:
+        return copy.deepcopy(m)
+
+    t = {"update": {}, "predict": {}, "predict_J": {}}
+    t["update"]["single"] = _best_us(lambda k, c: c.update(rows[k], qds[k], nus[k]), n_calls,
+                                     repeats, fresh)  # fmt: skip
+    t["update"]["one-row batch"] = _best_us(lambda k, c: c.partial_fit(*one[k]), n_calls,
+                                            repeats, fresh)  # fmt: skip
+    t["update"]["batch per sample"] = _best_us(lambda k, c: c.partial_fit(Q, QD, NU), 1,
+                                               repeats, fresh) / n_calls  # fmt: skip
+    t["predict"]["single"] = _best_us(lambda k, _: m.predict(rows[k], qds[k]), n_calls, repeats)
+    t["predict"]["one-row batch"] = _best_us(lambda k, _: m.predict(*one[k][:2]), n_calls,
+                                             repeats)  # fmt: skip
+    t["predict"]["batch per sample"] = _best_us(lambda k, _: m.predict(Q, QD), 1,
+                                                repeats) / n_calls  # fmt: skip
+    t["predict_J"]["single"] = _best_us(lambda k, _: m.predict_J(rows[k]), n_calls, repeats)
+    t["predict_J"]["one-row batch"] = _best_us(lambda k, _: m.predict_J(one[k][0]), n_calls,
+                                               repeats)  # fmt: skip
+    t["predict_J"]["batch per sample"] = _best_us(lambda k, _: m.predict_J(Q), 1,
+                                                  repeats) / n_calls  # fmt: skip
+    t["model"] = {"macro": m.n_macro, "micro": m.n_micro}
+    return t
+
+
+def print_single_calls(t: dict[str, dict]) -> None:
+    load = ", ".join(f"{v:.2f}" for v in os.getloadavg())
+    print(f"Single calls at {t['model']['micro']} micro-classifiers ({t['model']['macro']} macro),"
+          f" q (3,) in joint units, q̇ (3,), ν (2,); µs per call, best of repeats; "
+          f"load average {load}\n")  # fmt: skip
+    head = (f"{'call':>9} | {'single':>8} | {'one-row batch':>13} | {'batch/sample':>12} | "
+            f"{'one-row/single':>14} | {'single/batch':>12}")  # fmt: skip
+    print(head)
+    print("-" * len(head))
+    for name in ("update", "predict", "predict_J"):
+        r = t[name]
+        s, o, b = r["single"], r["one-row batch"], r["batch per sample"]
+        print(f"{name:>9} | {s:8.2f} | {o:13.2f} | {b:12.2f} | {o / s:14.1f} | {s / b:12.2f}")
+    print()
+
+
 def mean_sd(rows: list[dict], key: str) -> tuple[float, float]:
     a = np.array([r[key] for r in rows], dtype=float)
     return float(a.mean()), float(a.std(ddof=1)) if a.size > 1 else 0.0
@@ -121,7 +195,13 @@ def main() -> None:
     ap.add_argument("--ranges", nargs="+", default=["half", "full"], choices=list(RANGES))
     ap.add_argument("--eps0", type=float, nargs="+", default=[0.1, 0.25], help="ours")
     ap.add_argument("--e0", type=float, nargs="+", default=[0.005, 0.01, 0.02], help="peer")
+    ap.add_argument("--single-only", action="store_true", help="only the single-call timings")
     args = ap.parse_args()
+
+    single_calls(n_calls=50, repeats=1)  # compile / load the kernels
+    print_single_calls(single_calls())
+    if args.single_only:
+        return
 
     warm = make_stream(2_000, 0.0, 1.0, 99)  # compile / load the numba kernels, load the peer
     run_ours(warm, 0.1, 0)

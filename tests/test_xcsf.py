@@ -6,7 +6,9 @@ test_xcsf_faithfulness.py; speed is measured in bench/ only.
 
 from __future__ import annotations
 
+import copy
 import json
+import pickle
 import zipfile
 
 import numpy as np
@@ -14,11 +16,14 @@ import pandas as pd
 import pytest
 
 from redlearn.learners import xcsf_protocol as proto
+from redlearn.learners import xcsf_single
+from redlearn.learners.kinematic_models import XCSFTaskModel, wrap_joint
 from redlearn.learners.xcsf import XCSF
 from redlearn.learners.xcsf_compaction import greedy_compaction, reset_all_gains
 from redlearn.learners.xcsf_conditions import (
     all_dist2,
     closest_match,
+    dist2,
     more_general,
     set_transforms,
 )
@@ -32,7 +37,13 @@ from redlearn.learners.xcsf_population import (
     alloc,
     alloc_work,
 )
-from redlearn.learners.xcsf_rls import extend_input, init_gain, linear_predict, rls_update
+from redlearn.learners.xcsf_rls import (
+    extend_input,
+    init_gain,
+    linear_predict,
+    rls_update,
+    rls_update3,
+)
 from redlearn.learners.xcsf_rng import make_state
 
 A1 = np.array([[1.0, -2.0], [0.5, 3.0]])
@@ -497,3 +508,263 @@ def test_dynamics_setting_learns_an_affine_map() -> None:
     assert err < 0.75 * base and err < 0.15 * np.abs(tau(zt, at)).mean()
     assert "beta_0_offset" in m.population().columns
     assert m.predict_J(zt).shape == (500, 2, 2)
+
+
+# ---------------------------------------------------------------- one-sample fast paths
+# update / predict / predict_J on 1-D float64 arrays take compiled one-sample kernels
+# (redlearn.learners.xcsf_single); they must give exactly what the batch paths give.
+FAST_CASES = {
+    "bounds, no offset, CCM from 1,500": dict(
+        z_low=0.0, z_high=2 * np.pi, compaction_start=1_500, compaction_type=3
+    ),
+    "offset, axis": dict(offset=1.0, condition="axis"),
+    "closest matching": dict(closest_match=True, z_low=[0, 0, 0], z_high=[2 * np.pi] * 3),
+    "forgetting": dict(rls_lambda=0.999, max_pop=60),
+}
+
+
+def _case_stream(kw: dict, n: int, seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    q, qd, nu = proto.kinematics_samples(n, np.random.default_rng(seed))
+    return (q if "z_low" in kw else q / (2 * np.pi)), qd, nu
+
+
+def _no_general_path(monkeypatch) -> None:
+    def general(*args, **kwargs):
+        raise AssertionError("the general path was taken")
+
+    monkeypatch.setattr(XCSF, "_check", general)
+
+
+@pytest.mark.parametrize("case", list(FAST_CASES))
+def test_repeated_update_learns_what_partial_fit_learns(case: str, monkeypatch) -> None:
+    """Same predictions before each update, same population, counters and generator states
+    (training and evaluation) after a stream through covering, the GA, deletion, subsumption
+    and (first case) compaction, greedy and closest-classifier matching."""
+    kw = FAST_CASES[case]
+    Z, X, Y = _case_stream(kw, 3_000, 21)
+    a, b = small_model(**kw), small_model(**kw)
+    out = np.zeros((len(Z), 2))
+    b.partial_fit(Z, X, Y, out=out)
+    with monkeypatch.context() as mp:
+        _no_general_path(mp)
+        online = np.array([a.update(z, x, y) for z, x, y in zip(Z, X, Y, strict=True)])
+    np.testing.assert_array_equal(online, out)
+    assert states_equal(a.get_state(), b.get_state())
+    np.testing.assert_array_equal(a._eval_state, b._eval_state)
+    if "compaction_start" in kw:
+        assert a.condensing and a.closest_matching
+
+
+@pytest.mark.parametrize("case", list(FAST_CASES))
+def test_single_predictions_equal_the_batch_paths(case: str, monkeypatch) -> None:
+    kw = FAST_CASES[case]
+    Z, X, Y = _case_stream(kw, 2_500, 22)
+    m = small_model(**kw).partial_fit(Z, X, Y)
+    zt, xt, _ = _case_stream(kw, 200, 23)
+    far = np.array([[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]) * (2 * np.pi if "z_low" in kw else 1.0)
+    zt = np.vstack([zt, far])  # no d² < 1 match there: closest-classifier fallback
+    xt = np.vstack([xt, xt[:2]])
+    before, ev = m.get_state(), m._eval_state.copy()
+    with monkeypatch.context() as mp:
+        _no_general_path(mp)
+        J1 = np.array([m.predict_J(z) for z in zt])
+        P1 = np.array([m.predict(z, x) for z, x in zip(zt, xt, strict=True)])
+    for s in range(len(zt)):  # a one-row batch: the general path, its own fresh generator copy
+        np.testing.assert_array_equal(J1[s], m.predict_J(zt[s : s + 1])[0])
+        np.testing.assert_array_equal(P1[s], m.predict(zt[s : s + 1], xt[s : s + 1])[0])
+    # the whole batch in one call agrees too (ties in the closest-classifier ranking aside,
+    # which these random points do not have)
+    np.testing.assert_array_equal(J1, m.predict_J(zt))
+    np.testing.assert_array_equal(P1, m.predict(zt, xt))
+    assert J1.shape == (len(zt), 2, 3) and P1.shape == (len(zt), 2)
+    assert states_equal(before, m.get_state())
+    np.testing.assert_array_equal(ev, m._eval_state)
+
+
+def test_single_predictions_break_ties_with_a_fresh_evaluation_generator(trained: XCSF) -> None:
+    """Closest-classifier matching breaks exact d² ties with the evaluation generator, a fresh
+    copy per call: duplicated classifiers (with different linear models) make the ties decide
+    the prediction, and the one-sample calls must still equal one-row batches, call after
+    call, and leave the generator as it was."""
+    st = trained.get_state()
+    n = 40
+    dup = {k: np.concatenate([v[:n], v[:n]]) for k, v in st.items() if k not in ("cnt", "rng")}
+    dup["beta"][n:] *= -1.0
+    dup["cnt"] = st["cnt"].copy()
+    dup["cnt"][N_MACRO], dup["cnt"][N_MICRO] = 2 * n, dup["num"].sum()
+    dup["rng"] = st["rng"]
+    models = []
+    for seed in (7, 8):  # the evaluation generator derives from the seed
+        m = small_model(seed=seed, closest_match=True, n_closest=5)
+        m._set_state(dup, "test")
+        models.append(m)
+    zt, xt, _ = kin_stream(60, 28)
+    results = []
+    for m in models:
+        ev = m._eval_state.copy()
+        J1 = np.array([m.predict_J(z) for z in zt])
+        P1 = np.array([m.predict(z, x) for z, x in zip(zt, xt, strict=True)])
+        for s in range(len(zt)):
+            np.testing.assert_array_equal(J1[s], m.predict_J(zt[s : s + 1])[0])
+            np.testing.assert_array_equal(P1[s], m.predict(zt[s : s + 1], xt[s : s + 1])[0])
+        np.testing.assert_array_equal(J1, [m.predict_J(z) for z in zt])
+        np.testing.assert_array_equal(ev, m._eval_state)
+        results.append(J1)
+    assert not np.array_equal(*results)  # the ties do decide: another generator, other Ĵ
+
+
+def test_single_calls_on_other_input_kinds_agree(trained: XCSF, monkeypatch) -> None:
+    """Lists, float32 and strided arrays take the general path, with the same results (numba's
+    dispatcher turns away from the fast kernels whatever is not a 1-D C-contiguous writeable
+    float64 array); the control loop's inputs (np.mod output, (3,), (3,), (2,)) take the fast
+    path."""
+    zt, xt, yt = kin_stream(20, 24)
+    z, x = zt[3], xt[3]
+    J, P = trained.predict_J(z), trained.predict(z, x)
+    strided = np.repeat(z, 2)[::2]
+    for other in (list(z), strided):
+        np.testing.assert_array_equal(trained.predict_J(other), J)
+        np.testing.assert_array_equal(trained.predict(other, list(x)), P)
+        np.testing.assert_array_equal(trained.predict(z, np.repeat(x, 2)[::2]), P)
+    z32, x32 = z.astype(np.float32), x.astype(np.float32)
+    np.testing.assert_array_equal(trained.predict_J(z32), trained.predict_J(z32.astype(float)))
+    P32 = trained.predict(z32.astype(float), x32.astype(float))
+    np.testing.assert_array_equal(trained.predict(z32, x32), P32)
+    read_only = z.copy()
+    read_only.flags.writeable = False
+    for other in (read_only, strided, z32, z[None], z.astype(np.int64)):
+        with pytest.raises(TypeError):
+            xcsf_single.jacobian_one(trained._block, other, np.empty((2, 3)))
+    # the loop: XCSFTaskModel with q in joint units, as ch4_xcsf builds it
+    q = zt * 2 * np.pi
+    a = small_model(z_low=np.zeros(3), z_high=np.full(3, 2 * np.pi))
+    b = small_model(z_low=np.zeros(3), z_high=np.full(3, 2 * np.pi))
+    tm = XCSFTaskModel(a, "ee")
+    with monkeypatch.context() as mp:
+        _no_general_path(mp)
+        for k in range(len(q)):
+            a.update(wrap_joint(q[k] + 2 * np.pi), xt[k], yt[k])  # np.mod output
+            pos, Jk = tm.predict(q[k])
+            assert np.all(np.isnan(pos)) and Jk.shape == (2, 3)
+    # the same stream through the general path (lists) learns the same model
+    for k in range(len(q)):
+        b.update(list(wrap_joint(q[k] + 2 * np.pi)), list(xt[k]), list(yt[k]))
+    assert states_equal(a.get_state(), b.get_state())
+    np.testing.assert_array_equal(tm.predict(q[5])[1], b.predict_J(q[5:6])[0])
+
+
+@pytest.mark.parametrize("bounds", [False, True])
+def test_bad_single_inputs_raise_and_leave_the_model_unchanged(bounds: bool) -> None:
+    """Bad samples in the fast path's own format (1-D C-contiguous float64) raise the general
+    path's ValueError and change nothing, with z bounds or without."""
+    kw = dict(z_low=0.0, z_high=2 * np.pi) if bounds else {}
+    m = small_model(**kw)
+    Z, X, Y = _case_stream(kw, 400, 25)
+    m.partial_fit(Z, X, Y)
+    hi = 2 * np.pi if bounds else 1.0
+    z, x, y = Z[0].copy(), X[0].copy(), Y[0].copy()
+    a = np.array
+    nan, inf = np.nan, np.inf
+    cases = [
+        (m.update, (z[:2].copy(), x, y), "shape"),
+        (m.update, (np.append(z, 0.5), x, y), "shape"),
+        (m.update, (z, x[:2].copy(), y), "shape"),
+        (m.update, (z, x, np.append(y, 0.0)), "shape"),
+        (m.update, (np.zeros(0), x, y), "shape"),
+        (m.update, (a([nan, 0.5, 0.5]), x, y), "NaN"),
+        (m.update, (a([0.5, inf, 0.5]), x, y), "NaN"),
+        (m.update, (z, a([0.0, -inf, 0.0]), y), "NaN"),
+        (m.update, (z, x, a([0.0, nan])), "NaN"),
+        (m.update, (a([0.5, 0.5, 1.01 * hi]), x, y), r"\[0, 1\]"),
+        (m.update, (a([0.5, -1e-9, 0.5]), x, y), r"\[0, 1\]"),
+        (m.predict, (a([0.5, 0.5, 1.5 * hi]), x), r"\[0, 1\]"),
+        (m.predict, (z, a([nan, 0.0, 0.0])), "NaN"),
+        (m.predict, (z, x[:2].copy()), "shape"),
+        (m.predict_J, (a([0.5, nan, 0.5]),), "NaN"),
+        (m.predict_J, (a([-0.1, 0.5, 0.5]),), r"\[0, 1\]"),
+        (m.predict_J, (z[:2].copy(),), "shape"),
+    ]
+    before, ev = m.get_state(), m._eval_state.copy()
+    for call, args, msg in cases:
+        with pytest.raises(ValueError, match=msg):
+            call(*args)
+        assert states_equal(before, m.get_state())
+        np.testing.assert_array_equal(ev, m._eval_state)
+    # the edges of the range are fine
+    m.update(a([0.0, hi, 0.5 * hi]), x, y)
+    assert m.iteration == 401
+
+
+def test_copies_and_pickles_keep_the_fast_path_bound_to_their_own_arrays() -> None:
+    """All arrays of a model are views into one block that the fast path hands to numba; a
+    copy or an unpickled model must get views into its *own* block."""
+    Z, X, Y = kin_stream(3_000, 26)
+    m = small_model().partial_fit(Z[:1_500], X[:1_500], Y[:1_500])
+    ref = small_model().partial_fit(Z, X, Y)
+    for c in (copy.deepcopy(m), pickle.loads(pickle.dumps(m))):
+        before = m.get_state()
+        for k in range(1_500, 2_000):  # the fast path on the copy ...
+            c.update(Z[k], X[k], Y[k])
+        c.partial_fit(Z[2_000:], X[2_000:], Y[2_000:])  # ... then the batch path
+        assert states_equal(c.get_state(), ref.get_state())
+        assert states_equal(m.get_state(), before)  # the original is untouched
+        assert not np.shares_memory(c._block, m._block)
+        assert np.shares_memory(c._pop.cond, c._block) and np.shares_memory(c._par, c._block)
+
+
+def test_the_block_layout_is_disjoint_and_complete() -> None:
+    m = XCSF(3, 3, 2, max_pop=50, offset=1.0)
+    views = {f"pop.{k}": v for k, v in m._pop._asdict().items()}
+    views |= {f"work.{k}": v for k, v in m._work._asdict().items()}
+    views |= {f"eval.{k}": v for k, v in m._eval_work._asdict().items()}
+    views |= {f"off.{k}": v for k, v in m._off._asdict().items()}
+    views |= {"par": m._par, "eval_state": m._eval_state}
+    fresh = {f"pop.{k}": v for k, v in alloc(52, 3, 3, 2, 4)._asdict().items()}
+    fresh |= {f"work.{k}": v for k, v in alloc_work(52, 3, 2, 4)._asdict().items()}
+    lo, hi = m._block.__array_interface__["data"][0], m._block.nbytes
+    spans = []
+    for name, v in views.items():
+        assert v.flags.c_contiguous and v.flags.writeable and v.flags.aligned, name
+        assert np.shares_memory(v, m._block), name
+        start = v.__array_interface__["data"][0] - lo
+        assert start % 64 == 0 and 0 <= start and start + v.nbytes <= hi, name
+        spans.append((start, start + v.nbytes, name))
+        if name in fresh:  # the same arrays alloc / alloc_work give
+            assert v.shape == fresh[name].shape and v.dtype == fresh[name].dtype, name
+    spans.sort()
+    for (_, end, a), (start, _, b) in zip(spans, spans[1:], strict=False):
+        assert end <= start, (a, b)
+    # the views read back from the block are these arrays
+    again = xcsf_single.model_views(m._block)
+    assert all(np.shares_memory(a, b) for a, b in zip(again.pop, m._pop, strict=True))
+    assert np.array_equal(m._work.ctl, [0, -1, -1]) and np.array_equal(m._eval_work.ctl,
+                                                                       [0, -1, -1])  # fmt: skip
+
+
+def test_written_out_kernels_equal_the_general_loops() -> None:
+    """all_dist2 (dz = 3) and rls_update3 are the loops of dist2 and rls_update written out:
+    the same numbers, bit for bit."""
+    rng = np.random.default_rng(27)
+    p = alloc(64, 3, 3, 1, 1)
+    rot = np.zeros((3, 3))
+    for i in range(64):
+        p.cond[i] = np.r_[rng.uniform(0, 1, 3), rng.uniform(0.01, 1.0, 3),
+                          rng.uniform(0, 2 * np.pi, 3)]  # fmt: skip
+        set_transforms(p.cond, p.tf, i, rot)
+    p.cnt[N_MACRO] = 64
+    d2 = np.zeros(64)
+    for _ in range(50):
+        z = rng.uniform(0, 1, 3)
+        all_dist2(p, z, d2)
+        np.testing.assert_array_equal(d2, [dist2(p.cond, p.tf, i, z) for i in range(64)])
+    for lam in (1.0, 0.97):
+        b1, b2 = np.zeros((2, 2, 3)), np.zeros((2, 2, 3))
+        g1, g2 = np.zeros((2, 3, 3)), np.zeros((2, 3, 3))
+        for g in (g1, g2):
+            init_gain(g, 1, 1000.0)
+        s1, s2 = np.zeros((2, 3)), np.zeros((2, 3))
+        for _ in range(300):
+            xe, y = rng.uniform(-1, 1, 3), rng.normal(size=2)
+            rls_update(b1, g1, 1, xe, y, lam, s1[0], s1[1])
+            rls_update3(b2, g2, 1, xe, y, lam, s2[0], s2[1])
+            assert np.array_equal(b1, b2) and np.array_equal(g1, g2) and np.array_equal(s1, s2)

@@ -15,8 +15,11 @@ The model learns ``M = XCSF_learn([z], [x], [y])`` (Eq. 2.18) and predicts
 
 All per-sample work (matching, prediction, update, GA, deletion, compaction) runs in numba
 kernels over contiguous population arrays, a whole :meth:`XCSF.partial_fit` stream in one
-compiled call. Runs are deterministic per seed; evaluation uses its own random generator (for
-closest-classifier tie-breaks) so that it never changes training.
+compiled call. One sample given as 1-D float64 arrays (a control loop's ``update(q, q̇, ν)`` and
+``predict_J(q)``) takes a one-sample kernel that costs a few microseconds
+(:mod:`redlearn.learners.xcsf_single`) and gives the batch paths' numbers bit for bit. Runs are
+deterministic per seed; evaluation uses its own random generator (for closest-classifier
+tie-breaks) so that it never changes training.
 
 Differences from the Java defaults, on purpose: compaction happens only if ``compaction_start``
 is given, since an online learner has no final iteration to take 90 % of; at prediction time an
@@ -42,6 +45,7 @@ from numpy.typing import ArrayLike
 
 from redlearn.learners import xcsf_params as P
 from redlearn.learners import xcsf_serialisation as S
+from redlearn.learners import xcsf_single as one
 from redlearn.learners.xcsf_conditions import set_transforms
 from redlearn.learners.xcsf_core import (
     check_inputs,
@@ -62,13 +66,16 @@ from redlearn.learners.xcsf_population import (
     SETSIZE,
     TS,
     Pop,
-    alloc,
-    alloc_work,
     n_angles,
 )
 from redlearn.learners.xcsf_rng import EVAL_STREAM, make_state
+from redlearn.learners.xcsf_single import OK, Model, alloc_model, model_views
 
 __all__ = ["XCSF"]
+
+# looked up once: the one-sample calls take a few microseconds, a global attribute ~50 ns
+_NDARRAY = np.ndarray
+_EMPTY = np.empty
 
 
 class XCSF:
@@ -155,17 +162,39 @@ class XCSF:
         self.z_dim, self.x_dim, self.y_dim = int(z_dim), int(x_dim), int(y_dim)
         self.seed = int(seed)
         self._z_low, self._z_scale = self._bounds(z_low, z_high)
-        self._par = P.to_vector(self._params)
+        par = P.to_vector(self._params)
         self._dp = self.x_dim + (1 if self._params["offset"] > 0 else 0)
         self._na = n_angles(self.z_dim, self._params["condition"] == "rotating")
         self._cap = self._params["max_pop"] + 2
-        self._pop = alloc(self._cap, self.z_dim, self._na, self.y_dim, self._dp)
+        # every array a view into one block, which the one-sample kernels take as their state
+        m = alloc_model(self._cap, self.z_dim, self.x_dim, self._na, self.y_dim, self._dp,
+                        len(par), self._z_low is not None)  # fmt: skip
+        self._bind(m)
+        self._par[:] = par
+        if self._z_low is not None:
+            m.z_low[:] = self._z_low
+            m.z_scale[:] = self._z_scale
         self._pop.rng[:] = make_state(self.seed)
-        self._work = alloc_work(self._cap, self.z_dim, self.y_dim, self._dp)
-        self._eval_work = alloc_work(self._cap, self.z_dim, self.y_dim, self._dp)
-        self._off = alloc(2, self.z_dim, self._na, self.y_dim, self._dp)
+        self._eval_state[:] = make_state(self.seed + EVAL_STREAM)
         self._no_rows = (np.zeros((0, self.x_dim)), np.zeros((0, self.y_dim)))
-        self._eval_state = make_state(self.seed + EVAL_STREAM)
+        self._j_shape = (self.y_dim, self.x_dim)
+
+    def _bind(self, m: Model) -> None:
+        """Take the arrays of ``m``: all are views into ``m.block``, which the one-sample calls
+        pass to their kernels."""
+        self._pop, self._work, self._eval_work, self._off = m.pop, m.work, m.eval_work, m.off
+        self._par, self._eval_state, self._block = m.par, m.eval_state, m.block
+
+    # pickle and copy.deepcopy copy arrays one by one, which would cut the views off the block:
+    # keep the block only, and take the views again from it
+    _VIEWS = ("_pop", "_work", "_eval_work", "_off", "_par", "_eval_state")
+
+    def __getstate__(self) -> dict:
+        return {k: v for k, v in self.__dict__.items() if k not in self._VIEWS}
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self._bind(model_views(self._block))
 
     # ------------------------------------------------------------------ properties
     @property
@@ -268,8 +297,19 @@ class XCSF:
         return arrays, single
 
     # ------------------------------------------------------------------ learning
+    # The one-sample calls first try a compiled fast path (redlearn.learners.xcsf_single) that
+    # takes 1-D C-contiguous writeable float64 arrays of the right lengths and gives the same
+    # numbers as the general path; anything else (lists, batches, other dtypes or layouts,
+    # bad values) goes the general path, which converts, checks and raises.
     def update(self, z: ArrayLike, x: ArrayLike, y: ArrayLike) -> np.ndarray:
         """Learn one sample; returns the prediction ŷ(z, x) made *before* the update."""
+        if type(z) is _NDARRAY and type(x) is _NDARRAY and type(y) is _NDARRAY:
+            out = _EMPTY(self.y_dim)
+            try:
+                if one.update_one(self._block, z, x, y, out) == OK:
+                    return out
+            except TypeError:  # not 1-D C-contiguous writeable float64
+                pass
         (Z, X, Y), single = self._check(z, x, y)
         if not single:
             raise ValueError("update takes one sample; use partial_fit for a batch")
@@ -314,6 +354,13 @@ class XCSF:
 
         One sample (shapes (z_dim,), (x_dim,)) gives (y_dim,); a batch gives (t, y_dim).
         The model is not changed."""
+        if type(z) is _NDARRAY and type(x) is _NDARRAY and z.ndim == 1:
+            out = _EMPTY(self.y_dim)
+            try:
+                if one.predict_one(self._block, z, x, out) == OK:
+                    return out
+            except TypeError:  # not 1-D C-contiguous writeable float64
+                pass
         (Z, X), single = self._check(z, x)
         out = np.zeros((Z.shape[0], self.y_dim))
         predict_batch(self._pop, self._eval_work, self._par, Z, X, out, self._eval_rng())
@@ -326,6 +373,13 @@ class XCSF:
         Jacobian (Eq. 2.12-2.13, the derivative of its prediction), this is the fitted linear
         map from x to y itself. (y_dim, x_dim) for one z, (t, y_dim, x_dim) for a batch. The
         model is not changed."""
+        if type(z) is _NDARRAY and z.ndim == 1:
+            out = _EMPTY(self._j_shape)
+            try:
+                if one.jacobian_one(self._block, z, out) == OK:
+                    return out
+            except TypeError:  # not 1-D C-contiguous writeable float64
+                pass
         (Z,), single = self._check(z)
         out = np.zeros((Z.shape[0], self.y_dim, self.x_dim))
         jacobian_batch(self._pop, self._eval_work, self._par, Z, out, self._eval_rng())

@@ -85,8 +85,36 @@ def dist2(cond: np.ndarray, tf: np.ndarray, i: int, z: np.ndarray) -> float:
 
 @njit(cache=True)
 def all_dist2(pop: Pop, z: np.ndarray, d2: np.ndarray) -> None:
+    """d²(z) of every classifier; most of the time of a prediction (thesis' kinematics: dz 3,
+    hundreds of classifiers). For dz = 3 the loops of :func:`dist2` are written out, with the
+    same operations in the same order (the same numbers, bit for bit), twice as fast."""
     cond = pop.cond
     tf = pop.tf
+    if tf.shape[2] == 3:
+        z0, z1, z2 = z[0], z[1], z[2]
+        for i in range(pop.cnt[N_MACRO]):
+            a0 = z0 - cond[i, 0]
+            a1 = z1 - cond[i, 1]
+            a2 = z2 - cond[i, 2]
+            t = tf[i, TINV]
+            d = 0.0
+            s = 0.0
+            s += t[0, 0] * a0
+            s += t[0, 1] * a1
+            s += t[0, 2] * a2
+            d += s * s
+            s = 0.0
+            s += t[1, 0] * a0
+            s += t[1, 1] * a1
+            s += t[1, 2] * a2
+            d += s * s
+            s = 0.0
+            s += t[2, 0] * a0
+            s += t[2, 1] * a1
+            s += t[2, 2] * a2
+            d += s * s
+            d2[i] = d
+        return
     for i in range(pop.cnt[N_MACRO]):
         d2[i] = dist2(cond, tf, i, z)
 

@@ -69,7 +69,13 @@ from redlearn.learners.xcsf_population import (
     add_to_match_set,
     clear_match_set,
 )
-from redlearn.learners.xcsf_rls import extend_input, init_gain, linear_predict, rls_update
+from redlearn.learners.xcsf_rls import (
+    extend_input,
+    init_gain,
+    linear_predict,
+    rls_update,
+    rls_update3,
+)
 
 
 @njit(cache=True)
@@ -139,7 +145,10 @@ def update_match_set(pop: Pop, work: Work, par: np.ndarray, xe: np.ndarray,
         i = ms[m]
         stat[i, EXP] += 1.0
         rate = max(1.0 / stat[i, EXP], beta)
-        rls_update(pop.beta, pop.gain, i, xe, y, lam, pv, pw)
+        if xe.shape[0] == 3:
+            rls_update3(pop.beta, pop.gain, i, xe, y, lam, pv, pw)
+        else:
+            rls_update(pop.beta, pop.gain, i, xe, y, lam, pv, pw)
         linear_predict(pop.beta, i, xe, yp)
         e = 0.0
         for j in range(y.shape[0]):
@@ -204,17 +213,47 @@ def eval_match(pop: Pop, work: Work, par: np.ndarray, z: np.ndarray, rng: np.nda
 
 
 @njit(cache=True)
+def predict_sample(pop: Pop, work: Work, par: np.ndarray, z: np.ndarray, x: np.ndarray,
+                   out: np.ndarray, rng: np.ndarray) -> None:  # fmt: skip
+    """out = XCSF_predict(M, z, x) for one sample; zeros for an empty model."""
+    out[:] = 0.0
+    if pop.cnt[N_MACRO] == 0:
+        return
+    eval_match(pop, work, par, z, rng)
+    xe = work.vec[XE, : pop.gain.shape[1]]
+    extend_input(x, par[OFFSET], xe)
+    system_predict(pop, work, xe, out)
+
+
+@njit(cache=True)
 def predict_batch(pop: Pop, work: Work, par: np.ndarray, Z: np.ndarray, X: np.ndarray,
                   out: np.ndarray, rng: np.ndarray) -> None:  # fmt: skip
     """out[s] = XCSF_predict(M, z_s, x_s) (Eq. 2.16-2.17, 3.12); zeros for an empty model."""
-    xe = work.vec[XE, : pop.gain.shape[1]]
     for s in range(Z.shape[0]):
-        out[s, :] = 0.0
-        if pop.cnt[N_MACRO] == 0:
-            continue
-        eval_match(pop, work, par, Z[s], rng)
-        extend_input(X[s], par[OFFSET], xe)
-        system_predict(pop, work, xe, out[s])
+        predict_sample(pop, work, par, Z[s], X[s], out[s], rng)
+
+
+@njit(cache=True)
+def jacobian_sample(pop: Pop, work: Work, par: np.ndarray, z: np.ndarray, out: np.ndarray,
+                    rng: np.ndarray) -> None:  # fmt: skip
+    """out (y_dim, x_dim) = Ĵ(z) for one z; zeros for an empty model."""
+    out[:, :] = 0.0
+    if pop.cnt[N_MACRO] == 0:
+        return
+    c0 = 1 if par[OFFSET] > 0.0 else 0
+    eval_match(pop, work, par, z, rng)
+    fsum = 0.0
+    for m in range(work.ctl[NMS]):
+        i = work.ms[m]
+        f = pop.stat[i, FIT]
+        fsum += f
+        for j in range(out.shape[0]):
+            for k in range(out.shape[1]):
+                out[j, k] += f * pop.beta[i, j, k + c0]
+    if fsum > 0.0:
+        for j in range(out.shape[0]):
+            for k in range(out.shape[1]):
+                out[j, k] /= fsum
 
 
 @njit(cache=True)
@@ -222,24 +261,8 @@ def jacobian_batch(pop: Pop, work: Work, par: np.ndarray, Z: np.ndarray, out: np
                    rng: np.ndarray) -> None:  # fmt: skip
     """out[s] = Ĵ(z_s) = Σ F_k β_k / Σ F_k over the match set, without the offset column
     (SPEC.md "System prediction"; the thesis' Eq. 3.2-3.3 with fitness weights)."""
-    c0 = 1 if par[OFFSET] > 0.0 else 0
     for s in range(Z.shape[0]):
-        out[s, :, :] = 0.0
-        if pop.cnt[N_MACRO] == 0:
-            continue
-        eval_match(pop, work, par, Z[s], rng)
-        fsum = 0.0
-        for m in range(work.ctl[NMS]):
-            i = work.ms[m]
-            f = pop.stat[i, FIT]
-            fsum += f
-            for j in range(out.shape[1]):
-                for k in range(out.shape[2]):
-                    out[s, j, k] += f * pop.beta[i, j, k + c0]
-        if fsum > 0.0:
-            for j in range(out.shape[1]):
-                for k in range(out.shape[2]):
-                    out[s, j, k] /= fsum
+        jacobian_sample(pop, work, par, Z[s], out[s], rng)
 
 
 @njit(cache=True)

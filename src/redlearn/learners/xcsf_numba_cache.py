@@ -27,7 +27,7 @@ _DIR = Path(__file__).resolve().parent
 #: the modules that define XCSF kernels or constants the kernels compile in
 KERNEL_MODULES = ("xcsf_numba_cache", "xcsf_rng", "xcsf_params", "xcsf_population",
                   "xcsf_conditions", "xcsf_rls", "xcsf_deletion", "xcsf_ga",
-                  "xcsf_compaction", "xcsf_core")  # fmt: skip
+                  "xcsf_compaction", "xcsf_core", "xcsf_single")  # fmt: skip
 _FILES = tuple(_DIR / f"{m}.py" for m in KERNEL_MODULES)
 
 

@@ -92,31 +92,47 @@ def n_angles(z_dim: int, rotating: bool) -> int:
     return z_dim * (z_dim - 1) // 2 if rotating else 0
 
 
+def pop_spec(cap: int, dz: int, na: int, dy: int, dp: int) -> dict[str, tuple[tuple, type]]:
+    """Shape and dtype of every :class:`Pop` array, in field order."""
+    return {
+        "cond": ((cap, 2 * dz + na), np.float64),
+        "tf": ((cap, 2, dz, dz), np.float64),
+        "beta": ((cap, dy, dp), np.float64),
+        "gain": ((cap, dp, dp), np.float64),
+        "stat": ((cap, N_STAT), np.float64),
+        "num": ((cap,), np.int64),
+        "cnt": ((N_COUNTERS,), np.int64),
+        "rng": ((1,), np.uint64),
+    }
+
+
+def work_spec(cap: int, dz: int, dy: int, dp: int) -> dict[str, tuple[tuple, type]]:
+    """Shape and dtype of every :class:`Work` array, in field order."""
+    return {
+        "fcap": ((3, cap), np.float64),
+        "ms": ((cap,), np.int64),
+        "cand": ((cap,), np.int64),
+        "inm": ((2, cap), np.bool_),
+        "ctl": ((3,), np.int64),
+        "vec": ((6, max(dz, dy, dp)), np.float64),
+        "rot": ((dz, dz), np.float64),
+    }
+
+
 def alloc(cap: int, dz: int, na: int, dy: int, dp: int) -> Pop:
-    return Pop(
-        cond=np.zeros((cap, 2 * dz + na)),
-        tf=np.zeros((cap, 2, dz, dz)),
-        beta=np.zeros((cap, dy, dp)),
-        gain=np.zeros((cap, dp, dp)),
-        stat=np.zeros((cap, N_STAT)),
-        num=np.zeros(cap, dtype=np.int64),
-        cnt=np.zeros(N_COUNTERS, dtype=np.int64),
-        rng=np.zeros(1, dtype=np.uint64),
-    )
+    return Pop(**{k: np.zeros(s, d) for k, (s, d) in pop_spec(cap, dz, na, dy, dp).items()})
+
+
+def init_work(work: Work) -> Work:
+    """A fresh scratch space: no match set, no tracked parents."""
+    work.ctl[:] = 0
+    work.ctl[TRACK:] = -1
+    return work
 
 
 def alloc_work(cap: int, dz: int, dy: int, dp: int) -> Work:
-    ctl = np.zeros(3, dtype=np.int64)
-    ctl[TRACK:] = -1
-    return Work(
-        fcap=np.zeros((3, cap)),
-        ms=np.zeros(cap, dtype=np.int64),
-        cand=np.zeros(cap, dtype=np.int64),
-        inm=np.zeros((2, cap), dtype=np.bool_),
-        ctl=ctl,
-        vec=np.zeros((6, max(dz, dy, dp))),
-        rot=np.zeros((dz, dz)),
-    )
+    spec = work_spec(cap, dz, dy, dp)
+    return init_work(Work(**{k: np.zeros(s, d) for k, (s, d) in spec.items()}))
 
 
 @njit(cache=True)

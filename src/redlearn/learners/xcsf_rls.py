@@ -77,6 +77,83 @@ def rls_update(beta: np.ndarray, gain: np.ndarray, i: int, xe: np.ndarray, y: np
                 gain[i, r, c] = (gain[i, r, c] - g * pw[c]) * inv_lam
 
 
+@njit(cache=True, inline="always")
+def rls_update3(beta: np.ndarray, gain: np.ndarray, i: int, xe: np.ndarray, y: np.ndarray,
+                 lam: float, pv: np.ndarray, pw: np.ndarray) -> None:  # fmt: skip
+    """:func:`rls_update` for dp = 3 only (the thesis' kinematics: x = q̇ of 3 joints, no
+    offset), its loops written out: the same operations in the same order, so the same numbers
+    bit for bit, about a third faster. Inlined into the caller, which picks it for dp = 3 (a
+    call with array arguments costs tens of ns; within rls_update the branch made both slower)."""
+    x0, x1, x2 = xe[0], xe[1], xe[2]
+    g = gain[i]
+    denom = lam
+    s = 0.0
+    w = 0.0
+    s += g[0, 0] * x0
+    w += x0 * g[0, 0]
+    s += g[0, 1] * x1
+    w += x1 * g[1, 0]
+    s += g[0, 2] * x2
+    w += x2 * g[2, 0]
+    g0, w0 = s, w
+    denom += x0 * s
+    s = 0.0
+    w = 0.0
+    s += g[1, 0] * x0
+    w += x0 * g[0, 1]
+    s += g[1, 1] * x1
+    w += x1 * g[1, 1]
+    s += g[1, 2] * x2
+    w += x2 * g[2, 1]
+    g1, w1 = s, w
+    denom += x1 * s
+    s = 0.0
+    w = 0.0
+    s += g[2, 0] * x0
+    w += x0 * g[0, 2]
+    s += g[2, 1] * x1
+    w += x1 * g[1, 2]
+    s += g[2, 2] * x2
+    w += x2 * g[2, 2]
+    g2, w2 = s, w
+    denom += x2 * s
+    g0 /= denom
+    g1 /= denom
+    g2 /= denom
+    b = beta[i]
+    for j in range(b.shape[0]):
+        e = y[j]
+        e -= b[j, 0] * x0
+        e -= b[j, 1] * x1
+        e -= b[j, 2] * x2
+        b[j, 0] += e * g0
+        b[j, 1] += e * g1
+        b[j, 2] += e * g2
+    if lam == 1.0:
+        g[0, 0] -= g0 * w0
+        g[0, 1] -= g0 * w1
+        g[0, 2] -= g0 * w2
+        g[1, 0] -= g1 * w0
+        g[1, 1] -= g1 * w1
+        g[1, 2] -= g1 * w2
+        g[2, 0] -= g2 * w0
+        g[2, 1] -= g2 * w1
+        g[2, 2] -= g2 * w2
+    else:
+        inv_lam = 1.0 / lam
+        g[0, 0] = (g[0, 0] - g0 * w0) * inv_lam
+        g[0, 1] = (g[0, 1] - g0 * w1) * inv_lam
+        g[0, 2] = (g[0, 2] - g0 * w2) * inv_lam
+        g[1, 0] = (g[1, 0] - g1 * w0) * inv_lam
+        g[1, 1] = (g[1, 1] - g1 * w1) * inv_lam
+        g[1, 2] = (g[1, 2] - g1 * w2) * inv_lam
+        g[2, 0] = (g[2, 0] - g2 * w0) * inv_lam
+        g[2, 1] = (g[2, 1] - g2 * w1) * inv_lam
+        g[2, 2] = (g[2, 2] - g2 * w2) * inv_lam
+    pv[0], pv[1], pv[2] = g0, g1, g2  # the scratch holds what the loops leave in it
+    pw[0], pw[1], pw[2] = w0, w1, w2
+
+
 @njit(cache=True)
 def init_gain(gain: np.ndarray, i: int, scale: float) -> None:
     """P_i = δ_rls·I (covering and reproduction)."""
