@@ -40,13 +40,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from redlearn.learners import lwpr_io
 from redlearn.learners.lwpr_kernels import (
-    UPDATE_FULL,
-    UPDATE_NOT_FINITE,
     W_UPDATE_MIN,
-    all_finite,
     predict_batch,
     predict_one,
-    update_one,
     update_stream,
 )
 from redlearn.learners.lwpr_layout import (
@@ -70,6 +66,7 @@ from redlearn.learners.lwpr_layout import (
     P_UPDATE_D,
     P_W_GEN,
     P_W_PRUNE,
+    S_PAD,
     layout,
     scan_table,
 )
@@ -239,13 +236,14 @@ class LWPR:
         self._layout = layout(n_in)
         self._G = np.zeros((n_out, _INITIAL_CAPACITY, self._layout.g_size))
         self._F = np.zeros((n_out, _INITIAL_CAPACITY, self._layout.size))
-        self._S = np.zeros((n_out, self._layout.s_size, _INITIAL_CAPACITY))  # scan table
+        self._S = np.zeros((n_out, self._layout.s_size, _INITIAL_CAPACITY + S_PAD))  # scan table
         self._cnt = np.zeros((n_out, 2), dtype=np.int64)
         self._stats = np.zeros(1 + 2 * n_in)  # n_data, mean_x, var_x (raw units)
         # single-sample fast paths (update, predict, predict_J): accepted input and output shapes
         self._x_shape = (n_in,)
         self._y_shape = (n_out,)
         self._J_shape = (n_out, n_in)
+        self._yp_shape = (1, n_out)
         self._J_dummy = np.empty(self._J_shape)  # J argument of predict_one when unused
 
     # -- properties -----------------------------------------------------------------------
@@ -296,6 +294,8 @@ class LWPR:
 
     # -- learning ---------------------------------------------------------------------------
     def _check_xy(self, X: ArrayLike, Y: ArrayLike, single: bool) -> tuple[Array, Array]:
+        """Shapes checked, as C-contiguous float64 2-D arrays; finiteness is checked by the
+        kernel (which learns nothing from a stream holding a NaN or inf)."""
         X = np.ascontiguousarray(X, dtype=np.float64)
         Y = np.ascontiguousarray(Y, dtype=np.float64)
         if single:
@@ -314,8 +314,6 @@ class LWPR:
                 Y = Y.reshape(-1, 1)
             if Y.shape != (X.shape[0], self._n_out):
                 raise ValueError(f"Y must have shape ({X.shape[0]}, {self._n_out}), got {Y.shape}")
-        if not (all_finite(X) and all_finite(Y)):
-            raise ValueError("inputs and outputs must be finite (no NaN or inf)")
         return X, Y
 
     def _grow(self) -> None:
@@ -324,8 +322,8 @@ class LWPR:
         F[:, :cap] = self._F
         G = np.zeros((n_out, 2 * cap, self._G.shape[2]))
         G[:, :cap] = self._G
-        S = np.zeros((n_out, self._S.shape[1], 2 * cap))
-        S[:, :, :cap] = self._S
+        S = np.zeros((n_out, self._S.shape[1], 2 * cap + S_PAD))
+        S[:, :, :cap] = self._S[:, :, :cap]
         self._F, self._G, self._S = F, G, S
 
     def _set_state(self, G: Array, F: Array, counts: Array, pruned: Array, stats: Array) -> None:
@@ -336,41 +334,37 @@ class LWPR:
         self._stats[:] = stats
         self._S = scan_table(G, counts, self._n_in)
 
-    def _learn(self, X: Array, Y: Array) -> Array:
-        Yp = np.empty_like(Y)
+    def _learn(self, X: Array, Y: Array, Yp: Array) -> Array:
+        """Learn the rows of the 2-D arrays ``X``, ``Y``; ``Yp`` receives what each update
+        returns. Raises ValueError (model unchanged) if ``X`` or ``Y`` is not finite."""
         start = 0
         while True:
             start = update_stream(self._G, self._F, self._S, self._cnt, self._par, self._stats,
                                   X, Y, Yp, start)
             if start >= X.shape[0]:
                 return Yp
+            if start < 0:
+                raise ValueError("inputs and outputs must be finite (no NaN or inf)")
             self._grow()
 
     def update(self, x: ArrayLike, y: ArrayLike) -> Array:
         """Learn one sample; return the prediction the reference's ``update`` returns, shape
         (n_out,): the post-update weighted prediction of the trustworthy updated RFs."""
-        # Fast path (the control loop calls this once per step): float64 arrays of the exact
-        # shapes go straight to one compiled call, which also checks finiteness and room for a
-        # new RF; anything else takes the general path below. Same kernel, same results.
-        if (type(x) is np.ndarray and type(y) is np.ndarray and x.dtype == _F64
-                and y.dtype == _F64 and x.shape == self._x_shape and y.shape == self._y_shape
+        # Fast path (a control loop calls this once per step): float64 arrays of the exact
+        # shapes skip the conversions of _check_xy; the kernel checks finiteness.
+        if (type(x) is np.ndarray and type(y) is np.ndarray and x.shape == self._x_shape
+                and y.shape == self._y_shape and x.dtype == _F64 and y.dtype == _F64
                 and x.flags.c_contiguous and y.flags.c_contiguous):
-            yp = np.empty(self._y_shape)
-            status = update_one(self._G, self._F, self._S, self._cnt, self._par, self._stats,
-                                x, y, yp)
-            if not status:
-                return yp
-            if status == UPDATE_NOT_FINITE:
-                raise ValueError("inputs and outputs must be finite (no NaN or inf)")
-            # UPDATE_FULL: nothing was learnt; the general path grows the arrays
-        X, Y = self._check_xy(x, y, single=True)
-        return self._learn(X, Y)[0]
+            X, Y = x[None], y[None]
+        else:
+            X, Y = self._check_xy(x, y, single=True)
+        return self._learn(X, Y, np.empty(self._yp_shape))[0]
 
     def partial_fit(self, X: ArrayLike, Y: ArrayLike) -> LWPR:
         """Learn the samples ``X`` (t, n_in), ``Y`` (t, n_out) in order (one compiled loop)."""
         X, Y = self._check_xy(X, Y, single=False)
         if X.shape[0]:
-            self._learn(X, Y)
+            self._learn(X, Y, np.empty_like(Y))
         return self
 
     # -- prediction -------------------------------------------------------------------------

@@ -13,11 +13,12 @@ The compiled kernels thus get a handful of array arguments instead of thirty (nu
 per-argument dispatch cost dominates a single ``predict_J`` call). Capacity doubles when an
 output's RF count reaches it (SPEC.md: the reference has no RF limit).
 
-A third array, the scan table ``S`` of shape ``(n_out, s_size, capacity)``, repeats what the
-distance of every RF needs — centre, D and the trustworthy flag — with one row per value and
-the RFs along each row (``S[d, s_c + i, k]`` is ``c_i`` of RF ``k``), so that the distances of
-all RFs are computed by a vectorised loop over contiguous rows. It is derived data (kept equal
-to the ``G`` entries by the kernels, rebuilt by :func:`scan_table` after loading).
+A third array, the scan table ``S`` of shape ``(n_out, s_size, capacity + S_PAD)``, repeats
+what the distance and the local prediction of every RF need — centre, D, trustworthy flag,
+beta0, mean_x and slope — with one row per value and the RFs along each row
+(``S[d, s_c + i, k]`` is ``c_i`` of RF ``k``), so that the loops over all RFs run over
+contiguous rows (vectorised). It is derived data (kept equal to the ``G`` entries by the
+kernels, rebuilt by :func:`scan_table` after loading).
 
 Matrices are row-major ``n_in x n_in`` blocks. The PLS matrices ``U``, ``P``, ``SXresYres`` and
 ``SSXres`` hold projection direction ``j`` in row ``j`` (only the first ``n_reg`` rows are used).
@@ -54,6 +55,10 @@ N_SCALAR_PARAMS = 15
 
 KERNEL_GAUSSIAN = 0
 KERNEL_BISQUARE = 1
+
+S_PAD = 8
+"""Extra columns of the scan table beyond the capacity: with a power-of-two capacity, rows an
+exact multiple of 4 KiB apart would compete for the same L1 cache sets."""
 
 # -- per-output counters (int64 array of shape (n_out, 2)) ------------------------------------
 C_N_RFS = 0
@@ -95,6 +100,9 @@ class Layout(NamedTuple):
     s_c: int  # scan table rows: centre (n)
     s_D: int  # D (n*n, row-major)
     s_trust: int  # trustworthy flag
+    s_beta0: int  # beta0
+    s_mean_x: int  # mean_x (n)
+    s_slope: int  # slope (n)
     s_size: int  # number of rows of the scan table
 
 
@@ -151,11 +159,15 @@ def _layout(n: int) -> Layout:
     s_c = 0
     s_D = s_c + n
     s_trust = s_D + n2
-    s_size = s_trust + 1
+    s_beta0 = s_trust + 1
+    s_mean_x = s_beta0 + 1
+    s_slope = s_mean_x + n
+    s_size = s_slope + n
     return Layout(
         g_c, g_trust, g_D, g_beta0, g_mean_x, g_slope, g_size,
         M, alpha, b, h, var_x, U, P, SXresYres, SSXres, beta, SSs2, SSYres, sum_w, n_data, lam,
-        sum_e_cv2, H, r, sum_e2, SSp, n_reg, size, s_c, s_D, s_trust, s_size,
+        sum_e_cv2, H, r, sum_e2, SSp, n_reg, size, s_c, s_D, s_trust, s_beta0, s_mean_x, s_slope,
+        s_size,
     )
 
 
@@ -171,11 +183,14 @@ def scan_table(G: np.ndarray, counts: np.ndarray, n: int) -> np.ndarray:
     whose first ``counts[d]`` RFs of each output ``d`` are in use."""
     lay = _layout(n)
     n_out, cap, _ = G.shape
-    S = np.zeros((n_out, lay.s_size, cap))
+    S = np.zeros((n_out, lay.s_size, cap + S_PAD))
     for d in range(n_out):
         k = int(counts[d])
         g = G[d, :k]
         S[d, lay.s_c:lay.s_c + n, :k] = g[:, lay.g_c:lay.g_c + n].T
         S[d, lay.s_D:lay.s_D + n * n, :k] = g[:, lay.g_D:lay.g_D + n * n].T
         S[d, lay.s_trust, :k] = g[:, lay.g_trust]
+        S[d, lay.s_beta0, :k] = g[:, lay.g_beta0]
+        S[d, lay.s_mean_x:lay.s_mean_x + n, :k] = g[:, lay.g_mean_x:lay.g_mean_x + n].T
+        S[d, lay.s_slope:lay.s_slope + n, :k] = g[:, lay.g_slope:lay.g_slope + n].T
     return S
