@@ -29,8 +29,14 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from redlearn.control import AnalyticDynamics, AnalyticTaskModel, ControlLoop, RandomGoals, Task
-from redlearn.control import TaskController
+from redlearn.control import (
+    AnalyticDynamics,
+    AnalyticTaskModel,
+    ControlLoop,
+    RandomGoals,
+    Task,
+    TaskController,
+)
 from redlearn.experiments.ch4_lwpr import make_lwpr
 from redlearn.experiments.ch4_xcsf import make_xcsf, reachable_goal_sampler
 from redlearn.learners.kinematic_models import TWO_PI, wrap_joint
