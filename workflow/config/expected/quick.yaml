@@ -120,3 +120,92 @@ ch4.under.analytic.straightness_max:
   rtol: 1.0e-06
   atol: 1.0e-09
   source: "quick run of 281937b, analytic models, deterministic (n=1, 1)"
+#
+# Learnt-model entries (LWPR, XCSF, their comparison): seeded and bit-identical from run to run
+# here; rtol 0.05 because closed-loop learning amplifies last-digit differences of the numerical
+# libraries between machines. A method regression moves them by far more.
+ch4.under.lwpr.reach_err_max:
+  value: 0.009955549583687408
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 9af94e3, learnt models (n=2, m)"
+ch4.under.lwpr.deviation_improvement:
+  value: 0.019677295948972762
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 9af94e3, learnt models (n=2, m)"
+ch4.full.lwpr.projection.task1_err_after_1s:
+  value: 0.026958914540070617
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 9af94e3, learnt models (n=2, m)"
+ch4.over.lwpr.task1_err_after_1s:
+  value: 0.09590905739313492
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 9af94e3, learnt models (n=2, m)"
+ch4.over.lwpr.task2_gap_to_optimum:
+  value: -0.006821917027660662
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 9af94e3, learnt models (n=2, m)"
+ch4.bootstrap.lwpr.rfs_per_output_final:
+  value: 460.8333333333333
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 9af94e3, learnt models (n=3, 1)"
+ch4.bootstrap.lwpr.nmse_vel_final:
+  value: 0.14553274254740023
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 9af94e3, learnt models (n=3, 1)"
+ch4.bootstrap.lwpr.coverage_5000:
+  value: 1.0
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 9af94e3, learnt models (n=3, 1)"
+ch4.tuning.lwpr.table_4_1_nmse_ratio:
+  value: 1.4066153029083976
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 9af94e3, learnt models (n=1, 1)"
+ch4.under.xcsf.reach_err_max:
+  value: 0.00998160523369712
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 9af94e3, learnt models (n=3, m)"
+ch4.under.xcsf.deviation_final:
+  value: 0.14840412179825227
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 9af94e3, learnt models (n=3, m)"
+ch4.xcsf_reaching.xcsf.mae_x_final:
+  value: 0.23162078146166976
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 9af94e3, learnt models (n=3, m/s)"
+ch4.xcsf_reaching.xcsf.macro_ratio_after_before_compaction:
+  value: 0.20697328167739693
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 9af94e3, learnt models (n=3, 1)"
+ch4.xcsf_reaching.xcsf.goal_success_rate:
+  value: 1.0
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 9af94e3, learnt models (n=3, 1)"
+ch4.xcsf_kp.xcsf.goal_success_rate:
+  value: 0.8631362889983579
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 9af94e3, learnt models (n=3, 1)"
+ch4.compare.lwpr_vs_xcsf.reaching.xcsf_over_lwpr_nmse_reaching:
+  value: 1.3060367578831027
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 9af94e3, learnt models (n=1, 1)"
+ch4.compare.lwpr_vs_xcsf.random.lwpr_pos.nmse_vel_random:
+  value: 0.1306151470742269
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 9af94e3, learnt models (n=1, 1)"
