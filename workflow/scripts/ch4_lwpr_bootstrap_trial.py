@@ -3,13 +3,13 @@
 import json
 
 from redlearn.experiments import ch4_lwpr
-from redlearn.robots import AnalyticArm, PlanarArm
+from redlearn.robots import analytic_arm
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
-    r, b = smk.params.robot, smk.params.bootstrap
-    analytic = AnalyticArm(PlanarArm(tuple(r["lengths"]), tuple(r["masses"]), r["gravity"]))
+    b = smk.params.bootstrap
+    analytic = analytic_arm(smk.params.robot)
     curve = ch4_lwpr.bootstrap_curve(
         analytic, "ee", dict(smk.params.lwpr), b["checkpoints"], smk.params.seed, b["n_test"],
         b["qdot"],

@@ -2,13 +2,12 @@
 
 
 from redlearn.experiments import ch4_lwpr
-from redlearn.robots import AnalyticArm, PlanarArm
+from redlearn.robots import analytic_arm
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
-    r = smk.params.robot
-    analytic = AnalyticArm(PlanarArm(tuple(r["lengths"]), tuple(r["masses"]), r["gravity"]))
+    analytic = analytic_arm(smk.params.robot)
     model = ch4_lwpr.bootstrap_model(
         analytic, smk.wildcards.frame, dict(smk.params.lwpr), smk.params.n, smk.params.seed
     )

@@ -3,13 +3,12 @@
 import json
 
 from redlearn.experiments import ch4_lwpr
-from redlearn.robots import AnalyticArm, PlanarArm
+from redlearn.robots import analytic_arm
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
-    r = smk.params.robot
-    analytic = AnalyticArm(PlanarArm(tuple(r["lengths"]), tuple(r["masses"]), r["gravity"]))
+    analytic = analytic_arm(smk.params.robot)
     with open(smk.input.selected) as fh:
         selected = json.load(fh)
     table, metrics = ch4_lwpr.tuning_table(

@@ -201,6 +201,17 @@ def run_under(
 
 
 # ------------------------------------------------------------------------ §4.3.2
+def _task1_start(analytic: AnalyticArm, params: dict) -> tuple[np.ndarray, np.ndarray]:
+    """Task 1's goal and the start posture whose end-effector is ``initial_distance`` from it
+    (§4.3.2: "the initial error ... is 0.65m")."""
+    g1 = np.asarray(params["task1_goal"], float)
+    q0 = posture_at_distance(
+        lambda q: analytic.position(q, "ee"), g1, float(params["initial_distance"]),
+        np.asarray(params["initial_posture"], float),
+    )
+    return g1, q0
+
+
 def run_full(
     setup: Setup, params: dict, model: str = "analytic", seed: int = 0, progress: bool = False,
     factory: ModelFactory | None = None,
@@ -208,11 +219,7 @@ def run_full(
     """Fully constrained case, projection and extended Jacobian (§4.3.2, Fig 4.4-4.5)."""
     arm = setup.arm()
     analytic = AnalyticArm(arm)
-    g1 = np.asarray(params["task1_goal"], float)
-    q0 = posture_at_distance(
-        lambda q: analytic.position(q, "ee"), g1, float(params["initial_distance"]),
-        np.asarray(params["initial_posture"], float),
-    )
+    g1, q0 = _task1_start(analytic, params)
     settle = float(params["settle_time"])
     tables, metrics, max_err = [], {}, {}
     pre = f"ch4.full.{model}"
@@ -254,12 +261,8 @@ def run_over(
     arm = setup.arm()
     analytic = AnalyticArm(arm)
     models = _kinematic_models(model, analytic, factory)
-    g1 = np.asarray(params["task1_goal"], float)
+    g1, q0 = _task1_start(analytic, params)
     g2 = np.asarray(params["task2_goal"], float)
-    q0 = posture_at_distance(
-        lambda q: analytic.position(q, "ee"), g1, float(params["initial_distance"]),
-        np.asarray(params["initial_posture"], float),
-    )
     kp = float(params["kp"])
     t1 = Task("ee", models["ee"], FixedGoal(g1), TaskController(2, kp=kp))
     t2 = Task("wrist", models["wrist"], FixedGoal(g2), TaskController(2, kp=kp))

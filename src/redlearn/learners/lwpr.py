@@ -43,6 +43,7 @@ from redlearn.learners.lwpr_kernels import (
     W_UPDATE_MIN,
     predict_batch,
     predict_one,
+    predict_work_size,
     update_stream,
 )
 from redlearn.learners.lwpr_layout import (
@@ -82,6 +83,7 @@ unsaid; 0.001 would deviate by ~1e-3 of the output scale)."""
 
 _KERNELS = {"gaussian": KERNEL_GAUSSIAN, "bisquare": KERNEL_BISQUARE}
 _F64 = np.dtype(np.float64)
+_empty = np.empty
 _INITIAL_CAPACITY = 16
 
 
@@ -245,6 +247,7 @@ class LWPR:
         self._J_shape = (n_out, n_in)
         self._yp_shape = (1, n_out)
         self._J_dummy = np.empty(self._J_shape)  # J argument of predict_one when unused
+        self._work = np.empty(predict_work_size(n_in, _INITIAL_CAPACITY))  # scratch of predict_one
 
     # -- properties -----------------------------------------------------------------------
     @property
@@ -325,6 +328,7 @@ class LWPR:
         S = np.zeros((n_out, self._S.shape[1], 2 * cap + S_PAD))
         S[:, :, :cap] = self._S[:, :, :cap]
         self._F, self._G, self._S = F, G, S
+        self._work = np.empty(predict_work_size(self._n_in, 2 * cap))
 
     def _set_state(self, G: Array, F: Array, counts: Array, pruned: Array, stats: Array) -> None:
         """Install RF records (e.g. loaded from a file) and rebuild the derived scan table."""
@@ -333,6 +337,7 @@ class LWPR:
         self._cnt[:, C_N_PRUNED] = pruned
         self._stats[:] = stats
         self._S = scan_table(G, counts, self._n_in)
+        self._work = np.empty(predict_work_size(self._n_in, G.shape[1]))
 
     def _learn(self, X: Array, Y: Array, Yp: Array) -> Array:
         """Learn the rows of the 2-D arrays ``X``, ``Y``; ``Yp`` receives what each update
@@ -386,8 +391,8 @@ class LWPR:
             if not (math.isfinite(cutoff) and cutoff >= 0.0):
                 raise ValueError(f"cutoff must be finite and >= 0, got {cutoff!r}")
             q_cut = _q_threshold(0.5 * cutoff, int(self._par[P_KERNEL]))
-        ok, Yh, J, C = predict_batch(self._G, self._F, self._S, self._cnt, self._par, X, cutoff,
-                                     q_cut, mode)
+        ok, Yh, J, C = predict_batch(self._F, self._S, self._cnt, self._par, X, cutoff, q_cut,
+                                     mode)
         if not ok:
             raise ValueError("inputs must be finite (no NaN or inf)")
         return single, Yh, J, C
@@ -401,9 +406,9 @@ class LWPR:
     def predict(self, X: ArrayLike, *, cutoff: float = DEFAULT_CUTOFF) -> Array:
         """Prediction (thesis Eq. 2.8): (n_out,) for one sample, (t, n_out) for a batch."""
         if self._fast_single(X, cutoff):  # same kernel as the batch, one compiled call
-            y = np.empty(self._y_shape)
-            if predict_one(self._G, self._F, self._S, self._cnt, self._par, X, 0, y,
-                           self._J_dummy):
+            y = _empty(self._y_shape)
+            if predict_one(self._F, self._S, self._cnt, self._par, X, 0, y, self._J_dummy,
+                           self._work):
                 return y
         single, Yh, _, _ = self._predict(X, cutoff, 0)
         return Yh[0] if single else Yh
@@ -418,9 +423,9 @@ class LWPR:
         # batch path. A non-finite sample falls through to the general path, which raises.
         if (type(X) is np.ndarray and X.shape == self._x_shape and X.dtype == _F64
                 and cutoff == DEFAULT_CUTOFF and X.flags.c_contiguous):
-            y = np.empty(self._y_shape)
-            J = np.empty(self._J_shape)
-            if predict_one(self._G, self._F, self._S, self._cnt, self._par, X, 1, y, J):
+            y = _empty(self._y_shape)
+            J = _empty(self._J_shape)
+            if predict_one(self._F, self._S, self._cnt, self._par, X, 1, y, J, self._work):
                 return y, J
         single, Yh, J, _ = self._predict(X, cutoff, 1)
         return (Yh[0], J[0]) if single else (Yh, J)

@@ -48,6 +48,7 @@ from redlearn.learners.lwpr_layout import (
     P_UPDATE_D,
     P_W_GEN,
     P_W_PRUNE,
+    S_PAD,
     layout_nb,
 )
 
@@ -646,30 +647,39 @@ def all_finite(A) -> bool:
     return True
 
 
+def predict_work_size(n: int, cap: int) -> int:
+    """Length of the scratch vector ``work`` of :func:`predict_one` (capacity ``cap``)."""
+    return (2 * n + 4) * cap + 2 * n
+
+
+_predict_work_size_nb = njit(cache=True, inline="always")(predict_work_size)
+
+
 @njit(cache=True, inline="always")
-def _predict_rows(G, F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, J, C) -> None:
+def _predict_rows(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, J, C,
+                  work) -> None:
     """Predictions of the raw-unit rows of ``X`` into ``Y`` (t, n_out) and, by ``mode``, ``J``
-    (t, n_out, n_in) or ``C`` (t, n_out) (see :func:`predict_batch`).
+    (t, n_out, n_in) or ``C`` (t, n_out) (see :func:`predict_batch`); ``work`` is scratch of
+    length :func:`predict_work_size`.
 
     Per output: the distances and the local predictions of all RFs (vectorised loops over the
     scan table), then the contributing RFs in order, then the sums over them in that order.
     """
-    n_out = G.shape[0]
-    cap = G.shape[1]
+    n_out = S.shape[0]
+    cap = S.shape[2] - S_PAD
     n = X.shape[1]
     o = layout_nb(n)
     kernel = int(par[P_KERNEL])
     diag_d = par[P_DIAG_D] != 0.0
     two_n = 2.0 * n
-    xn = np.empty(n)
-    z = np.empty(n)
-    qs = np.empty(cap)
-    yl = np.empty(cap)  # local predictions ŷ_k = β0 + slope·(xn - mean_x) of all RFs
-    sdw = np.empty(n)  # sums of the Jacobian
-    sj = np.empty(n)
-    wk = np.empty(cap)  # confidence: w of the contributing RFs con[:ncon]
-    con = np.empty(cap, dtype=np.int64)
-    tmp = np.empty((2 * n, cap))  # tmp[n + i, k]: (D_k (xn - c_k))_i, from _distances
+    qs = work[0:cap]
+    yl = work[cap:2 * cap]  # local predictions ŷ_k = β0 + slope·(xn - mean_x) of all RFs
+    wk = work[2 * cap:3 * cap]  # w and dw/dq of the contributing RFs, 0 for the others
+    dk = work[3 * cap:4 * cap]
+    # tmp[n + i, k]: (D_k (xn - c_k))_i, from _distances
+    tmp = work[4 * cap:(2 * n + 4) * cap].reshape(2 * n, cap)
+    xn = work[(2 * n + 4) * cap:(2 * n + 4) * cap + n]
+    z = work[(2 * n + 4) * cap + n:(2 * n + 4) * cap + 2 * n]
     for t in range(X.shape[0]):
         for i in range(n):
             xn[i] = X[t, i] / par[P_NORM_IN + i]
@@ -695,52 +705,64 @@ def _predict_rows(G, F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, 
             q_lim = q_cut
             if kernel == KERNEL_GAUSSIAN and q_min + Q_NEGLIGIBLE < q_lim:
                 q_lim = q_min + Q_NEGLIGIBLE
-            # the contributing RFs (trustworthy, q <= q_lim, w > cutoff), in order: the sums of
-            # the prediction (thesis Eq. 2.8) and of the Jacobian (Eq. 2.13, SPEC §Jacobian),
-            # with dw_k/dx = 2 dw/dq D_k (xn - c_k)
+            # the contributing RFs (trustworthy, q <= q_lim, w > cutoff), in order, and the sums
+            # of the prediction (thesis Eq. 2.8); wk, dk: their w and dw/dq, 0 for the others
             sw = 0.0
             swy = 0.0
-            for i in range(n):
-                sdw[i] = 0.0
-                sj[i] = 0.0
-            ncon = 0
             for k in range(nrf):
                 q = qs[k]
+                wk[k] = 0.0
+                dk[k] = 0.0
                 if trust[k] == 0.0 or q > q_lim:
                     continue
                 w, dwdq, _ = _weight(q, kernel)
                 if not w > cutoff:
                     continue
-                yk = yl[k]
+                wk[k] = w
+                dk[k] = dwdq
                 sw += w
-                swy += w * yk
-                if mode == 1:
-                    for i in range(n):
-                        gw = 2.0 * dwdq * tmp[n + i, k]
-                        sdw[i] += gw
-                        sj[i] += yk * gw + w * S[d, o.s_slope + i, k]
-                elif mode == 2:
-                    wk[k] = w
-                    con[ncon] = k
-                    ncon += 1
+                swy += w * yl[k]
             no = par[P_NORM_IN + n + d]
             yv = swy / sw if sw > 0.0 else 0.0
             Y[t, d] = yv * no
             if mode == 1:
+                # Jacobian (thesis Eq. 2.13, SPEC §Jacobian), dw_k/dx = 2 dw/dq D_k (xn - c_k):
+                # per input, the sums over the contributing RFs in order. They run over all
+                # RFs, the others adding exact zeros (w = dw/dq = 0), which leaves a sum that
+                # starts at +0 unchanged -- as long as their terms are finite; a non-finite sum
+                # is therefore recomputed over the contributing RFs only.
                 for i in range(n):
-                    J[t, d, i] = (sj[i] - yv * sdw[i]) / sw * no / par[P_NORM_IN + i] if sw > 0.0 else 0.0
+                    a = tmp[n + i]
+                    sl = S[d, o.s_slope + i]
+                    sdw = 0.0
+                    sj = 0.0
+                    for k in range(nrf):
+                        gw = 2.0 * dk[k] * a[k]
+                        sdw += gw
+                        sj += yl[k] * gw + wk[k] * sl[k]
+                    if not (np.isfinite(sdw) and np.isfinite(sj)):
+                        sdw = 0.0
+                        sj = 0.0
+                        for k in range(nrf):
+                            if wk[k] == 0.0:  # not contributing (w > cutoff >= 0 if it is)
+                                continue
+                            gw = 2.0 * dk[k] * a[k]
+                            sdw += gw
+                            sj += yl[k] * gw + wk[k] * sl[k]
+                    J[t, d, i] = (sj - yv * sdw) / sw * no / par[P_NORM_IN + i] if sw > 0.0 else 0.0
             elif mode == 2:
                 # confidence bound (SPEC §Prediction)
                 swyy = 0.0
                 sconf = 0.0
-                for ic in range(ncon):
-                    k = con[ic]
+                for k in range(nrf):
                     w = wk[k]
+                    if w == 0.0:  # not contributing
+                        continue
                     R = int(F[d, k, o.n_reg])
                     if F[d, k, o.n_data + R - 1] <= two_n:
                         R -= 1
                     for i in range(n):
-                        z[i] = xn[i] - G[d, k, o.g_mean_x + i]
+                        z[i] = xn[i] - S[d, o.s_mean_x + i, k]
                     hs = 0.0
                     for j in range(R):
                         v = 0.0
@@ -761,7 +783,7 @@ def _predict_rows(G, F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, 
 
 
 @njit(cache=True)
-def predict_batch(G, F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int):
+def predict_batch(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int):
     """Predictions of a batch ``X`` (t, n_in), raw units (SPEC §Prediction, §Jacobian).
 
     ``mode`` 0: prediction only (thesis Eq. 2.8); 1: also the Jacobian (Eq. 2.13); 2: also
@@ -771,7 +793,7 @@ def predict_batch(G, F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int):
     have a zero-length leading dimension; ``ok`` is False (and nothing computed) if ``X`` holds
     a NaN or inf (checked here to save a second dispatch per call).
     """
-    n_out = G.shape[0]
+    n_out = S.shape[0]
     T = X.shape[0]
     n = X.shape[1]
     ok = all_finite(X)
@@ -780,20 +802,22 @@ def predict_batch(G, F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int):
     Y = np.zeros((T, n_out))
     J = np.zeros((T if mode == 1 else 0, n_out, n))
     C = np.zeros((T if mode == 2 else 0, n_out))
-    _predict_rows(G, F, S, cnt, par, X[:T], cutoff, q_cut, mode, Y, J, C)
+    work = np.empty(_predict_work_size_nb(n, S.shape[2] - S_PAD))
+    _predict_rows(F, S, cnt, par, X[:T], cutoff, q_cut, mode, Y, J, C, work)
     return ok, Y, J, C
 
 
 @njit(cache=True)
-def predict_one(G, F, S, cnt, par, x, mode: int, y, J) -> bool:
+def predict_one(F, S, cnt, par, x, mode: int, y, J, work) -> bool:
     """The single-sample path of ``predict`` (``mode`` 0) and ``predict_J`` (``mode`` 1) with
     the default cutoff (0): ``y`` (n_out,) and, for ``mode`` 1, ``J`` (n_out, n_in) are filled
-    in place. Returns False (and computes nothing) if ``x`` holds a NaN or inf."""
+    in place; ``work`` is scratch of length :func:`predict_work_size`. Returns False (and
+    computes nothing) if ``x`` holds a NaN or inf."""
     for i in range(x.shape[0]):
         if not np.isfinite(x[i]):
             return False
-    n_out = G.shape[0]
+    n_out = S.shape[0]
     n = x.shape[0]
-    _predict_rows(G, F, S, cnt, par, x.reshape(1, n), 0.0, np.inf, mode, y.reshape(1, n_out),
-                  J.reshape(1, n_out, n), y.reshape(1, n_out))
+    _predict_rows(F, S, cnt, par, x.reshape(1, n), 0.0, np.inf, mode, y.reshape(1, n_out),
+                  J.reshape(1, n_out, n), y.reshape(1, n_out), work)
     return True
