@@ -128,10 +128,10 @@ def fig_full_errors(
     for label, ts in runs.items():
         for method, sub in ts.groupby("method", sort=False):
             lab = f"{label}, {method}"
-            ax0.semilogy(sub.t, sub.err1, styles.get(method, "-"), lw=1.2, label=lab,
-                         color=COLORS.get(label, None) if method == "projection" else None)
+            kw = {"lw": 1.2, "label": lab, "color": COLORS.get(label)}
+            ax0.semilogy(sub.t, sub.err1, styles.get(method, "-"), **kw)
             after = sub[sub.t >= settle]
-            ax1.plot(after.t, after.err1, styles.get(method, "-"), lw=1.2, label=lab)
+            ax1.plot(after.t, after.err1, styles.get(method, "-"), **kw)
     for ax in (ax0, ax1):
         ax.axhline(precision, color="k", lw=0.8, ls=":", label="precision 0.01 m")
         ax.axvline(settle, color="0.5", lw=0.8)
