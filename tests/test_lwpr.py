@@ -298,3 +298,102 @@ def test_load_bad_files_raise(tmp_path: Path, trained: LWPR) -> None:
     with pytest.raises(FileNotFoundError):
         LWPR.load(tmp_path / "missing.npz")
     assert LWPR.load(good).n_rfs == trained.n_rfs
+
+
+# -- fast paths and internal consistency --------------------------------------------------------
+def live_state(m: LWPR) -> tuple[np.ndarray, ...]:
+    """The RF records, scan table and counters in use (slots past each output's count are free)."""
+    k = m.n_rfs
+    G = np.concatenate([m._G[d, :k[d]] for d in range(m.n_out)])
+    F = np.concatenate([m._F[d, :k[d]] for d in range(m.n_out)])
+    S = np.concatenate([m._S[d, :, :k[d]] for d in range(m.n_out)], axis=1)
+    return G, F, S, m._cnt.copy(), m._stats.copy()
+
+
+def assert_same_live_state(a: LWPR, b: LWPR) -> None:
+    for x, y in zip(live_state(a), live_state(b), strict=True):
+        np.testing.assert_array_equal(x, y)
+
+
+def test_single_sample_fast_paths_equal_general_paths(trained: LWPR) -> None:
+    rng = np.random.default_rng(8)
+    X = rng.uniform(0, 2 * np.pi, (30, 3))
+    Yb, Jb = trained.predict_J(X)
+    Pb = trained.predict(X)
+    wide = np.zeros((30, 6))
+    wide[:, ::2] = X  # rows of a non-contiguous view take the general path
+    for t, x in enumerate(X):
+        y, J = trained.predict_J(x)  # fast path
+        y2, J2 = trained.predict_J(list(x))  # general path
+        y3, J3 = trained.predict_J(wide[t, ::2])
+        for a in (y2, y3, Yb[t]):
+            np.testing.assert_array_equal(y, a)
+        for a in (J2, J3, Jb[t]):
+            np.testing.assert_array_equal(J, a)
+        np.testing.assert_array_equal(trained.predict(x), Pb[t])
+        np.testing.assert_array_equal(trained.predict(x), y)
+    y1, J1 = trained.predict_J(X[0])
+    y2, J2 = trained.predict_J(X[0])
+    assert not np.shares_memory(y1, y2) and not np.shares_memory(J1, J2)  # fresh outputs
+    assert y1.shape == (2,) and J1.shape == (2, 3)
+
+
+def test_update_fast_path_equals_general_path_and_partial_fit(stream) -> None:
+    q, y = stream
+    fast, general, batch = (LWPR(3, 2, **THESIS) for _ in range(3))
+    yp_fast = np.array([fast.update(a, b) for a, b in zip(q[:400], y[:400], strict=True)])
+    yp_gen = np.array([general.update(list(a), tuple(b))
+                       for a, b in zip(q[:400], y[:400], strict=True)])
+    batch.partial_fit(q[:400], y[:400])
+    np.testing.assert_array_equal(yp_fast, yp_gen)
+    assert_same_live_state(fast, general)
+    assert_same_live_state(fast, batch)
+    one = LWPR(3, 1, **THESIS)
+    for a, b in zip(q[:50], y[:50, :1], strict=True):
+        assert one.update(a, b).shape == (1,)
+        one.update(a, float(b[0]))  # scalar y of a one-output model: general path
+
+
+def test_partial_fit_in_chunks_equals_one_stream(stream) -> None:
+    """Capacity growth restarts the compiled loop and cached slopes are refreshed at the end
+    of every call; neither may change a number."""
+    q, y = stream
+    whole = LWPR(3, 2, **THESIS, w_prune=0.8).partial_fit(q, y)
+    for step in (1, 7, 160):
+        chunked = LWPR(3, 2, **THESIS, w_prune=0.8)
+        for a in range(0, len(q), step):
+            chunked.partial_fit(q[a:a + step], y[a:a + step])
+        assert_same_live_state(whole, chunked)
+    assert sum(whole.n_pruned) > 0
+
+
+def test_scan_table_mirrors_records(tmp_path: Path, stream) -> None:
+    from redlearn.learners.lwpr_layout import scan_table
+
+    q, y = stream
+    for kwargs in (dict(w_prune=0.8), dict(diag_only=False, meta=True, init_alpha=250.0)):
+        m = LWPR(3, 2, **{**THESIS, **kwargs}).partial_fit(q[:900], y[:900])
+        S = scan_table(m._G, np.array(m.n_rfs), 3)
+        for d in range(2):
+            k = m.n_rfs[d]
+            np.testing.assert_array_equal(m._S[d, :, :k], S[d, :, :k])
+        m.save(tmp_path / "m.npz")
+        assert_same_live_state(m, LWPR.load(tmp_path / "m.npz"))
+
+
+def test_fast_paths_reject_non_finite_input_and_leave_model_unchanged(trained: LWPR) -> None:
+    before = state(trained)
+    S_before = trained._S.copy()
+    x_ok = np.array([1.0, 2.0, 3.0])
+    for bad in (np.nan, np.inf, -np.inf):
+        x = x_ok.copy()
+        x[1] = bad
+        with pytest.raises(ValueError):
+            trained.update(x, np.zeros(2))
+        with pytest.raises(ValueError):
+            trained.update(x_ok, np.array([0.0, bad]))
+        for fn in (trained.predict, trained.predict_J):
+            with pytest.raises(ValueError):
+                fn(x)
+    assert_same_state(before, trained)
+    np.testing.assert_array_equal(S_before, trained._S)

@@ -20,12 +20,16 @@ Vijayakumar & Schaal 2008), the library the thesis used:
 
 Deviations from the reference, none visible at the reference vectors' precision: for
 ``n_in = 1`` the reference reads ``e_cv[-1]`` out of bounds in its first updates; the residual
-before any projection is used instead. Local predictions always use the slope cached after each
-update (the reference caches it after ``predict_J`` only), which differs only by rounding; RFs
-whose activation is below e^-50 of the largest are left out of predictions (rounding level).
+before any projection is used instead. Local predictions always use the slope cached after
+learning (recomputed at the end of each ``update``/``partial_fit`` call for the RFs it changed;
+the reference caches it after ``predict_J`` only), which differs only by rounding; RFs whose
+activation is below e^-50 of the largest are left out of predictions (rounding level).
 
 The numerical work is in :mod:`redlearn.learners.lwpr_kernels` (numba), the state layout in
 :mod:`redlearn.learners.lwpr_layout`, the file format in :mod:`redlearn.learners.lwpr_io`.
+``update``, ``predict`` and ``predict_J`` have a fast path for one C-contiguous float64 sample
+of the exact shape (the call of a control loop's step): minimal checks and one compiled call,
+with the same kernels, hence the same numbers, as the general path.
 """
 
 from __future__ import annotations
@@ -41,6 +45,7 @@ from numpy.typing import ArrayLike, NDArray
 from redlearn.learners import lwpr_io
 from redlearn.learners.lwpr_kernels import (
     W_UPDATE_MIN,
+    compile_without_loop_vectorizer,
     predict_batch,
     predict_one,
     predict_work_size,
@@ -82,7 +87,8 @@ DEFAULT_CUTOFF = 0.0
 unsaid; 0.001 would deviate by ~1e-3 of the output scale)."""
 
 _KERNELS = {"gaussian": KERNEL_GAUSSIAN, "bisquare": KERNEL_BISQUARE}
-_F64 = np.dtype(np.float64)
+_F64 = np.dtype(np.float64)  # the fast paths test ``x.dtype is _F64`` (other float64 dtypes,
+# e.g. byte-swapped ones, take the general path)
 _empty = np.empty
 _INITIAL_CAPACITY = 16
 
@@ -342,6 +348,9 @@ class LWPR:
     def _learn(self, X: Array, Y: Array, Yp: Array) -> Array:
         """Learn the rows of the 2-D arrays ``X``, ``Y``; ``Yp`` receives what each update
         returns. Raises ValueError (model unchanged) if ``X`` or ``Y`` is not finite."""
+        if not update_stream.overloads:  # first update in this process
+            compile_without_loop_vectorizer(update_stream, self._G, self._F, self._S, self._cnt,
+                                            self._par, self._stats, X, Y, Yp, 0)
         start = 0
         while True:
             start = update_stream(self._G, self._F, self._S, self._cnt, self._par, self._stats,
@@ -358,7 +367,7 @@ class LWPR:
         # Fast path (a control loop calls this once per step): float64 arrays of the exact
         # shapes skip the conversions of _check_xy; the kernel checks finiteness.
         if (type(x) is np.ndarray and type(y) is np.ndarray and x.shape == self._x_shape
-                and y.shape == self._y_shape and x.dtype == _F64 and y.dtype == _F64
+                and y.shape == self._y_shape and x.dtype is _F64 and y.dtype is _F64
                 and x.flags.c_contiguous and y.flags.c_contiguous):
             X, Y = x[None], y[None]
         else:
@@ -400,15 +409,14 @@ class LWPR:
     def _fast_single(self, X: Any, cutoff: float) -> bool:
         """Whether ``X`` can take the single-sample fast path: one C-contiguous float64 sample
         of the right shape and the default cutoff."""
-        return (type(X) is np.ndarray and X.shape == self._x_shape and X.dtype == _F64
+        return (type(X) is np.ndarray and X.shape == self._x_shape and X.dtype is _F64
                 and cutoff == DEFAULT_CUTOFF and X.flags.c_contiguous)
 
     def predict(self, X: ArrayLike, *, cutoff: float = DEFAULT_CUTOFF) -> Array:
         """Prediction (thesis Eq. 2.8): (n_out,) for one sample, (t, n_out) for a batch."""
         if self._fast_single(X, cutoff):  # same kernel as the batch, one compiled call
             y = _empty(self._y_shape)
-            if predict_one(self._F, self._S, self._cnt, self._par, X, 0, y, self._J_dummy,
-                           self._work):
+            if predict_one(self._S, self._cnt, self._par, X, 0, y, self._J_dummy, self._work):
                 return y
         single, Yh, _, _ = self._predict(X, cutoff, 0)
         return Yh[0] if single else Yh
@@ -421,11 +429,11 @@ class LWPR:
         # Fast path (the control loop calls this once per step): the checks of _fast_single,
         # fresh outputs, one compiled call (which also checks finiteness); same kernel as the
         # batch path. A non-finite sample falls through to the general path, which raises.
-        if (type(X) is np.ndarray and X.shape == self._x_shape and X.dtype == _F64
+        if (type(X) is np.ndarray and X.shape == self._x_shape and X.dtype is _F64
                 and cutoff == DEFAULT_CUTOFF and X.flags.c_contiguous):
             y = _empty(self._y_shape)
             J = _empty(self._J_shape)
-            if predict_one(self._F, self._S, self._cnt, self._par, X, 1, y, J, self._work):
+            if predict_one(self._S, self._cnt, self._par, X, 1, y, J, self._work):
                 return y, J
         single, Yh, J, _ = self._predict(X, cutoff, 1)
         return (Yh[0], J[0]) if single else (Yh, J)

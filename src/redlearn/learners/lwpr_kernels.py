@@ -9,24 +9,37 @@ Everything is in normalised units (``xn = x / norm_in``, ``yn = y / norm_out``) 
 inputs and outputs of the entry points. There is no Python-level loop over receptive fields:
 RF loops are compiled, and a whole stream (or a whole prediction batch) is one call.
 
-How the time is spent, and why the code looks the way it does:
+How the time is spent, and why the code looks the way it does (every choice below leaves every
+number unchanged, bit for bit; ``bench/bench_lwpr.py`` measures the speed):
 
-* Every update and prediction starts with the distances ``q`` of *all* RFs. They are computed
-  from the scan table ``S`` (one row per coordinate, RFs along the row), RF index innermost, so
-  the loop is vectorised (SIMD over RFs) and reads a few kB; each ``q`` is still accumulated
-  in the same order as a scalar loop would, so the numbers are unchanged.
-* RF records are addressed as rows of 2-D views (``G2[r, o.g_c + i]``, row ``r = d * cap + k``)
-  and all helpers are inlined (``inline="always"``): taking a view of a record or passing an
-  array to a non-inlined helper inside an RF loop costs numba reference counting (atomic
-  operations) that used to dominate the update.
+* Every update and prediction starts with the distances ``q`` of *all* RFs (~470 on the
+  thesis task). They come from the scan table ``S`` (one row per value, RFs along the row):
+  small contiguous rows, RF index innermost, vectorised in the prediction kernels. Each ``q`` is
+  accumulated in the order of the scalar loop ``q = 0; for i: q += ...``.
+* An update changes only the RFs with w > 0.001 (~80 on the thesis task): the distances are
+  computed first, then the RFs that can matter (``q <= q_skip``) are listed without branches,
+  and only those get an activation.
+* The RF update (~0.2 µs per RF) is written out inside the RF loop of :func:`update_stream`:
+  a helper taking arrays, even inlined, costs numba reference counting (atomic operations) per
+  call, i.e. per updated RF. Its record indices are unsigned (:data:`_ix`).
+* :func:`update_stream` is compiled without LLVM's loop vectorizer
+  (:func:`compile_without_loop_vectorizer`).
+* The cached slope of an RF's local model is recomputed once per stream instead of after each
+  of its updates (:func:`_refresh_slopes`; nothing in an update reads it).
+* Predictions: the local predictions of all RFs are computed like the distances; the Jacobian
+  sums run over all RFs, the non-contributing ones adding exact zeros (see ``_predict_rows``),
+  so that the loop over RFs holds no small inner loop.
 * No ``fastmath``: the kernels reproduce the reference's rounding, and the add/prune decisions
   depend on it.
 """
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 from numba import njit
+from numba.core import config as _numba_config
+from numba.core.compiler_lock import global_compiler_lock
 
 from redlearn.learners.lwpr_layout import (
     C_N_PRUNED,
@@ -101,9 +114,9 @@ def _distances(S, d: int, nrf: int, o, n: int, diag_d: bool, xn, qs, tmp) -> Non
     """``qs[k] = (xn - c_k)^T D_k (xn - c_k)`` for the first ``nrf`` RFs of output ``d``, and
     ``tmp[n + i, k] = (D_k (xn - c_k))_i`` (used by the Jacobian); ``tmp`` is (2 n, capacity).
 
-    RF index innermost (vectorised); per RF the sums run over the coordinates in the same order
-    as the scalar ``q = 0; for i: a_i = Σ_j D_ij u_j; q += u_i a_i``, so the numbers are those of
-    the scalar loop.
+    RF index innermost (vectorised where the loop vectorizer is on); per RF the sums run over the
+    coordinates in the same order as the scalar ``q = 0; for i: a_i = Σ_j D_ij u_j; q += u_i a_i``,
+    so the numbers are those of the scalar loop.
     """
     for k in range(nrf):
         qs[k] = 0.0
@@ -188,31 +201,34 @@ def _new_rf(G, F, S, d: int, k: int, tmpl: int, o, n: int, xn, y: float, par) ->
 
 
 @njit(cache=True, inline="always")
-def _refresh_slopes(G, F, S, cnt, stale, o, n: int) -> None:
+def _refresh_slopes(G, F, S, stale, stale_rf, ns: int, o, n: int) -> None:
     """Recompute the cached slope of the RFs flagged in ``stale`` (SPEC §Jacobian): the local
     linear model ``slope = Σ_{j<R'} β_j ∇s_j`` of the PLS projections, R' = n_reg, minus 1 if
-    n_data[R-1] <= 2·n_in. The slope depends only on the RF's current U, P, β and n_data, so
-    computing it once after a stream, rather than after each update of the RF, gives the same
-    numbers (nothing in an update reads it)."""
-    for d in range(G.shape[0]):
-        for k in range(cnt[d, C_N_RFS]):
-            if not stale[d, k]:
-                continue
-            stale[d, k] = False
-            R = int(F[d, k, o.n_reg])
-            if F[d, k, o.n_data + R - 1] <= 2.0 * n:
-                R -= 1
+    n_data[R-1] <= 2·n_in. ``stale_rf[:ns]`` lists (as ``d * capacity + k``) every flagged RF,
+    maybe with repeats and RFs no longer flagged. The slope depends only on the RF's current
+    U, P, β and n_data, so computing it once after a stream, rather than after each update of
+    the RF, gives the same numbers (nothing in an update reads it)."""
+    cap = G.shape[1]
+    for e in range(ns):
+        d = stale_rf[e] // cap
+        k = stale_rf[e] % cap
+        if not stale[d, k]:
+            continue
+        stale[d, k] = False
+        R = int(F[d, k, o.n_reg])
+        if F[d, k, o.n_data + R - 1] <= 2.0 * n:
+            R -= 1
+        for i in range(n):
+            G[d, k, o.g_slope + i] = 0.0
+        for j in range(R - 1, -1, -1):
+            pa = 0.0
             for i in range(n):
-                G[d, k, o.g_slope + i] = 0.0
-            for j in range(R - 1, -1, -1):
-                pa = 0.0
-                for i in range(n):
-                    pa += F[d, k, o.P + j * n + i] * G[d, k, o.g_slope + i]
-                c = F[d, k, o.beta + j] - pa
-                for i in range(n):
-                    G[d, k, o.g_slope + i] += F[d, k, o.U + j * n + i] * c
+                pa += F[d, k, o.P + j * n + i] * G[d, k, o.g_slope + i]
+            c = F[d, k, o.beta + j] - pa
             for i in range(n):
-                S[d, o.s_slope + i, k] = G[d, k, o.g_slope + i]
+                G[d, k, o.g_slope + i] += F[d, k, o.U + j * n + i] * c
+        for i in range(n):
+            S[d, o.s_slope + i, k] = G[d, k, o.g_slope + i]
 
 
 @njit(cache=True)
@@ -253,12 +269,18 @@ def update_stream(G, F, S, cnt, par, stats, X, Y, Yp, start: int) -> int:
     ws = np.zeros((N_WS, n))
     wm = np.zeros((N_WM, n, n))
     xn = np.empty(n)
-    stale = np.zeros((n_out, cap), dtype=np.bool_)  # RFs whose cached slope is out of date
+    # RFs whose cached slope is out of date, flagged and listed (see _refresh_slopes)
+    stale = np.zeros((n_out, cap), dtype=np.bool_)
+    stale_rf = np.empty(2 * n_out * (cap + 1), dtype=np.int64)
+    ns = 0
     for t in range(start, T):
         for d in range(n_out):
             if cnt[d, C_N_RFS] >= cap:
-                _refresh_slopes(G, F, S, cnt, stale, o, n)
+                _refresh_slopes(G, F, S, stale, stale_rf, ns, o, n)
                 return t
+        if ns > stale_rf.shape[0] - n_out * (cap + 1):  # room to list a sample's RFs
+            _refresh_slopes(G, F, S, stale, stale_rf, ns, o, n)
+            ns = 0
         # SPEC §Update 0 (lwpr_aux_update_model_stats): running mean/variance of the raw inputs
         nd = stats[0]
         for i in range(n):
@@ -608,7 +630,10 @@ def update_stream(G, F, S, cnt, par, stats, X, Y, Yp, start: int) -> int:
                     F[d, k, _ix(o.n_data + j)] = F[d, k, _ix(o.n_data + j)] * lam + 1.0
                     F[d, k, _ix(o.lam + j)] = tau * lam + lam_f
                 # ---- the cached slope of the local model is now stale (see _refresh_slopes) ----
-                stale[d, k] = True
+                if not stale[d, k]:
+                    stale[d, k] = True
+                    stale_rf[ns] = d * cap + k
+                    ns += 1
 
             # SPEC §Update 2: add an RF where none is active enough, else prune an overlap
             if w_max <= w_gen:
@@ -629,13 +654,41 @@ def update_stream(G, F, S, cnt, par, stats, X, Y, Yp, start: int) -> int:
                     G[d, k_del, :] = G[d, last, :]
                     F[d, k_del, :] = F[d, last, :]
                     S[d, :, k_del] = S[d, :, last]
+                    if stale[d, last] and not stale[d, k_del]:
+                        stale_rf[ns] = d * cap + k_del
+                        ns += 1
                     stale[d, k_del] = stale[d, last]
                 stale[d, last] = False
                 cnt[d, C_N_RFS] = last
                 cnt[d, C_N_PRUNED] += 1
             Yp[t, d] = no * (yp_sum / sw if sw > 0.0 else 0.0)
-    _refresh_slopes(G, F, S, cnt, stale, o, n)
+    _refresh_slopes(G, F, S, stale, stale_rf, ns, o, n)
     return T
+
+
+def compile_without_loop_vectorizer(kernel, *args) -> None:
+    """Compile (or load from numba's cache) ``kernel`` for the types of ``args`` with LLVM's
+    loop vectorizer switched off; a no-op if it is compiled for them already.
+
+    Used for :func:`update_stream`: LLVM vectorises the many short loops of the RF update over
+    inputs and projections (3 and 2-3 iterations in the thesis' tasks), keeping a scalar copy of
+    each for short trip counts, and the larger code runs the update ~15 % slower. Vectorisation
+    never changes a result (without fastmath LLVM does not reorder floating-point operations),
+    only speed. numba has no per-function switch, so its global one (``NUMBA_LOOP_VECTORIZE``)
+    is turned off while the kernel compiles, under numba's compiler lock.
+    """
+    sig = tuple(numba.typeof(a) for a in args)
+    if sig in kernel.overloads:
+        return
+    with global_compiler_lock:
+        saved = getattr(_numba_config, "LOOP_VECTORIZE", None)
+        if saved is not None:  # else a numba without the switch: compile as usual
+            _numba_config.LOOP_VECTORIZE = 0
+        try:
+            kernel.compile(sig)
+        finally:
+            if saved is not None:
+                _numba_config.LOOP_VECTORIZE = saved
 
 
 @njit(cache=True)
@@ -808,16 +861,17 @@ def predict_batch(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int):
 
 
 @njit(cache=True)
-def predict_one(F, S, cnt, par, x, mode: int, y, J, work) -> bool:
+def predict_one(S, cnt, par, x, mode: int, y, J, work) -> bool:
     """The single-sample path of ``predict`` (``mode`` 0) and ``predict_J`` (``mode`` 1) with
     the default cutoff (0): ``y`` (n_out,) and, for ``mode`` 1, ``J`` (n_out, n_in) are filled
     in place; ``work`` is scratch of length :func:`predict_work_size`. Returns False (and
-    computes nothing) if ``x`` holds a NaN or inf."""
+    computes nothing) if ``x`` holds a NaN or inf. (No ``F``: only the confidence reads it;
+    ``S`` fills its place in the call below.)"""
     for i in range(x.shape[0]):
         if not np.isfinite(x[i]):
             return False
     n_out = S.shape[0]
     n = x.shape[0]
-    _predict_rows(F, S, cnt, par, x.reshape(1, n), 0.0, np.inf, mode, y.reshape(1, n_out),
+    _predict_rows(S, S, cnt, par, x.reshape(1, n), 0.0, np.inf, mode, y.reshape(1, n_out),
                   J.reshape(1, n_out, n), y.reshape(1, n_out), work)
     return True
