@@ -7,7 +7,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
 
 from redlearn.experiments import ch4
 from redlearn.experiments.geometry import posture_at_distance, wrist_optimum
@@ -15,16 +14,6 @@ from redlearn.metrics import max_deviation, nmse, segment_reaches, straightness
 from redlearn.robots import AnalyticArm, thesis_arm
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-@pytest.fixture(scope="module")
-def cfg() -> dict:
-    return yaml.safe_load((ROOT / "workflow/config/quick.yaml").read_text())
-
-
-@pytest.fixture(scope="module")
-def setup(cfg) -> ch4.Setup:
-    return ch4.Setup.from_params(cfg["robot"], cfg["sim"], cfg["control"])
 
 
 def test_wrist_optimum_thesis_case():

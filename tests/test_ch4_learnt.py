@@ -7,7 +7,6 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-import yaml
 
 from redlearn.control.models import StepSample
 from redlearn.experiments import ch4, ch4_compare, ch4_lwpr, ch4_xcsf
@@ -15,16 +14,6 @@ from redlearn.learners.kinematic_models import LWPRTaskModel, XCSFTaskModel
 from redlearn.robots import AnalyticArm, thesis_arm
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-@pytest.fixture(scope="module")
-def cfg() -> dict:
-    return yaml.safe_load((ROOT / "workflow/config/quick.yaml").read_text())
-
-
-@pytest.fixture(scope="module")
-def setup(cfg) -> ch4.Setup:
-    return ch4.Setup.from_params(cfg["robot"], cfg["sim"], cfg["control"])
 
 
 @pytest.fixture(scope="module")
