@@ -45,11 +45,10 @@ from numpy.typing import ArrayLike, NDArray
 from redlearn.learners import lwpr_io
 from redlearn.learners.lwpr_kernels import (
     W_UPDATE_MIN,
-    compile_without_loop_vectorizer,
     predict_batch,
     predict_one,
     predict_work_size,
-    update_stream,
+    update_stream_kernel,
 )
 from redlearn.learners.lwpr_layout import (
     C_N_PRUNED,
@@ -348,9 +347,7 @@ class LWPR:
     def _learn(self, X: Array, Y: Array, Yp: Array) -> Array:
         """Learn the rows of the 2-D arrays ``X``, ``Y``; ``Yp`` receives what each update
         returns. Raises ValueError (model unchanged) if ``X`` or ``Y`` is not finite."""
-        if not update_stream.overloads:  # first update in this process
-            compile_without_loop_vectorizer(update_stream, self._G, self._F, self._S, self._cnt,
-                                            self._par, self._stats, X, Y, Yp, 0)
+        update_stream = update_stream_kernel(self._n_in)
         start = 0
         while True:
             start = update_stream(self._G, self._F, self._S, self._cnt, self._par, self._stats,

@@ -19,13 +19,18 @@ number unchanged, bit for bit; ``bench/bench_lwpr.py`` measures the speed):
 * An update changes only the RFs with w > 0.001 (~80 on the thesis task): the distances are
   computed first, then the RFs that can matter (``q <= q_skip``) are listed without branches,
   and only those get an activation.
-* The RF update (~0.2 µs per RF) is written out inside the RF loop of :func:`update_stream`:
-  a helper taking arrays, even inlined, costs numba reference counting (atomic operations) per
-  call, i.e. per updated RF. Its record indices are unsigned (:data:`_ix`).
-* :func:`update_stream` is compiled without LLVM's loop vectorizer
-  (:func:`compile_without_loop_vectorizer`).
-* The cached slope of an RF's local model is recomputed once per stream instead of after each
-  of its updates (:func:`_refresh_slopes`; nothing in an update reads it).
+* The update kernel is compiled once per input dimension n_in, with n_in a compile-time
+  constant (:func:`update_stream_kernel`): record offsets become immediate operands and the loops
+  over inputs unroll (~25 % faster than reading n_in from the arrays).
+* The RF update (~0.16 µs per RF on the thesis task) is written out inside the RF loop of the
+  update kernel: a helper taking arrays, even inlined, costs numba reference counting (atomic
+  operations) per call, i.e. per updated RF. Its record indices are unsigned (:data:`_ix`).
+  About a third of that time is the divider: an RF update divides ~30 times (means, PLS
+  loadings and coefficients, the leave-one-out gradient), ~1.5 ns each on this machine, and
+  the divisions stay divisions (``a / b``, not ``a * (1 / b)``), as in the reference.
+* What only predictions read — the scan-table copies of slope, mean_x, beta0 and the
+  trustworthy flag, and the cached slope of the local model — is refreshed once per stream for
+  the RFs an update touched (:func:`_refresh_scan`), not after each of their updates.
 * Predictions: the local predictions of all RFs are computed like the distances; the Jacobian
   sums run over all RFs, the non-contributing ones adding exact zeros (see ``_predict_rows``),
   so that the loop over RFs holds no small inner loop.
@@ -35,11 +40,10 @@ number unchanged, bit for bit; ``bench/bench_lwpr.py`` measures the speed):
 
 from __future__ import annotations
 
-import numba
+import functools
+
 import numpy as np
 from numba import njit
-from numba.core import config as _numba_config
-from numba.core.compiler_lock import global_compiler_lock
 
 from redlearn.learners.lwpr_layout import (
     C_N_PRUNED,
@@ -201,13 +205,14 @@ def _new_rf(G, F, S, d: int, k: int, tmpl: int, o, n: int, xn, y: float, par) ->
 
 
 @njit(cache=True, inline="always")
-def _refresh_slopes(G, F, S, stale, stale_rf, ns: int, o, n: int) -> None:
-    """Recompute the cached slope of the RFs flagged in ``stale`` (SPEC §Jacobian): the local
-    linear model ``slope = Σ_{j<R'} β_j ∇s_j`` of the PLS projections, R' = n_reg, minus 1 if
-    n_data[R-1] <= 2·n_in. ``stale_rf[:ns]`` lists (as ``d * capacity + k``) every flagged RF,
-    maybe with repeats and RFs no longer flagged. The slope depends only on the RF's current
-    U, P, β and n_data, so computing it once after a stream, rather than after each update of
-    the RF, gives the same numbers (nothing in an update reads it)."""
+def _refresh_scan(G, F, S, stale, stale_rf, ns: int, o, n: int) -> None:
+    """Bring the prediction entries of the RFs flagged in ``stale`` up to date: the cached
+    slope (SPEC §Jacobian), i.e. the local linear model ``slope = Σ_{j<R'} β_j ∇s_j`` of the
+    PLS projections, R' = n_reg, minus 1 if n_data[R-1] <= 2·n_in, and the scan-table copies of
+    slope, mean_x, beta0 and the trustworthy flag. ``stale_rf[:ns]`` lists (as
+    ``d * capacity + k``) every flagged RF, maybe with repeats and RFs no longer flagged. These
+    depend only on the RF's current record and only predictions read them, so refreshing them
+    once after a stream, rather than after each update of the RF, gives the same numbers."""
     cap = G.shape[1]
     for e in range(ns):
         d = stale_rf[e] // cap
@@ -229,466 +234,455 @@ def _refresh_slopes(G, F, S, stale, stale_rf, ns: int, o, n: int) -> None:
                 G[d, k, o.g_slope + i] += F[d, k, o.U + j * n + i] * c
         for i in range(n):
             S[d, o.s_slope + i, k] = G[d, k, o.g_slope + i]
+            S[d, o.s_mean_x + i, k] = G[d, k, o.g_mean_x + i]
+        S[d, o.s_beta0, k] = G[d, k, o.g_beta0]
+        S[d, o.s_trust, k] = G[d, k, o.g_trust]
 
 
-@njit(cache=True)
-def update_stream(G, F, S, cnt, par, stats, X, Y, Yp, start: int) -> int:
-    """Feed samples ``X[start:], Y[start:]`` (raw units) in order; return where it stopped.
+@functools.cache
+def update_stream_kernel(n_in: int):
+    """The compiled update kernel for models with ``n_in`` inputs (one per ``n_in``, cached on
+    disk by numba like the other kernels):
 
-    Stops early (returning the index of the first sample not yet learnt) when an output's RF
-    arrays are full, so that the caller can double the capacity and call again. ``Yp``
-    receives the raw-unit prediction returned by each update (SPEC §Update 1.c). Returns -1,
-    having learnt nothing, if ``X[start:]`` or ``Y[start:]`` holds a NaN or inf.
+    ``update_stream(G, F, S, cnt, par, stats, X, Y, Yp, start) -> int`` feeds the samples
+    ``X[start:], Y[start:]`` (raw units, ``X`` with ``n_in`` columns) in order and returns where
+    it stopped. It stops early (returning the index of the first sample not yet learnt) when an
+    output's RF arrays are full, so that the caller can double the capacity and call again.
+    ``Yp`` receives the raw-unit prediction returned by each update (SPEC §Update 1.c). It
+    returns -1, having learnt nothing, if ``X[start:]`` or ``Y[start:]`` holds a NaN or inf.
+
+    ``n_in`` is a compile-time constant of the kernel: the record offsets fold into
+    the instructions and the loops over inputs unroll, which makes an update ~25 % faster than a
+    kernel taking ``n_in`` from ``X`` (same numbers, bit for bit).
     """
-    n_out = G.shape[0]
-    cap = G.shape[1]
-    T = X.shape[0]
-    n = X.shape[1]
-    for t in range(start, T):
-        for i in range(n):
-            if not np.isfinite(X[t, i]):
-                return -1
-        for d in range(n_out):
-            if not np.isfinite(Y[t, d]):
-                return -1
-    o = layout_nb(n)
-    kernel = int(par[P_KERNEL])
-    diag_d = par[P_DIAG_D] != 0.0
-    update_d = par[P_UPDATE_D] != 0.0
-    diag_only = par[P_DIAG_ONLY] != 0.0
-    meta = par[P_META] != 0.0
-    penalty = par[P_PENALTY] / n
-    q_skip = par[P_Q_SKIP]
-    w_gen = par[P_W_GEN]
-    tau = par[P_TAU_LAMBDA]
-    lam_f = par[P_FINAL_LAMBDA] * (1.0 - tau)
-    two_n = 2.0 * n
-    qs = np.empty(cap)  # distances of all RFs
-    act = np.empty(cap, dtype=np.int64)  # candidate RFs (q <= q_skip)
-    tmp = np.empty((2 * n, cap))  # scratch of _distances
-    ws = np.zeros((N_WS, n))
-    wm = np.zeros((N_WM, n, n))
-    xn = np.empty(n)
-    # RFs whose cached slope is out of date, flagged and listed (see _refresh_slopes)
-    stale = np.zeros((n_out, cap), dtype=np.bool_)
-    stale_rf = np.empty(2 * n_out * (cap + 1), dtype=np.int64)
-    ns = 0
-    for t in range(start, T):
-        for d in range(n_out):
-            if cnt[d, C_N_RFS] >= cap:
-                _refresh_slopes(G, F, S, stale, stale_rf, ns, o, n)
-                return t
-        if ns > stale_rf.shape[0] - n_out * (cap + 1):  # room to list a sample's RFs
-            _refresh_slopes(G, F, S, stale, stale_rf, ns, o, n)
-            ns = 0
-        # SPEC §Update 0 (lwpr_aux_update_model_stats): running mean/variance of the raw inputs
-        nd = stats[0]
-        for i in range(n):
-            stats[1 + i] = (stats[1 + i] * nd + X[t, i]) / (nd + 1.0)
-        for i in range(n):
-            a = X[t, i] - stats[1 + i]
-            stats[1 + n + i] = (stats[1 + n + i] * nd + a * a) / (nd + 1.0)
-        stats[0] = nd + 1.0
-        for i in range(n):
-            xn[i] = X[t, i] / par[P_NORM_IN + i]
-        for d in range(n_out):
-            no = par[P_NORM_IN + n + d]
-            y = Y[t, d] / no
-            nrf = cnt[d, C_N_RFS]
-            # SPEC §Update 1: activations of all RFs, then the update of those with w > 0.001.
-            # Computing every q first is exact: an RF's update changes only that RF.
-            _distances(S, d, nrf, o, n, diag_d, xn, qs, tmp)
-            # RFs with q > q_skip (w below half of every threshold that an activation is
-            # compared with during an update) can neither be updated nor change an add/prune
-            # decision. They are filtered out without branches ("not >" keeps a NaN, as a
-            # scalar "if q > q_skip: continue" would).
-            nc = 0
-            for k in range(nrf):
-                act[nc] = k
-                nc += not qs[k] > q_skip
-            w_max = 0.0
-            w_sec = 0.0
-            i_max = -1
-            i_sec = -1
-            yp_sum = 0.0
-            sw = 0.0
-            for ia in range(nc):
-                k = act[ia]
-                w, dwdq, ddwdqdq = _weight(qs[k], kernel)
-                if w > w_sec:
-                    if w > w_max:
-                        w_sec = w_max
-                        i_sec = i_max
-                        w_max = w
-                        i_max = k
-                    else:
-                        w_sec = w
-                        i_sec = k
-                if not w > W_UPDATE_MIN:
-                    continue
-                # ---- the update of RF k, SPEC §Update 1.a-1.f ----
-                # Written out here rather than in a helper: a helper taking arrays, even
-                # inlined, costs numba reference counting (atomic operations) per call, i.e.
-                # per updated RF.
-                # ---- SPEC §Update 1.a-b: means and incremental PLS (thesis Eq. 2.7) ----
-                # 1.a running weighted means (lwpr_aux_update_means); swl uses the old sum_w[0].
-                swl = F[d, k, _ix(o.sum_w)] * F[d, k, _ix(o.lam)]
-                swl_w = swl + w
-                for i in range(n):
-                    mx = (swl * G[d, k, _ix(o.g_mean_x + i)] + w * xn[i]) / swl_w
-                    G[d, k, _ix(o.g_mean_x + i)] = mx
-                    S[d, o.s_mean_x + i, k] = mx
-                    u = xn[i] - mx
-                    ws[_XMZ, i] = u
-                    F[d, k, _ix(o.var_x + i)] = (swl * F[d, k, _ix(o.var_x + i)] + w * u * u) / swl_w
-                beta0 = (swl * G[d, k, _ix(o.g_beta0)] + w * y) / swl_w
-                G[d, k, _ix(o.g_beta0)] = beta0
-                S[d, o.s_beta0, k] = beta0
-                ymz = y - beta0
+    n = int(n_in)
+    if n < 1:
+        raise ValueError(f"n_in must be >= 1, got {n_in}")
 
-                R = int(F[d, k, _ix(o.n_reg)])
-                # old projections: z_0 = x, s_j = u_j^T z_j, z_{j+1} = z_j - p_j s_j
-                for i in range(n):
-                    wm[_XRES, 0, i] = ws[_XMZ, i]
-                for j in range(R):
-                    sj = 0.0
+    @njit(cache=True)
+    def update_stream(G, F, S, cnt, par, stats, X, Y, Yp, start: int) -> int:
+        n_out = G.shape[0]
+        cap = G.shape[1]
+        T = X.shape[0]
+        for t in range(start, T):
+            for i in range(n):
+                if not np.isfinite(X[t, i]):
+                    return -1
+            for d in range(n_out):
+                if not np.isfinite(Y[t, d]):
+                    return -1
+        o = layout_nb(n)
+        kernel = int(par[P_KERNEL])
+        diag_d = par[P_DIAG_D] != 0.0
+        update_d = par[P_UPDATE_D] != 0.0
+        diag_only = par[P_DIAG_ONLY] != 0.0
+        meta = par[P_META] != 0.0
+        penalty = par[P_PENALTY] / n
+        q_skip = par[P_Q_SKIP]
+        w_gen = par[P_W_GEN]
+        tau = par[P_TAU_LAMBDA]
+        lam_f = par[P_FINAL_LAMBDA] * (1.0 - tau)
+        two_n = 2.0 * n
+        qs = np.empty(cap)  # distances of all RFs
+        act = np.empty(cap, dtype=np.int64)  # candidate RFs (q <= q_skip)
+        tmp = np.empty((2 * n, cap))  # scratch of _distances
+        ws = np.zeros((N_WS, n))
+        wm = np.zeros((N_WM, n, n))
+        xn = np.empty(n)
+        # RFs whose cached slope is out of date, flagged and listed (see _refresh_scan)
+        stale = np.zeros((n_out, cap), dtype=np.bool_)
+        stale_rf = np.empty(2 * n_out * (cap + 1), dtype=np.int64)
+        ns = 0
+        for t in range(start, T):
+            for d in range(n_out):
+                if cnt[d, C_N_RFS] >= cap:
+                    _refresh_scan(G, F, S, stale, stale_rf, ns, o, n)
+                    return t
+            if ns > stale_rf.shape[0] - n_out * (cap + 1):  # room to list a sample's RFs
+                _refresh_scan(G, F, S, stale, stale_rf, ns, o, n)
+                ns = 0
+            # SPEC §Update 0 (lwpr_aux_update_model_stats): running mean/variance of the raw inputs
+            nd = stats[0]
+            for i in range(n):
+                stats[1 + i] = (stats[1 + i] * nd + X[t, i]) / (nd + 1.0)
+            for i in range(n):
+                a = X[t, i] - stats[1 + i]
+                stats[1 + n + i] = (stats[1 + n + i] * nd + a * a) / (nd + 1.0)
+            stats[0] = nd + 1.0
+            for i in range(n):
+                xn[i] = X[t, i] / par[P_NORM_IN + i]
+            for d in range(n_out):
+                no = par[P_NORM_IN + n + d]
+                y = Y[t, d] / no
+                nrf = cnt[d, C_N_RFS]
+                # SPEC §Update 1: activations of all RFs, then the update of those with w > 0.001.
+                # Computing every q first is exact: an RF's update changes only that RF.
+                _distances(S, d, nrf, o, n, diag_d, xn, qs, tmp)
+                # RFs with q > q_skip (w below half of every threshold that an activation is
+                # compared with during an update) can neither be updated nor change an add/prune
+                # decision. They are filtered out without branches ("not >" keeps a NaN, as a
+                # scalar "if q > q_skip: continue" would).
+                nc = 0
+                for k in range(nrf):
+                    act[nc] = k
+                    nc += not qs[k] > q_skip
+                w_max = 0.0
+                w_sec = 0.0
+                i_max = -1
+                i_sec = -1
+                yp_sum = 0.0
+                sw = 0.0
+                for ia in range(nc):
+                    k = act[ia]
+                    w, dwdq, ddwdqdq = _weight(qs[k], kernel)
+                    if w > w_sec:
+                        if w > w_max:
+                            w_sec = w_max
+                            i_sec = i_max
+                            w_max = w
+                            i_max = k
+                        else:
+                            w_sec = w
+                            i_sec = k
+                    if not w > W_UPDATE_MIN:
+                        continue
+                    # ---- the update of RF k, SPEC §Update 1.a-1.f ----
+                    # Written out here rather than in a helper: a helper taking arrays, even
+                    # inlined, costs numba reference counting (atomic operations) per call, i.e.
+                    # per updated RF.
+                    # ---- SPEC §Update 1.a-b: means and incremental PLS (thesis Eq. 2.7) ----
+                    # 1.a running weighted means (lwpr_aux_update_means); swl uses the old sum_w[0].
+                    swl = F[d, k, _ix(o.sum_w)] * F[d, k, _ix(o.lam)]
+                    swl_w = swl + w
                     for i in range(n):
-                        sj += F[d, k, _ix(o.U + j * n + i)] * wm[_XRES, j, i]
-                    ws[_S_OLD, j] = sj
-                    if j + 1 < R:
-                        for i in range(n):
-                            wm[_XRES, j + 1, i] = wm[_XRES, j, i] - F[d, k, _ix(o.P + j * n + i)] * sj
-                # leave-one-out residuals with the old β
-                yres = 0.0
-                for j in range(R):
-                    yres += F[d, k, _ix(o.beta + j)] * ws[_S_OLD, j]
-                    ws[_E_CV, j] = ymz - yres
-                for j in range(R):
-                    F[d, k, _ix(o.sum_w + j)] = F[d, k, _ix(o.sum_w + j)] * F[d, k, _ix(o.lam + j)] + w
-                ws[_YT, 0] = ymz
-                for j in range(1, R):
-                    ws[_YT, j] = ws[_E_CV, j - 1]
+                        mx = (swl * G[d, k, _ix(o.g_mean_x + i)] + w * xn[i]) / swl_w
+                        G[d, k, _ix(o.g_mean_x + i)] = mx
+                        u = xn[i] - mx
+                        ws[_XMZ, i] = u
+                        F[d, k, _ix(o.var_x + i)] = (swl * F[d, k, _ix(o.var_x + i)] + w * u * u) / swl_w
+                    beta0 = (swl * G[d, k, _ix(o.g_beta0)] + w * y) / swl_w
+                    G[d, k, _ix(o.g_beta0)] = beta0
+                    ymz = y - beta0
 
-                for j in range(R):
-                    lam = F[d, k, _ix(o.lam + j)]
-                    lam_slow = 0.9 + 0.1 * lam
-                    tj = ws[_YT, j]
-                    sj = ws[_S_OLD, j]
-                    base = o.SXresYres + j * n
-                    nrm = 0.0
+                    R = int(F[d, k, _ix(o.n_reg)])
+                    # old projections: z_0 = x, s_j = u_j^T z_j, z_{j+1} = z_j - p_j s_j
                     for i in range(n):
-                        v = lam_slow * F[d, k, _ix(base + i)] + w * tj * wm[_XRES, j, i]
-                        F[d, k, _ix(base + i)] = v
-                        nrm += v * v
-                    if nrm > 1e-24:
-                        inv = 1.0 / np.sqrt(nrm)
-                        for i in range(n):
-                            F[d, k, _ix(o.U + j * n + i)] = F[d, k, _ix(base + i)] * inv
-                    ss2 = lam * F[d, k, _ix(o.SSs2 + j)] + w * sj * sj
-                    F[d, k, _ix(o.SSs2 + j)] = ss2
-                    F[d, k, _ix(o.SSYres + j)] = lam * F[d, k, _ix(o.SSYres + j)] + w * tj * sj
-                    base = o.SSXres + j * n
-                    for i in range(n):
-                        v = lam * F[d, k, _ix(base + i)] + w * sj * wm[_XRES, j, i]
-                        F[d, k, _ix(base + i)] = v
-                        F[d, k, _ix(o.P + j * n + i)] = v / ss2
-                    F[d, k, _ix(o.beta + j)] = F[d, k, _ix(o.SSYres + j)] / ss2
-
-                ssp = F[d, k, _ix(o.lam + R - 1)] * F[d, k, _ix(o.SSp)]
-                for j in range(R):
-                    wsj = w * ws[_S_OLD, j]
-                    ssp += wsj * wsj / F[d, k, _ix(o.SSs2 + j)]
-                F[d, k, _ix(o.SSp)] = ssp
-
-                # new projections with the new U, P (RF->s of the reference)
-                for i in range(n):
-                    ws[_Z, i] = ws[_XMZ, i]
-                for j in range(R):
-                    sj = 0.0
-                    for i in range(n):
-                        sj += F[d, k, _ix(o.U + j * n + i)] * ws[_Z, i]
-                    ws[_S_NEW, j] = sj
-                    for i in range(n):
-                        ws[_Z, i] -= F[d, k, _ix(o.P + j * n + i)] * sj
-
-                if F[d, k, _ix(o.n_data + R - 1)] > two_n:
-                    r_eff = R
-                    e_cv_r = ws[_E_CV, R - 1]
-                else:
-                    r_eff = R - 1
-                    # R == 1 (only when n_in == 1) reads e_cv[-1] out of bounds in the
-                    # reference; the natural value, the residual before any projection, is
-                    # used here.
-                    e_cv_r = ws[_E_CV, R - 2] if R >= 2 else ymz
-                yp = 0.0
-                for j in range(r_eff):
-                    yp += F[d, k, _ix(o.beta + j)] * ws[_S_NEW, j]
-                e = ymz - yp
-                if F[d, k, _ix(o.n_data)] * (1.0 - F[d, k, _ix(o.lam)]) > 0.1:
-                    F[d, k, _ix(o.sum_e2)] = F[d, k, _ix(o.lam + R - 1)] * F[d, k, _ix(o.sum_e2)] + w * e * e
+                        wm[_XRES, 0, i] = ws[_XMZ, i]
                     for j in range(R):
-                        ecv = ws[_E_CV, j]
-                        F[d, k, _ix(o.sum_e_cv2 + j)] = (F[d, k, _ix(o.lam + j)] * F[d, k, _ix(o.sum_e_cv2 + j)]
-                                                    + w * ecv * ecv)
-                if F[d, k, _ix(o.n_data)] > two_n:
-                    G[d, k, _ix(o.g_trust)] = 1.0
-                    S[d, o.s_trust, k] = 1.0
-                # ---- 1.c: the prediction returned by update ----
-                if G[d, k, _ix(o.g_trust)] != 0.0:
-                    yp_sum += w * (yp + beta0)
-                    sw += w
-
-                # ---- 1.d: distance metric (thesis Eq. 2.9-2.10; SPEC §Distance metric) ----
-                if update_d:
-                    e_cv = e_cv_r
-                    lam0 = F[d, k, _ix(o.lam)]
-                    for i in range(R):
-                        ws[_OK, i] = 1.0 if F[d, k, _ix(o.n_data + i)] * (1.0 - lam0) > 0.1 else 0.0
-                    if ws[_OK, 0] != 0.0:
-                        h = 0.0
-                        for i in range(R):
-                            if ws[_OK, i] != 0.0:
-                                h += ws[_S_NEW, i] * ws[_S_NEW, i] / F[d, k, _ix(o.SSs2 + i)]
-                        h *= w
-                        W = F[d, k, _ix(o.sum_w)]
-                        if R == 1 or F[d, k, _ix(o.n_data + R - 1)] > 2.0 * n:
-                            E = F[d, k, _ix(o.sum_e_cv2 + R - 1)]
-                        else:
-                            E = F[d, k, _ix(o.sum_e_cv2 + R - 2)]
-                        tm = F[d, k, _ix(o.sum_e2)] / (E + 1e-10)  # transient multiplier
-                        tm = tm * tm
-                        tm = tm * tm
-                        if tm > 1.0:
-                            tm = 1.0
-                        for i in range(R):
-                            if ws[_OK, i] != 0.0:
-                                ps = ws[_S_NEW, i] / F[d, k, _ix(o.SSs2 + i)]
-                                ws[_PS, i] = ps
-                                ws[_PSE, i] = e * ps
-                            else:
-                                ws[_PS, i] = 0.0
-                                ws[_PSE, i] = 0.0
-                        e_cv2 = e_cv * e_cv
-                        dJ1dw = -E / W + e_cv2
-                        for i in range(R):
-                            ps = ws[_PS, i]
-                            dJ1dw -= (2.0 * ws[_PSE, i] * F[d, k, _ix(o.H + i)]
-                                      + 2.0 * ps * ps * F[d, k, _ix(o.r + i)])
-                        dJ1dw /= W
-                        wW = w / W
-
-                        ddJ1dwdw = 0.0
-                        if meta:
-                            sum_spse = 0.0
-                            for jj in range(R):
-                                sum_spse += ws[_S_NEW, jj] * ws[_PSE, jj]
-                            aux = 0.0
-                            for i in range(R):
-                                aux += (ws[_PSE, i] / W + ws[_PS, i] * sum_spse) * F[d, k, _ix(o.H + i)]
-                            ddJ1dwdw = (2.0 * (e * e * h / w - e_cv2 / W) + E / (W * W)
-                                        + 4.0 * aux) / W
-
+                        sj = 0.0
                         for i in range(n):
-                            ws[_DX, i] = xn[i] - G[d, k, _ix(o.g_c + i)]
-                        oM = o.M
-                        oD = o.g_D
-                        if diag_only:
-                            for m in range(n):
-                                ii = m * (n + 1)
-                                dxm = ws[_DX, m]
-                                Mnn = F[d, k, _ix(oM + ii)]
-                                dq = 2.0 * Mnn * dxm * dxm
-                                dw = dq * dwdq
-                                dJ2 = 4.0 * penalty * Mnn * G[d, k, _ix(oD + ii)]
-                                wm[_DJDM, m, m] = wW * dJ2 + dJ1dw * dw
-                                if meta:
-                                    ddw = ddwdqdq * dq * dq + 2.0 * dwdq * dxm * dxm
-                                    ddJ2 = 2.0 * penalty * (2.0 * G[d, k, _ix(oD + ii)]
-                                                            + 4.0 * Mnn * Mnn)
-                                    wm[_DDJDMDM, m, m] = (wW * ddJ2 + dJ1dw * ddw
-                                                          + ddJ1dwdw * dw * dw)
-                        else:
-                            for nn in range(n):
-                                mdx = 0.0
-                                for i in range(nn, n):
-                                    mdx += F[d, k, _ix(oM + nn * n + i)] * ws[_DX, i]
-                                for m in range(nn, n):
+                            sj += F[d, k, _ix(o.U + j * n + i)] * wm[_XRES, j, i]
+                        ws[_S_OLD, j] = sj
+                        if j + 1 < R:
+                            for i in range(n):
+                                wm[_XRES, j + 1, i] = wm[_XRES, j, i] - F[d, k, _ix(o.P + j * n + i)] * sj
+                    # leave-one-out residuals with the old β
+                    yres = 0.0
+                    for j in range(R):
+                        yres += F[d, k, _ix(o.beta + j)] * ws[_S_OLD, j]
+                        ws[_E_CV, j] = ymz - yres
+                    for j in range(R):
+                        F[d, k, _ix(o.sum_w + j)] = F[d, k, _ix(o.sum_w + j)] * F[d, k, _ix(o.lam + j)] + w
+                    ws[_YT, 0] = ymz
+                    for j in range(1, R):
+                        ws[_YT, j] = ws[_E_CV, j - 1]
+
+                    for j in range(R):
+                        lam = F[d, k, _ix(o.lam + j)]
+                        lam_slow = 0.9 + 0.1 * lam
+                        tj = ws[_YT, j]
+                        sj = ws[_S_OLD, j]
+                        base = o.SXresYres + j * n
+                        nrm = 0.0
+                        for i in range(n):
+                            v = lam_slow * F[d, k, _ix(base + i)] + w * tj * wm[_XRES, j, i]
+                            F[d, k, _ix(base + i)] = v
+                            nrm += v * v
+                        if nrm > 1e-24:
+                            inv = 1.0 / np.sqrt(nrm)
+                            for i in range(n):
+                                F[d, k, _ix(o.U + j * n + i)] = F[d, k, _ix(base + i)] * inv
+                        ss2 = lam * F[d, k, _ix(o.SSs2 + j)] + w * sj * sj
+                        F[d, k, _ix(o.SSs2 + j)] = ss2
+                        F[d, k, _ix(o.SSYres + j)] = lam * F[d, k, _ix(o.SSYres + j)] + w * tj * sj
+                        base = o.SSXres + j * n
+                        for i in range(n):
+                            v = lam * F[d, k, _ix(base + i)] + w * sj * wm[_XRES, j, i]
+                            F[d, k, _ix(base + i)] = v
+                            F[d, k, _ix(o.P + j * n + i)] = v / ss2
+                        F[d, k, _ix(o.beta + j)] = F[d, k, _ix(o.SSYres + j)] / ss2
+
+                    ssp = F[d, k, _ix(o.lam + R - 1)] * F[d, k, _ix(o.SSp)]
+                    for j in range(R):
+                        wsj = w * ws[_S_OLD, j]
+                        ssp += wsj * wsj / F[d, k, _ix(o.SSs2 + j)]
+                    F[d, k, _ix(o.SSp)] = ssp
+
+                    # new projections with the new U, P (RF->s of the reference)
+                    for i in range(n):
+                        ws[_Z, i] = ws[_XMZ, i]
+                    for j in range(R):
+                        sj = 0.0
+                        for i in range(n):
+                            sj += F[d, k, _ix(o.U + j * n + i)] * ws[_Z, i]
+                        ws[_S_NEW, j] = sj
+                        for i in range(n):
+                            ws[_Z, i] -= F[d, k, _ix(o.P + j * n + i)] * sj
+
+                    if F[d, k, _ix(o.n_data + R - 1)] > two_n:
+                        r_eff = R
+                        e_cv_r = ws[_E_CV, R - 1]
+                    else:
+                        r_eff = R - 1
+                        # R == 1 (only when n_in == 1) reads e_cv[-1] out of bounds in the
+                        # reference; the natural value, the residual before any projection, is
+                        # used here.
+                        e_cv_r = ws[_E_CV, R - 2] if R >= 2 else ymz
+                    yp = 0.0
+                    for j in range(r_eff):
+                        yp += F[d, k, _ix(o.beta + j)] * ws[_S_NEW, j]
+                    e = ymz - yp
+                    if F[d, k, _ix(o.n_data)] * (1.0 - F[d, k, _ix(o.lam)]) > 0.1:
+                        F[d, k, _ix(o.sum_e2)] = F[d, k, _ix(o.lam + R - 1)] * F[d, k, _ix(o.sum_e2)] + w * e * e
+                        for j in range(R):
+                            ecv = ws[_E_CV, j]
+                            F[d, k, _ix(o.sum_e_cv2 + j)] = (F[d, k, _ix(o.lam + j)] * F[d, k, _ix(o.sum_e_cv2 + j)]
+                                                        + w * ecv * ecv)
+                    if F[d, k, _ix(o.n_data)] > two_n:
+                        G[d, k, _ix(o.g_trust)] = 1.0
+                    # ---- 1.c: the prediction returned by update ----
+                    if G[d, k, _ix(o.g_trust)] != 0.0:
+                        yp_sum += w * (yp + beta0)
+                        sw += w
+
+                    # ---- 1.d: distance metric (thesis Eq. 2.9-2.10; SPEC §Distance metric) ----
+                    if update_d:
+                        e_cv = e_cv_r
+                        lam0 = F[d, k, _ix(o.lam)]
+                        for i in range(R):
+                            ws[_OK, i] = 1.0 if F[d, k, _ix(o.n_data + i)] * (1.0 - lam0) > 0.1 else 0.0
+                        if ws[_OK, 0] != 0.0:
+                            h = 0.0
+                            for i in range(R):
+                                if ws[_OK, i] != 0.0:
+                                    h += ws[_S_NEW, i] * ws[_S_NEW, i] / F[d, k, _ix(o.SSs2 + i)]
+                            h *= w
+                            W = F[d, k, _ix(o.sum_w)]
+                            if R == 1 or F[d, k, _ix(o.n_data + R - 1)] > 2.0 * n:
+                                E = F[d, k, _ix(o.sum_e_cv2 + R - 1)]
+                            else:
+                                E = F[d, k, _ix(o.sum_e_cv2 + R - 2)]
+                            tm = F[d, k, _ix(o.sum_e2)] / (E + 1e-10)  # transient multiplier
+                            tm = tm * tm
+                            tm = tm * tm
+                            if tm > 1.0:
+                                tm = 1.0
+                            for i in range(R):
+                                if ws[_OK, i] != 0.0:
+                                    ps = ws[_S_NEW, i] / F[d, k, _ix(o.SSs2 + i)]
+                                    ws[_PS, i] = ps
+                                    ws[_PSE, i] = e * ps
+                                else:
+                                    ws[_PS, i] = 0.0
+                                    ws[_PSE, i] = 0.0
+                            e_cv2 = e_cv * e_cv
+                            dJ1dw = -E / W + e_cv2
+                            for i in range(R):
+                                ps = ws[_PS, i]
+                                dJ1dw -= (2.0 * ws[_PSE, i] * F[d, k, _ix(o.H + i)]
+                                          + 2.0 * ps * ps * F[d, k, _ix(o.r + i)])
+                            dJ1dw /= W
+                            wW = w / W
+
+                            ddJ1dwdw = 0.0
+                            if meta:
+                                sum_spse = 0.0
+                                for jj in range(R):
+                                    sum_spse += ws[_S_NEW, jj] * ws[_PSE, jj]
+                                aux = 0.0
+                                for i in range(R):
+                                    aux += (ws[_PSE, i] / W + ws[_PS, i] * sum_spse) * F[d, k, _ix(o.H + i)]
+                                ddJ1dwdw = (2.0 * (e * e * h / w - e_cv2 / W) + E / (W * W)
+                                            + 4.0 * aux) / W
+
+                            for i in range(n):
+                                ws[_DX, i] = xn[i] - G[d, k, _ix(o.g_c + i)]
+                            oM = o.M
+                            oD = o.g_D
+                            if diag_only:
+                                for m in range(n):
+                                    ii = m * (n + 1)
                                     dxm = ws[_DX, m]
-                                    dq = 2.0 * dxm * mdx
+                                    Mnn = F[d, k, _ix(oM + ii)]
+                                    dq = 2.0 * Mnn * dxm * dxm
                                     dw = dq * dwdq
-                                    sdm = 0.0
-                                    for i in range(nn, n):
-                                        sdm += G[d, k, _ix(oD + i * n + m)] * F[d, k, _ix(oM + nn * n + i)]
-                                    wm[_DJDM, nn, m] = wW * 4.0 * penalty * sdm + dJ1dw * dw
+                                    dJ2 = 4.0 * penalty * Mnn * G[d, k, _ix(oD + ii)]
+                                    wm[_DJDM, m, m] = wW * dJ2 + dJ1dw * dw
                                     if meta:
                                         ddw = ddwdqdq * dq * dq + 2.0 * dwdq * dxm * dxm
-                                        sm2 = 0.0
+                                        ddJ2 = 2.0 * penalty * (2.0 * G[d, k, _ix(oD + ii)]
+                                                                + 4.0 * Mnn * Mnn)
+                                        wm[_DDJDMDM, m, m] = (wW * ddJ2 + dJ1dw * ddw
+                                                              + ddJ1dwdw * dw * dw)
+                            else:
+                                for nn in range(n):
+                                    mdx = 0.0
+                                    for i in range(nn, n):
+                                        mdx += F[d, k, _ix(oM + nn * n + i)] * ws[_DX, i]
+                                    for m in range(nn, n):
+                                        dxm = ws[_DX, m]
+                                        dq = 2.0 * dxm * mdx
+                                        dw = dq * dwdq
+                                        sdm = 0.0
                                         for i in range(nn, n):
-                                            mi = F[d, k, _ix(oM + nn * n + i)]
-                                            sm2 += mi * mi * (2.0 if i == m else 1.0)
-                                        ddJ2 = 4.0 * penalty * (G[d, k, _ix(oD + m * n + m)] + sm2)
-                                        wm[_DDJDMDM, nn, m] = (wW * ddJ2 + dJ1dw * ddw
-                                                                    + ddJ1dwdw * dw * dw)
+                                            sdm += G[d, k, _ix(oD + i * n + m)] * F[d, k, _ix(oM + nn * n + i)]
+                                        wm[_DJDM, nn, m] = wW * 4.0 * penalty * sdm + dJ1dw * dw
+                                        if meta:
+                                            ddw = ddwdqdq * dq * dq + 2.0 * dwdq * dxm * dxm
+                                            sm2 = 0.0
+                                            for i in range(nn, n):
+                                                mi = F[d, k, _ix(oM + nn * n + i)]
+                                                sm2 += mi * mi * (2.0 if i == m else 1.0)
+                                            ddJ2 = 4.0 * penalty * (G[d, k, _ix(oD + m * n + m)] + sm2)
+                                            wm[_DDJDMDM, nn, m] = (wW * ddJ2 + dJ1dw * ddw
+                                                                        + ddJ1dwdw * dw * dw)
 
-                        if meta:
+                            if meta:
+                                for nn in range(n):
+                                    m1 = nn + 1 if diag_only else n
+                                    for m in range(nn, m1):
+                                        el = nn * n + m
+                                        djdm = wm[_DJDM, nn, m]
+                                        aux = par[P_META_RATE] * tm * djdm * F[d, k, _ix(o.h + el)]
+                                        if aux > 0.1:
+                                            aux = 0.1
+                                        elif aux < -0.1:
+                                            aux = -0.1
+                                        b = F[d, k, _ix(o.b + el)] - aux
+                                        if b > 10.0:
+                                            b = 10.0
+                                        elif b < -10.0:
+                                            b = -10.0
+                                        F[d, k, _ix(o.b + el)] = b
+                                        al = np.exp(b)
+                                        F[d, k, _ix(o.alpha + el)] = al
+                                        f = 1.0 - al * tm * wm[_DDJDMDM, nn, m]
+                                        if f < 0.0:
+                                            f = 0.0
+                                        F[d, k, _ix(o.h + el)] = F[d, k, _ix(o.h + el)] * f - al * tm * djdm
+
+                            # signed element-wise step limit: a step shrinking M by more than
+                            # 10 % of max|M| is not taken and halves that element's α
+                            maxM = 0.0
+                            for nn in range(n):
+                                for m in range(nn, n):
+                                    v = abs(F[d, k, _ix(oM + nn * n + m)])
+                                    if v > maxM:
+                                        maxM = v
+                            lim = 0.1 * maxM
                             for nn in range(n):
                                 m1 = nn + 1 if diag_only else n
                                 for m in range(nn, m1):
                                     el = nn * n + m
-                                    djdm = wm[_DJDM, nn, m]
-                                    aux = par[P_META_RATE] * tm * djdm * F[d, k, _ix(o.h + el)]
-                                    if aux > 0.1:
-                                        aux = 0.1
-                                    elif aux < -0.1:
-                                        aux = -0.1
-                                    b = F[d, k, _ix(o.b + el)] - aux
-                                    if b > 10.0:
-                                        b = 10.0
-                                    elif b < -10.0:
-                                        b = -10.0
-                                    F[d, k, _ix(o.b + el)] = b
-                                    al = np.exp(b)
-                                    F[d, k, _ix(o.alpha + el)] = al
-                                    f = 1.0 - al * tm * wm[_DDJDMDM, nn, m]
-                                    if f < 0.0:
-                                        f = 0.0
-                                    F[d, k, _ix(o.h + el)] = F[d, k, _ix(o.h + el)] * f - al * tm * djdm
+                                    dM = F[d, k, _ix(o.alpha + el)] * tm * wm[_DJDM, nn, m]
+                                    if dM > lim:
+                                        F[d, k, _ix(o.alpha + el)] *= 0.5
+                                    else:
+                                        F[d, k, _ix(oM + el)] -= dM
+                            # D = M^T M (M upper triangular), also into the scan table
+                            if diag_only and diag_d:
+                                for i in range(n):
+                                    v = F[d, k, _ix(oM + i * (n + 1))]
+                                    v = 0.0 + v * v
+                                    G[d, k, _ix(oD + i * (n + 1))] = v
+                                    S[d, o.s_D + i * (n + 1), k] = v
+                            else:
+                                for i in range(n):
+                                    for j in range(i, n):
+                                        v = 0.0
+                                        for kk in range(i + 1):
+                                            v += F[d, k, _ix(oM + kk * n + i)] * F[d, k, _ix(oM + kk * n + j)]
+                                        G[d, k, _ix(oD + i * n + j)] = v
+                                        G[d, k, _ix(oD + j * n + i)] = v
+                                        S[d, o.s_D + i * n + j, k] = v
+                                        S[d, o.s_D + j * n + i, k] = v
 
-                        # signed element-wise step limit: a step shrinking M by more than
-                        # 10 % of max|M| is not taken and halves that element's α
-                        maxM = 0.0
-                        for nn in range(n):
-                            for m in range(nn, n):
-                                v = abs(F[d, k, _ix(oM + nn * n + m)])
-                                if v > maxM:
-                                    maxM = v
-                        lim = 0.1 * maxM
-                        for nn in range(n):
-                            m1 = nn + 1 if diag_only else n
-                            for m in range(nn, m1):
-                                el = nn * n + m
-                                dM = F[d, k, _ix(o.alpha + el)] * tm * wm[_DJDM, nn, m]
-                                if dM > lim:
-                                    F[d, k, _ix(o.alpha + el)] *= 0.5
-                                else:
-                                    F[d, k, _ix(oM + el)] -= dM
-                        # D = M^T M (M upper triangular), also into the scan table
-                        if diag_only and diag_d:
+                            ih = 1.0 / (1.0 - h)
+                            for i in range(R):
+                                if ws[_OK, i] != 0.0:
+                                    lam = F[d, k, _ix(o.lam + i)]
+                                    si = ws[_S_NEW, i]
+                                    F[d, k, _ix(o.H + i)] = lam * F[d, k, _ix(o.H + i)] + w * ih * si * e_cv * tm
+                                    F[d, k, _ix(o.r + i)] = (lam * F[d, k, _ix(o.r + i)]
+                                                        + w * w * e_cv2 * ih * si * si * tm)
+                    # ---- 1.e: add a PLS projection when it reduces the cross-validated error ----
+                    if 2 <= R < n:
+                        mse_r = F[d, k, _ix(o.sum_e_cv2 + R - 1)] / F[d, k, _ix(o.sum_w + R - 1)] + 1e-10
+                        mse_r1 = F[d, k, _ix(o.sum_e_cv2 + R - 2)] / F[d, k, _ix(o.sum_w + R - 2)] + 1e-10
+                        nd = F[d, k, _ix(o.n_data + R - 1)]
+                        if (mse_r < par[P_ADD_THRESHOLD] * mse_r1 and nd > 0.99 * F[d, k, _ix(o.n_data)]
+                                and nd * (1.0 - F[d, k, _ix(o.lam + R - 1)]) > 0.5):
                             for i in range(n):
-                                v = F[d, k, _ix(oM + i * (n + 1))]
-                                v = 0.0 + v * v
-                                G[d, k, _ix(oD + i * (n + 1))] = v
-                                S[d, o.s_D + i * (n + 1), k] = v
-                        else:
-                            for i in range(n):
-                                for j in range(i, n):
-                                    v = 0.0
-                                    for kk in range(i + 1):
-                                        v += F[d, k, _ix(oM + kk * n + i)] * F[d, k, _ix(oM + kk * n + j)]
-                                    G[d, k, _ix(oD + i * n + j)] = v
-                                    G[d, k, _ix(oD + j * n + i)] = v
-                                    S[d, o.s_D + i * n + j, k] = v
-                                    S[d, o.s_D + j * n + i, k] = v
-
-                        ih = 1.0 / (1.0 - h)
-                        for i in range(R):
-                            if ws[_OK, i] != 0.0:
-                                lam = F[d, k, _ix(o.lam + i)]
-                                si = ws[_S_NEW, i]
-                                F[d, k, _ix(o.H + i)] = lam * F[d, k, _ix(o.H + i)] + w * ih * si * e_cv * tm
-                                F[d, k, _ix(o.r + i)] = (lam * F[d, k, _ix(o.r + i)]
-                                                    + w * w * e_cv2 * ih * si * si * tm)
-                # ---- 1.e: add a PLS projection when it reduces the cross-validated error ----
-                if 2 <= R < n:
-                    mse_r = F[d, k, _ix(o.sum_e_cv2 + R - 1)] / F[d, k, _ix(o.sum_w + R - 1)] + 1e-10
-                    mse_r1 = F[d, k, _ix(o.sum_e_cv2 + R - 2)] / F[d, k, _ix(o.sum_w + R - 2)] + 1e-10
-                    nd = F[d, k, _ix(o.n_data + R - 1)]
-                    if (mse_r < par[P_ADD_THRESHOLD] * mse_r1 and nd > 0.99 * F[d, k, _ix(o.n_data)]
-                            and nd * (1.0 - F[d, k, _ix(o.lam + R - 1)]) > 0.5):
-                        for i in range(n):
-                            F[d, k, _ix(o.U + R * n + i)] = 0.0
-                            F[d, k, _ix(o.P + R * n + i)] = 0.0
-                            F[d, k, _ix(o.SXresYres + R * n + i)] = 0.0
-                            F[d, k, _ix(o.SSXres + R * n + i)] = 0.0
-                        F[d, k, _ix(o.U + R * n + R)] = 1.0
-                        F[d, k, _ix(o.P + R * n + R)] = 1.0
-                        F[d, k, _ix(o.SSs2 + R)] = par[P_INIT_S2]
-                        F[d, k, _ix(o.sum_w + R)] = 1e-10
-                        F[d, k, _ix(o.lam + R)] = par[P_INIT_LAMBDA]
-                        F[d, k, _ix(o.n_data + R)] = 0.0
-                        F[d, k, _ix(o.beta + R)] = 0.0
-                        F[d, k, _ix(o.SSYres + R)] = 0.0
-                        F[d, k, _ix(o.sum_e_cv2 + R)] = 0.0
-                        F[d, k, _ix(o.H + R)] = 0.0
-                        F[d, k, _ix(o.r + R)] = 0.0
-                        F[d, k, _ix(o.SSp)] = 0.0
-                        R += 1
-                        F[d, k, _ix(o.n_reg)] = R
-                # ---- 1.f: sample counts and forgetting factors ----
-                for j in range(R):
-                    lam = F[d, k, _ix(o.lam + j)]
-                    F[d, k, _ix(o.n_data + j)] = F[d, k, _ix(o.n_data + j)] * lam + 1.0
-                    F[d, k, _ix(o.lam + j)] = tau * lam + lam_f
-                # ---- the cached slope of the local model is now stale (see _refresh_slopes) ----
-                if not stale[d, k]:
-                    stale[d, k] = True
-                    stale_rf[ns] = d * cap + k
-                    ns += 1
-
-            # SPEC §Update 2: add an RF where none is active enough, else prune an overlap
-            if w_max <= w_gen:
-                tmpl = -1
-                if w_max > 0.1 * w_gen and G[d, i_max, o.g_trust] != 0.0:
-                    tmpl = i_max
-                _new_rf(G, F, S, d, nrf, tmpl, o, n, xn, y, par)
-                cnt[d, C_N_RFS] = nrf + 1
-            elif w_sec > par[P_W_PRUNE]:
-                tr_max = 0.0
-                tr_sec = 0.0
-                for i in range(n):
-                    tr_max += G[d, i_max, o.g_D + i * (n + 1)]
-                    tr_sec += G[d, i_sec, o.g_D + i * (n + 1)]
-                k_del = i_max if tr_max < tr_sec else i_sec
-                last = nrf - 1
-                if k_del != last:
-                    G[d, k_del, :] = G[d, last, :]
-                    F[d, k_del, :] = F[d, last, :]
-                    S[d, :, k_del] = S[d, :, last]
-                    if stale[d, last] and not stale[d, k_del]:
-                        stale_rf[ns] = d * cap + k_del
+                                F[d, k, _ix(o.U + R * n + i)] = 0.0
+                                F[d, k, _ix(o.P + R * n + i)] = 0.0
+                                F[d, k, _ix(o.SXresYres + R * n + i)] = 0.0
+                                F[d, k, _ix(o.SSXres + R * n + i)] = 0.0
+                            F[d, k, _ix(o.U + R * n + R)] = 1.0
+                            F[d, k, _ix(o.P + R * n + R)] = 1.0
+                            F[d, k, _ix(o.SSs2 + R)] = par[P_INIT_S2]
+                            F[d, k, _ix(o.sum_w + R)] = 1e-10
+                            F[d, k, _ix(o.lam + R)] = par[P_INIT_LAMBDA]
+                            F[d, k, _ix(o.n_data + R)] = 0.0
+                            F[d, k, _ix(o.beta + R)] = 0.0
+                            F[d, k, _ix(o.SSYres + R)] = 0.0
+                            F[d, k, _ix(o.sum_e_cv2 + R)] = 0.0
+                            F[d, k, _ix(o.H + R)] = 0.0
+                            F[d, k, _ix(o.r + R)] = 0.0
+                            F[d, k, _ix(o.SSp)] = 0.0
+                            R += 1
+                            F[d, k, _ix(o.n_reg)] = R
+                    # ---- 1.f: sample counts and forgetting factors ----
+                    for j in range(R):
+                        lam = F[d, k, _ix(o.lam + j)]
+                        F[d, k, _ix(o.n_data + j)] = F[d, k, _ix(o.n_data + j)] * lam + 1.0
+                        F[d, k, _ix(o.lam + j)] = tau * lam + lam_f
+                    # ---- the prediction entries of the scan table are now stale (_refresh_scan) ----
+                    if not stale[d, k]:
+                        stale[d, k] = True
+                        stale_rf[ns] = d * cap + k
                         ns += 1
-                    stale[d, k_del] = stale[d, last]
-                stale[d, last] = False
-                cnt[d, C_N_RFS] = last
-                cnt[d, C_N_PRUNED] += 1
-            Yp[t, d] = no * (yp_sum / sw if sw > 0.0 else 0.0)
-    _refresh_slopes(G, F, S, stale, stale_rf, ns, o, n)
-    return T
 
+                # SPEC §Update 2: add an RF where none is active enough, else prune an overlap
+                if w_max <= w_gen:
+                    tmpl = -1
+                    if w_max > 0.1 * w_gen and G[d, i_max, o.g_trust] != 0.0:
+                        tmpl = i_max
+                    _new_rf(G, F, S, d, nrf, tmpl, o, n, xn, y, par)
+                    cnt[d, C_N_RFS] = nrf + 1
+                elif w_sec > par[P_W_PRUNE]:
+                    tr_max = 0.0
+                    tr_sec = 0.0
+                    for i in range(n):
+                        tr_max += G[d, i_max, o.g_D + i * (n + 1)]
+                        tr_sec += G[d, i_sec, o.g_D + i * (n + 1)]
+                    k_del = i_max if tr_max < tr_sec else i_sec
+                    last = nrf - 1
+                    if k_del != last:
+                        G[d, k_del, :] = G[d, last, :]
+                        F[d, k_del, :] = F[d, last, :]
+                        S[d, :, k_del] = S[d, :, last]
+                        if stale[d, last] and not stale[d, k_del]:
+                            stale_rf[ns] = d * cap + k_del
+                            ns += 1
+                        stale[d, k_del] = stale[d, last]
+                    stale[d, last] = False
+                    cnt[d, C_N_RFS] = last
+                    cnt[d, C_N_PRUNED] += 1
+                Yp[t, d] = no * (yp_sum / sw if sw > 0.0 else 0.0)
+        _refresh_scan(G, F, S, stale, stale_rf, ns, o, n)
+        return T
 
-def compile_without_loop_vectorizer(kernel, *args) -> None:
-    """Compile (or load from numba's cache) ``kernel`` for the types of ``args`` with LLVM's
-    loop vectorizer switched off; a no-op if it is compiled for them already.
-
-    Used for :func:`update_stream`: LLVM vectorises the many short loops of the RF update over
-    inputs and projections (3 and 2-3 iterations in the thesis' tasks), keeping a scalar copy of
-    each for short trip counts, and the larger code runs the update ~15 % slower. Vectorisation
-    never changes a result (without fastmath LLVM does not reorder floating-point operations),
-    only speed. numba has no per-function switch, so its global one (``NUMBA_LOOP_VECTORIZE``)
-    is turned off while the kernel compiles, under numba's compiler lock.
-    """
-    sig = tuple(numba.typeof(a) for a in args)
-    if sig in kernel.overloads:
-        return
-    with global_compiler_lock:
-        saved = getattr(_numba_config, "LOOP_VECTORIZE", None)
-        if saved is not None:  # else a numba without the switch: compile as usual
-            _numba_config.LOOP_VECTORIZE = 0
-        try:
-            kernel.compile(sig)
-        finally:
-            if saved is not None:
-                _numba_config.LOOP_VECTORIZE = saved
+    return update_stream
 
 
 @njit(cache=True)
