@@ -14,10 +14,12 @@ along +y at q = 0). Each sample draws q (uniform in the range below) and q̇ ~ U
 
 Both see the same q sequence once, in order, max population 350 micro-classifiers. Ranges:
 ``half`` q ~ U[−π/2, π/2]³ (where SPEC.md reports the peer) and ``full`` q ~ U[0, 2π)³ (the
-thesis protocol). Each side gets a small parameter grid (ours ε₀, the peer's e0) and several
-seeds; the table gives learning speed (iterations/s, learning only, after warm-up), relative
-Jacobian error ‖Ĵ − J‖_F/‖J‖_F on 2,000 held-out q and MAE of ν on 1,000 held-out (q, q̇), then
-ratios best against best.
+thesis protocol). Each side gets the same small parameter grid (its error target, ours ε₀ and
+the peer's e0, crossed with the GA threshold θ_GA, which both have) and several seeds; the table
+gives learning speed (iterations/s, learning only, after warm-up), relative Jacobian error
+‖Ĵ − J‖_F/‖J‖_F on 2,000 held-out q and MAE of ν on 1,000 held-out (q, q̇), then ratios best
+against best, with the difference of the Jacobian errors against its standard error over the
+seeds (below 2 SE: no significant difference).
 
 Single calls (first section): the control loop calls ``update(q, q̇, ν)`` and ``predict_J(q)``
 once per 10 ms step, q a (3,) float64 array in joint units (``z_low``/``z_high`` = 0, 2π), q̇
@@ -25,7 +27,7 @@ once per 10 ms step, q a (3,) float64 array in joint units (``z_low``/``z_high``
 beside the same sample as a one-row batch (the general path, which single calls used to take)
 and beside the batch paths per sample, all in this process.
 
-    .venv/bin/python bench/bench_xcsf.py [--n 150000] [--seeds 2] [--ranges half full]
+    .venv/bin/python bench/bench_xcsf.py [--n 150000] [--seeds 4] [--ranges half full]
     .venv/bin/python bench/bench_xcsf.py --single-only
 """
 
@@ -62,8 +64,8 @@ def make_stream(n: int, lo: float, hi: float, seed: int) -> dict:
     }  # fmt: skip
 
 
-def run_ours(s: dict, eps0: float, seed: int) -> dict:
-    m = XCSF(3, 3, 2, max_pop=POP, eps0=eps0, offset=0.0, seed=seed)
+def run_ours(s: dict, eps0: float, theta_ga: int, seed: int) -> dict:
+    m = XCSF(3, 3, 2, max_pop=POP, eps0=eps0, theta_ga=theta_ga, offset=0.0, seed=seed)
     t0 = time.perf_counter()
     m.partial_fit(s["z"], s["qd"], s["nu"])
     dt = time.perf_counter() - t0
@@ -92,13 +94,13 @@ def peer_jacobian(model, z: np.ndarray, width: float) -> tuple[np.ndarray, float
     return J / width, float(empty.mean())
 
 
-def run_peer(s: dict, e0: float, seed: int) -> dict:
+def run_peer(s: dict, e0: float, theta_ea: int, seed: int) -> dict:
     import xcsf  # the peer, measured in bench/ only
 
     n = len(s["z"])
     m = xcsf.XCS(
         x_dim=3, y_dim=2, n_actions=1, omp_num_threads=1, random_state=seed, pop_size=POP,
-        max_trials=n, perf_trials=n, e0=e0,
+        max_trials=n, perf_trials=n, e0=e0, ea={"theta_ea": theta_ea},
         condition={"type": "hyperellipsoid", "args": {"min": 0.0, "max": 1.0}},
         prediction={"type": "rls_linear", "args": {"x0": 1}},
     )  # fmt: skip
@@ -191,10 +193,12 @@ def mean_sd(rows: list[dict], key: str) -> tuple[float, float]:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=150_000, help="samples per run")
-    ap.add_argument("--seeds", type=int, default=2)
+    ap.add_argument("--seeds", type=int, default=4)
     ap.add_argument("--ranges", nargs="+", default=["half", "full"], choices=list(RANGES))
     ap.add_argument("--eps0", type=float, nargs="+", default=[0.1, 0.25], help="ours")
     ap.add_argument("--e0", type=float, nargs="+", default=[0.005, 0.01, 0.02], help="peer")
+    ap.add_argument("--theta-ga", type=int, nargs="+", default=[50, 500],
+                    help="GA threshold θ_GA, both learners (the peer's theta_ea)")
     ap.add_argument("--single-only", action="store_true", help="only the single-call timings")
     args = ap.parse_args()
 
@@ -204,21 +208,24 @@ def main() -> None:
         return
 
     warm = make_stream(2_000, 0.0, 1.0, 99)  # compile / load the numba kernels, load the peer
-    run_ours(warm, 0.1, 0)
-    run_peer(warm, 0.01, 0)
+    run_ours(warm, 0.1, 50, 0)
+    run_peer(warm, 0.01, 50, 0)
 
     print(f"XCSF at {POP} micro-classifiers, 3-link arm velocity kinematics, {args.n:,} samples,"
           f" {args.seeds} seeds per row (mean ± sd)\n")  # fmt: skip
-    header = (f"{'range':>5} {'learner':>22} | {'iterations/s':>16} | {'Jacobian error':>15} | "
+    header = (f"{'range':>5} {'learner':>26} | {'iterations/s':>16} | {'Jacobian error':>15} | "
               f"{'MAE nu (m/s)':>15} | {'macro':>5}")  # fmt: skip
     for rname in args.ranges:
         lo, hi = RANGES[rname]
         streams = [make_stream(args.n, lo, hi, 1_000 + k) for k in range(args.seeds)]
         results: dict[str, list[dict]] = {}
-        for e in args.eps0:
-            results[f"ours eps0={e:g}"] = [run_ours(s, e, k + 1) for k, s in enumerate(streams)]
-        for e in args.e0:
-            results[f"peer e0={e:g}"] = [run_peer(s, e, k + 1) for k, s in enumerate(streams)]
+        for th in args.theta_ga:
+            for e in args.eps0:
+                results[f"ours eps0={e:g} θ={th}"] = [run_ours(s, e, th, k + 1)
+                                                      for k, s in enumerate(streams)]
+            for e in args.e0:
+                results[f"peer e0={e:g} θ={th}"] = [run_peer(s, e, th, k + 1)
+                                                    for k, s in enumerate(streams)]
         print(header)
         print("-" * len(header))
         for name, rows in results.items():
@@ -226,18 +233,26 @@ def main() -> None:
             j, js = mean_sd(rows, "jac")
             e, es = mean_sd(rows, "mae")
             k, _ = mean_sd(rows, "macro")
-            print(f"{rname:>5} {name:>22} | {sp:9,.0f} ± {sps:5,.0f} | {j:6.3f} ± {js:5.3f} | "
+            print(f"{rname:>5} {name:>26} | {sp:9,.0f} ± {sps:5,.0f} | {j:6.3f} ± {js:5.3f} | "
                   f"{e:6.4f} ± {es:6.4f} | {k:5.0f}")  # fmt: skip
         ours = {n: r for n, r in results.items() if n.startswith("ours")}
         peer = {n: r for n, r in results.items() if n.startswith("peer")}
         bo = min(ours, key=lambda n: mean_sd(ours[n], "jac")[0])
         bp = min(peer, key=lambda n: mean_sd(peer[n], "jac")[0])
-        jo, jp = mean_sd(ours[bo], "jac")[0], mean_sd(peer[bp], "jac")[0]
+        (jo, so_), (jp, sp_) = mean_sd(ours[bo], "jac"), mean_sd(peer[bp], "jac")
+        # the difference against its standard error over the seeds (Welch)
+        se = float(np.hypot(so_, sp_)) / np.sqrt(args.seeds)
+        z = (jp - jo) / se if se > 0 else float("inf") * np.sign(jp - jo)
+        if abs(z) < 2.0:
+            verdict = f"no significant difference (|diff| = {abs(jp - jo):.3f}, {abs(z):.1f} SE)"
+        else:
+            verdict = (f"{'ours' if jo < jp else 'peer'} more accurate "
+                       f"(diff {abs(jp - jo):.3f} = {abs(z):.1f} SE)")
         so = np.mean([mean_sd(r, "it_s")[0] for r in ours.values()])
         spp = np.mean([mean_sd(r, "it_s")[0] for r in peer.values()])
         empty = np.mean([r["empty"] for rows in peer.values() for r in rows])
         print(f"\n{rname}: best ours ({bo}) / best peer ({bp}): Jacobian error ratio "
-              f"{jo / jp:.3f} ({'ours more accurate' if jo < jp else 'peer more accurate'}); "
+              f"{jo / jp:.3f}: {verdict}; "
               f"speed ratio ours/peer {so / spp:.2f} (mean over the rows); peer test points "
               f"with no matching classifier: {empty:.1%}\n")  # fmt: skip
 
