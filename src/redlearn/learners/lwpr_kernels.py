@@ -259,7 +259,6 @@ def update_stream_kernel(n_in: int):
     if n < 1:
         raise ValueError(f"n_in must be >= 1, got {n_in}")
 
-    @njit(cache=True)
     def update_stream(G, F, S, cnt, par, stats, X, Y, Yp, start: int) -> int:
         n_out = G.shape[0]
         cap = G.shape[1]
@@ -682,7 +681,12 @@ def update_stream_kernel(n_in: int):
         _refresh_scan(G, F, S, stale, stale_rf, ns, o, n)
         return T
 
-    return update_stream
+    # One on-disk cache file per n_in: numba names the file after the qualified name, and
+    # its index file is written without a lock. Were all n_in in one index, two processes
+    # compiling different n_in at once could leave an entry pointing at the other's kernel.
+    update_stream.__qualname__ = f"update_stream_n{n}"
+    update_stream.__name__ = f"update_stream_n{n}"
+    return njit(cache=True)(update_stream)
 
 
 @njit(cache=True)

@@ -174,8 +174,11 @@ def _layout(n: int) -> Layout:
 layout = _layout
 """Python view of the layout (same function as the compiled one)."""
 
-layout_nb = njit(cache=True)(_layout)
-"""Compiled layout, called at the top of each kernel."""
+layout_nb = njit(cache=False)(_layout)
+"""Compiled layout, called at the top of each kernel. Not cached on disk: the update kernels
+call it with ``n_in`` a literal, one specialisation per value, and numba writes the entries of
+one cache index without a lock (concurrent processes could mix them up); it compiles in a
+fraction of a second, and only when a kernel that calls it is compiled, not loaded."""
 
 
 def scan_table(G: np.ndarray, counts: np.ndarray, n: int) -> np.ndarray:
