@@ -35,7 +35,9 @@ number unchanged, bit for bit; ``bench/bench_lwpr.py`` measures the speed):
   sums run over all RFs, the non-contributing ones adding exact zeros (see ``_predict_rows``),
   so that the loop over RFs holds no small inner loop.
 * No ``fastmath``: the kernels reproduce the reference's rounding, and the add/prune decisions
-  depend on it.
+  depend on it. The update kernel uses numba's ``error_model="numpy"``: a division by zero
+  gives inf or NaN, as in the reference's C, instead of raising mid-update; it also drops a
+  zero test per division (~30 per RF update, ~4 % of the time).
 """
 
 from __future__ import annotations
@@ -686,7 +688,7 @@ def update_stream_kernel(n_in: int):
     # compiling different n_in at once could leave an entry pointing at the other's kernel.
     update_stream.__qualname__ = f"update_stream_n{n}"
     update_stream.__name__ = f"update_stream_n{n}"
-    return njit(cache=True)(update_stream)
+    return njit(cache=True, error_model="numpy")(update_stream)
 
 
 @njit(cache=True)
