@@ -116,9 +116,10 @@ def _weight(q: float, kernel: int) -> tuple[float, float, float]:
 
 
 @njit(cache=True, inline="always")
-def _distances(S, d: int, nrf: int, o, n: int, diag_d: bool, xn, qs, tmp) -> None:
-    """``qs[k] = (xn - c_k)^T D_k (xn - c_k)`` for the first ``nrf`` RFs of output ``d``, and
-    ``tmp[n + i, k] = (D_k (xn - c_k))_i`` (used by the Jacobian); ``tmp`` is (2 n, capacity).
+def _distances(S, d: int, nrf: int, o, n: int, diag_d: bool, xn, qs, tmp, keep: bool) -> None:
+    """``qs[k] = (xn - c_k)^T D_k (xn - c_k)`` for the first ``nrf`` RFs of output ``d``, and,
+    if ``keep`` (predictions: the Jacobian uses them) or D is not diagonal,
+    ``tmp[n + i, k] = (D_k (xn - c_k))_i``; ``tmp`` is (2 n, capacity).
 
     RF index innermost (vectorised where the loop vectorizer is on); per RF the sums run over the
     coordinates in the same order as the scalar ``q = 0; for i: a_i = Σ_j D_ij u_j; q += u_i a_i``,
@@ -132,11 +133,16 @@ def _distances(S, d: int, nrf: int, o, n: int, diag_d: bool, xn, qs, tmp) -> Non
             c = S[d, o.s_c + i]
             dii = S[d, o.s_D + i * (n + 1)]
             a = tmp[n + i]
-            for k in range(nrf):
-                u = xi - c[k]
-                v = dii[k] * u
-                a[k] = v
-                qs[k] += u * v
+            if keep:
+                for k in range(nrf):
+                    u = xi - c[k]
+                    v = dii[k] * u
+                    a[k] = v
+                    qs[k] += u * v
+            else:
+                for k in range(nrf):
+                    u = xi - c[k]
+                    qs[k] += u * (dii[k] * u)
     else:
         for j in range(n):
             xj = xn[j]
@@ -318,7 +324,7 @@ def update_stream_kernel(n_in: int):
                 nrf = cnt[d, C_N_RFS]
                 # SPEC §Update 1: activations of all RFs, then the update of those with w > 0.001.
                 # Computing every q first is exact: an RF's update changes only that RF.
-                _distances(S, d, nrf, o, n, diag_d, xn, qs, tmp)
+                _distances(S, d, nrf, o, n, diag_d, xn, qs, tmp, False)
                 # RFs with q > q_skip (w below half of every threshold that an activation is
                 # compared with during an update) can neither be updated nor change an add/prune
                 # decision. They are filtered out without branches ("not >" keeps a NaN, as a
@@ -738,7 +744,7 @@ def _predict_rows(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, 
             xn[i] = X[t, i] / par[P_NORM_IN + i]
         for d in range(n_out):
             nrf = cnt[d, C_N_RFS]
-            _distances(S, d, nrf, o, n, diag_d, xn, qs, tmp)
+            _distances(S, d, nrf, o, n, diag_d, xn, qs, tmp, True)
             # ŷ_k, summed in the order of the scalar "y = β0; for i: y += slope_i (xn_i - m_i)"
             b0 = S[d, o.s_beta0]
             for k in range(nrf):
