@@ -397,3 +397,21 @@ def test_fast_paths_reject_non_finite_input_and_leave_model_unchanged(trained: L
                 fn(x)
     assert_same_state(before, trained)
     np.testing.assert_array_equal(S_before, trained._S)
+
+
+def test_update_kernel_refuses_other_options_or_input_size(stream) -> None:
+    """The update kernel is compiled per n_in and structural options; one compiled for other
+    options (or given X of another width) learns nothing and says so."""
+    from redlearn.learners.lwpr_kernels import update_stream_kernel
+
+    q, y = stream
+    m = LWPR(3, 2, **THESIS, meta=True, diag_only=False).partial_fit(q[:50], y[:50])
+    before = (m._G.copy(), m._F.copy(), m._cnt.copy(), m._stats.copy())
+    args = (m._G, m._F, m._S, m._cnt, m._par, m._stats)
+    thesis_kernel = update_stream_kernel(3)  # Gaussian, diagonal, update_D, no meta
+    assert thesis_kernel(*args, q[50:60], y[50:60], np.empty((10, 2)), 0) == -2
+    own = update_stream_kernel(*m._kernel_key)
+    assert own(*args, q[50:60, :2].copy(), y[50:60], np.empty((10, 2)), 0) == -2
+    for a, b in zip(before, (m._G, m._F, m._cnt, m._stats), strict=True):
+        assert np.array_equal(a, b)
+    assert own(*args, q[50:60], y[50:60], np.empty((10, 2)), 0) == 10

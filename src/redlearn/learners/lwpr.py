@@ -45,6 +45,7 @@ from numpy.typing import ArrayLike, NDArray
 from redlearn.learners import lwpr_io
 from redlearn.learners.lwpr_kernels import (
     W_UPDATE_MIN,
+    kernel_options,
     predict_batch,
     predict_one,
     predict_work_size,
@@ -240,6 +241,7 @@ class LWPR:
         par[N_SCALAR_PARAMS + n_in:N_SCALAR_PARAMS + n_in + n_out] = no
         par[N_SCALAR_PARAMS + n_in + n_out:] = np.concatenate([D0.ravel(), M0.ravel(), A0.ravel()])
         self._par = par
+        self._kernel_key = (n_in, *kernel_options(par))  # which compiled update kernel
         self._layout = layout(n_in)
         self._G = np.zeros((n_out, _INITIAL_CAPACITY, self._layout.g_size))
         self._F = np.zeros((n_out, _INITIAL_CAPACITY, self._layout.size))
@@ -347,13 +349,16 @@ class LWPR:
     def _learn(self, X: Array, Y: Array, Yp: Array) -> Array:
         """Learn the rows of the 2-D arrays ``X``, ``Y``; ``Yp`` receives what each update
         returns. Raises ValueError (model unchanged) if ``X`` or ``Y`` is not finite."""
-        update_stream = update_stream_kernel(self._n_in)
+        update_stream = update_stream_kernel(*self._kernel_key)
         start = 0
         while True:
             start = update_stream(self._G, self._F, self._S, self._cnt, self._par, self._stats,
                                   X, Y, Yp, start)
             if start >= X.shape[0]:
                 return Yp
+            if start == -2:
+                raise RuntimeError("internal error: LWPR inputs or parameters do not match "
+                                   "the compiled update kernel")
             if start < 0:
                 raise ValueError("inputs and outputs must be finite (no NaN or inf)")
             self._grow()

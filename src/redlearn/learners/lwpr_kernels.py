@@ -19,9 +19,10 @@ number unchanged, bit for bit; ``bench/bench_lwpr.py`` measures the speed):
 * An update changes only the RFs with w > 0.001 (~80 on the thesis task): the distances are
   computed first, then the RFs that can matter (``q <= q_skip``) are listed without branches,
   and only those get an activation.
-* The update kernel is compiled once per input dimension n_in, with n_in a compile-time
-  constant (:func:`update_stream_kernel`): record offsets become immediate operands and the loops
-  over inputs unroll (~25 % faster than reading n_in from the arrays).
+* The update kernel is compiled once per input dimension n_in and combination of structural
+  options (kernel, diagonal metric, update_D, meta), all compile-time constants
+  (:func:`update_stream_kernel`): record offsets become immediate operands, the loops over inputs
+  unroll and untaken options leave no code (~35 % faster than reading them from the arrays).
 * The RF update (~0.16 µs per RF on the thesis task) is written out inside the RF loop of the
   update kernel: a helper taking arrays, even inlined, costs numba reference counting (atomic
   operations) per call, i.e. per updated RF. Its record indices are unsigned (:data:`_ix`).
@@ -248,29 +249,43 @@ def _refresh_scan(G, F, S, stale, stale_rf, ns: int, o, n: int) -> None:
 
 
 @functools.cache
-def update_stream_kernel(n_in: int):
-    """The compiled update kernel for models with ``n_in`` inputs (one per ``n_in``, cached on
-    disk by numba like the other kernels):
+def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool = True,
+                         update_d: bool = True, diag_only: bool = True, meta: bool = False):
+    """The compiled update kernel for models with ``n_in`` inputs and the given structural
+    options (the ``P_KERNEL``, ``P_DIAG_D``, ``P_UPDATE_D``, ``P_DIAG_ONLY``, ``P_META`` entries
+    of ``par``, which must match; :func:`kernel_options` reads them). One kernel per
+    combination, cached on disk by numba like the other kernels:
 
     ``update_stream(G, F, S, cnt, par, stats, X, Y, Yp, start) -> int`` feeds the samples
     ``X[start:], Y[start:]`` (raw units, ``X`` with ``n_in`` columns) in order and returns where
     it stopped. It stops early (returning the index of the first sample not yet learnt) when an
     output's RF arrays are full, so that the caller can double the capacity and call again.
     ``Yp`` receives the raw-unit prediction returned by each update (SPEC §Update 1.c). It
-    returns -1, having learnt nothing, if ``X[start:]`` or ``Y[start:]`` holds a NaN or inf.
+    returns -1, having learnt nothing, if ``X[start:]`` or ``Y[start:]`` holds a NaN or inf, and
+    -2 if ``X`` or the options in ``par`` are not those of the kernel.
 
-    ``n_in`` is a compile-time constant of the kernel: the record offsets fold into
-    the instructions and the loops over inputs unroll, which makes an update ~25 % faster than a
-    kernel taking ``n_in`` from ``X`` (same numbers, bit for bit).
+    ``n_in`` and the options are compile-time constants of the kernel: the record offsets fold
+    into the instructions, the loops over inputs unroll and the code of the options not taken
+    is left out, which makes an update ~35 % faster than a kernel reading them from its
+    arguments (same numbers, bit for bit).
     """
     n = int(n_in)
     if n < 1:
         raise ValueError(f"n_in must be >= 1, got {n_in}")
+    kernel_c = int(kernel)
+    diag_d_c = bool(diag_d)
+    update_d_c = bool(update_d)
+    diag_only_c = bool(diag_only)
+    meta_c = bool(meta)
 
     def update_stream(G, F, S, cnt, par, stats, X, Y, Yp, start: int) -> int:
         n_out = G.shape[0]
         cap = G.shape[1]
         T = X.shape[0]
+        if X.shape[1] != n or (int(par[P_KERNEL]) != kernel_c or (par[P_DIAG_D] != 0.0) != diag_d_c
+                or (par[P_UPDATE_D] != 0.0) != update_d_c
+                or (par[P_DIAG_ONLY] != 0.0) != diag_only_c or (par[P_META] != 0.0) != meta_c):
+            return -2  # X or par does not match the n_in and options of this kernel
         for t in range(start, T):
             for i in range(n):
                 if not np.isfinite(X[t, i]):
@@ -279,11 +294,11 @@ def update_stream_kernel(n_in: int):
                 if not np.isfinite(Y[t, d]):
                     return -1
         o = layout_nb(n)
-        kernel = int(par[P_KERNEL])
-        diag_d = par[P_DIAG_D] != 0.0
-        update_d = par[P_UPDATE_D] != 0.0
-        diag_only = par[P_DIAG_ONLY] != 0.0
-        meta = par[P_META] != 0.0
+        kernel = kernel_c
+        diag_d = diag_d_c
+        update_d = update_d_c
+        diag_only = diag_only_c
+        meta = meta_c
         penalty = par[P_PENALTY] / n
         q_skip = par[P_Q_SKIP]
         w_gen = par[P_W_GEN]
@@ -692,8 +707,10 @@ def update_stream_kernel(n_in: int):
     # One on-disk cache file per n_in: numba names the file after the qualified name, and
     # its index file is written without a lock. Were all n_in in one index, two processes
     # compiling different n_in at once could leave an entry pointing at the other's kernel.
-    update_stream.__qualname__ = f"update_stream_n{n}"
-    update_stream.__name__ = f"update_stream_n{n}"
+    name = (f"update_stream_n{n}_k{kernel_c}_d{int(diag_d_c)}_u{int(update_d_c)}"
+            f"_o{int(diag_only_c)}_m{int(meta_c)}")
+    update_stream.__qualname__ = name
+    update_stream.__name__ = name
     return njit(cache=True, error_model="numpy")(update_stream)
 
 
@@ -704,6 +721,12 @@ def all_finite(A) -> bool:
         if not np.isfinite(v):
             return False
     return True
+
+
+def kernel_options(par: np.ndarray) -> tuple[int, bool, bool, bool, bool]:
+    """The structural options of ``par`` in the order of :func:`update_stream_kernel`."""
+    return (int(par[P_KERNEL]), bool(par[P_DIAG_D] != 0.0), bool(par[P_UPDATE_D] != 0.0),
+            bool(par[P_DIAG_ONLY] != 0.0), bool(par[P_META] != 0.0))
 
 
 def predict_work_size(n: int, cap: int) -> int:
