@@ -28,6 +28,16 @@ def fk3(q: np.ndarray) -> np.ndarray:
     return np.stack([x, y], axis=1)
 
 
+def assert_jacobian_matches_fd(model: LWPR, X: np.ndarray, J: np.ndarray, rtol: float,
+                               atol: float, h: float = 1e-6) -> None:
+    """``J`` (t, n_out, n_in) equals central finite differences of ``model.predict`` at ``X``."""
+    for i in range(X.shape[1]):
+        e = np.zeros(X.shape[1])
+        e[i] = h
+        fd = (model.predict(X + e) - model.predict(X - e)) / (2 * h)
+        np.testing.assert_allclose(J[:, :, i], fd, rtol=rtol, atol=atol)
+
+
 @pytest.fixture(scope="module")
 def stream() -> tuple[np.ndarray, np.ndarray]:
     rng = np.random.default_rng(7)
@@ -74,12 +84,7 @@ def test_predict_J_matches_finite_differences(trained: LWPR) -> None:
     rng = np.random.default_rng(1)
     X = rng.uniform(0.3, 2 * np.pi - 0.3, (20, 3))
     _, J = trained.predict_J(X)
-    h = 1e-6
-    for i in range(3):
-        e = np.zeros(3)
-        e[i] = h
-        fd = (trained.predict(X + e) - trained.predict(X - e)) / (2 * h)
-        np.testing.assert_allclose(J[:, :, i], fd, rtol=1e-5, atol=1e-6)
+    assert_jacobian_matches_fd(trained, X, J, rtol=1e-5, atol=1e-6)
 
 
 def test_predict_J_value_equals_predict(trained: LWPR) -> None:
@@ -166,12 +171,7 @@ def test_bisquare_kernel(stream) -> None:
     X = np.random.default_rng(5).uniform(0.5, 2 * np.pi - 0.5, (20, 3))
     Y, J = m.predict_J(X)
     assert np.all(np.isfinite(Y)) and np.all(np.isfinite(J))
-    h = 1e-6
-    for i in range(3):
-        e = np.zeros(3)
-        e[i] = h
-        fd = (m.predict(X + e) - m.predict(X - e)) / (2 * h)
-        np.testing.assert_allclose(J[:, :, i], fd, rtol=1e-4, atol=1e-5)
+    assert_jacobian_matches_fd(m, X, J, rtol=1e-4, atol=1e-5)
 
 
 def test_init_D_forms_are_equivalent(stream) -> None:
@@ -408,10 +408,14 @@ def test_update_kernel_refuses_other_options_or_input_size(stream) -> None:
     m = LWPR(3, 2, **THESIS, meta=True, diag_only=False).partial_fit(q[:50], y[:50])
     before = (m._G.copy(), m._F.copy(), m._cnt.copy(), m._stats.copy())
     args = (m._G, m._F, m._S, m._cnt, m._par, m._stats)
+    work = (m._uw_f, m._uw_i)
     thesis_kernel = update_stream_kernel(3)  # Gaussian, diagonal, update_D, no meta
-    assert thesis_kernel(*args, q[50:60], y[50:60], np.empty((10, 2)), 0) == -2
+    assert thesis_kernel(*args, q[50:60], y[50:60], np.empty((10, 2)), 0, *work) == -2
     own = update_stream_kernel(*m._kernel_key)
-    assert own(*args, q[50:60, :2].copy(), y[50:60], np.empty((10, 2)), 0) == -2
+    assert own(*args, q[50:60, :2].copy(), y[50:60], np.empty((10, 2)), 0, *work) == -2
+    assert own(*args, q[50:60], y[50:60], np.empty((10, 2)), 0, m._uw_f[:10], m._uw_i) == -2
     for a, b in zip(before, (m._G, m._F, m._cnt, m._stats), strict=True):
         assert np.array_equal(a, b)
-    assert own(*args, q[50:60], y[50:60], np.empty((10, 2)), 0) == 10
+    assert own(*args, q[50:60], y[50:60], np.empty((10, 2)), 0, *work) == 10
+    cap = m._G.shape[1]
+    assert not m._uw_i[cap:3 * cap].any()  # the stale flags (n_out = 2) are left at zero

@@ -50,6 +50,7 @@ from redlearn.learners.lwpr_kernels import (
     predict_one,
     predict_work_size,
     update_stream_kernel,
+    update_work_sizes,
 )
 from redlearn.learners.lwpr_layout import (
     C_N_PRUNED,
@@ -254,7 +255,7 @@ class LWPR:
         self._J_shape = (n_out, n_in)
         self._yp_shape = (1, n_out)
         self._J_dummy = np.empty(self._J_shape)  # J argument of predict_one when unused
-        self._work = np.empty(predict_work_size(n_in, _INITIAL_CAPACITY))  # scratch of predict_one
+        self._alloc_work(_INITIAL_CAPACITY)
 
     # -- properties -----------------------------------------------------------------------
     @property
@@ -335,7 +336,15 @@ class LWPR:
         S = np.zeros((n_out, self._S.shape[1], 2 * cap + S_PAD))
         S[:, :, :cap] = self._S[:, :, :cap]
         self._F, self._G, self._S = F, G, S
-        self._work = np.empty(predict_work_size(self._n_in, 2 * cap))
+        self._alloc_work(2 * cap)
+
+    def _alloc_work(self, cap: int) -> None:
+        """Scratch of the kernels for capacity ``cap``: ``predict_one``'s, and the update
+        kernel's float and int work arrays (the int one all zero, as the kernel needs)."""
+        self._work = np.empty(predict_work_size(self._n_in, cap))
+        nf, ni = update_work_sizes(self._n_in, self._n_out, cap)
+        self._uw_f = np.empty(nf)
+        self._uw_i = np.zeros(ni, dtype=np.int64)
 
     def _set_state(self, G: Array, F: Array, counts: Array, pruned: Array, stats: Array) -> None:
         """Install RF records (e.g. loaded from a file) and rebuild the derived scan table."""
@@ -344,7 +353,7 @@ class LWPR:
         self._cnt[:, C_N_PRUNED] = pruned
         self._stats[:] = stats
         self._S = scan_table(G, counts, self._n_in)
-        self._work = np.empty(predict_work_size(self._n_in, G.shape[1]))
+        self._alloc_work(G.shape[1])
 
     def _learn(self, X: Array, Y: Array, Yp: Array) -> Array:
         """Learn the rows of the 2-D arrays ``X``, ``Y``; ``Yp`` receives what each update
@@ -353,7 +362,7 @@ class LWPR:
         start = 0
         while True:
             start = update_stream(self._G, self._F, self._S, self._cnt, self._par, self._stats,
-                                  X, Y, Yp, start)
+                                  X, Y, Yp, start, self._uw_f, self._uw_i)
             if start >= X.shape[0]:
                 return Yp
             if start == -2:

@@ -228,7 +228,7 @@ def _refresh_scan(G, F, S, stale, stale_rf, ns: int, o, n: int) -> None:
         k = stale_rf[e] % cap
         if not stale[d, k]:
             continue
-        stale[d, k] = False
+        stale[d, k] = 0
         R = int(F[d, k, o.n_reg])
         if F[d, k, o.n_data + R - 1] <= 2.0 * n:
             R -= 1
@@ -256,13 +256,15 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
     of ``par``, which must match; :func:`kernel_options` reads them). One kernel per
     combination, cached on disk by numba like the other kernels:
 
-    ``update_stream(G, F, S, cnt, par, stats, X, Y, Yp, start) -> int`` feeds the samples
+    ``update_stream(G, F, S, cnt, par, stats, X, Y, Yp, start, fw, iw) -> int`` feeds the samples
     ``X[start:], Y[start:]`` (raw units, ``X`` with ``n_in`` columns) in order and returns where
     it stopped. It stops early (returning the index of the first sample not yet learnt) when an
     output's RF arrays are full, so that the caller can double the capacity and call again.
     ``Yp`` receives the raw-unit prediction returned by each update (SPEC §Update 1.c). It
     returns -1, having learnt nothing, if ``X[start:]`` or ``Y[start:]`` holds a NaN or inf, and
-    -2 if ``X`` or the options in ``par`` are not those of the kernel.
+    -2 if ``X`` or the options in ``par`` are not those of the kernel or the work arrays
+    ``fw``, ``iw`` (:func:`update_work_sizes`; the model keeps them, so that an update
+    allocates nothing) are too short.
 
     ``n_in`` and the options are compile-time constants of the kernel: the record offsets fold
     into the instructions, the loops over inputs unroll and the code of the options not taken
@@ -272,19 +274,17 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
     n = int(n_in)
     if n < 1:
         raise ValueError(f"n_in must be >= 1, got {n_in}")
-    kernel_c = int(kernel)
-    diag_d_c = bool(diag_d)
-    update_d_c = bool(update_d)
-    diag_only_c = bool(diag_only)
-    meta_c = bool(meta)
+    kernel, diag_d, update_d = int(kernel), bool(diag_d), bool(update_d)
+    diag_only, meta = bool(diag_only), bool(meta)
 
-    def update_stream(G, F, S, cnt, par, stats, X, Y, Yp, start: int) -> int:
+    def update_stream(G, F, S, cnt, par, stats, X, Y, Yp, start: int, fw, iw) -> int:
         n_out = G.shape[0]
         cap = G.shape[1]
         T = X.shape[0]
-        if X.shape[1] != n or (int(par[P_KERNEL]) != kernel_c or (par[P_DIAG_D] != 0.0) != diag_d_c
-                or (par[P_UPDATE_D] != 0.0) != update_d_c
-                or (par[P_DIAG_ONLY] != 0.0) != diag_only_c or (par[P_META] != 0.0) != meta_c):
+        if X.shape[1] != n or fw.shape[0] < _update_work_f(n, cap) or (
+                iw.shape[0] < _update_work_i(n_out, cap)) or (int(par[P_KERNEL]) != kernel or (par[P_DIAG_D] != 0.0) != diag_d
+                or (par[P_UPDATE_D] != 0.0) != update_d
+                or (par[P_DIAG_ONLY] != 0.0) != diag_only or (par[P_META] != 0.0) != meta):
             return -2  # X or par does not match the n_in and options of this kernel
         for t in range(start, T):
             for i in range(n):
@@ -294,26 +294,26 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                 if not np.isfinite(Y[t, d]):
                     return -1
         o = layout_nb(n)
-        kernel = kernel_c
-        diag_d = diag_d_c
-        update_d = update_d_c
-        diag_only = diag_only_c
-        meta = meta_c
         penalty = par[P_PENALTY] / n
         q_skip = par[P_Q_SKIP]
         w_gen = par[P_W_GEN]
         tau = par[P_TAU_LAMBDA]
         lam_f = par[P_FINAL_LAMBDA] * (1.0 - tau)
         two_n = 2.0 * n
-        qs = np.empty(cap)  # distances of all RFs
-        act = np.empty(cap, dtype=np.int64)  # candidate RFs (q <= q_skip)
-        tmp = np.empty((2 * n, cap))  # scratch of _distances
-        ws = np.zeros((N_WS, n))
-        wm = np.zeros((N_WM, n, n))
-        xn = np.empty(n)
-        # RFs whose cached slope is out of date, flagged and listed (see _refresh_scan)
-        stale = np.zeros((n_out, cap), dtype=np.bool_)
-        stale_rf = np.empty(2 * n_out * (cap + 1), dtype=np.int64)
+        # scratch, views of the caller's work arrays (see update_work_sizes)
+        qs = fw[0:cap]  # distances of all RFs
+        tmp = fw[cap:(2 * n + 1) * cap].reshape(2 * n, cap)  # scratch of _distances
+        b = (2 * n + 1) * cap
+        ws = fw[b:b + N_WS * n].reshape(N_WS, n)
+        b += N_WS * n
+        wm = fw[b:b + N_WM * n * n].reshape(N_WM, n, n)
+        b += N_WM * n * n
+        xn = fw[b:b + n]
+        act = iw[0:cap]  # candidate RFs (q <= q_skip)
+        # RFs whose prediction entries are out of date, flagged (1) and listed (_refresh_scan
+        # clears every flag it lists, so the flags are all 0 between calls)
+        stale = iw[cap:(n_out + 1) * cap].reshape(n_out, cap)
+        stale_rf = iw[(n_out + 1) * cap:(n_out + 1) * cap + 2 * n_out * (cap + 1)]
         ns = 0
         for t in range(start, T):
             for d in range(n_out):
@@ -670,7 +670,7 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                         F[d, k, _ix(o.lam + j)] = tau * lam + lam_f
                     # ---- the prediction entries of the scan table are now stale (_refresh_scan) ----
                     if not stale[d, k]:
-                        stale[d, k] = True
+                        stale[d, k] = 1
                         stale_rf[ns] = d * cap + k
                         ns += 1
 
@@ -697,7 +697,7 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                             stale_rf[ns] = d * cap + k_del
                             ns += 1
                         stale[d, k_del] = stale[d, last]
-                    stale[d, last] = False
+                    stale[d, last] = 0
                     cnt[d, C_N_RFS] = last
                     cnt[d, C_N_PRUNED] += 1
                 Yp[t, d] = no * (yp_sum / sw if sw > 0.0 else 0.0)
@@ -707,8 +707,8 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
     # One on-disk cache file per n_in: numba names the file after the qualified name, and
     # its index file is written without a lock. Were all n_in in one index, two processes
     # compiling different n_in at once could leave an entry pointing at the other's kernel.
-    name = (f"update_stream_n{n}_k{kernel_c}_d{int(diag_d_c)}_u{int(update_d_c)}"
-            f"_o{int(diag_only_c)}_m{int(meta_c)}")
+    name = (f"update_stream_n{n}_k{kernel}_d{int(diag_d)}_u{int(update_d)}"
+            f"_o{int(diag_only)}_m{int(meta)}")
     update_stream.__qualname__ = name
     update_stream.__name__ = name
     return njit(cache=True, error_model="numpy")(update_stream)
@@ -721,6 +721,23 @@ def all_finite(A) -> bool:
         if not np.isfinite(v):
             return False
     return True
+
+
+def update_work_sizes(n: int, n_out: int, cap: int) -> tuple[int, int]:
+    """Lengths of the float64 and int64 work arrays ``fw``, ``iw`` of an update kernel for
+    ``n`` inputs, ``n_out`` outputs and capacity ``cap``. The stale flags in ``iw`` (entries
+    ``cap`` to ``(n_out + 1) cap``) must start at zero, and the kernel leaves them so."""
+    return _update_work_f(n, cap), _update_work_i(n_out, cap)
+
+
+@njit(cache=True, inline="always")
+def _update_work_f(n: int, cap: int) -> int:
+    return (2 * n + 1) * cap + N_WS * n + N_WM * n * n + n
+
+
+@njit(cache=True, inline="always")
+def _update_work_i(n_out: int, cap: int) -> int:
+    return (n_out + 1) * cap + 2 * n_out * (cap + 1)
 
 
 def kernel_options(par: np.ndarray) -> tuple[int, bool, bool, bool, bool]:
