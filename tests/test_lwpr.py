@@ -419,3 +419,39 @@ def test_update_kernel_refuses_other_options_or_input_size(stream) -> None:
     assert own(*args, q[50:60], y[50:60], np.empty((10, 2)), 0, *work) == 10
     cap = m._G.shape[1]
     assert not m._uw_i[cap:3 * cap].any()  # the stale flags (n_out = 2) are left at zero
+
+
+@pytest.mark.parametrize("kernel", ["gaussian", "bisquare"])
+@pytest.mark.parametrize("w_gen, w_prune", [(0.5, 1.0), (0.2, 0.7), (0.005, 0.9), (0.5, 0.0004)])
+def test_skipped_receptive_fields_are_below_every_threshold(kernel, w_gen, w_prune) -> None:
+    """An update skips the RFs with q > q_skip; their activation must be below every threshold
+    an activation is compared with (0.001, w_gen/10, w_gen, w_prune), rounding included."""
+    from redlearn.learners.lwpr_kernels import W_UPDATE_MIN, _weight
+    from redlearn.learners.lwpr_layout import P_KERNEL, P_Q_SKIP
+
+    m = LWPR(3, 1, norm_in=2 * np.pi, w_gen=w_gen, w_prune=w_prune, kernel=kernel)
+    q_skip = float(m._par[P_Q_SKIP])
+    t_min = min(W_UPDATE_MIN, 0.1 * w_gen, w_gen, w_prune)
+    code = int(m._par[P_KERNEL])
+    for q in (q_skip, np.nextafter(q_skip, np.inf), q_skip * (1 + 1e-12), q_skip + 1.0):
+        assert _weight(q, code)[0] < t_min
+    # and q_skip is tight: the activation just inside it is within 1e-6 of the threshold
+    assert _weight(q_skip * (1 - 1e-6), code)[0] > t_min * (1 - 1e-5)
+
+
+def test_skipping_far_receptive_fields_changes_nothing(stream) -> None:
+    """The update kernel gives the same numbers, bit for bit, when no RF is skipped."""
+    from redlearn.learners.lwpr_layout import P_Q_SKIP
+
+    q, y = stream
+    kw = dict(THESIS, w_prune=0.7)  # prunes, so that the prune decisions are exercised too
+    a = LWPR(3, 2, **kw)
+    b = LWPR(3, 2, **kw)
+    b._par[P_Q_SKIP] = np.inf  # every RF is a candidate
+    a.partial_fit(q[:-50], y[:-50])
+    b.partial_fit(q[:-50], y[:-50])
+    for x, t in zip(q[-50:], y[-50:], strict=True):  # the predictions updates return
+        np.testing.assert_array_equal(a.update(x, t), b.update(x, t))
+    assert a.n_pruned[0] > 0
+    assert_same_state(state(a), b)
+    np.testing.assert_array_equal(a._S, b._S)

@@ -234,10 +234,12 @@ class LWPR:
         par[P_KERNEL] = kcode
         # D stays diagonal iff only its diagonal is learnt and it starts diagonal
         par[P_DIAG_D] = float(bool(diag_only) and np.count_nonzero(D0 - np.diag(np.diag(D0))) == 0)
-        # An RF whose activation is below half of every threshold that an activation is compared
-        # with during an update can be skipped without changing anything (kernels._update_sub).
+        # An RF whose activation is below every threshold that an activation is compared with
+        # during an update can be skipped without changing anything (see the update kernel);
+        # the relative margin of 1e-9 on q puts the activation ~1e-9 below the smallest
+        # threshold, far beyond any rounding of q or of exp.
         thresholds = [W_UPDATE_MIN, 0.1 * float(w_gen), float(w_gen), float(w_prune)]
-        par[P_Q_SKIP] = _q_threshold(0.5 * min(thresholds), kcode)
+        par[P_Q_SKIP] = _q_threshold(min(thresholds), kcode) * (1.0 + 1e-9)
         par[N_SCALAR_PARAMS:N_SCALAR_PARAMS + n_in] = ni
         par[N_SCALAR_PARAMS + n_in:N_SCALAR_PARAMS + n_in + n_out] = no
         par[N_SCALAR_PARAMS + n_in + n_out:] = np.concatenate([D0.ravel(), M0.ravel(), A0.ravel()])

@@ -17,18 +17,22 @@ number unchanged, bit for bit; ``bench/bench_lwpr.py`` measures the speed):
   small contiguous rows, RF index innermost, vectorised in the prediction kernels. Each ``q`` is
   accumulated in the order of the scalar loop ``q = 0; for i: q += ...``.
 * An update changes only the RFs with w > 0.001 (~80 on the thesis task): the distances are
-  computed first, then the RFs that can matter (``q <= q_skip``) are listed without branches,
-  and only those get an activation.
+  computed first, then the RFs that can matter (``q <= q_skip``, w above the smallest
+  threshold) are listed without branches, and only those get an activation. The activations
+  (one call to exp each) are computed before the RF updates, which then contain no call.
 * The update kernel is compiled once per input dimension n_in and combination of structural
   options (kernel, diagonal metric, update_D, meta), all compile-time constants
   (:func:`update_stream_kernel`): record offsets become immediate operands, the loops over inputs
   unroll and untaken options leave no code (~35 % faster than reading them from the arrays).
-* The RF update (~0.16 µs per RF on the thesis task) is written out inside the RF loop of the
+* The RF update (~0.13 µs per RF on the thesis task) is written out inside the RF loop of the
   update kernel: a helper taking arrays, even inlined, costs numba reference counting (atomic
   operations) per call, i.e. per updated RF. Its record indices are unsigned (:data:`_ix`).
-  About a third of that time is the divider: an RF update divides ~30 times (means, PLS
-  loadings and coefficients, the leave-one-out gradient), ~1.5 ns each on this machine, and
-  the divisions stay divisions (``a / b``, not ``a * (1 / b)``), as in the reference.
+  Its scratch vectors are on the stack (:mod:`redlearn.learners.stack_arrays`) and indexed by
+  constants only (loops to n with a break, not to a variable bound), so they live in registers.
+  The most used fields come first in the F record (one-byte offsets in the instructions).
+  An RF update divides ~30 times (means, PLS loadings and coefficients, the leave-one-out
+  gradient), ~1.5 ns each on this machine, and the divisions stay divisions (``a / b``, not
+  ``a * (1 / b)``), as in the reference.
 * What only predictions read — the scan-table copies of slope, mean_x, beta0 and the
   trustworthy flag, and the cached slope of the local model — is refreshed once per stream for
   the RFs an update touched (:func:`_refresh_scan`), not after each of their updates.
@@ -46,7 +50,7 @@ from __future__ import annotations
 import functools
 
 import numpy as np
-from numba import njit
+from numba import carray, njit
 
 from redlearn.learners.lwpr_layout import (
     C_N_PRUNED,
@@ -71,6 +75,7 @@ from redlearn.learners.lwpr_layout import (
     S_PAD,
     layout_nb,
 )
+from redlearn.learners.stack_arrays import stack_f64
 
 W_UPDATE_MIN = 0.001
 """An RF takes part in an update only if its activation exceeds this (SPEC §Update 1)."""
@@ -277,6 +282,9 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
     kernel, diag_d, update_d = int(kernel), bool(diag_d), bool(update_d)
     diag_only, meta = bool(diag_only), bool(meta)
 
+    WS_LEN = N_WS * n
+    WM_LEN = N_WM * n * n
+
     def update_stream(G, F, S, cnt, par, stats, X, Y, Yp, start: int, fw, iw) -> int:
         n_out = G.shape[0]
         cap = G.shape[1]
@@ -300,16 +308,18 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
         tau = par[P_TAU_LAMBDA]
         lam_f = par[P_FINAL_LAMBDA] * (1.0 - tau)
         two_n = 2.0 * n
-        # scratch, views of the caller's work arrays (see update_work_sizes)
+        # scratch of the size of the RF arrays: views of the caller's work arrays (see
+        # update_work_sizes)
         qs = fw[0:cap]  # distances of all RFs
         tmp = fw[cap:(2 * n + 1) * cap].reshape(2 * n, cap)  # scratch of _distances
-        b = (2 * n + 1) * cap
-        ws = fw[b:b + N_WS * n].reshape(N_WS, n)
-        b += N_WS * n
-        wm = fw[b:b + N_WM * n * n].reshape(N_WM, n, n)
-        b += N_WM * n * n
-        xn = fw[b:b + n]
-        act = iw[0:cap]  # candidate RFs (q <= q_skip)
+        wu = fw[(2 * n + 1) * cap:(2 * n + 4) * cap].reshape(3, cap)  # w, dw/dq, d2w/dq2
+        act = iw[0:cap]  # candidate RFs (q <= q_skip), then the RFs to update
+        # scratch of one RF update, on the stack: with constant indices only (n is a constant
+        # and the loops over inputs and projections have constant bounds), the compiler keeps
+        # it in registers
+        ws = carray(stack_f64(WS_LEN), (N_WS, n))
+        wm = carray(stack_f64(WM_LEN), (N_WM, n, n))
+        xn = carray(stack_f64(n), (n,))  # normalised input
         # RFs whose prediction entries are out of date, flagged (1) and listed (_refresh_scan
         # clears every flag it lists, so the flags are all 0 between calls)
         stale = iw[cap:(n_out + 1) * cap].reshape(n_out, cap)
@@ -340,8 +350,8 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                 # SPEC §Update 1: activations of all RFs, then the update of those with w > 0.001.
                 # Computing every q first is exact: an RF's update changes only that RF.
                 _distances(S, d, nrf, o, n, diag_d, xn, qs, tmp, False)
-                # RFs with q > q_skip (w below half of every threshold that an activation is
-                # compared with during an update) can neither be updated nor change an add/prune
+                # RFs with q > q_skip (w below every threshold that an activation is compared
+                # with during an update) can neither be updated nor change an add/prune
                 # decision. They are filtered out without branches ("not >" keeps a NaN, as a
                 # scalar "if q > q_skip: continue" would).
                 nc = 0
@@ -354,6 +364,11 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                 i_sec = -1
                 yp_sum = 0.0
                 sw = 0.0
+                # activations of the candidates, in order, and the list (in place, in act) of
+                # those with w > 0.001, to update ("not >" drops a NaN, as a scalar
+                # "if not w > 0.001: continue" would). Taken out of the update loop, the calls
+                # to exp no longer force the values live across the loop onto the stack.
+                nu = 0
                 for ia in range(nc):
                     k = act[ia]
                     w, dwdq, ddwdqdq = _weight(qs[k], kernel)
@@ -366,8 +381,16 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                         else:
                             w_sec = w
                             i_sec = k
-                    if not w > W_UPDATE_MIN:
-                        continue
+                    act[nu] = k
+                    wu[0, nu] = w
+                    wu[1, nu] = dwdq
+                    wu[2, nu] = ddwdqdq
+                    nu += w > W_UPDATE_MIN
+                for iu in range(nu):
+                    k = act[iu]
+                    w = wu[0, iu]
+                    dwdq = wu[1, iu]
+                    ddwdqdq = wu[2, iu]
                     # ---- the update of RF k, SPEC §Update 1.a-1.f ----
                     # Written out here rather than in a helper: a helper taking arrays, even
                     # inlined, costs numba reference counting (atomic operations) per call, i.e.
@@ -381,16 +404,19 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                         G[d, k, _ix(o.g_mean_x + i)] = mx
                         u = xn[i] - mx
                         ws[_XMZ, i] = u
-                        F[d, k, _ix(o.var_x + i)] = (swl * F[d, k, _ix(o.var_x + i)] + w * u * u) / swl_w
                     beta0 = (swl * G[d, k, _ix(o.g_beta0)] + w * y) / swl_w
                     G[d, k, _ix(o.g_beta0)] = beta0
                     ymz = y - beta0
 
                     R = int(F[d, k, _ix(o.n_reg)])
-                    # old projections: z_0 = x, s_j = u_j^T z_j, z_{j+1} = z_j - p_j s_j
+                    # old projections: z_0 = x, s_j = u_j^T z_j, z_{j+1} = z_j - p_j s_j.
+                    # Loops over the R projections run to the constant n and break at R: they
+                    # unroll, and the scratch indices stay constants (registers, not memory).
                     for i in range(n):
                         wm[_XRES, 0, i] = ws[_XMZ, i]
-                    for j in range(R):
+                    for j in range(n):
+                        if j >= R:
+                            break
                         sj = 0.0
                         for i in range(n):
                             sj += F[d, k, _ix(o.U + j * n + i)] * wm[_XRES, j, i]
@@ -400,16 +426,24 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                                 wm[_XRES, j + 1, i] = wm[_XRES, j, i] - F[d, k, _ix(o.P + j * n + i)] * sj
                     # leave-one-out residuals with the old β
                     yres = 0.0
-                    for j in range(R):
+                    for j in range(n):
+                        if j >= R:
+                            break
                         yres += F[d, k, _ix(o.beta + j)] * ws[_S_OLD, j]
                         ws[_E_CV, j] = ymz - yres
-                    for j in range(R):
+                    for j in range(n):
+                        if j >= R:
+                            break
                         F[d, k, _ix(o.sum_w + j)] = F[d, k, _ix(o.sum_w + j)] * F[d, k, _ix(o.lam + j)] + w
                     ws[_YT, 0] = ymz
-                    for j in range(1, R):
+                    for j in range(1, n):
+                        if j >= R:
+                            break
                         ws[_YT, j] = ws[_E_CV, j - 1]
 
-                    for j in range(R):
+                    for j in range(n):
+                        if j >= R:
+                            break
                         lam = F[d, k, _ix(o.lam + j)]
                         lam_slow = 0.9 + 0.1 * lam
                         tj = ws[_YT, j]
@@ -434,8 +468,17 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                             F[d, k, _ix(o.P + j * n + i)] = v / ss2
                         F[d, k, _ix(o.beta + j)] = F[d, k, _ix(o.SSYres + j)] / ss2
 
+                    # 1.a (end): the running input variance, informational (nothing reads it),
+                    # computed here rather than with the means so that its divisions do not
+                    # delay the ones the PLS update waits for
+                    for i in range(n):
+                        u = ws[_XMZ, i]
+                        F[d, k, _ix(o.var_x + i)] = (swl * F[d, k, _ix(o.var_x + i)] + w * u * u) / swl_w
+
                     ssp = F[d, k, _ix(o.lam + R - 1)] * F[d, k, _ix(o.SSp)]
-                    for j in range(R):
+                    for j in range(n):
+                        if j >= R:
+                            break
                         wsj = w * ws[_S_OLD, j]
                         ssp += wsj * wsj / F[d, k, _ix(o.SSs2 + j)]
                     F[d, k, _ix(o.SSp)] = ssp
@@ -443,7 +486,9 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                     # new projections with the new U, P (RF->s of the reference)
                     for i in range(n):
                         ws[_Z, i] = ws[_XMZ, i]
-                    for j in range(R):
+                    for j in range(n):
+                        if j >= R:
+                            break
                         sj = 0.0
                         for i in range(n):
                             sj += F[d, k, _ix(o.U + j * n + i)] * ws[_Z, i]
@@ -451,22 +496,26 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                         for i in range(n):
                             ws[_Z, i] -= F[d, k, _ix(o.P + j * n + i)] * sj
 
-                    if F[d, k, _ix(o.n_data + R - 1)] > two_n:
-                        r_eff = R
-                        e_cv_r = ws[_E_CV, R - 1]
-                    else:
-                        r_eff = R - 1
-                        # R == 1 (only when n_in == 1) reads e_cv[-1] out of bounds in the
-                        # reference; the natural value, the residual before any projection, is
-                        # used here.
-                        e_cv_r = ws[_E_CV, R - 2] if R >= 2 else ymz
+                    r_eff = R if F[d, k, _ix(o.n_data + R - 1)] > two_n else R - 1
+                    # e_cv of the last projection used, e_cv[r_eff - 1] (scratch indices are
+                    # kept constant, so that the scratch stays in registers). r_eff == 0 (R == 1,
+                    # only when n_in == 1) reads e_cv[-1] out of bounds in the reference; the
+                    # natural value, the residual before any projection, is used here.
+                    e_cv_r = ymz
+                    for j in range(n):
+                        if j == r_eff - 1:
+                            e_cv_r = ws[_E_CV, j]
                     yp = 0.0
-                    for j in range(r_eff):
+                    for j in range(n):
+                        if j >= r_eff:
+                            break
                         yp += F[d, k, _ix(o.beta + j)] * ws[_S_NEW, j]
                     e = ymz - yp
                     if F[d, k, _ix(o.n_data)] * (1.0 - F[d, k, _ix(o.lam)]) > 0.1:
                         F[d, k, _ix(o.sum_e2)] = F[d, k, _ix(o.lam + R - 1)] * F[d, k, _ix(o.sum_e2)] + w * e * e
-                        for j in range(R):
+                        for j in range(n):
+                            if j >= R:
+                                break
                             ecv = ws[_E_CV, j]
                             F[d, k, _ix(o.sum_e_cv2 + j)] = (F[d, k, _ix(o.lam + j)] * F[d, k, _ix(o.sum_e_cv2 + j)]
                                                         + w * ecv * ecv)
@@ -481,11 +530,15 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                     if update_d:
                         e_cv = e_cv_r
                         lam0 = F[d, k, _ix(o.lam)]
-                        for i in range(R):
+                        for i in range(n):
+                            if i >= R:
+                                break
                             ws[_OK, i] = 1.0 if F[d, k, _ix(o.n_data + i)] * (1.0 - lam0) > 0.1 else 0.0
                         if ws[_OK, 0] != 0.0:
                             h = 0.0
-                            for i in range(R):
+                            for i in range(n):
+                                if i >= R:
+                                    break
                                 if ws[_OK, i] != 0.0:
                                     h += ws[_S_NEW, i] * ws[_S_NEW, i] / F[d, k, _ix(o.SSs2 + i)]
                             h *= w
@@ -499,7 +552,9 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                             tm = tm * tm
                             if tm > 1.0:
                                 tm = 1.0
-                            for i in range(R):
+                            for i in range(n):
+                                if i >= R:
+                                    break
                                 if ws[_OK, i] != 0.0:
                                     ps = ws[_S_NEW, i] / F[d, k, _ix(o.SSs2 + i)]
                                     ws[_PS, i] = ps
@@ -509,7 +564,9 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                                     ws[_PSE, i] = 0.0
                             e_cv2 = e_cv * e_cv
                             dJ1dw = -E / W + e_cv2
-                            for i in range(R):
+                            for i in range(n):
+                                if i >= R:
+                                    break
                                 ps = ws[_PS, i]
                                 dJ1dw -= (2.0 * ws[_PSE, i] * F[d, k, _ix(o.H + i)]
                                           + 2.0 * ps * ps * F[d, k, _ix(o.r + i)])
@@ -519,10 +576,14 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                             ddJ1dwdw = 0.0
                             if meta:
                                 sum_spse = 0.0
-                                for jj in range(R):
+                                for jj in range(n):
+                                    if jj >= R:
+                                        break
                                     sum_spse += ws[_S_NEW, jj] * ws[_PSE, jj]
                                 aux = 0.0
-                                for i in range(R):
+                                for i in range(n):
+                                    if i >= R:
+                                        break
                                     aux += (ws[_PSE, i] / W + ws[_PS, i] * sum_spse) * F[d, k, _ix(o.H + i)]
                                 ddJ1dwdw = (2.0 * (e * e * h / w - e_cv2 / W) + E / (W * W)
                                             + 4.0 * aux) / W
@@ -630,7 +691,9 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                                         S[d, o.s_D + j * n + i, k] = v
 
                             ih = 1.0 / (1.0 - h)
-                            for i in range(R):
+                            for i in range(n):
+                                if i >= R:
+                                    break
                                 if ws[_OK, i] != 0.0:
                                     lam = F[d, k, _ix(o.lam + i)]
                                     si = ws[_S_NEW, i]
@@ -664,7 +727,9 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                             R += 1
                             F[d, k, _ix(o.n_reg)] = R
                     # ---- 1.f: sample counts and forgetting factors ----
-                    for j in range(R):
+                    for j in range(n):
+                        if j >= R:
+                            break
                         lam = F[d, k, _ix(o.lam + j)]
                         F[d, k, _ix(o.n_data + j)] = F[d, k, _ix(o.n_data + j)] * lam + 1.0
                         F[d, k, _ix(o.lam + j)] = tau * lam + lam_f
@@ -732,7 +797,7 @@ def update_work_sizes(n: int, n_out: int, cap: int) -> tuple[int, int]:
 
 @njit(cache=True, inline="always")
 def _update_work_f(n: int, cap: int) -> int:
-    return (2 * n + 1) * cap + N_WS * n + N_WM * n * n + n
+    return (2 * n + 4) * cap
 
 
 @njit(cache=True, inline="always")
