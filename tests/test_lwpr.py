@@ -455,3 +455,33 @@ def test_skipping_far_receptive_fields_changes_nothing(stream) -> None:
     assert a.n_pruned[0] > 0
     assert_same_state(state(a), b)
     np.testing.assert_array_equal(a._S, b._S)
+
+
+def test_many_inputs_learn_in_a_thread_with_a_small_stack() -> None:
+    """The scratch of an RF update is on the kernel's stack only for few inputs: a model with
+    many inputs still learns in a thread with a 64 KiB stack (run in a subprocess, so that a
+    stack overflow fails the test instead of killing the test run)."""
+    import subprocess
+    import sys
+    import textwrap
+
+    script = textwrap.dedent("""
+        import threading
+        import numpy as np
+        from redlearn.learners.lwpr import LWPR
+        rng = np.random.default_rng(0)
+        X = rng.uniform(0.0, 1.0, (30, 60))
+        Y = np.sin(X.sum(axis=1, keepdims=True))
+        m = LWPR(60, 1, init_D=1.0).partial_fit(X[:10], Y[:10])
+        before = m.n_rfs[0]
+        done = []
+        threading.stack_size(64 * 1024)
+        t = threading.Thread(target=lambda: done.append(m.partial_fit(X[10:], Y[10:])))
+        t.start()
+        t.join()
+        assert done and m.n_rfs[0] > before  # it learnt (and added RFs)
+        print("ok")
+    """)
+    r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                       timeout=600)
+    assert r.returncode == 0 and r.stdout.strip().endswith("ok"), (r.returncode, r.stderr[-2000:])

@@ -27,7 +27,8 @@ number unchanged, bit for bit; ``bench/bench_lwpr.py`` measures the speed):
 * The RF update (~0.13 µs per RF on the thesis task) is written out inside the RF loop of the
   update kernel: a helper taking arrays, even inlined, costs numba reference counting (atomic
   operations) per call, i.e. per updated RF. Its record indices are unsigned (:data:`_ix`).
-  Its scratch vectors are on the stack (:mod:`redlearn.learners.stack_arrays`) and indexed by
+  Its scratch vectors are on the stack (:mod:`redlearn.learners.stack_arrays`; up to
+  :data:`STACK_SCRATCH_MAX_N` inputs, then on the heap) and indexed by
   constants only (loops to n with a break, not to a variable bound), so they live in registers.
   The most used fields come first in the F record (one-byte offsets in the instructions).
   An RF update divides ~30 times (means, PLS loadings and coefficients, the leave-one-out
@@ -107,6 +108,10 @@ _XRES = 0  # row j: input residual z_j with the old projections
 _DJDM = 1
 _DDJDMDM = 2
 N_WM = 3
+STACK_SCRATCH_MAX_N = 16
+"""Up to this many inputs, the scratch of an RF update ((3 n² + 11 n) float64, 7.5 KiB at 16)
+is on the kernel's stack; beyond, in the caller's work array (a thread with a small stack
+could not hold it: 290 KiB at n = 110)."""
 
 
 @njit(cache=True, inline="always")
@@ -282,8 +287,12 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
     kernel, diag_d, update_d = int(kernel), bool(diag_d), bool(update_d)
     diag_only, meta = bool(diag_only), bool(meta)
 
-    WS_LEN = N_WS * n
-    WM_LEN = N_WM * n * n
+    # the scratch of one RF update is on the stack up to STACK_SCRATCH_MAX_N inputs (a few KiB),
+    # on the heap (the caller's work array) beyond, where it would strain small thread stacks
+    on_stack = n <= STACK_SCRATCH_MAX_N
+    WS_LEN = N_WS * n if on_stack else 1
+    WM_LEN = N_WM * n * n if on_stack else 1
+    XN_LEN = n if on_stack else 1
 
     def update_stream(G, F, S, cnt, par, stats, X, Y, Yp, start: int, fw, iw) -> int:
         n_out = G.shape[0]
@@ -317,9 +326,17 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
         # scratch of one RF update, on the stack: with constant indices only (n is a constant
         # and the loops over inputs and projections have constant bounds), the compiler keeps
         # it in registers
-        ws = carray(stack_f64(WS_LEN), (N_WS, n))
-        wm = carray(stack_f64(WM_LEN), (N_WM, n, n))
-        xn = carray(stack_f64(n), (n,))  # normalised input
+        if on_stack:
+            ws = carray(stack_f64(WS_LEN), (N_WS, n))
+            wm = carray(stack_f64(WM_LEN), (N_WM, n, n))
+            xn = carray(stack_f64(XN_LEN), (n,))  # normalised input
+        else:
+            wb = (2 * n + 4) * cap
+            ws = fw[wb:wb + N_WS * n].reshape(N_WS, n)
+            wb += N_WS * n
+            wm = fw[wb:wb + N_WM * n * n].reshape(N_WM, n, n)
+            wb += N_WM * n * n
+            xn = fw[wb:wb + n]
         # RFs whose prediction entries are out of date, flagged (1) and listed (_refresh_scan
         # clears every flag it lists, so the flags are all 0 between calls)
         stale = iw[cap:(n_out + 1) * cap].reshape(n_out, cap)
@@ -797,7 +814,9 @@ def update_work_sizes(n: int, n_out: int, cap: int) -> tuple[int, int]:
 
 @njit(cache=True, inline="always")
 def _update_work_f(n: int, cap: int) -> int:
-    return (2 * n + 4) * cap
+    # qs, the scratch of _distances and the activations (cap each per row), then the scratch
+    # of one RF update (used when it is not on the stack)
+    return (2 * n + 4) * cap + N_WS * n + N_WM * n * n + n
 
 
 @njit(cache=True, inline="always")
