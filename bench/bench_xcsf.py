@@ -27,7 +27,7 @@ once per 10 ms step, q a (3,) float64 array in joint units (``z_low``/``z_high``
 beside the same sample as a one-row batch (the general path, which single calls used to take)
 and beside the batch paths per sample, all in this process.
 
-    .venv/bin/python bench/bench_xcsf.py [--n 150000] [--seeds 4] [--ranges half full]
+    .venv/bin/python bench/bench_xcsf.py [--n 150000] [--seeds 4] [--ranges half full] [--pop 350]
     .venv/bin/python bench/bench_xcsf.py --single-only
 """
 
@@ -191,6 +191,7 @@ def mean_sd(rows: list[dict], key: str) -> tuple[float, float]:
 
 
 def main() -> None:
+    global POP
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=150_000, help="samples per run")
     ap.add_argument("--seeds", type=int, default=4)
@@ -199,8 +200,11 @@ def main() -> None:
     ap.add_argument("--e0", type=float, nargs="+", default=[0.005, 0.01, 0.02], help="peer")
     ap.add_argument("--theta-ga", type=int, nargs="+", default=[50, 500],
                     help="GA threshold θ_GA, both learners (the peer's theta_ea)")
+    ap.add_argument("--pop", type=int, default=350,
+                    help="max population (micro-classifiers), both learners")
     ap.add_argument("--single-only", action="store_true", help="only the single-call timings")
     args = ap.parse_args()
+    POP = args.pop
 
     single_calls(n_calls=50, repeats=1)  # compile / load the kernels
     print_single_calls(single_calls())
