@@ -406,7 +406,7 @@ def test_update_kernel_refuses_other_options_or_input_size(stream) -> None:
 
     q, y = stream
     m = LWPR(3, 2, **THESIS, meta=True, diag_only=False).partial_fit(q[:50], y[:50])
-    before = (m._G.copy(), m._F.copy(), m._cnt.copy(), m._stats.copy())
+    before = state(m)
     args = (m._G, m._F, m._S, m._cnt, m._par, m._stats)
     work = (m._uw_f, m._uw_i)
     thesis_kernel = update_stream_kernel(3)  # Gaussian, diagonal, update_D, no meta
@@ -414,8 +414,7 @@ def test_update_kernel_refuses_other_options_or_input_size(stream) -> None:
     own = update_stream_kernel(*m._kernel_key)
     assert own(*args, q[50:60, :2].copy(), y[50:60], np.empty((10, 2)), 0, *work) == -2
     assert own(*args, q[50:60], y[50:60], np.empty((10, 2)), 0, m._uw_f[:10], m._uw_i) == -2
-    for a, b in zip(before, (m._G, m._F, m._cnt, m._stats), strict=True):
-        assert np.array_equal(a, b)
+    assert_same_state(before, m)
     assert own(*args, q[50:60], y[50:60], np.empty((10, 2)), 0, *work) == 10
     cap = m._G.shape[1]
     assert not m._uw_i[cap:3 * cap].any()  # the stale flags (n_out = 2) are left at zero

@@ -298,11 +298,12 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
         n_out = G.shape[0]
         cap = G.shape[1]
         T = X.shape[0]
-        if X.shape[1] != n or fw.shape[0] < _update_work_f(n, cap) or (
-                iw.shape[0] < _update_work_i(n_out, cap)) or (int(par[P_KERNEL]) != kernel or (par[P_DIAG_D] != 0.0) != diag_d
+        if (X.shape[1] != n or fw.shape[0] < _update_work_f(n, cap)
+                or iw.shape[0] < _update_work_i(n_out, cap)
+                or int(par[P_KERNEL]) != kernel or (par[P_DIAG_D] != 0.0) != diag_d
                 or (par[P_UPDATE_D] != 0.0) != update_d
                 or (par[P_DIAG_ONLY] != 0.0) != diag_only or (par[P_META] != 0.0) != meta):
-            return -2  # X or par does not match the n_in and options of this kernel
+            return -2  # X, par or the work arrays do not match this kernel
         for t in range(start, T):
             for i in range(n):
                 if not np.isfinite(X[t, i]):
@@ -518,10 +519,10 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                     # kept constant, so that the scratch stays in registers). r_eff == 0 (R == 1,
                     # only when n_in == 1) reads e_cv[-1] out of bounds in the reference; the
                     # natural value, the residual before any projection, is used here.
-                    e_cv_r = ymz
+                    e_cv = ymz
                     for j in range(n):
                         if j == r_eff - 1:
-                            e_cv_r = ws[_E_CV, j]
+                            e_cv = ws[_E_CV, j]
                     yp = 0.0
                     for j in range(n):
                         if j >= r_eff:
@@ -545,7 +546,6 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
 
                     # ---- 1.d: distance metric (thesis Eq. 2.9-2.10; SPEC §Distance metric) ----
                     if update_d:
-                        e_cv = e_cv_r
                         lam0 = F[d, k, _ix(o.lam)]
                         for i in range(n):
                             if i >= R:
@@ -560,10 +560,9 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                                     h += ws[_S_NEW, i] * ws[_S_NEW, i] / F[d, k, _ix(o.SSs2 + i)]
                             h *= w
                             W = F[d, k, _ix(o.sum_w)]
-                            if R == 1 or F[d, k, _ix(o.n_data + R - 1)] > 2.0 * n:
-                                E = F[d, k, _ix(o.sum_e_cv2 + R - 1)]
-                            else:
-                                E = F[d, k, _ix(o.sum_e_cv2 + R - 2)]
+                            # cross-validated error of the last projection used (r_eff, but
+                            # the first one when r_eff is 0)
+                            E = F[d, k, _ix(o.sum_e_cv2 + max(r_eff, 1) - 1)]
                             tm = F[d, k, _ix(o.sum_e2)] / (E + 1e-10)  # transient multiplier
                             tm = tm * tm
                             tm = tm * tm
