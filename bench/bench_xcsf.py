@@ -12,14 +12,29 @@ along +y at q = 0). Each sample draws q (uniform in the range below) and q̇ ~ U
   population, the nearest one if none matches), divided by the range width. Single-threaded
   (``omp_num_threads=1``).
 
-Both see the same q sequence once, in order, max population 350 micro-classifiers. Ranges:
-``half`` q ~ U[−π/2, π/2]³ (where SPEC.md reports the peer) and ``full`` q ~ U[0, 2π)³ (the
-thesis protocol). Each side gets the same small parameter grid (its error target, ours ε₀ and
-the peer's e0, crossed with the GA threshold θ_GA, which both have) and several seeds; the table
-gives learning speed (iterations/s, learning only, after warm-up), relative Jacobian error
-‖Ĵ − J‖_F/‖J‖_F on 2,000 held-out q and MAE of ν on 1,000 held-out (q, q̇), then ratios best
-against best, with the difference of the Jacobian errors against its standard error over the
-seeds (below 2 SE: no significant difference).
+Both see the same q sequence once, in order, with the same maximum population (``--pop``, 350
+micro-classifiers by default, the thesis's). Ranges: ``half`` q ~ U[−π/2, π/2]³ (where SPEC.md
+reports the peer) and ``full`` q ~ U[0, 2π)³ (the thesis protocol).
+
+Configurations, the same kinds for both sides:
+
+* ``default``: ours with the thesis's ε₀ = 0.1 and the Java defaults (θ_GA = 50); the peer with
+  its own defaults (e0 = 0.01, θ_EA = 50);
+* ``θ=500``: the same with the GA threshold at 500 (the best of an earlier error target × θ grid,
+  for both; ``--grid`` runs that whole grid again);
+* ``tuned``: the best of a random search with the same budget for both sides, on tuning streams
+  and model seeds the benchmark never uses (``--search N`` reruns it and prints the result;
+  ``TUNED`` below records what it found, per population size). Ours searches the Java XCSF's
+  own parameters (ε₀, α, ν, θ_GA, β, τ, pX, the covering stretch, the RLS initial scale), the
+  peer the matching ones of its own (e0, α, ν, θ_EA, β, selection type, pX, minimum spread, RLS
+  scale factor).
+
+The table gives learning speed (iterations/s, learning only, after warm-up), relative Jacobian
+error ‖Ĵ − J‖_F/‖J‖_F on 2,000 held-out q and MAE of ν on 1,000 held-out (q, q̇), per row over
+the seeds; then the best row of each side against the other's (best on these same seeds, which
+favours neither side), with the difference of the Jacobian errors against its standard error
+over the seeds (Welch; below 2 SE: no significant difference) and the paired comparison over the
+seeds (every row of both sides runs on the same streams).
 
 Single calls (first section): the control loop calls ``update(q, q̇, ν)`` and ``predict_J(q)``
 once per 10 ms step, q a (3,) float64 array in joint units (``z_low``/``z_high`` = 0, 2π), q̇
@@ -27,8 +42,10 @@ once per 10 ms step, q a (3,) float64 array in joint units (``z_low``/``z_high``
 beside the same sample as a one-row batch (the general path, which single calls used to take)
 and beside the batch paths per sample, all in this process.
 
-    .venv/bin/python bench/bench_xcsf.py [--n 150000] [--seeds 4] [--ranges half full] [--pop 350]
+    .venv/bin/python bench/bench_xcsf.py [--n 150000] [--seeds 20] [--ranges half full]
+                                         [--pop 350] [--grid]
     .venv/bin/python bench/bench_xcsf.py --single-only
+    .venv/bin/python bench/bench_xcsf.py --search 40 [--pop 350]     # redo the tuning
 """
 
 from __future__ import annotations
@@ -48,7 +65,31 @@ from redlearn.learners import xcsf_protocol as proto  # noqa: E402
 from redlearn.learners.xcsf import XCSF  # noqa: E402
 
 RANGES = {"half": (-np.pi / 2, np.pi / 2), "full": (0.0, 2 * np.pi)}
-POP = 350
+
+OURS_DEFAULT = {"eps0": 0.1, "theta_ga": 50}
+PEER_DEFAULT = {"e0": 0.01, "theta_ea": 50}
+#: What ``--search`` found on the full range, per maximum population: ``--search 40`` at 350,
+#: ``--search 20`` at 1,000 (peer runs cost 5x more there); mean Jacobian error on the two
+#: tuning streams in the comments.
+TUNED = {
+    350: {
+        "ours": {"eps0": 0.25, "alpha": 1.0, "nu": 15.0, "theta_ga": 800, "beta": 0.05,
+                 "selection_tau": 0.8, "p_crossover": 0.5, "min_stretch": 0.1,
+                 "cover_range": 0.6, "rls_scale": 1000.0},  # 0.488
+        "peer": {"e0": 0.01, "alpha": 1.0, "nu": 5.0, "theta_ea": 500, "beta": 0.2,
+                 "select_type": "tournament", "p_crossover": 0.8, "spread_min": 0.05,
+                 "scale_factor": 1000.0},  # 0.504
+    },
+    1000: {
+        "ours": {"eps0": 0.25, "alpha": 0.1, "nu": 10.0, "theta_ga": 800, "beta": 0.05,
+                 "selection_tau": 0.6, "p_crossover": 0.8, "min_stretch": 0.01,
+                 "cover_range": 0.3, "rls_scale": 3.0},  # 0.336
+        "peer": {"e0": 0.01, "theta_ea": 500},  # 0.370: no sampled configuration beat this
+    },
+}  # fmt: skip
+#: tuning streams and model seeds (the benchmark's are 1000 + k and k + 1)
+TUNE_STREAMS = (5_000, 5_001)
+TUNE_MODEL_SEED = 21
 
 
 def make_stream(n: int, lo: float, hi: float, seed: int) -> dict:
@@ -64,8 +105,9 @@ def make_stream(n: int, lo: float, hi: float, seed: int) -> dict:
     }  # fmt: skip
 
 
-def run_ours(s: dict, eps0: float, theta_ga: int, seed: int) -> dict:
-    m = XCSF(3, 3, 2, max_pop=POP, eps0=eps0, theta_ga=theta_ga, offset=0.0, seed=seed)
+def run_ours(s: dict, cfg: dict, seed: int, pop: int) -> dict:
+    """Ours on stream ``s``: ``cfg`` holds XCSF keyword arguments (the rest are the defaults)."""
+    m = XCSF(3, 3, 2, max_pop=pop, offset=0.0, seed=seed, **cfg)
     t0 = time.perf_counter()
     m.partial_fit(s["z"], s["qd"], s["nu"])
     dt = time.perf_counter() - t0
@@ -94,16 +136,35 @@ def peer_jacobian(model, z: np.ndarray, width: float) -> tuple[np.ndarray, float
     return J / width, float(empty.mean())
 
 
-def run_peer(s: dict, e0: float, theta_ea: int, seed: int) -> dict:
+_PEER_TOP = ("e0", "alpha", "nu", "beta")
+_PEER_EA = {"theta_ea", "select_type", "p_crossover"}
+
+
+def peer_model(cfg: dict, n: int, seed: int, pop: int):  # type: ignore[no-untyped-def]
+    """The peer with ``cfg`` (its own parameter names; absent ones keep its defaults)."""
     import xcsf  # the peer, measured in bench/ only
 
-    n = len(s["z"])
-    m = xcsf.XCS(
-        x_dim=3, y_dim=2, n_actions=1, omp_num_threads=1, random_state=seed, pop_size=POP,
-        max_trials=n, perf_trials=n, e0=e0, ea={"theta_ea": theta_ea},
-        condition={"type": "hyperellipsoid", "args": {"min": 0.0, "max": 1.0}},
-        prediction={"type": "rls_linear", "args": {"x0": 1}},
+    unknown = set(cfg) - set(_PEER_TOP) - _PEER_EA - {"spread_min", "scale_factor"}
+    if unknown:
+        raise ValueError(f"unknown peer parameters: {sorted(unknown)}")
+    cond = {"min": 0.0, "max": 1.0}
+    if "spread_min" in cfg:
+        cond["spread_min"] = cfg["spread_min"]
+    pred: dict = {"x0": 1}
+    if "scale_factor" in cfg:
+        pred["scale_factor"] = cfg["scale_factor"]
+    return xcsf.XCS(
+        x_dim=3, y_dim=2, n_actions=1, omp_num_threads=1, random_state=seed, pop_size=pop,
+        max_trials=n, perf_trials=n, **{k: cfg[k] for k in _PEER_TOP if k in cfg},
+        ea={k: v for k, v in cfg.items() if k in _PEER_EA},
+        condition={"type": "hyperellipsoid", "args": cond},
+        prediction={"type": "rls_linear", "args": pred},
     )  # fmt: skip
+
+
+def run_peer(s: dict, cfg: dict, seed: int, pop: int) -> dict:
+    n = len(s["z"])
+    m = peer_model(cfg, n, seed, pop)
     t0 = time.perf_counter()
     m.fit(s["z"], s["pos"], shuffle=False, verbose=False)
     dt = time.perf_counter() - t0
@@ -119,6 +180,91 @@ def run_peer(s: dict, e0: float, theta_ea: int, seed: int) -> dict:
     }
 
 
+def tuned(pop: int) -> tuple[int, dict]:
+    """The ``TUNED`` entry for ``pop``, or for the nearest population size searched."""
+    key = min(TUNED, key=lambda k: abs(np.log(k / pop)))
+    return key, TUNED[key]
+
+
+def configurations(pop: int, grid: bool) -> dict[str, tuple[str, dict]]:
+    """Row name -> (side, configuration); a configuration appears once per side."""
+    key, t = tuned(pop)
+    tag = "tuned" if key == pop else f"tuned@{key}"
+    rows = {
+        "ours default": ("ours", OURS_DEFAULT),
+        "ours θ=500": ("ours", {**OURS_DEFAULT, "theta_ga": 500}),
+        f"ours {tag}": ("ours", t["ours"]),
+        "peer default": ("peer", PEER_DEFAULT),
+        "peer θ=500": ("peer", {**PEER_DEFAULT, "theta_ea": 500}),
+        f"peer {tag}": ("peer", t["peer"]),
+    }
+    if grid:
+        for th in (50, 500):
+            for e in (0.1, 0.25):
+                rows[f"ours eps0={e:g} θ={th}"] = ("ours", {"eps0": e, "theta_ga": th})
+            for e in (0.005, 0.01, 0.02):
+                rows[f"peer e0={e:g} θ={th}"] = ("peer", {"e0": e, "theta_ea": th})
+    out: dict[str, tuple[str, dict]] = {}
+    seen: list[tuple[str, dict]] = []
+    for name, (side, cfg) in rows.items():
+        if (side, cfg) not in seen:
+            seen.append((side, cfg))
+            out[name] = (side, cfg)
+    return out
+
+
+def sampler(side: str, pop: int):  # type: ignore[no-untyped-def]
+    """The random search's configurations for ``side``, a fixed sequence per population size."""
+    rng = np.random.default_rng(777 + pop + (0 if side == "ours" else 1))
+
+    def ch(*a):  # type: ignore[no-untyped-def]
+        return a[int(rng.integers(len(a)))]
+
+    def ours() -> dict:
+        return dict(eps0=ch(0.1, 0.15, 0.25, 0.4), alpha=ch(1.0, 0.3, 0.1), nu=ch(5.0, 10.0, 15.0),
+                    theta_ga=ch(200, 500, 800), beta=ch(0.05, 0.1, 0.2),
+                    selection_tau=ch(0.4, 0.6, 0.8), p_crossover=ch(0.5, 0.8, 1.0),
+                    min_stretch=ch(0.01, 0.05, 0.1), cover_range=ch(0.3, 0.6, 0.99),
+                    rls_scale=ch(3.0, 10.0, 30.0, 100.0, 1000.0))  # fmt: skip
+
+    def peer() -> dict:
+        return dict(e0=ch(0.002, 0.005, 0.01, 0.02), alpha=ch(1.0, 0.3, 0.1),
+                    nu=ch(5.0, 10.0, 15.0), theta_ea=ch(200, 500, 800), beta=ch(0.05, 0.1, 0.2),
+                    select_type=ch("roulette", "tournament"), p_crossover=ch(0.5, 0.8, 1.0),
+                    spread_min=ch(0.0, 0.05, 0.1),
+                    scale_factor=ch(3.0, 10.0, 30.0, 100.0, 1000.0))  # fmt: skip
+
+    return ours if side == "ours" else peer
+
+
+def search(n_cfg: int, pop: int, n: int) -> None:
+    """Same-budget random search on the full range: the current best-known point(s) of each
+    side, then ``n_cfg`` sampled configurations each, two tuning streams; prints the best."""
+    lo, hi = RANGES["full"]
+    streams = [make_stream(n, lo, hi, s) for s in TUNE_STREAMS]
+    start = {
+        "ours": [{"eps0": 0.25, "theta_ga": 500}, {"eps0": 0.25, "theta_ga": 500, "alpha": 0.1}],
+        "peer": [{"e0": 0.01, "theta_ea": 500},
+                 {"e0": 0.01, "theta_ea": 500, "spread_min": 0.0}],
+    }  # fmt: skip
+    print(f"Random search at {pop} micro-classifiers, full range, {n:,} samples, tuning streams "
+          f"{TUNE_STREAMS}, {n_cfg} sampled configurations per side\n")  # fmt: skip
+    for side in ("ours", "peer"):
+        draw = sampler(side, pop)
+        cfgs = start[side] + [draw() for _ in range(n_cfg)]
+        run = run_ours if side == "ours" else run_peer
+        scored = []
+        for i, c in enumerate(cfgs):
+            err = [run(s, c, TUNE_MODEL_SEED + j, pop)["jac"] for j, s in enumerate(streams)]
+            scored.append((float(np.mean(err)), i, c))
+            print(f"{side} {i:3d}/{len(cfgs)}: {np.mean(err):.3f} {c}", flush=True)
+        scored.sort(key=lambda r: r[0])
+        print(f"\n{side}: best 5 of {len(cfgs)}")
+        for e, i, c in scored[:5]:
+            print(f"  {e:.3f}  #{i:<3d} {c}")
+        print(f"{side} TUNED[{pop}] = {scored[0][2]}\n")
+
+
 def _best_us(fn, n: int, repeats: int, fresh=None) -> float:  # type: ignore[no-untyped-def]
     """Best over ``repeats`` of the mean µs per call of fn(k), k < n; ``fresh()`` (untimed)
     gives the state each repeat starts from (the argument fn gets as ``state``)."""
@@ -132,12 +278,14 @@ def _best_us(fn, n: int, repeats: int, fresh=None) -> float:  # type: ignore[no-
     return best / n * 1e6
 
 
-def single_calls(n_calls: int = 2_000, repeats: int = 7, seed: int = 5) -> dict[str, dict]:
+def single_calls(
+    n_calls: int = 2_000, repeats: int = 7, seed: int = 5, pop: int = 350
+) -> dict[str, dict]:
     """µs per call of update / predict / predict_J on one sample (the control loop's case), the
     same sample as a one-row batch, and the batch path per sample."""
     rng = np.random.default_rng(seed)
     q, qd, nu = proto.kinematics_samples(20_000 + n_calls, rng)
-    m = XCSF(3, 3, 2, max_pop=POP, eps0=0.1, offset=0.0, seed=seed,
+    m = XCSF(3, 3, 2, max_pop=pop, eps0=0.1, offset=0.0, seed=seed,
              z_low=np.zeros(3), z_high=np.full(3, 2 * np.pi))  # fmt: skip
     m.partial_fit(q[:20_000], qd[:20_000], nu[:20_000])
     Q, QD, NU = q[20_000:], qd[20_000:], nu[20_000:]
@@ -190,73 +338,96 @@ def mean_sd(rows: list[dict], key: str) -> tuple[float, float]:
     return float(a.mean()), float(a.std(ddof=1)) if a.size > 1 else 0.0
 
 
+def verdict(ours: list[dict], peer: list[dict]) -> str:
+    """Jacobian errors of the two rows: Welch difference over the seeds, then paired."""
+    a = np.array([r["jac"] for r in ours])
+    b = np.array([r["jac"] for r in peer])
+    k = len(a)
+    se = float(np.hypot(a.std(ddof=1), b.std(ddof=1))) / np.sqrt(k) if k > 1 else 0.0
+    z = (b.mean() - a.mean()) / se if se > 0 else float("inf") * np.sign(b.mean() - a.mean())
+    if abs(z) < 2.0:
+        diff = abs(b.mean() - a.mean())
+        text = f"no significant difference (|diff| = {diff:.3f}, {abs(z):.1f} SE)"
+    else:
+        text = (f"{'ours' if a.mean() < b.mean() else 'peer'} more accurate "
+                f"(diff {abs(b.mean() - a.mean()):.3f} = {abs(z):.1f} SE)")  # fmt: skip
+    d = b - a
+    if k > 1 and d.std(ddof=1) > 0:
+        t = d.mean() / d.std(ddof=1) * np.sqrt(k)
+        text += f"; paired over the {k} seeds: t = {t:.1f}, ours lower on {int((d > 0).sum())}/{k}"
+    return text
+
+
 def main() -> None:
-    global POP
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=150_000, help="samples per run")
-    ap.add_argument("--seeds", type=int, default=4)
+    ap.add_argument("--seeds", type=int, default=20)
     ap.add_argument("--ranges", nargs="+", default=["half", "full"], choices=list(RANGES))
-    ap.add_argument("--eps0", type=float, nargs="+", default=[0.1, 0.25], help="ours")
-    ap.add_argument("--e0", type=float, nargs="+", default=[0.005, 0.01, 0.02], help="peer")
-    ap.add_argument("--theta-ga", type=int, nargs="+", default=[50, 500],
-                    help="GA threshold θ_GA, both learners (the peer's theta_ea)")
     ap.add_argument("--pop", type=int, default=350,
-                    help="max population (micro-classifiers), both learners")
+                    help="max population (micro-classifiers), both learners")  # fmt: skip
+    ap.add_argument("--grid", action="store_true",
+                    help="also the error target x θ grid (ours ε0 0.1, 0.25; peer e0 0.005, "
+                         "0.01, 0.02; θ 50, 500)")  # fmt: skip
+    ap.add_argument(
+        "--search",
+        type=int,
+        metavar="N",
+        help="instead: the same-budget random search, N configurations per side",
+    )
     ap.add_argument("--single-only", action="store_true", help="only the single-call timings")
     args = ap.parse_args()
-    POP = args.pop
+    for name in ("n", "seeds", "pop"):
+        if getattr(args, name) < 1:
+            ap.error(f"--{name} must be at least 1")
 
-    single_calls(n_calls=50, repeats=1)  # compile / load the kernels
+    warm = make_stream(2_000, 0.0, 1.0, 99)  # compile / load the numba kernels, load the peer
+    run_ours(warm, OURS_DEFAULT, 0, args.pop)
+    run_peer(warm, PEER_DEFAULT, 0, args.pop)
+    if args.search is not None:
+        search(args.search, args.pop, args.n)
+        return
+
+    single_calls(n_calls=50, repeats=1)
     print_single_calls(single_calls())
     if args.single_only:
         return
 
-    warm = make_stream(2_000, 0.0, 1.0, 99)  # compile / load the numba kernels, load the peer
-    run_ours(warm, 0.1, 50, 0)
-    run_peer(warm, 0.01, 50, 0)
-
-    print(f"XCSF at {POP} micro-classifiers, 3-link arm velocity kinematics, {args.n:,} samples,"
-          f" {args.seeds} seeds per row (mean ± sd)\n")  # fmt: skip
-    header = (f"{'range':>5} {'learner':>26} | {'iterations/s':>16} | {'Jacobian error':>15} | "
+    rows = configurations(args.pop, args.grid)
+    print(f"XCSF at {args.pop} micro-classifiers, 3-link arm velocity kinematics, {args.n:,} "
+          f"samples, {args.seeds} seeds per row (mean ± sd)\n")  # fmt: skip
+    key, t = tuned(args.pop)
+    for side in ("ours", "peer"):
+        print(f"{side} tuned (random search at {key}): {t[side]}")
+    print()
+    header = (f"{'range':>5} {'learner':>26} | {'iterations/s':>18} | {'Jacobian error':>15} | "
               f"{'MAE nu (m/s)':>15} | {'macro':>5}")  # fmt: skip
     for rname in args.ranges:
         lo, hi = RANGES[rname]
-        streams = [make_stream(args.n, lo, hi, 1_000 + k) for k in range(args.seeds)]
-        results: dict[str, list[dict]] = {}
-        for th in args.theta_ga:
-            for e in args.eps0:
-                results[f"ours eps0={e:g} θ={th}"] = [run_ours(s, e, th, k + 1)
-                                                      for k, s in enumerate(streams)]
-            for e in args.e0:
-                results[f"peer e0={e:g} θ={th}"] = [run_peer(s, e, th, k + 1)
-                                                    for k, s in enumerate(streams)]
+        results: dict[str, list[dict]] = {name: [] for name in rows}
+        for k in range(args.seeds):
+            s = make_stream(args.n, lo, hi, 1_000 + k)
+            for name, (side, cfg) in rows.items():
+                run = run_ours if side == "ours" else run_peer
+                results[name].append(run(s, cfg, k + 1, args.pop))
         print(header)
         print("-" * len(header))
-        for name, rows in results.items():
-            sp, sps = mean_sd(rows, "it_s")
-            j, js = mean_sd(rows, "jac")
-            e, es = mean_sd(rows, "mae")
-            k, _ = mean_sd(rows, "macro")
-            print(f"{rname:>5} {name:>26} | {sp:9,.0f} ± {sps:5,.0f} | {j:6.3f} ± {js:5.3f} | "
-                  f"{e:6.4f} ± {es:6.4f} | {k:5.0f}")  # fmt: skip
-        ours = {n: r for n, r in results.items() if n.startswith("ours")}
-        peer = {n: r for n, r in results.items() if n.startswith("peer")}
+        for name, res in results.items():
+            sp, sps = mean_sd(res, "it_s")
+            j, js = mean_sd(res, "jac")
+            e, es = mean_sd(res, "mae")
+            m, _ = mean_sd(res, "macro")
+            print(f"{rname:>5} {name:>26} | {sp:9,.0f} ± {sps:7,.0f} | {j:6.3f} ± {js:5.3f} | "
+                  f"{e:6.4f} ± {es:6.4f} | {m:5.0f}")  # fmt: skip
+        ours = {n: r for n, r in results.items() if rows[n][0] == "ours"}
+        peer = {n: r for n, r in results.items() if rows[n][0] == "peer"}
         bo = min(ours, key=lambda n: mean_sd(ours[n], "jac")[0])
         bp = min(peer, key=lambda n: mean_sd(peer[n], "jac")[0])
-        (jo, so_), (jp, sp_) = mean_sd(ours[bo], "jac"), mean_sd(peer[bp], "jac")
-        # the difference against its standard error over the seeds (Welch)
-        se = float(np.hypot(so_, sp_)) / np.sqrt(args.seeds)
-        z = (jp - jo) / se if se > 0 else float("inf") * np.sign(jp - jo)
-        if abs(z) < 2.0:
-            verdict = f"no significant difference (|diff| = {abs(jp - jo):.3f}, {abs(z):.1f} SE)"
-        else:
-            verdict = (f"{'ours' if jo < jp else 'peer'} more accurate "
-                       f"(diff {abs(jp - jo):.3f} = {abs(z):.1f} SE)")
+        jo, jp = mean_sd(ours[bo], "jac")[0], mean_sd(peer[bp], "jac")[0]
         so = np.mean([mean_sd(r, "it_s")[0] for r in ours.values()])
         spp = np.mean([mean_sd(r, "it_s")[0] for r in peer.values()])
-        empty = np.mean([r["empty"] for rows in peer.values() for r in rows])
+        empty = np.mean([r["empty"] for res in peer.values() for r in res])
         print(f"\n{rname}: best ours ({bo}) / best peer ({bp}): Jacobian error ratio "
-              f"{jo / jp:.3f}: {verdict}; "
+              f"{jo / jp:.3f}: {verdict(ours[bo], peer[bp])}; "
               f"speed ratio ours/peer {so / spp:.2f} (mean over the rows); peer test points "
               f"with no matching classifier: {empty:.1%}\n")  # fmt: skip
 
