@@ -20,21 +20,23 @@ Configurations, the same kinds for both sides:
 
 * ``default``: ours with the thesis's ε₀ = 0.1 and the Java defaults (θ_GA = 50); the peer with
   its own defaults (e0 = 0.01, θ_EA = 50);
-* ``θ=500``: the same with the GA threshold at 500 (the best of an earlier error target × θ grid,
-  for both; ``--grid`` runs that whole grid again);
+* ``θ=500``: the same with the GA threshold at 500 (the better θ of an earlier error target × θ
+  grid, for both; ``--grid`` runs that whole grid again);
 * ``tuned``: the best of a random search with the same budget for both sides, on tuning streams
   and model seeds the benchmark never uses (``--search N`` reruns it and prints the result;
   ``TUNED`` below records what it found, per population size). Ours searches the Java XCSF's
-  own parameters (ε₀, α, ν, θ_GA, β, τ, pX, the covering stretch, the RLS initial scale), the
-  peer the matching ones of its own (e0, α, ν, θ_EA, β, selection type, pX, minimum spread, RLS
-  scale factor).
+  own parameters (ε₀, α, ν, θ_GA, β, tournament size τ, pX, the covering stretch, the RLS
+  initial scale), the peer the matching ones of its own (e0, α, ν, θ_EA, β, selection type and
+  tournament size, pX, minimum spread, RLS scale factor); neither searches subsumption (on in
+  the Java defaults, off in the peer's).
 
 The table gives learning speed (iterations/s, learning only, after warm-up), relative Jacobian
 error ‖Ĵ − J‖_F/‖J‖_F on 2,000 held-out q and MAE of ν on 1,000 held-out (q, q̇), per row over
-the seeds; then the best row of each side against the other's (best on these same seeds, which
-favours neither side), with the difference of the Jacobian errors against its standard error
-over the seeds (Welch; below 2 SE: no significant difference) and the paired comparison over the
-seeds (every row of both sides runs on the same streams).
+the seeds. The verdict compares the two ``tuned`` rows, chosen in advance on the tuning streams:
+the difference of the Jacobian errors against its standard error over the seeds (Welch, with
+the two-sided 5 % t threshold) and the paired t over the seeds (every row of both sides runs on
+the same streams). A second line compares the best row of each side on these same seeds, which
+is picked after the fact, so its test overstates significance.
 
 Single calls (first section): the control loop calls ``update(q, q̇, ν)`` and ``predict_J(q)``
 once per 10 ms step, q a (3,) float64 array in joint units (``z_low``/``z_high`` = 0, 2π), q̇
@@ -68,17 +70,17 @@ RANGES = {"half": (-np.pi / 2, np.pi / 2), "full": (0.0, 2 * np.pi)}
 
 OURS_DEFAULT = {"eps0": 0.1, "theta_ga": 50}
 PEER_DEFAULT = {"e0": 0.01, "theta_ea": 50}
-#: What ``--search`` found on the full range, per maximum population: ``--search 40`` at 350,
-#: ``--search 20`` at 1,000 (peer runs cost 5x more there); mean Jacobian error on the two
-#: tuning streams in the comments.
+#: What ``--search`` found on the full range with 150,000 samples per run, per maximum
+#: population: ``--search 40`` at 350, ``--search 20`` at 1,000 (peer runs cost 5x more there);
+#: mean Jacobian error on the two tuning streams in the comments.
 TUNED = {
     350: {
         "ours": {"eps0": 0.25, "alpha": 1.0, "nu": 15.0, "theta_ga": 800, "beta": 0.05,
                  "selection_tau": 0.8, "p_crossover": 0.5, "min_stretch": 0.1,
                  "cover_range": 0.6, "rls_scale": 1000.0},  # 0.488
-        "peer": {"e0": 0.01, "alpha": 1.0, "nu": 5.0, "theta_ea": 500, "beta": 0.2,
-                 "select_type": "tournament", "p_crossover": 0.8, "spread_min": 0.05,
-                 "scale_factor": 1000.0},  # 0.504
+        "peer": {"e0": 0.01, "alpha": 0.1, "nu": 10.0, "theta_ea": 800, "beta": 0.2,
+                 "select_type": "tournament", "select_size": 0.4, "p_crossover": 1.0,
+                 "spread_min": 0.05, "scale_factor": 1000.0},  # 0.504
     },
     1000: {
         "ours": {"eps0": 0.25, "alpha": 0.1, "nu": 10.0, "theta_ga": 800, "beta": 0.05,
@@ -137,7 +139,7 @@ def peer_jacobian(model, z: np.ndarray, width: float) -> tuple[np.ndarray, float
 
 
 _PEER_TOP = ("e0", "alpha", "nu", "beta")
-_PEER_EA = {"theta_ea", "select_type", "p_crossover"}
+_PEER_EA = {"theta_ea", "select_type", "select_size", "p_crossover"}
 
 
 def peer_model(cfg: dict, n: int, seed: int, pop: int):  # type: ignore[no-untyped-def]
@@ -186,8 +188,9 @@ def tuned(pop: int) -> tuple[int, dict]:
     return key, TUNED[key]
 
 
-def configurations(pop: int, grid: bool) -> dict[str, tuple[str, dict]]:
-    """Row name -> (side, configuration); a configuration appears once per side."""
+def configurations(pop: int, grid: bool) -> tuple[dict[str, tuple[str, dict]], str]:
+    """(row name -> (side, configuration), the tuned rows' label). Every side has the same rows
+    (one configuration may stand under two names; it is run once)."""
     key, t = tuned(pop)
     tag = "tuned" if key == pop else f"tuned@{key}"
     rows = {
@@ -204,13 +207,7 @@ def configurations(pop: int, grid: bool) -> dict[str, tuple[str, dict]]:
                 rows[f"ours eps0={e:g} θ={th}"] = ("ours", {"eps0": e, "theta_ga": th})
             for e in (0.005, 0.01, 0.02):
                 rows[f"peer e0={e:g} θ={th}"] = ("peer", {"e0": e, "theta_ea": th})
-    out: dict[str, tuple[str, dict]] = {}
-    seen: list[tuple[str, dict]] = []
-    for name, (side, cfg) in rows.items():
-        if (side, cfg) not in seen:
-            seen.append((side, cfg))
-            out[name] = (side, cfg)
-    return out
+    return rows, tag
 
 
 def sampler(side: str, pop: int):  # type: ignore[no-untyped-def]
@@ -230,8 +227,8 @@ def sampler(side: str, pop: int):  # type: ignore[no-untyped-def]
     def peer() -> dict:
         return dict(e0=ch(0.002, 0.005, 0.01, 0.02), alpha=ch(1.0, 0.3, 0.1),
                     nu=ch(5.0, 10.0, 15.0), theta_ea=ch(200, 500, 800), beta=ch(0.05, 0.1, 0.2),
-                    select_type=ch("roulette", "tournament"), p_crossover=ch(0.5, 0.8, 1.0),
-                    spread_min=ch(0.0, 0.05, 0.1),
+                    select_type=ch("roulette", "tournament"), select_size=ch(0.4, 0.6, 0.8),
+                    p_crossover=ch(0.5, 0.8, 1.0), spread_min=ch(0.0, 0.05, 0.1),
                     scale_factor=ch(3.0, 10.0, 30.0, 100.0, 1000.0))  # fmt: skip
 
     return ours if side == "ours" else peer
@@ -339,22 +336,34 @@ def mean_sd(rows: list[dict], key: str) -> tuple[float, float]:
 
 
 def verdict(ours: list[dict], peer: list[dict]) -> str:
-    """Jacobian errors of the two rows: Welch difference over the seeds, then paired."""
+    """Jacobian errors of two rows over the same seeds: the Welch difference against its
+    standard error, significant when beyond the two-sided 5 % t quantile (Welch's degrees of
+    freedom), then the paired t over the seeds (k − 1 degrees of freedom)."""
+    from scipy import stats
+
     a = np.array([r["jac"] for r in ours])
     b = np.array([r["jac"] for r in peer])
     k = len(a)
-    se = float(np.hypot(a.std(ddof=1), b.std(ddof=1))) / np.sqrt(k) if k > 1 else 0.0
-    z = (b.mean() - a.mean()) / se if se > 0 else float("inf") * np.sign(b.mean() - a.mean())
-    if abs(z) < 2.0:
-        diff = abs(b.mean() - a.mean())
-        text = f"no significant difference (|diff| = {diff:.3f}, {abs(z):.1f} SE)"
+    diff = float(b.mean() - a.mean())
+    va, vb = a.var(ddof=1) / k if k > 1 else 0.0, b.var(ddof=1) / k if k > 1 else 0.0
+    if k < 2 or va + vb == 0.0:
+        return f"diff {diff:+.3f} (peer − ours); no test with {k} seed(s) or no spread"
+    se = float(np.sqrt(va + vb))
+    df = (va + vb) ** 2 / (va**2 / (k - 1) + vb**2 / (k - 1))
+    crit = float(stats.t.ppf(0.975, df))
+    z = diff / se
+    who = "ours" if diff > 0 else "peer"
+    if abs(z) < crit:
+        text = f"no significant difference (|diff| = {abs(diff):.3f}, {abs(z):.1f} SE"
     else:
-        text = (f"{'ours' if a.mean() < b.mean() else 'peer'} more accurate "
-                f"(diff {abs(b.mean() - a.mean()):.3f} = {abs(z):.1f} SE)")  # fmt: skip
+        text = f"{who} more accurate (diff {abs(diff):.3f} = {abs(z):.1f} SE"
+    text += f"; 5 % threshold {crit:.2f} SE)"
     d = b - a
-    if k > 1 and d.std(ddof=1) > 0:
+    if d.std(ddof=1) > 0:
         t = d.mean() / d.std(ddof=1) * np.sqrt(k)
-        text += f"; paired over the {k} seeds: t = {t:.1f}, ours lower on {int((d > 0).sum())}/{k}"
+        tc = float(stats.t.ppf(0.975, k - 1))
+        text += (f"; paired over the {k} seeds: t = {t:.1f} (5 % threshold {tc:.2f}), "
+                 f"ours lower on {int((d > 0).sum())}/{k}")  # fmt: skip
     return text
 
 
@@ -368,17 +377,16 @@ def main() -> None:
     ap.add_argument("--grid", action="store_true",
                     help="also the error target x θ grid (ours ε0 0.1, 0.25; peer e0 0.005, "
                          "0.01, 0.02; θ 50, 500)")  # fmt: skip
-    ap.add_argument(
-        "--search",
-        type=int,
-        metavar="N",
-        help="instead: the same-budget random search, N configurations per side",
-    )
+    ap.add_argument("--search", type=int, metavar="N",
+                    help="instead: the same-budget random search, N sampled configurations per "
+                         "side, on the full range and the tuning streams (--seeds, --ranges "
+                         "and --grid do not apply)")  # fmt: skip
     ap.add_argument("--single-only", action="store_true", help="only the single-call timings")
     args = ap.parse_args()
-    for name in ("n", "seeds", "pop"):
-        if getattr(args, name) < 1:
-            ap.error(f"--{name} must be at least 1")
+    for name, low in (("n", 1), ("seeds", 1), ("pop", 2), ("search", 0)):
+        v = getattr(args, name)
+        if v is not None and v < low:
+            ap.error(f"--{name} must be at least {low}")
 
     warm = make_stream(2_000, 0.0, 1.0, 99)  # compile / load the numba kernels, load the peer
     run_ours(warm, OURS_DEFAULT, 0, args.pop)
@@ -392,12 +400,12 @@ def main() -> None:
     if args.single_only:
         return
 
-    rows = configurations(args.pop, args.grid)
+    rows, tag = configurations(args.pop, args.grid)
     print(f"XCSF at {args.pop} micro-classifiers, 3-link arm velocity kinematics, {args.n:,} "
           f"samples, {args.seeds} seeds per row (mean ± sd)\n")  # fmt: skip
     key, t = tuned(args.pop)
     for side in ("ours", "peer"):
-        print(f"{side} tuned (random search at {key}): {t[side]}")
+        print(f"{side} {tag} (random search at {key}): {t[side]}")
     print()
     header = (f"{'range':>5} {'learner':>26} | {'iterations/s':>18} | {'Jacobian error':>15} | "
               f"{'MAE nu (m/s)':>15} | {'macro':>5}")  # fmt: skip
@@ -406,9 +414,13 @@ def main() -> None:
         results: dict[str, list[dict]] = {name: [] for name in rows}
         for k in range(args.seeds):
             s = make_stream(args.n, lo, hi, 1_000 + k)
+            done: dict[str, dict] = {}  # a configuration under two names runs once
             for name, (side, cfg) in rows.items():
-                run = run_ours if side == "ours" else run_peer
-                results[name].append(run(s, cfg, k + 1, args.pop))
+                ck = side + json.dumps(cfg, sort_keys=True)
+                if ck not in done:
+                    run = run_ours if side == "ours" else run_peer
+                    done[ck] = run(s, cfg, k + 1, args.pop)
+                results[name].append(done[ck])
         print(header)
         print("-" * len(header))
         for name, res in results.items():
@@ -420,16 +432,23 @@ def main() -> None:
                   f"{e:6.4f} ± {es:6.4f} | {m:5.0f}")  # fmt: skip
         ours = {n: r for n, r in results.items() if rows[n][0] == "ours"}
         peer = {n: r for n, r in results.items() if rows[n][0] == "peer"}
+        to, tp = results[f"ours {tag}"], results[f"peer {tag}"]
+        jo, jp = mean_sd(to, "jac")[0], mean_sd(tp, "jac")[0]
+        speed = mean_sd(to, "it_s")[0] / mean_sd(tp, "it_s")[0]
+        print(f"\n{rname}: ours {tag} / peer {tag} (chosen in advance, on the tuning streams): "
+              f"Jacobian error ratio {jo / jp:.3f}: {verdict(to, tp)}; "
+              f"speed ratio {speed:.2f}")  # fmt: skip
         bo = min(ours, key=lambda n: mean_sd(ours[n], "jac")[0])
         bp = min(peer, key=lambda n: mean_sd(peer[n], "jac")[0])
         jo, jp = mean_sd(ours[bo], "jac")[0], mean_sd(peer[bp], "jac")[0]
         so = np.mean([mean_sd(r, "it_s")[0] for r in ours.values()])
         spp = np.mean([mean_sd(r, "it_s")[0] for r in peer.values()])
         empty = np.mean([r["empty"] for res in peer.values() for r in res])
-        print(f"\n{rname}: best ours ({bo}) / best peer ({bp}): Jacobian error ratio "
-              f"{jo / jp:.3f}: {verdict(ours[bo], peer[bp])}; "
-              f"speed ratio ours/peer {so / spp:.2f} (mean over the rows); peer test points "
-              f"with no matching classifier: {empty:.1%}\n")  # fmt: skip
+        print(f"{rname}: best row of each side on these seeds, ours ({bo}) / peer ({bp}): "
+              f"Jacobian error ratio {jo / jp:.3f}: {verdict(ours[bo], peer[bp])} (picked after "
+              f"the fact: the test overstates significance); speed ratio ours/peer "
+              f"{so / spp:.2f} (mean over the rows); peer test points with no matching "
+              f"classifier: {empty:.1%}\n")  # fmt: skip
 
 
 if __name__ == "__main__":
