@@ -138,7 +138,7 @@ def peer_jacobian(model, z: np.ndarray, width: float) -> tuple[np.ndarray, float
     return J / width, float(empty.mean())
 
 
-_PEER_TOP = ("e0", "alpha", "nu", "beta")
+_PEER_TOP = {"e0", "alpha", "nu", "beta"}
 _PEER_EA = {"theta_ea", "select_type", "select_size", "p_crossover"}
 
 
@@ -146,7 +146,7 @@ def peer_model(cfg: dict, n: int, seed: int, pop: int):  # type: ignore[no-untyp
     """The peer with ``cfg`` (its own parameter names; absent ones keep its defaults)."""
     import xcsf  # the peer, measured in bench/ only
 
-    unknown = set(cfg) - set(_PEER_TOP) - _PEER_EA - {"spread_min", "scale_factor"}
+    unknown = set(cfg) - _PEER_TOP - _PEER_EA - {"spread_min", "scale_factor"}
     if unknown:
         raise ValueError(f"unknown peer parameters: {sorted(unknown)}")
     cond = {"min": 0.0, "max": 1.0}
@@ -157,7 +157,7 @@ def peer_model(cfg: dict, n: int, seed: int, pop: int):  # type: ignore[no-untyp
         pred["scale_factor"] = cfg["scale_factor"]
     return xcsf.XCS(
         x_dim=3, y_dim=2, n_actions=1, omp_num_threads=1, random_state=seed, pop_size=pop,
-        max_trials=n, perf_trials=n, **{k: cfg[k] for k in _PEER_TOP if k in cfg},
+        max_trials=n, perf_trials=n, **{k: v for k, v in cfg.items() if k in _PEER_TOP},
         ea={k: v for k, v in cfg.items() if k in _PEER_EA},
         condition={"type": "hyperellipsoid", "args": cond},
         prediction={"type": "rls_linear", "args": pred},
@@ -180,6 +180,9 @@ def run_peer(s: dict, cfg: dict, seed: int, pop: int) -> dict:
         "macro": int(m.pset_size()),
         "empty": empty,
     }
+
+
+RUNNERS = {"ours": run_ours, "peer": run_peer}
 
 
 def tuned(pop: int) -> tuple[int, dict]:
@@ -249,7 +252,7 @@ def search(n_cfg: int, pop: int, n: int) -> None:
     for side in ("ours", "peer"):
         draw = sampler(side, pop)
         cfgs = start[side] + [draw() for _ in range(n_cfg)]
-        run = run_ours if side == "ours" else run_peer
+        run = RUNNERS[side]
         scored = []
         for i, c in enumerate(cfgs):
             err = [run(s, c, TUNE_MODEL_SEED + j, pop)["jac"] for j, s in enumerate(streams)]
@@ -345,9 +348,9 @@ def verdict(ours: list[dict], peer: list[dict]) -> str:
     b = np.array([r["jac"] for r in peer])
     k = len(a)
     diff = float(b.mean() - a.mean())
-    va, vb = a.var(ddof=1) / k if k > 1 else 0.0, b.var(ddof=1) / k if k > 1 else 0.0
-    if k < 2 or va + vb == 0.0:
+    if k < 2 or a.std() + b.std() == 0.0:
         return f"diff {diff:+.3f} (peer − ours); no test with {k} seed(s) or no spread"
+    va, vb = a.var(ddof=1) / k, b.var(ddof=1) / k
     se = float(np.sqrt(va + vb))
     df = (va + vb) ** 2 / (va**2 / (k - 1) + vb**2 / (k - 1))
     crit = float(stats.t.ppf(0.975, df))
@@ -403,9 +406,9 @@ def main() -> None:
     rows, tag = configurations(args.pop, args.grid)
     print(f"XCSF at {args.pop} micro-classifiers, 3-link arm velocity kinematics, {args.n:,} "
           f"samples, {args.seeds} seeds per row (mean ± sd)\n")  # fmt: skip
-    key, t = tuned(args.pop)
+    key, _ = tuned(args.pop)
     for side in ("ours", "peer"):
-        print(f"{side} {tag} (random search at {key}): {t[side]}")
+        print(f"{side} {tag} (random search at {key}): {rows[f'{side} {tag}'][1]}")
     print()
     header = (f"{'range':>5} {'learner':>26} | {'iterations/s':>18} | {'Jacobian error':>15} | "
               f"{'MAE nu (m/s)':>15} | {'macro':>5}")  # fmt: skip
@@ -418,8 +421,7 @@ def main() -> None:
             for name, (side, cfg) in rows.items():
                 ck = side + json.dumps(cfg, sort_keys=True)
                 if ck not in done:
-                    run = run_ours if side == "ours" else run_peer
-                    done[ck] = run(s, cfg, k + 1, args.pop)
+                    done[ck] = RUNNERS[side](s, cfg, k + 1, args.pop)
                 results[name].append(done[ck])
         print(header)
         print("-" * len(header))
