@@ -57,6 +57,7 @@ rule all:
 
 include: "workflow/rules/ch4.smk"
 include: "workflow/rules/ch4_lwpr.smk"
+include: "workflow/rules/ch4_ablation.smk"
 include: "workflow/rules/ch4_xcsf.smk"
 include: "workflow/rules/ch4_compare.smk"
 include: "workflow/rules/ledger.smk"

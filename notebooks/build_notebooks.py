@@ -37,8 +37,9 @@ This notebook reads what the pipeline produced for chapter 4 of *Learning models
 redundancy in robotics*: the LWPR random bootstrap and its tuning (§4.2, Fig 4.2, Table 4.1),
 then the under-constrained reaching task (Fig 4.3), the fully constrained case solved by two
 redundancy-resolution methods (Fig 4.4-4.5) and the over-constrained case (Fig 4.6-4.7), each
-with the exact (`analytic`) Jacobians and with the models learnt by LWPR (`lwpr`), as the
-thesis ran them. Each section quotes the thesis, shows the figures made here, the measured
+with the exact (`analytic`) Jacobians and with the models learnt by LWPR, as the thesis ran
+them — once for each reading of Table 4.1's input normalisation (`lwpr`: norm_in = 2π as
+printed; `lwpr_raw`: norm_in = 1, init_D acting on raw radians). Each section quotes the thesis, shows the figures made here, the measured
 numbers per model and one plot rebuilt from the stored tables that you can change.
 
 Run the pipeline first (`make reproduce PROFILE=quick`), or execute this notebook with
@@ -76,7 +77,8 @@ if not RESULTS.is_absolute():
     RESULTS = ROOT / RESULTS
 CH4 = RESULTS / "ch4"
 if MODELS is None:
-    MODELS = [m for m in ("analytic", "lwpr", "xcsf") if (CH4 / m / "under").is_dir()]
+    MODELS = [m for m in ("analytic", "lwpr", "lwpr_raw", "xcsf") if (CH4 / m / "under").is_dir()]
+READINGS = [m for m in MODELS if m.startswith("lwpr")]  # the readings of Table 4.1
 
 
 def seed_dirs(case, model):
@@ -150,17 +152,24 @@ q ~ U[0, 2π]³; the Jacobian is the derivative of the learnt model (§3.1.1). T
 *"A bootstrap phase with 5000 samples is, in this case, sufficient for LWPR to cover roughly
 the joint space [...]. At the end of each experiment, the number of receptive fields varies
 between 2000 and 8000 for each output."* The reference LWPR library with the Table 4.1 values
-grows far fewer (about 480 per output at 50,000 samples): compare the right axis below with
-the thesis's range. Table 4.1 is compared with what a parameter-by-parameter sweep selects.
+as printed (norm_in = 2π) grows far fewer, about 480 per output at 50,000 samples; with
+norm_in = 1 (init_D = 20 on raw radians) it grows 2,900-7,300, inside the thesis's range. Both
+readings run here: compare their curves with the grey band of the thesis's range. Each
+reading's Table 4.1 is compared with what a parameter-by-parameter sweep selects (a choice on
+the edge of its grid is flagged `on_grid_edge`).
 """),
     code('''
-boot = CH4 / "lwpr" / "bootstrap"
-if (boot / "summary.csv").is_file():
-    show(boot / "fig4_2.png")
+readings_fig = CH4 / "lwpr_readings" / "fig4_2_readings.png"
+if readings_fig.is_file():
+    show(readings_fig)
+for model in READINGS:
+    boot = CH4 / model / "bootstrap"
+    if not (boot / "summary.csv").is_file():
+        print(f"this profile ran no LWPR bootstrap for {model}")
+        continue
+    display(Markdown(f"### {model}"))
     display(pd.read_csv(boot / "summary.csv"))
-    display(Markdown((CH4 / "lwpr" / "tuning" / "table4_1.md").read_text()))
-else:
-    print("this profile ran no LWPR bootstrap")
+    display(Markdown((CH4 / model / "tuning" / "table4_1.md").read_text()))
 '''),
     md("""
 ## §4.3.1 Under-constrained case (Fig 4.3)
@@ -252,6 +261,39 @@ ax.legend(fontsize=7)
 fig.tight_layout()
 '''),
     md("""
+## Which reading of Table 4.1 explains §4.3.2-4.3.3, and why
+
+The learnt-model runs of §4.3.2-4.3.3 differ from the analytic ones for three reasons that the
+ablation separates, one change at a time from the §4.3 run: how long the random bootstrap was,
+whether the loop is closed on the measured position or on the model's own ξ̂ (§3.4: with a
+learnt model *"the controlled point is perceived at another position"*), and whether the models
+keep learning during control. Each cell is judged with the criterion of the ledger's claim, seed
+by seed (yes / partly / no).
+"""),
+    code('''
+adir = CH4 / "lwpr_readings"
+if (adir / "ablation.md").is_file():
+    show(adir / "ablation.png")
+    display(Markdown((adir / "ablation.md").read_text()))
+else:
+    print("this profile ran no ablation (it needs an LWPR model)")
+'''),
+    code('''
+# Rebuilt from the ablation's time series: task-1 error of the over-constrained case, seed 0,
+# for every setting of each reading.
+fig, axes = plt.subplots(1, max(len(READINGS), 1), figsize=(11, 3.5), sharey=True,
+                         squeeze=False)
+for ax, model in zip(axes[0], READINGS):
+    for d in sorted((CH4 / model / "ablation" / "over").glob("*/seed0")):
+        ts = pd.read_parquet(d / "timeseries.parquet")
+        ax.plot(ts["t"], ts["err1"], lw=0.8, label=d.parent.name)
+    ax.axhline(PRECISION, color="k", ls=":")
+    ax.set(xlabel="t (s)", yscale="log", title=f"{model}: task 1, over-constrained")
+    ax.legend(fontsize=6)
+axes[0][0].set_ylabel("end-effector error (m)")
+fig.tight_layout()
+'''),
+    md("""
 ## §4.4 Learning the velocity kinematics with XCSF (Fig 4.8-4.10)
 
 XCSF learns ν = J(q)·q̇ directly: conditions on q, linear models on q̇, so each classifier's
@@ -300,7 +342,8 @@ data (a random bootstrap for LWPR, online reaching for XCSF), different error sp
 for LWPR, velocities for XCSF), different tuning efforts. Here both learners get the same two
 streams and are scored in the same space, the NMSE of Ĵ(q)·q̇, at comparable model sizes; the
 Jacobian learnt directly (XCSF, `xcsf_vel`) is also set against the Jacobian of a learnt
-position model (LWPR, `lwpr_pos`, and XCSF the same way, `xcsf_pos`). The verdicts below are
+position model (LWPR, `lwpr_pos` and `lwpr_raw_pos` for the two readings of Table 4.1, and
+XCSF the same way, `xcsf_pos`). The verdicts below are
 computed from the table, not written by hand.
 """),
     code('''

@@ -122,7 +122,7 @@ def test_comparison_scores_every_learner_in_velocity_space(setup, cfg):
     params = {"n_samples": 600, "checkpoints": [300, 600], "n_test": 100, "kp": 5.0,
               "precision": 0.01, "goal_timeout": 10.0, "xcsf_sizes": [50]}
     curves, metrics = ch4_compare.run_comparison(
-        setup, params, cfg["ch4"]["lwpr"]["params"], cfg["ch4"]["xcsf"]["params"], 0)
+        setup, params, {"lwpr": cfg["ch4"]["lwpr"]["params"]}, cfg["ch4"]["xcsf"]["params"], 0)
     assert set(curves.learner) == {"lwpr_pos", "xcsf_vel_50", "xcsf_pos_50"}
     assert set(curves.data) == {"random", "reaching"}
     assert curves.groupby(["data", "learner"]).size().eq(2).all()
@@ -134,4 +134,4 @@ def test_comparison_scores_every_learner_in_velocity_space(setup, cfg):
         sub = table[table.data == data]
         best = sub.loc[sub[f"nmse_vel_{test}_mean"].idxmin(), "learner"]
         assert f"{best} wins" in line
-    assert "ch4.compare.lwpr_vs_xcsf.random.lwpr_pos.nmse_vel_random" in metrics
+    assert "ch4.compare.lwpr_vs_xcsf.random.lwpr_pos.nmse_vel_random" in metrics["lwpr_vs_xcsf"]

@@ -213,7 +213,7 @@ def test_shipped_claims_file() -> None:
         **expected, **lwpr_only}
     for k in expected:  # the analytic baseline must hold in CI; learnt models are reported
         assert claims[k].must_hold == ("analytic",) and claims[k].statement
-        assert "lwpr" in claims[k].models
+        assert {"lwpr", "lwpr_raw"} <= set(claims[k].models)
     xcsf_only = {
         "ch4.xcsf.mae_after_compaction":
             "ch4.xcsf_reaching.{model}.mae_ratio_after_before_compaction",
@@ -225,7 +225,8 @@ def test_shipped_claims_file() -> None:
     }
     for k in lwpr_only:
         assert claims[k].must_hold == ()
-        assert claims[k].models == (("lwpr", "xcsf") if k.startswith("ch4.under") else ("lwpr",))
+        assert claims[k].models == (("lwpr", "lwpr_raw", "xcsf") if k.startswith("ch4.under")
+                                    else ("lwpr", "lwpr_raw"))
     for k, metric in xcsf_only.items():
         assert claims[k].metric == metric and claims[k].models == ("xcsf",)
     assert claims["ch4.over.task2_err_vs_optimum"].criterion == Criterion("abs<=", 0.001)

@@ -206,3 +206,31 @@ def test_command_line_configfile_wins_over_directive(tmp_path: Path) -> None:
     assert proc.returncode == 0, proc.stderr
     assert "results/probe/ch4/analytic/under/seed7/metrics.json" in proc.stdout
     assert "analytic/under/seed0" not in proc.stdout and "results/full" not in proc.stdout
+
+
+def test_lwpr_model_needs_a_reading() -> None:
+    cfg = load("quick")
+    del cfg["ch4"]["lwpr"]["readings"]["lwpr_raw"]
+    msg = errors_of(cfg)
+    assert "ch4.models.2" in msg and "lwpr_raw" in msg and "ch4.lwpr.readings" in msg
+
+
+def test_reading_params_are_lwpr_params() -> None:
+    cfg = load("quick")
+    cfg["ch4"]["lwpr"]["readings"]["lwpr_raw"]["params"]["norm_inn"] = 1.0
+    assert "ch4.lwpr.readings.lwpr_raw.params" in errors_of(cfg)
+    cfg = load("quick")
+    cfg["ch4"]["lwpr"]["readings"]["lwpr_raw"]["params"]["norm_in"] = -1.0
+    assert "ch4.lwpr.readings.lwpr_raw.params.norm_in" in errors_of(cfg)
+
+
+def test_ablation_variant_names_and_values() -> None:
+    cfg = load("quick")
+    cfg["ch4"]["ablation"]["variants"]["n5000"] = {"learn": False}
+    assert "ch4.ablation.variants.n5000" in errors_of(cfg)
+    cfg = load("quick")
+    cfg["ch4"]["ablation"]["variants"]["odd"] = {"feedback": "perceived"}
+    assert "ch4.ablation.variants.odd.feedback" in errors_of(cfg)
+    cfg = load("quick")
+    cfg["ch4"]["lwpr"]["feedback"] = "estimated"
+    assert "ch4.lwpr.feedback" in errors_of(cfg)

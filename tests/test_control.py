@@ -280,6 +280,31 @@ def test_exploration_noise_is_seeded_and_moves_an_untrained_arm(analytic):
     assert not np.array_equal(moved, run(0.1, 4))
 
 
+def test_model_feedback_settles_where_the_model_believes(analytic):
+    """§3.4: a model whose position is off by δ (its Jacobian exact) brings the measured point
+    onto the goal with measured feedback, and leaves it δ away with the model's own ξ̂."""
+    delta = np.array([0.03, -0.02])
+
+    class Offset(AnalyticTaskModel):
+        def predict(self, q):
+            xi, J = super().predict(q)
+            return xi + delta, J
+
+    goal = np.array([0.2, 0.6])
+    final = {}
+    for feedback in ("measured", "model"):
+        be = KinematicBackend(3, analytic.position, q0=np.array([0.2, 0.5, 0.5]))
+        task = Task("ee", Offset(analytic, "ee"), FixedGoal(goal), TaskController(2, kp=5.0))
+        rec = ControlLoop(be, [task], dynamics=None, feedback=feedback).run(4.0)
+        final[feedback] = rec.frames["ee"][-1]
+        # recorded errors are measured ones whichever position the controller saw
+        np.testing.assert_allclose(rec.errors[0], np.linalg.norm(rec.frames["ee"] - goal, axis=1))
+    assert np.linalg.norm(final["measured"] - goal) < 1e-4
+    np.testing.assert_allclose(final["model"], goal - delta, atol=1e-4)
+    with pytest.raises(ValueError, match="feedback"):
+        ControlLoop(be, [task], dynamics=None, feedback="perceived")
+
+
 def test_ik_places_the_point(analytic):
     q = solve_ik(AnalyticTaskModel(analytic, "ee").predict, np.array([0.1, 1.0]),
                  np.array([0.0, 0.6, 0.6]))

@@ -5,7 +5,10 @@ Edinburgh LWPR library (C core 1.2.6) with the answers at checkpoints. We feed t
 and compare at each checkpoint:
 
 * up to 1000 updates: receptive-field (and pruned) counts equal, predictions and Jacobians
-  within 1e-8 of the output scale (std of the test outputs);
+  within 1e-8 of the output scale (std of the test outputs). Where the reference's Jacobian is
+  not finite (it overflows at a few test points of ``id3_table61``, where a barely trained
+  receptive field extrapolates: its prediction there, which ours equals, has a confidence
+  bound of 1e157), ours must be finite, and such points must stay rare (at most 1 %);
 * later: counts within 2 % and test NMSE within 5 % of the reference's.
 """
 
@@ -26,6 +29,16 @@ EXACT_UNTIL = 1000
 TOL_EXACT = 1e-8
 TOL_COUNT = 0.02
 TOL_NMSE = 0.05
+
+
+#: the cases the suite must run: Table 4.1 as printed (norm_in 2π) and read with norm_in 1
+#: (``fk3_raw``, issue 10), meta learning with a full metric, and chapter 6's inverse dynamics
+CASES = ("fk3_thesis", "fk3_raw", "fk3_meta_fullM", "id3_table61", "id2_traj_prune")
+
+
+@pytest.mark.skipif(not REFERENCE_DIR.is_dir(), reason=f"{REFERENCE_DIR} not found")
+def test_every_reference_case_is_there() -> None:
+    assert set(CASES) <= {f.stem for f in FILES}
 
 
 def model_from_meta(meta: dict, n_in: int, n_out: int) -> LWPR:
@@ -66,7 +79,11 @@ def test_reference_stream(path: Path) -> None:
             np.testing.assert_array_equal(model.n_pruned, ref["n_pruned"][i], err_msg=where)
             dev_p = np.max(np.abs(pred - ref["pred"][i]), axis=0) / scale
             dev_pj = np.max(np.abs(yj - ref["pred"][i]), axis=0) / scale
-            dev_j = np.max(np.abs(jac - ref["jac"][i]), axis=(0, 2)) / scale
+            ref_jac = ref["jac"][i]
+            finite = np.isfinite(ref_jac)
+            assert np.isfinite(jac).all(), where
+            assert np.mean(~finite.all(axis=(1, 2))) <= 0.01, where
+            dev_j = np.max(np.where(finite, np.abs(jac - ref_jac), 0.0), axis=(0, 2)) / scale
             assert np.all(dev_p <= TOL_EXACT), (where, dev_p)
             assert np.all(dev_pj <= TOL_EXACT), (where, dev_pj)
             assert np.all(dev_j <= TOL_EXACT), (where, dev_j)

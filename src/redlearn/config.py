@@ -14,6 +14,7 @@ again as YAML before validation; anything that still has the wrong type is an er
 from __future__ import annotations
 
 import copy
+import re
 from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
@@ -132,8 +133,30 @@ def validate_config(config: dict[str, Any], schema_path: str | Path) -> dict[str
     messages: list[str] = []
     for error in sorted(validator.iter_errors(config), key=lambda e: key_path(e.absolute_path)):
         messages.extend(_describe(error))
+    if not messages:
+        messages = _cross_checks(config)
     if messages:
         raise ConfigError(
             f"invalid configuration ({len(messages)} problem(s)):\n  " + "\n  ".join(messages)
         )
     return config
+
+
+def _cross_checks(config: dict[str, Any]) -> list[str]:
+    """Constraints between keys that the schema cannot state, each naming its key."""
+    messages: list[str] = []
+    ch4 = config.get("ch4", {})
+    readings = ch4.get("lwpr", {}).get("readings", {})
+    for i, model in enumerate(ch4.get("models", [])):
+        if model.startswith("lwpr") and model not in readings:
+            messages.append(
+                f"config key 'ch4.models.{i}': LWPR model {model!r} has no reading in "
+                f"ch4.lwpr.readings (known: {', '.join(sorted(readings)) or 'none'})"
+            )
+    for name in ch4.get("ablation", {}).get("variants", {}):
+        if re.fullmatch(r"n\d+", name):
+            messages.append(
+                f"config key 'ch4.ablation.variants.{name}': names n<samples> are the "
+                "bootstrap-length settings; choose another name"
+            )
+    return messages

@@ -29,7 +29,7 @@
   metric: "ch4.under.{model}.reach_err_max"
   criterion: {op: "<=", value: 0.01}
   criterion_text: largest end-effector error at the instants a goal is declared reached
-  models: [analytic, lwpr, xcsf]
+  models: [analytic, lwpr, lwpr_raw, xcsf]
   must_hold: [analytic]
   note: >-
     A goal is declared reached when the error falls under the precision, so the bound itself
@@ -50,7 +50,7 @@
   metric: "ch4.under.{model}.straightness_final"
   criterion: {op: "<=", value: 1.05}
   criterion_text: path length over straight distance of the last completed reach (1 = a line)
-  models: [analytic, lwpr, xcsf]
+  models: [analytic, lwpr, lwpr_raw, xcsf]
   must_hold: [analytic]
   note: >-
     The thesis does not quantify "almost linear"; a path at most 5 % longer than the straight
@@ -68,7 +68,7 @@
   metric: "ch4.full.{model}.projection.task1_err_after_1s"
   criterion: {op: "<=", value: 0.01}
   criterion_text: largest end-effector (task 1) error after 1 s, projection method
-  models: [analytic, lwpr]
+  models: [analytic, lwpr, lwpr_raw]
   must_hold: [analytic]
   note: >-
     Projection method [Nakamura 1990], Eq. 3.7. The initial error is 0.65 m; errors are judged
@@ -86,7 +86,7 @@
   metric: "ch4.full.{model}.extended.task1_err_after_1s"
   criterion: {op: "<=", value: 0.01}
   criterion_text: largest end-effector (task 1) error after 1 s, extended Jacobian method
-  models: [analytic, lwpr]
+  models: [analytic, lwpr, lwpr_raw]
   must_hold: [analytic]
   note: Extended Jacobian [Baillieul 1985], Eq. 3.8 and 4.2.
 
@@ -102,7 +102,7 @@
   metric: "ch4.full.{model}.methods_err_diff"
   criterion: {op: "<=", value: 0.001}
   criterion_text: "|difference| of the two methods' largest task-1 errors after 1 s"
-  models: [analytic, lwpr]
+  models: [analytic, lwpr, lwpr_raw]
   must_hold: [analytic]
   note: >-
     "No major difference" is not quantified; a difference of at most 10 % of the 0.01 m
@@ -120,7 +120,7 @@
   metric: "ch4.over.{model}.task1_err_after_1s"
   criterion: {op: "<=", value: 0.01}
   criterion_text: largest end-effector (task 1) error after 1 s, projection method
-  models: [analytic, lwpr]
+  models: [analytic, lwpr, lwpr_raw]
   must_hold: [analytic]
   note: >-
     Only the projection method is run in the over-constrained case, as in the thesis (the
@@ -139,7 +139,7 @@
   metric: "ch4.over.{model}.task2_gap_to_optimum"
   criterion: {op: "abs<=", value: 0.001}
   criterion_text: final wrist (task 2) error minus the smallest error possible with ξ1 on ξ1†
-  models: [analytic, lwpr]
+  models: [analytic, lwpr, lwpr_raw]
   must_hold: [analytic]
   note: >-
     The optimum is the geometric minimum of the wrist-to-goal distance over the postures that
@@ -161,7 +161,7 @@
     largest distance of the end-effector path from the straight segment, over the first two
     reaches, minus that over the last two: > 0 when the reaches straighten while the model
     learns
-  models: [lwpr, xcsf]
+  models: [lwpr, lwpr_raw, xcsf]
   must_hold: []
   note: >-
     The model is bootstrapped on 2000 random samples only, as in the thesis, and keeps learning
@@ -182,13 +182,18 @@
   metric: "ch4.bootstrap.{model}.rfs_per_output_final"
   criterion: {op: between, low: 2000, high: 8000}
   criterion_text: receptive fields per output model after the whole random bootstrap
-  models: [lwpr]
+  models: [lwpr, lwpr_raw]
   must_hold: []
   note: >-
-    With the Table 4.1 values the reference LWPR library itself grows about 480 receptive fields
-    per output at 50,000 samples (../shared/reference/lwpr/SPEC.md, "Behaviour worth knowing"),
-    so the thesis's 2000-8000 cannot come from these parameters on this bootstrap; the
-    thesis_value column holds the lower end of its range.
+    Two readings of Table 4.1. As printed (lwpr, norm_in 2π) the reference LWPR library itself
+    grows about 480 receptive fields per output at 50,000 samples (../shared/reference/lwpr/
+    SPEC.md, "Behaviour worth knowing"), so the thesis's 2000-8000 cannot come from these
+    parameters on this bootstrap. With norm_in 1 (lwpr_raw: init_D 20 acting on raw radians)
+    the reference library grows 2,926 / 4,148 / 5,451 / 7,306 per output at 5k / 10k / 20k /
+    50k samples (one seed, measured for issue 10; its fk3_raw vectors, which this project
+    matches, give 2,936 at 5k): the thesis's range "depending on the duration of the bootstrap
+    stage", which favours the raw reading. The thesis_value column holds the lower end of the
+    range.
 
 - id: ch4.bootstrap.coverage_5000
   chapter: 4
@@ -205,7 +210,7 @@
   criterion_text: >-
     fraction of held-out random configurations where the model, after 5000 samples, has at
     least one trustworthy receptive field active (an output and a Jacobian)
-  models: [lwpr]
+  models: [lwpr, lwpr_raw]
   must_hold: []
   note: '"Roughly" is read as at least 99 % of the joint space.'
 
@@ -219,11 +224,12 @@
   metric: "ch4.bootstrap.{model}.nmse_vel_final"
   criterion: {op: "<", value: 1.0}
   criterion_text: NMSE of Ĵ(q)·q̇ on held-out configurations after the whole bootstrap
-  models: [lwpr]
+  models: [lwpr, lwpr_raw]
   must_hold: []
   note: >-
     The thesis shows the curve only. The reference library reaches a velocity NMSE of about
-    0.13-0.14 at 50,000 samples with these parameters (SPEC.md).
+    0.13-0.14 at 50,000 samples with Table 4.1 as printed (SPEC.md), and 0.061 / 0.030 / 0.012
+    / 0.0046 at 5k / 10k / 20k / 50k with norm_in 1 (the lwpr_raw reading, issue 10).
 
 - id: ch4.tuning.table_4_1
   chapter: 4
@@ -239,12 +245,16 @@
   criterion_text: >-
     velocity NMSE with the Table 4.1 values over that with the values our sweep selects, on
     the same random data: at most 1.1 if Table 4.1 is (near) optimal
-  models: [lwpr]
+  models: [lwpr, lwpr_raw]
   must_hold: []
   note: >-
     The sweep follows §4.2.1 (init_D with update_D off, then w_gen, penalty, init_alpha) on the
-    candidate grids of the profile; which values it picks is in table4_1.csv and the metric
-    ch4.tuning.lwpr.params_matching_table_4_1.
+    candidate grids of the profile, for each reading; which values it picks is in
+    <reading>/tuning/table4_1.csv and the metrics ch4.tuning.<reading>.selected.*,
+    params_matching_table_4_1 and choices_on_grid_edge (a choice on a grid's edge is no
+    optimum). With update_D off the two readings differ only by init_D's unit: init_D d with
+    norm_in 2π acts as d/4π² with norm_in 1, so the printed init_D 20 is 0.51 in raw units and
+    the raw reading's 20 is 790 in printed units.
 
 - id: ch4.xcsf.mae_after_compaction
   chapter: 4
@@ -356,7 +366,7 @@
     velocity NMSE of XCSF (Jacobian learnt directly, the thesis's 350 classifiers) over that of
     LWPR (Jacobian of a learnt position model), both trained on the same online reaching stream
     and tested on a held-out reaching run
-  models: [lwpr_vs_xcsf]
+  models: [lwpr_vs_xcsf, lwpr_raw_vs_xcsf]
   must_hold: []
   note: >-
     The thesis leaves the comparison undone (§4.5, §7.2.1); this is the measurement it calls

@@ -15,7 +15,7 @@ control:
   damping: 0.0                  # > 0 switches to damped least squares (Chiaverini 1997)
 
 ch4:
-  models: [analytic, lwpr, xcsf]  # kinematic models run in chapter 4
+  models: [analytic, lwpr, lwpr_raw, xcsf]  # kinematic models run in chapter 4 (lwpr*: see lwpr.readings)
   seeds: [0]                    # seeds of the analytic runs (deterministic: one is enough)
   lwpr:                         # LWPR forward-kinematics models (§3.1.1, §4.2-4.3)
     seeds: [0, 1, 2, 3, 4]      # one bootstrap + control job per seed
@@ -30,6 +30,16 @@ ch4:
     bootstrap_under: 2000       # random samples before §4.3.1 ("we only make bootstrap using 2000 samples")
     bootstrap_combined: 50000   # random samples before §4.3.2-4.3.3: the Fig 4.2 budget
     learn_during_control: true  # the models keep learning from the measured positions
+    feedback: measured          # ξ the controllers close the loop on: measured, or the model's ξ̂ (§3.4)
+    readings:                   # Table 4.1's norm_in read two ways; each is a model of ch4.models
+      lwpr:                     # as printed: q/2π, init_D 20 on the normalised input
+        label: as_printed
+        params: {norm_in: 6.283185307179586}
+      lwpr_raw:                 # init_D 20 acting on raw radians (the reference library then
+        label: raw              # grows the thesis's 2000-8000 receptive fields per output)
+        params: {norm_in: 1.0}
+        tuning_values:          # init_D is 4π² times narrower here than in the as_printed reading
+          init_D: [0.125, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 40.0, 80.0]
   xcsf:                         # XCSF velocity-kinematics models (§3.1.2, §4.4)
     seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19]  # 20 runs
     params:                     # §4.4; the other XCSF parameters keep the Java defaults
@@ -63,6 +73,14 @@ ch4:
     precision: 0.01
     goal_timeout: 10.0
     xcsf_sizes: [350, 1000]     # max micro-classifiers: the thesis's, and ≈ LWPR's 2 × 480 RFs
+  ablation:                     # §4.3.2-4.3.3 with each reading's models, one change at a time
+    seeds: [0, 1, 2, 3, 4]      # one job per (reading, case, setting, seed)
+    cases: [full, over]
+    bootstraps: [5000, 10000, 20000, 50000, 100000, 200000]   # random samples before control
+    variants:                   # at bootstrap_combined samples
+      feedback_model: {feedback: model}         # the loop closed on the model's own ξ̂ (§3.4)
+      no_learning: {learn: false}               # the bootstrapped models frozen during control
+      feedback_model_no_learning: {feedback: model, learn: false}
   bootstrap:                    # Fig 4.2 (§4.2.2): NMSE of Ĵ·q̇ and receptive fields vs samples
     trials: 40                  # one job per trial
     checkpoints: [100, 200, 500, 1000, 2000, 5000, 10000, 20000, 50000]
@@ -74,11 +92,11 @@ ch4:
     n_samples: 10000            # random bootstrap samples per candidate
     n_test: 2000
     order: [init_D, w_gen, penalty, init_alpha]
-    values:
-      init_D: [5.0, 10.0, 20.0, 40.0, 80.0]
-      w_gen: [0.1, 0.2, 0.3, 0.5, 0.7]
-      penalty: [1.0e-8, 1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4]
-      init_alpha: [10.0, 100.0, 1000.0, 10000.0, 100000.0]
+    values:                     # wide enough that no choice sits on an edge (a reading's tuning_values replace them)
+      init_D: [5.0, 10.0, 20.0, 40.0, 80.0, 160.0, 320.0, 640.0, 1280.0, 2560.0]
+      w_gen: [0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9]
+      penalty: [1.0e-10, 1.0e-9, 1.0e-8, 1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3]
+      init_alpha: [1.0, 10.0, 100.0, 1000.0, 10000.0, 100000.0, 1000000.0]
   under:                        # §4.3.1, Fig 4.3
     kp: 5.0                     # s⁻¹
     duration: 22.0              # s

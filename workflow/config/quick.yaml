@@ -16,7 +16,7 @@ control:
   damping: 0.0                  # > 0 switches to damped least squares (Chiaverini 1997)
 
 ch4:
-  models: [analytic, lwpr, xcsf]  # kinematic models run in chapter 4
+  models: [analytic, lwpr, lwpr_raw, xcsf]  # kinematic models run in chapter 4 (lwpr*: see lwpr.readings)
   seeds: [0]                    # seeds of the analytic runs (deterministic: one is enough)
   lwpr:                         # LWPR forward-kinematics models (§3.1.1, §4.2-4.3)
     seeds: [0, 1]               # one bootstrap + control job per seed
@@ -31,6 +31,16 @@ ch4:
     bootstrap_under: 2000       # random samples before §4.3.1 ("we only make bootstrap using 2000 samples")
     bootstrap_combined: 10000   # random samples before §4.3.2-4.3.3 (full profile: 50000)
     learn_during_control: true  # the models keep learning from the measured positions
+    feedback: measured          # ξ the controllers close the loop on: measured, or the model's ξ̂ (§3.4)
+    readings:                   # Table 4.1's norm_in read two ways; each is a model of ch4.models
+      lwpr:                     # as printed: q/2π, init_D 20 on the normalised input
+        label: as_printed
+        params: {norm_in: 6.283185307179586}
+      lwpr_raw:                 # init_D 20 acting on raw radians (the reference library then
+        label: raw              # grows the thesis's 2000-8000 receptive fields per output)
+        params: {norm_in: 1.0}
+        tuning_values:          # init_D is 4π² times narrower here than in the as_printed reading
+          init_D: [0.5, 2.0, 10.0, 40.0]
   xcsf:                         # XCSF velocity-kinematics models (§3.1.2, §4.4)
     seeds: [0, 1, 2]            # full profile: 20 runs
     params:                     # §4.4; the other XCSF parameters keep the Java defaults
@@ -64,6 +74,14 @@ ch4:
     precision: 0.01
     goal_timeout: 10.0
     xcsf_sizes: [350, 1000]
+  ablation:                     # §4.3.2-4.3.3 with each reading's models, one change at a time
+    seeds: [0]                  # full profile: 5
+    cases: [full, over]
+    bootstraps: [2000, 10000]   # random samples before control (full profile: 5000 to 200000)
+    variants:                   # at bootstrap_combined samples
+      feedback_model: {feedback: model}         # the loop closed on the model's own ξ̂ (§3.4)
+      no_learning: {learn: false}               # the bootstrapped models frozen during control
+      feedback_model_no_learning: {feedback: model, learn: false}
   bootstrap:                    # Fig 4.2 (§4.2.2): NMSE of Ĵ·q̇ and receptive fields vs samples
     trials: 3                   # one job per trial (full profile: 40)
     checkpoints: [100, 500, 1000, 2000, 5000, 10000]
@@ -76,7 +94,7 @@ ch4:
     n_test: 500
     order: [init_D, w_gen, penalty, init_alpha]
     values:
-      init_D: [10.0, 20.0, 40.0]
+      init_D: [20.0, 80.0, 320.0, 1280.0]
       w_gen: [0.2, 0.5, 0.7]
       penalty: [1.0e-7, 1.0e-6, 1.0e-5]
       init_alpha: [1000.0, 10000.0, 100000.0]

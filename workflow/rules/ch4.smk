@@ -1,18 +1,27 @@
 # Chapter 4, §4.3: combining tasks on the 3-DOF planar arm (Fig 4.3-4.7).
 # One job per (model, case, seed): results/<profile>/ch4/<model>/<case>/seed<seed>/.
 # Needs from the Snakefile: config, RESULTS, MODELS, RUN_METRICS, CHAPTER_TARGETS.
-# Learnt-model runs (lwpr) start from bootstrapped models made in ch4_lwpr.smk.
+# Learnt-model runs (lwpr, lwpr_raw: the readings of Table 4.1) start from bootstrapped models
+# made in ch4_lwpr.smk.
 
 CH4 = config["ch4"]
-CH4_LEARNT = {"lwpr", "xcsf"}
+# the LWPR models of the profile: one per reading of Table 4.1's normalisation
+CH4_LWPR_MODELS = [m for m in CH4["models"] if m in CH4["lwpr"]["readings"]]
 # cases each model runs: XCSF only in the point-to-point task (§4.4, Fig 4.10), as the thesis
-CH4_CASES = {"analytic": ("under", "full", "over"), "lwpr": ("under", "full", "over"),
-             "xcsf": ("under",)}
+CH4_CASES = {"analytic": ("under", "full", "over"), "xcsf": ("under",),
+             **{m: ("under", "full", "over") for m in CH4_LWPR_MODELS}}
+
+
+def lwpr_params(model):
+    """Table 4.1 as the reading ``model`` takes it (ch4.lwpr.readings)."""
+    return {**CH4["lwpr"]["params"], **CH4["lwpr"]["readings"][model]["params"]}
 
 
 def ch4_seeds(model):
     """Seeds of a model's runs: the analytic runs are deterministic, learnt ones are not."""
-    return CH4["seeds"] if model == "analytic" else CH4[model]["seeds"]
+    if model == "analytic":
+        return CH4["seeds"]
+    return CH4["lwpr" if model in CH4_LWPR_MODELS else model]["seeds"]
 
 
 def ch4_budget(case):
@@ -22,7 +31,7 @@ def ch4_budget(case):
 
 def _ch4_case_inputs(case):
     def inputs(wc):
-        if wc.model != "lwpr":
+        if wc.model not in CH4_LWPR_MODELS:
             return {}
         base = f"{MODELS}/ch4/{wc.model}/seed{wc.seed}"
         n = ch4_budget(case)
@@ -34,6 +43,8 @@ def _ch4_case_inputs(case):
         }
 
     return inputs
+
+
 CH4_DIR = f"{RESULTS}/ch4/{{model}}/{{case}}/seed{{seed}}"
 CH4_FIGURES = {
     "under": {"fig4_3": ("Fig 4.3", "4.3.1 Under-constrained")},
@@ -80,15 +91,17 @@ def _ch4_case_params(case):
     def params(wc):
         if wc.model == "xcsf":
             return {**CH4[case], **CH4["xcsf"]["under"]}
+        if wc.model in CH4_LWPR_MODELS:
+            return {**CH4[case], "feedback": CH4["lwpr"]["feedback"]}
         return CH4[case]
 
     return params
 
 
 for _case, _models, _figures in (
-    ("under", "analytic|lwpr", None),
-    ("full", "analytic|lwpr", None),
-    ("over", "analytic|lwpr", None),
+    ("under", "|".join(["analytic", *CH4_LWPR_MODELS]), None),
+    ("full", "|".join(["analytic", *CH4_LWPR_MODELS]), None),
+    ("over", "|".join(["analytic", *CH4_LWPR_MODELS]), None),
     ("under", "xcsf", {"fig4_10": ("Fig 4.10", "4.4 XCSF")}),
 ):
 
@@ -108,8 +121,9 @@ for _case, _models, _figures in (
             sim=config["sim"],
             control=config["control"],
             seed=lambda wc: int(wc.seed),
+            learner=lambda wc: "lwpr" if wc.model in CH4_LWPR_MODELS else wc.model,
             learn=lambda wc: (
-                CH4[wc.model]["learn_during_control"] if wc.model == "lwpr" else None
+                CH4["lwpr"]["learn_during_control"] if wc.model in CH4_LWPR_MODELS else None
             ),
             xcsf=lambda wc: CH4["xcsf"]["params"] if wc.model == "xcsf" else None,
         log:

@@ -11,10 +11,12 @@ rule ch4_compare_run:
     """Every learner on the same random and reaching streams, scored in velocity space."""
     output:
         curves=f"{CH4_COMPARE_DIR}/seed{{seed}}/curves.csv",
-        metrics=f"{CH4_COMPARE_DIR}/seed{{seed}}/metrics.json",
+        # one metrics file per LWPR reading m: the ledger's model m_vs_xcsf
+        metrics=[f"{CH4_COMPARE_DIR}/seed{{seed}}/metrics_{m}_vs_xcsf.json"
+                 for m in CH4_LWPR_MODELS],
     params:
         compare=CH4_COMPARE,
-        lwpr=CH4["lwpr"]["params"],
+        lwpr={m: lwpr_params(m) for m in CH4_LWPR_MODELS},
         xcsf=CH4["xcsf"]["params"],
         robot=config["robot"],
         sim=config["sim"],
@@ -57,9 +59,11 @@ rule ch4_compare_summary:
         "../scripts/ch4_compare_summary.py"
 
 
-if {"lwpr", "xcsf"} <= set(CH4["models"]):
-    CHAPTER_MODELS[4] = [*CHAPTER_MODELS[4], "lwpr_vs_xcsf"]  # the ledger's model name
-    _compare_runs = [f"{CH4_COMPARE_DIR}/seed{s}/metrics.json" for s in CH4_COMPARE["seeds"]]
+if CH4_LWPR_MODELS and "xcsf" in CH4["models"]:
+    # the ledger's model names: one per LWPR reading
+    CHAPTER_MODELS[4] = [*CHAPTER_MODELS[4], *(f"{m}_vs_xcsf" for m in CH4_LWPR_MODELS)]
+    _compare_runs = [f"{CH4_COMPARE_DIR}/seed{s}/metrics_{m}_vs_xcsf.json"
+                     for s in CH4_COMPARE["seeds"] for m in CH4_LWPR_MODELS]
     RUN_METRICS += _compare_runs
     CHAPTER_TARGETS[4] += _compare_runs + [
         f"{CH4_COMPARE_DIR}/comparison.csv",

@@ -1,28 +1,38 @@
 # Chapter 4, §4.2 with LWPR: bootstrapped models for §4.3, the Fig 4.2 bootstrap curves over
-# trials (one job per trial) and the parameter tuning of §4.2.1 (Table 4.1).
+# trials (one job per trial) and the parameter tuning of §4.2.1 (Table 4.1), each for every
+# reading of Table 4.1's normalisation (ch4.lwpr.readings: model lwpr as printed, lwpr_raw
+# with init_D on raw radians); then Fig 4.2 with the readings side by side.
 # Needs from the Snakefile: config, RESULTS, MODELS, RUN_METRICS, CHAPTER_TARGETS; from
-# ch4.smk: CH4, ch4_seeds, ch4_budget.
+# ch4.smk: CH4, CH4_LWPR_MODELS, lwpr_params.
 
-CH4_LWPR_DIR = f"{RESULTS}/ch4/lwpr"
 CH4_TUNING = CH4["tuning"]
+CH4_LWPR_ONLY = "|".join(CH4_LWPR_MODELS) or "lwpr"
+CH4_READINGS_DIR = f"{RESULTS}/ch4/lwpr_readings"
+
+
+def tuning_values(model, stage):
+    """The candidate values of ``stage`` for a reading: its own grid, or ch4.tuning.values."""
+    own = CH4["lwpr"]["readings"][model].get("tuning_values", {})
+    return own.get(stage, CH4_TUNING["values"][stage])
 
 
 rule ch4_lwpr_model:
     """An LWPR forward-kinematics model of one point, bootstrapped on n random samples."""
     output:
-        f"{MODELS}/ch4/lwpr/seed{{seed}}/{{frame}}_n{{n}}.npz",
+        f"{MODELS}/ch4/{{model}}/seed{{seed}}/{{frame}}_n{{n}}.npz",
     wildcard_constraints:
+        model=CH4_LWPR_ONLY,
         frame="ee|wrist",
         n=r"\d+",
     params:
-        lwpr=CH4["lwpr"]["params"],
+        lwpr=lambda wc: lwpr_params(wc.model),
         robot=config["robot"],
         n=lambda wc: int(wc.n),
         seed=lambda wc: int(wc.seed),
     log:
-        f"{RESULTS}/logs/ch4/lwpr/model_seed{{seed}}_{{frame}}_n{{n}}.log",
+        f"{RESULTS}/logs/ch4/{{model}}/model_seed{{seed}}_{{frame}}_n{{n}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/ch4/lwpr/model_seed{{seed}}_{{frame}}_n{{n}}.tsv"
+        f"{RESULTS}/benchmarks/ch4/{{model}}/model_seed{{seed}}_{{frame}}_n{{n}}.tsv"
     script:
         "../scripts/ch4_lwpr_model.py"
 
@@ -30,17 +40,19 @@ rule ch4_lwpr_model:
 rule ch4_lwpr_bootstrap_trial:
     """Fig 4.2, one trial: velocity NMSE and receptive fields along the random bootstrap."""
     output:
-        curve=f"{CH4_LWPR_DIR}/bootstrap/trial{{seed}}/curve.csv",
-        metrics=f"{CH4_LWPR_DIR}/bootstrap/trial{{seed}}/metrics.json",
+        curve=f"{RESULTS}/ch4/{{model}}/bootstrap/trial{{seed}}/curve.csv",
+        metrics=f"{RESULTS}/ch4/{{model}}/bootstrap/trial{{seed}}/metrics.json",
+    wildcard_constraints:
+        model=CH4_LWPR_ONLY,
     params:
-        lwpr=CH4["lwpr"]["params"],
+        lwpr=lambda wc: lwpr_params(wc.model),
         robot=config["robot"],
         bootstrap=CH4["bootstrap"],
         seed=lambda wc: int(wc.seed),
     log:
-        f"{RESULTS}/logs/ch4/lwpr/bootstrap_trial{{seed}}.log",
+        f"{RESULTS}/logs/ch4/{{model}}/bootstrap_trial{{seed}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/ch4/lwpr/bootstrap_trial{{seed}}.tsv"
+        f"{RESULTS}/benchmarks/ch4/{{model}}/bootstrap_trial{{seed}}.tsv"
     script:
         "../scripts/ch4_lwpr_bootstrap_trial.py"
 
@@ -49,31 +61,60 @@ CH4_TRIALS = list(range(CH4["bootstrap"]["trials"]))
 
 
 rule ch4_lwpr_bootstrap_summary:
-    """Fig 4.2 over all trials."""
+    """Fig 4.2 over all trials, one reading."""
     input:
-        expand(f"{CH4_LWPR_DIR}/bootstrap/trial{{seed}}/curve.csv", seed=CH4_TRIALS),
+        expand(f"{RESULTS}/ch4/{{{{model}}}}/bootstrap/trial{{seed}}/curve.csv", seed=CH4_TRIALS),
     output:
-        summary=f"{CH4_LWPR_DIR}/bootstrap/summary.csv",
+        summary=f"{RESULTS}/ch4/{{model}}/bootstrap/summary.csv",
         png=report(
-            f"{CH4_LWPR_DIR}/bootstrap/fig4_2.png",
+            f"{RESULTS}/ch4/{{model}}/bootstrap/fig4_2.png",
             caption="../report/fig4_2.rst",
             category="Chapter 4",
             subcategory="4.2 LWPR bootstrap",
-            labels={"figure": "Fig 4.2", "model": "lwpr"},
+            labels={"figure": "Fig 4.2", "model": "{model}"},
         ),
-        pdf=f"{CH4_LWPR_DIR}/bootstrap/fig4_2.pdf",
+        pdf=f"{RESULTS}/ch4/{{model}}/bootstrap/fig4_2.pdf",
+    wildcard_constraints:
+        model=CH4_LWPR_ONLY,
+    params:
+        label=lambda wc: CH4["lwpr"]["readings"][wc.model]["label"],
     log:
-        f"{RESULTS}/logs/ch4/lwpr/bootstrap_summary.log",
+        f"{RESULTS}/logs/ch4/{{model}}/bootstrap_summary.log",
     benchmark:
-        f"{RESULTS}/benchmarks/ch4/lwpr/bootstrap_summary.tsv"
+        f"{RESULTS}/benchmarks/ch4/{{model}}/bootstrap_summary.tsv"
     script:
         "../scripts/ch4_lwpr_bootstrap_summary.py"
+
+
+rule ch4_lwpr_readings_figure:
+    """Fig 4.2 with every reading of Table 4.1's normalisation, and the thesis's 2000-8000
+    receptive-field band."""
+    input:
+        expand(f"{RESULTS}/ch4/{{model}}/bootstrap/summary.csv", model=CH4_LWPR_MODELS),
+    output:
+        png=report(
+            f"{CH4_READINGS_DIR}/fig4_2_readings.png",
+            caption="../report/fig4_2_readings.rst",
+            category="Chapter 4",
+            subcategory="4.2 LWPR bootstrap",
+            labels={"figure": "Fig 4.2, both readings"},
+        ),
+        pdf=f"{CH4_READINGS_DIR}/fig4_2_readings.pdf",
+    params:
+        models=CH4_LWPR_MODELS,
+        labels={m: CH4["lwpr"]["readings"][m]["label"] for m in CH4_LWPR_MODELS},
+    log:
+        f"{RESULTS}/logs/ch4/lwpr_readings/fig4_2_readings.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch4/lwpr_readings/fig4_2_readings.tsv"
+    script:
+        "../scripts/ch4_lwpr_readings_figure.py"
 
 
 def _tuning_previous(wc):
     order = CH4_TUNING["order"]
     k = order.index(wc.stage)
-    return [] if k == 0 else [f"{CH4_LWPR_DIR}/tuning/{order[k - 1]}.json"]
+    return [] if k == 0 else [f"{RESULTS}/ch4/{wc.model}/tuning/{order[k - 1]}.json"]
 
 
 rule ch4_lwpr_tuning_stage:
@@ -81,21 +122,22 @@ rule ch4_lwpr_tuning_stage:
     input:
         previous=_tuning_previous,
     output:
-        scores=f"{CH4_LWPR_DIR}/tuning/{{stage}}.csv",
-        selected=f"{CH4_LWPR_DIR}/tuning/{{stage}}.json",
+        scores=f"{RESULTS}/ch4/{{model}}/tuning/{{stage}}.csv",
+        selected=f"{RESULTS}/ch4/{{model}}/tuning/{{stage}}.json",
     wildcard_constraints:
+        model=CH4_LWPR_ONLY,
         stage="|".join(CH4_TUNING["order"]),
     params:
-        start=CH4["lwpr"]["params"],
+        start=lambda wc: lwpr_params(wc.model),
         robot=config["robot"],
-        values=lambda wc: CH4_TUNING["values"][wc.stage],
+        values=lambda wc: tuning_values(wc.model, wc.stage),
         n_samples=CH4_TUNING["n_samples"],
         n_test=CH4_TUNING["n_test"],
         seeds=CH4_TUNING["seeds"],
     log:
-        f"{RESULTS}/logs/ch4/lwpr/tuning_{{stage}}.log",
+        f"{RESULTS}/logs/ch4/{{model}}/tuning_{{stage}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/ch4/lwpr/tuning_{{stage}}.tsv"
+        f"{RESULTS}/benchmarks/ch4/{{model}}/tuning_{{stage}}.tsv"
     script:
         "../scripts/ch4_lwpr_tuning_stage.py"
 
@@ -103,40 +145,46 @@ rule ch4_lwpr_tuning_stage:
 rule ch4_lwpr_tuning_table:
     """Table 4.1: the swept choice next to the thesis's values, and both scored."""
     input:
-        selected=f"{CH4_LWPR_DIR}/tuning/{CH4_TUNING['order'][-1]}.json",
-        stages=expand(f"{CH4_LWPR_DIR}/tuning/{{stage}}.csv", stage=CH4_TUNING["order"]),
+        selected=f"{RESULTS}/ch4/{{model}}/tuning/{CH4_TUNING['order'][-1]}.json",
+        stages=expand(
+            f"{RESULTS}/ch4/{{{{model}}}}/tuning/{{stage}}.csv", stage=CH4_TUNING["order"]
+        ),
     output:
         csv=report(
-            f"{CH4_LWPR_DIR}/tuning/table4_1.csv",
+            f"{RESULTS}/ch4/{{model}}/tuning/table4_1.csv",
             caption="../report/table4_1.rst",
             category="Chapter 4",
             subcategory="4.2 LWPR bootstrap",
-            labels={"table": "Table 4.1", "model": "lwpr"},
+            labels={"table": "Table 4.1", "model": "{model}"},
         ),
-        md=f"{CH4_LWPR_DIR}/tuning/table4_1.md",
-        metrics=f"{CH4_LWPR_DIR}/tuning/metrics.json",
+        md=f"{RESULTS}/ch4/{{model}}/tuning/table4_1.md",
+        metrics=f"{RESULTS}/ch4/{{model}}/tuning/metrics.json",
+    wildcard_constraints:
+        model=CH4_LWPR_ONLY,
     params:
-        thesis=CH4["lwpr"]["params"],
+        thesis=lambda wc: lwpr_params(wc.model),
         robot=config["robot"],
         order=CH4_TUNING["order"],
-        values=CH4_TUNING["values"],
+        values=lambda wc: {s: tuning_values(wc.model, s) for s in CH4_TUNING["order"]},
         n_samples=CH4_TUNING["n_samples"],
         n_test=CH4_TUNING["n_test"],
         seeds=CH4_TUNING["seeds"],
     log:
-        f"{RESULTS}/logs/ch4/lwpr/tuning_table.log",
+        f"{RESULTS}/logs/ch4/{{model}}/tuning_table.log",
     benchmark:
-        f"{RESULTS}/benchmarks/ch4/lwpr/tuning_table.tsv"
+        f"{RESULTS}/benchmarks/ch4/{{model}}/tuning_table.tsv"
     script:
         "../scripts/ch4_lwpr_tuning_table.py"
 
 
-if "lwpr" in CH4["models"]:
-    _lwpr_runs = [f"{CH4_LWPR_DIR}/bootstrap/trial{s}/metrics.json" for s in CH4_TRIALS]
-    _lwpr_runs.append(f"{CH4_LWPR_DIR}/tuning/metrics.json")
+for _model in CH4_LWPR_MODELS:
+    _lwpr_runs = [f"{RESULTS}/ch4/{_model}/bootstrap/trial{s}/metrics.json" for s in CH4_TRIALS]
+    _lwpr_runs.append(f"{RESULTS}/ch4/{_model}/tuning/metrics.json")
     RUN_METRICS += _lwpr_runs
     CHAPTER_TARGETS[4] += _lwpr_runs + [
-        f"{CH4_LWPR_DIR}/bootstrap/fig4_2.png",
-        f"{CH4_LWPR_DIR}/bootstrap/summary.csv",
-        f"{CH4_LWPR_DIR}/tuning/table4_1.csv",
+        f"{RESULTS}/ch4/{_model}/bootstrap/fig4_2.png",
+        f"{RESULTS}/ch4/{_model}/bootstrap/summary.csv",
+        f"{RESULTS}/ch4/{_model}/tuning/table4_1.csv",
     ]
+if CH4_LWPR_MODELS:
+    CHAPTER_TARGETS[4].append(f"{CH4_READINGS_DIR}/fig4_2_readings.png")

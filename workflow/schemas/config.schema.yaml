@@ -38,6 +38,18 @@ definitions:
       minimum: 0
     minItems: 1
     uniqueItems: true
+  lwpr_grids:
+    description: candidate values of swept LWPR parameters (§4.2.1)
+    type: object
+    additionalProperties: false
+    properties:
+      init_D: {$ref: "#/definitions/positive_list"}
+      w_gen:
+        type: array
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+        minItems: 1
+      penalty: {$ref: "#/definitions/positive_list"}
+      init_alpha: {$ref: "#/definitions/positive_list"}
   lwpr_params:
     type: object
     additionalProperties: false
@@ -126,10 +138,10 @@ properties:
         type: array
         items:
           type: string
-          enum: [analytic, lwpr, xcsf]
+          enum: [analytic, lwpr, lwpr_raw, xcsf]
         minItems: 1
         uniqueItems: true
-        default: [analytic, lwpr, xcsf]
+        default: [analytic, lwpr, lwpr_raw, xcsf]
       seeds:
         description: seeds of the analytic runs, one job per seed
         type: array
@@ -175,6 +187,35 @@ properties:
             description: the models keep learning from the measured positions during control
             type: boolean
             default: true
+          feedback:
+            description: >-
+              the task position ξ the controllers close the loop on: the simulator's measured
+              one, or the model's own prediction ξ̂ (§3.4, "perceived at another position")
+            type: string
+            enum: [measured, model]
+            default: measured
+          readings:
+            description: >-
+              readings of Table 4.1's input normalisation, each an LWPR model of ch4.models
+              (its name) with the parameters it changes in `params` and, optionally, its own
+              tuning grids
+            type: object
+            additionalProperties: false
+            default:
+              lwpr: {label: as_printed, params: {norm_in: 6.283185307179586}}
+              lwpr_raw:
+                label: raw
+                params: {norm_in: 1.0}
+                tuning_values: {init_D: [0.125, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 40.0, 80.0]}
+            patternProperties:
+              "^lwpr(_[a-z0-9]+)?$":
+                type: object
+                additionalProperties: false
+                required: [label, params]
+                properties:
+                  label: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+                  params: {$ref: "#/definitions/lwpr_params"}
+                  tuning_values: {$ref: "#/definitions/lwpr_grids"}
 
       xcsf:
         description: XCSF velocity-kinematics models (§3.1.2, §4.4)
@@ -269,6 +310,45 @@ properties:
             minItems: 1
             default: [350, 1000]
 
+      ablation:
+        description: >-
+          §4.3.2-4.3.3 with each LWPR reading's models, one change at a time from the §4.3 run:
+          the bootstrap length, the feedback, learning during control
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          seeds: {$ref: "#/definitions/seed_list", default: [0, 1, 2, 3, 4]}
+          cases:
+            type: array
+            items: {type: string, enum: [full, over]}
+            minItems: 1
+            uniqueItems: true
+            default: [full, over]
+          bootstraps:
+            description: random samples before control (feedback and learning as the §4.3 run)
+            type: array
+            items: {type: integer, minimum: 1}
+            uniqueItems: true
+            default: [5000, 10000, 20000, 50000, 100000, 200000]
+          variants:
+            description: >-
+              name -> what it changes, at ch4.lwpr.bootstrap_combined samples
+            type: object
+            default:
+              feedback_model: {feedback: model}
+              no_learning: {learn: false}
+              feedback_model_no_learning: {feedback: model, learn: false}
+            additionalProperties: false
+            patternProperties:
+              "^[a-z][a-z0-9_]*$":
+                type: object
+                additionalProperties: false
+                minProperties: 1
+                properties:
+                  feedback: {type: string, enum: [measured, model]}
+                  learn: {type: boolean}
+
       bootstrap:
         description: Fig 4.2 (§4.2.2), NMSE of the velocity prediction and receptive fields
         type: object
@@ -327,22 +407,15 @@ properties:
             uniqueItems: true
             default: [init_D, w_gen, penalty, init_alpha]
           values:
-            description: candidate values of each swept parameter
-            type: object
-            additionalProperties: false
+            description: >-
+              candidate values of each swept parameter (a reading's tuning_values replace
+              them for that reading)
+            $ref: "#/definitions/lwpr_grids"
             default:
-              init_D: [5.0, 10.0, 20.0, 40.0, 80.0]
-              w_gen: [0.1, 0.2, 0.3, 0.5, 0.7]
-              penalty: [1.0e-8, 1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4]
-              init_alpha: [10.0, 100.0, 1000.0, 10000.0, 100000.0]
-            properties:
-              init_D: {$ref: "#/definitions/positive_list"}
-              w_gen:
-                type: array
-                items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
-                minItems: 1
-              penalty: {$ref: "#/definitions/positive_list"}
-              init_alpha: {$ref: "#/definitions/positive_list"}
+              init_D: [5.0, 10.0, 20.0, 40.0, 80.0, 160.0, 320.0, 640.0, 1280.0, 2560.0]
+              w_gen: [0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9]
+              penalty: [1.0e-10, 1.0e-9, 1.0e-8, 1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3]
+              init_alpha: [1.0, 10.0, 100.0, 1000.0, 10000.0, 100000.0, 1000000.0]
 
       under:
         description: under-constrained case (§4.3.1, Fig 4.3)

@@ -11,12 +11,12 @@ smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     factory, reference = None, None
-    if smk.wildcards.model == "lwpr":
+    if smk.params.learner == "lwpr":
         factory = ch4_lwpr.lwpr_factory(
             {"ee": smk.input.ee_model, "wrist": smk.input.wrist_model}, learn=smk.params.learn
         )
         reference = pd.read_parquet(smk.input.reference)
-    elif smk.wildcards.model == "xcsf":  # from scratch: no bootstrap (§4.4)
+    elif smk.params.learner == "xcsf":  # from scratch: no bootstrap (§4.4)
         factory = ch4_xcsf.xcsf_factory(dict(smk.params.xcsf), smk.params.seed)
     result = ch4.run_case(
         smk.params.case_name,

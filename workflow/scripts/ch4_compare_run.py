@@ -9,11 +9,12 @@ smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     curves, metrics = ch4_compare.run_comparison(
-        setup, dict(smk.params.compare), dict(smk.params.lwpr), dict(smk.params.xcsf),
-        smk.params.seed,
+        setup, dict(smk.params.compare), {m: dict(p) for m, p in smk.params.lwpr.items()},
+        dict(smk.params.xcsf), smk.params.seed,
     )
     curves.to_csv(smk.output.curves, index=False)
-    with open(smk.output.metrics, "w") as fh:
-        json.dump({"chapter": 4, "case": "compare", "model": "lwpr_vs_xcsf",
-                   "seed": smk.params.seed, "metrics": metrics}, fh, indent=2)
+    for path, (model, model_metrics) in zip(smk.output.metrics, metrics.items(), strict=True):
+        with open(path, "w") as fh:
+            json.dump({"chapter": 4, "case": "compare", "model": model,
+                       "seed": smk.params.seed, "metrics": model_metrics}, fh, indent=2)
     print(curves.to_string())

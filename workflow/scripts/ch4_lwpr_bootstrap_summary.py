@@ -1,4 +1,4 @@
-"""Snakemake script: Fig 4.2 over all trials (mean ± std)."""
+"""Snakemake script: Fig 4.2 over all trials (mean ± std), one reading of Table 4.1."""
 
 
 import pandas as pd
@@ -11,5 +11,6 @@ smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     summary = ch4_lwpr.summarise_trials([pd.read_csv(p) for p in smk.input])
     summary.to_csv(smk.output.summary, index=False)
-    save_figure(ch4_lwpr.fig_bootstrap(summary), smk.output.png[: -len(".png")])
+    save_figure(ch4_lwpr.fig_bootstrap(summary, smk.params.label),
+                smk.output.png[: -len(".png")])
     print(summary.to_string())

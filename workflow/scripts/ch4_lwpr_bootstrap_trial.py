@@ -16,8 +16,9 @@ with logged(smk.log[0]):
     )
     curve.to_csv(smk.output.curve, index=False)
     payload = {
-        "chapter": 4, "case": "bootstrap", "model": "lwpr", "seed": smk.params.seed,
-        "metrics": ch4_lwpr.trial_metrics(curve, b["coverage_at"]),
+        "chapter": 4, "case": "bootstrap", "model": smk.wildcards.model,
+        "seed": smk.params.seed,
+        "metrics": ch4_lwpr.trial_metrics(curve, b["coverage_at"], smk.wildcards.model),
     }
     with open(smk.output.metrics, "w") as fh:
         json.dump(payload, fh, indent=2)

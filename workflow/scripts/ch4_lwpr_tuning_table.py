@@ -14,13 +14,13 @@ with logged(smk.log[0]):
     table, metrics = ch4_lwpr.tuning_table(
         analytic, "ee", dict(smk.params.thesis), selected, list(smk.params.order),
         dict(smk.params.values), smk.params.n_samples, list(smk.params.seeds),
-        smk.params.n_test,
+        smk.params.n_test, smk.wildcards.model,
     )
     table.to_csv(smk.output.csv, index=False)
     with open(smk.output.md, "w") as fh:
         fh.write(table.to_markdown(index=False) + "\n")
     with open(smk.output.metrics, "w") as fh:
-        json.dump({"chapter": 4, "case": "tuning", "model": "lwpr", "seed": 0,
+        json.dump({"chapter": 4, "case": "tuning", "model": smk.wildcards.model, "seed": 0,
                    "metrics": metrics}, fh, indent=2)
     print(table.to_string())
     print(json.dumps(metrics, indent=2))

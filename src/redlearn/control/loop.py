@@ -24,6 +24,10 @@ from redlearn.control.models import DynamicsModel, StepSample, TaskModel
 from redlearn.control.task_controllers import TaskController
 
 METHODS = ("projection", "extended")
+#: what the task controllers close the loop on: the measured position of the controlled point,
+#: or the task model's own prediction ξ̂ of it (§3.4: with a learnt model "the controlled point
+#: is perceived at another position")
+FEEDBACKS = ("measured", "model")
 
 
 @dataclass
@@ -90,6 +94,9 @@ class ControlLoop:
             step, seeded by ``exploration_seed``: the exploration a model learning from
             scratch needs (an untrained XCSF predicts Ĵ = 0, so q̇* = 0 and the arm would never
             move to produce data).
+        feedback: "measured" (the controllers see the simulator's position of each point) or
+            "model" (they see the task model's prediction ξ̂(q), §3.4; the goal switches on
+            it too). Recorded errors are always measured ones.
     """
 
     def __init__(
@@ -104,9 +111,13 @@ class ControlLoop:
         external_force: ExternalForce | None = None,
         exploration_std: float = 0.0,
         exploration_seed: int = 0,
+        feedback: str = "measured",
     ) -> None:
         if method not in METHODS:
             raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+        if feedback not in FEEDBACKS:
+            raise ValueError(f"feedback must be one of {FEEDBACKS}, got {feedback!r}")
+        self.model_feedback = feedback == "model"
         if not tasks:
             raise ValueError("at least one task is needed")
         if sv_tol <= 0 or damping < 0:
@@ -148,14 +159,17 @@ class ControlLoop:
     def desired_velocity(
         self, q: np.ndarray, xi_meas: np.ndarray, t: float, qd: np.ndarray
     ) -> tuple[np.ndarray, list[np.ndarray], list[np.ndarray]]:
-        """Steps 1-2: desired operational velocities and the joint velocity resolving them."""
+        """Steps 1-2: desired operational velocities and the joint velocity resolving them.
+        Returns q̇*, the references and the measured task positions."""
         Js, nus, goals, xis = [], [], [], []
         for task, row, sel in zip(self.tasks, self._task_rows, self._selectors, strict=True):
             xi = xi_meas[row, sel]
-            ref = task.goal.reference(xi, t)
-            J = task.model.predict(q)[1][sel]
+            xi_hat, J = task.model.predict(q)
+            J = J[sel]
+            xi_ctrl = np.asarray(xi_hat)[sel] if self.model_feedback else xi
+            ref = task.goal.reference(xi_ctrl, t)
             nu = task.controller.command(
-                ref, xi, J @ qd if task.controller.needs_velocity else None, self.dt
+                ref, xi_ctrl, J @ qd if task.controller.needs_velocity else None, self.dt
             )
             Js.append(J)
             nus.append(nu)

@@ -141,12 +141,15 @@ def _loop(
     params: dict | None = None, seed: int = 0,
 ):
     """Algorithm 3/4 with the exact inverse dynamics; ``params["exploration_std"]`` (rad/s,
-    default 0) adds seeded exploration noise to q̇*, for models learning from scratch."""
+    default 0) adds seeded exploration noise to q̇*, for models learning from scratch;
+    ``params["feedback"]`` ("measured", the default, or "model") is what the controllers close
+    the loop on (§3.4)."""
+    params = params or {}
     return ControlLoop(
         sim, tasks, AnalyticDynamics(analytic), method=method, record_frames=FRAMES,
         sv_tol=setup.sv_tol, damping=setup.damping,
-        exploration_std=float((params or {}).get("exploration_std", 0.0)),
-        exploration_seed=seed,
+        exploration_std=float(params.get("exploration_std", 0.0)),
+        exploration_seed=seed, feedback=str(params.get("feedback", "measured")),
     )
 
 
@@ -230,7 +233,7 @@ def run_full(
         seq = GoalSequence([[x] for x in params["task2_goals"]], float(params["precision"]))
         t2 = Task("wrist_x", models["wrist"], seq, TaskController(1, kp=kp), components=(0,))
         with PyBulletArm(arm, setup.dt, q0=q0) as sim:
-            rec = _loop(setup, analytic, sim, [t1, t2], method).run(
+            rec = _loop(setup, analytic, sim, [t1, t2], method, params, seed).run(
                 float(params["duration"]), progress=progress,
                 desc=f"ch4 full {method} {model} s{seed}",
             )
@@ -267,7 +270,7 @@ def run_over(
     t1 = Task("ee", models["ee"], FixedGoal(g1), TaskController(2, kp=kp))
     t2 = Task("wrist", models["wrist"], FixedGoal(g2), TaskController(2, kp=kp))
     with PyBulletArm(arm, setup.dt, q0=q0) as sim:
-        rec = _loop(setup, analytic, sim, [t1, t2], "projection").run(
+        rec = _loop(setup, analytic, sim, [t1, t2], "projection", params, seed).run(
             float(params["duration"]), progress=progress, desc=f"ch4 over {model} s{seed}"
         )
     ts = record_table(rec, "projection")

@@ -9,7 +9,9 @@ For one seed, the same two streams feed every learner:
 
 Learners (all end-effector models):
 
-* ``lwpr_pos`` — LWPR learns ξ = FK(q); Ĵ is the derivative of the learnt model (§3.1.1);
+* ``<reading>_pos`` — LWPR learns ξ = FK(q); Ĵ is the derivative of the learnt model (§3.1.1);
+  one learner per reading of Table 4.1's normalisation (``lwpr_pos``: as printed,
+  ``lwpr_raw_pos``: norm_in 1);
 * ``xcsf_vel_<N>`` — XCSF learns ν = J(q) q̇ directly (z = q, x = q̇; Ĵ = Σ F β / Σ F, §3.1.2),
   with at most N micro-classifiers;
 * ``xcsf_pos_<N>`` — XCSF learns the position (z = q, x = q, offset 1): its local slopes are Ĵ,
@@ -103,12 +105,13 @@ class _Learner:
 
 
 def make_learners(
-    lwpr_params: dict[str, Any], xcsf_params: dict[str, Any], sizes: Sequence[int],
+    lwpr_readings: dict[str, dict[str, Any]], xcsf_params: dict[str, Any], sizes: Sequence[int],
     n_samples: int, seed: int,
 ) -> list[_Learner]:
-    """The learners of the comparison; XCSF compacts over the last third of the stream, as in
-    §4.4 (100,000 of 150,000)."""
-    learners = [_Learner("lwpr_pos", "lwpr_pos", make_lwpr(dict(lwpr_params)))]
+    """The learners of the comparison: one LWPR per reading (model name -> parameters), then
+    XCSF, which compacts over the last third of the stream, as in §4.4 (100,000 of 150,000)."""
+    learners = [_Learner(f"{model}_pos", "lwpr_pos", make_lwpr(dict(params)))
+                for model, params in lwpr_readings.items()]
     start = int(round(n_samples * 2 / 3))
     for n in sizes:
         base = {**xcsf_params, "max_pop": int(n), "compaction_start": start}
@@ -125,10 +128,11 @@ def velocity_nmse(J_hat: np.ndarray, J: np.ndarray, Qd: np.ndarray) -> float:
 
 
 def run_comparison(
-    setup, params: dict[str, Any], lwpr_params: dict[str, Any], xcsf_params: dict[str, Any],
-    seed: int,
-) -> tuple[pd.DataFrame, dict[str, dict[str, Any]]]:
-    """Learning curves of every learner on both streams, and the final metrics."""
+    setup, params: dict[str, Any], lwpr_readings: dict[str, dict[str, Any]],
+    xcsf_params: dict[str, Any], seed: int,
+) -> tuple[pd.DataFrame, dict[str, dict[str, dict[str, Any]]]]:
+    """Learning curves of every learner on both streams, and the final metrics of each reading
+    (see :func:`comparison_metrics`)."""
     analytic = AnalyticArm(setup.arm())
     n = int(params["n_samples"])
     checkpoints = sorted({int(c) for c in params["checkpoints"] if int(c) <= n} | {n})
@@ -146,7 +150,8 @@ def run_comparison(
     }
     rows = []
     for data, stream in streams.items():
-        for learner in make_learners(lwpr_params, xcsf_params, params["xcsf_sizes"], n, seed):
+        for learner in make_learners(lwpr_readings, xcsf_params, params["xcsf_sizes"], n,
+                                     seed):
             done = 0
             for c in checkpoints:
                 learner.feed(stream, done, c)
@@ -158,23 +163,40 @@ def run_comparison(
                         learner.jacobian(test["q"]), test["J"], test["qd"])
                 rows.append(row)
     curves = pd.DataFrame(rows)
+    return curves, comparison_metrics(curves, list(lwpr_readings), xcsf_params, params)
+
+
+def comparison_metrics(
+    curves: pd.DataFrame, readings: Sequence[str], xcsf_params: dict[str, Any],
+    params: dict[str, Any],
+) -> dict[str, dict[str, dict[str, Any]]]:
+    """The final metrics, one set per LWPR reading ``m`` (the ledger's model ``m_vs_xcsf``):
+    ``ch4.compare.<m>_vs_xcsf.<data>.<learner>.<score>`` for that reading's LWPR and every
+    XCSF learner, and the XCSF / LWPR ratio ``...<data>.xcsf_over_lwpr_nmse_reaching``."""
+    n = curves.n_samples.max()
     final = curves[curves.n_samples == n]
-    metrics = {}
-    pre = "ch4.compare.lwpr_vs_xcsf"
-    for _, r in final.iterrows():
-        key = f"{pre}.{r.data}.{r.learner}"
-        metrics[f"{key}.nmse_vel_random"] = {"value": float(r.nmse_vel_random), "unit": "1"}
-        metrics[f"{key}.nmse_vel_reaching"] = {"value": float(r.nmse_vel_reaching),
-                                               "unit": "1"}
-        metrics[f"{key}.model_size"] = {"value": float(r.model_size), "unit": "1"}
     thesis_size = f"xcsf_vel_{int(xcsf_params.get('max_pop', params['xcsf_sizes'][0]))}"
-    for data in streams:
-        f = final[final.data == data].set_index("learner")
-        if thesis_size in f.index:
-            metrics[f"{pre}.{data}.xcsf_over_lwpr_nmse_reaching"] = {
-                "value": float(f.loc[thesis_size, "nmse_vel_reaching"]
-                               / f.loc["lwpr_pos", "nmse_vel_reaching"]), "unit": "1"}
-    return curves, metrics
+    out: dict[str, dict[str, dict[str, Any]]] = {}
+    for model in readings:
+        pre = f"ch4.compare.{model}_vs_xcsf"
+        own = f"{model}_pos"
+        metrics: dict[str, dict[str, Any]] = {}
+        for _, r in final.iterrows():
+            if r.learner != own and not r.learner.startswith("xcsf_"):
+                continue
+            key = f"{pre}.{r.data}.{r.learner}"
+            metrics[f"{key}.nmse_vel_random"] = {"value": float(r.nmse_vel_random), "unit": "1"}
+            metrics[f"{key}.nmse_vel_reaching"] = {"value": float(r.nmse_vel_reaching),
+                                                   "unit": "1"}
+            metrics[f"{key}.model_size"] = {"value": float(r.model_size), "unit": "1"}
+        for data in final.data.unique():
+            f = final[final.data == data].set_index("learner")
+            if thesis_size in f.index:
+                metrics[f"{pre}.{data}.xcsf_over_lwpr_nmse_reaching"] = {
+                    "value": float(f.loc[thesis_size, "nmse_vel_reaching"]
+                                   / f.loc[own, "nmse_vel_reaching"]), "unit": "1"}
+        out[f"{model}_vs_xcsf"] = metrics
+    return out
 
 
 def summary_table(curves: pd.DataFrame) -> pd.DataFrame:
@@ -215,7 +237,7 @@ def fig_comparison(curves: pd.DataFrame):
     datas = sorted(curves.data.unique())
     fig, axes = plt.subplots(2, len(datas), figsize=(5.2 * len(datas), 6.4), sharex=True,
                              squeeze=False)
-    styles = {"lwpr_pos": ("tab:orange", "-")}
+    styles = {"lwpr_pos": ("tab:orange", "-"), "lwpr_raw_pos": ("tab:brown", "-")}
     for j, data in enumerate(datas):
         sub = curves[curves.data == data]
         for i, test in enumerate(("random", "reaching")):

@@ -161,14 +161,16 @@ def lwpr_factory(paths: dict[str, str], learn: bool = True):
 
 
 # ------------------------------------------------------------------ Fig 4.2 over trials
-def trial_metrics(curve: pd.DataFrame, coverage_at: int) -> dict[str, dict[str, Any]]:
-    """Per-trial metrics of Fig 4.2 for the claims ledger."""
+def trial_metrics(
+    curve: pd.DataFrame, coverage_at: int, model: str = "lwpr"
+) -> dict[str, dict[str, Any]]:
+    """Per-trial metrics of Fig 4.2 for the claims ledger (``model``: the reading's name)."""
     last = curve.iloc[-1]
     at = curve[curve.n_samples == int(coverage_at)]
     if at.empty:
         raise ValueError(f"coverage_at={coverage_at} is not one of the checkpoints")
     at = at.iloc[0]
-    pre = "ch4.bootstrap.lwpr"
+    pre = f"ch4.bootstrap.{model}"
     return {
         f"{pre}.rfs_per_output_final": {"value": float(last.rfs_mean), "unit": "1"},
         f"{pre}.nmse_vel_final": {"value": float(last.nmse_vel), "unit": "1"},
@@ -189,9 +191,10 @@ def summarise_trials(curves: Sequence[pd.DataFrame]) -> pd.DataFrame:
     return out.reset_index()
 
 
-def fig_bootstrap(summary: pd.DataFrame):
+def fig_bootstrap(summary: pd.DataFrame, label: str = ""):
     """Fig 4.2: NMSE of the task-space velocity (plain, left) and receptive fields per output
-    (dashed, right) against the number of random samples, mean ± std over trials."""
+    (dashed, right) against the number of random samples, mean ± std over trials; ``label``
+    names the reading of Table 4.1 in the title."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -213,9 +216,52 @@ def fig_bootstrap(summary: pd.DataFrame):
     ax2.set_ylabel("receptive fields per output", color="tab:red")
     ax.grid(alpha=0.3, which="both")
     trials = int(summary.n_trials.min())
-    ax.set_title(f"Fig 4.2: LWPR random bootstrap (mean ± std over {trials} trials)", fontsize=10)
+    reading = f", {label} reading" if label else ""
+    ax.set_title(f"Fig 4.2: LWPR random bootstrap{reading} (mean ± std over {trials} trials)",
+                 fontsize=10)
     lines = ax.get_lines()[:1] + ax2.get_lines()[:1]
     ax.legend(lines, [ln.get_label() for ln in lines], fontsize=8, loc="center left")
+    fig.tight_layout()
+    return fig
+
+
+#: the thesis's receptive fields per output at the end of the bootstraps (§4.2.2)
+THESIS_RF_BAND = (2000.0, 8000.0)
+
+
+def fig_bootstrap_readings(summaries: dict[str, pd.DataFrame]):
+    """Fig 4.2 with one curve per reading of Table 4.1's normalisation (label -> summary):
+    velocity NMSE (left) and receptive fields per output (right, with the thesis's
+    2000-8000 band), mean ± std over trials."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10.0, 4.0))
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for k, (label, summary) in enumerate(summaries.items()):
+        c = colours[k % len(colours)]
+        n = summary.n_samples
+        trials = int(summary.n_trials.min())
+        m, s = summary.nmse_vel_mean, summary.nmse_vel_std
+        ax.plot(n, m, "-o", color=c, ms=3, label=f"{label} ({trials} trials)")
+        ax.fill_between(n, np.maximum(m - s, 1e-6), m + s, color=c, alpha=0.2)
+        r, rs = summary.rfs_mean_mean, summary.rfs_mean_std
+        ax2.plot(n, r, "--s", color=c, ms=3, label=label)
+        ax2.fill_between(n, np.maximum(r - rs, 0.5), r + rs, color=c, alpha=0.15)
+    lo, hi = THESIS_RF_BAND
+    ax2.axhspan(lo, hi, color="0.85", zorder=0, label="thesis: 2000-8000 per output")
+    for a in (ax, ax2):
+        a.set_xscale("log")
+        a.set_yscale("log")
+        a.set_xlabel("random samples")
+        a.grid(alpha=0.3, which="both")
+        a.legend(fontsize=8)
+    ax.set_ylabel("NMSE of the task-space velocity Ĵ(q)·q̇")
+    ax2.set_ylabel("receptive fields per output")
+    fig.suptitle("Fig 4.2 for each reading of Table 4.1's normalisation (mean ± std)",
+                 fontsize=10)
     fig.tight_layout()
     return fig
 
@@ -237,10 +283,12 @@ def run_tuning_stage(
 def tuning_table(
     analytic: AnalyticArm, frame: str, thesis: dict[str, Any], selected: dict[str, Any],
     swept: Sequence[str], values: dict[str, Sequence[Any]], n_samples: int,
-    seeds: Sequence[int], n_test: int,
+    seeds: Sequence[int], n_test: int, reading: str = "lwpr",
 ) -> tuple[pd.DataFrame, dict[str, dict[str, Any]]]:
     """Table 4.1 next to the swept choice, and the velocity NMSE of both parameter sets on the
-    same data (metrics for the ledger)."""
+    same data (metrics for the ledger; ``reading``: the reading's model name). Each swept parameter
+    also says whether its choice sits on an edge of its grid (then the grid is too narrow to
+    call it an optimum)."""
     scores = {}
     for label, params in (("thesis", thesis), ("selected", selected)):
         nm = []
@@ -253,16 +301,20 @@ def tuning_table(
     rows = [
         {"parameter": k, "candidates": " ".join(f"{v:g}" for v in values[k]),
          "selected": selected[k], "thesis_table_4_1": thesis[k],
-         "match": bool(np.isclose(selected[k], thesis[k]))}
+         "match": bool(np.isclose(selected[k], thesis[k])),
+         "on_grid_edge": bool(np.isclose(selected[k], min(values[k]))
+                              or np.isclose(selected[k], max(values[k])))}
         for k in swept
     ]
     table = pd.DataFrame(rows)
-    pre = "ch4.tuning.lwpr"
+    pre = f"ch4.tuning.{reading}"
     metrics = {
         f"{pre}.nmse_vel_thesis_params": {"value": scores["thesis"], "unit": "1"},
         f"{pre}.nmse_vel_selected_params": {"value": scores["selected"], "unit": "1"},
         f"{pre}.table_4_1_nmse_ratio": {"value": scores["thesis"] / scores["selected"],
                                         "unit": "1"},
         f"{pre}.params_matching_table_4_1": {"value": float(table.match.mean()), "unit": "1"},
+        f"{pre}.choices_on_grid_edge": {"value": float(table.on_grid_edge.sum()), "unit": "1"},
+        **{f"{pre}.selected.{k}": {"value": float(selected[k]), "unit": "1"} for k in swept},
     }
     return table, metrics

@@ -1,0 +1,20 @@
+"""Snakemake script: Fig 4.2 with every reading of Table 4.1's normalisation."""
+
+
+import pandas as pd
+
+from redlearn.experiments import ch4_lwpr
+from redlearn.experiments.ch4_figures import save_figure
+from redlearn.smk import logged
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    summaries = {
+        f"{smk.params.labels[m]} ({m})": pd.read_csv(path)
+        for m, path in zip(smk.params.models, smk.input, strict=True)
+    }
+    save_figure(ch4_lwpr.fig_bootstrap_readings(summaries), smk.output.png[: -len(".png")])
+    for label, summary in summaries.items():
+        last = summary.iloc[-1]
+        print(f"{label}: {int(last.n_samples)} samples, NMSE {last.nmse_vel_mean:.4g}, "
+              f"receptive fields per output {last.rfs_mean_mean:.0f}")
