@@ -40,6 +40,7 @@ ch4:
         params: {norm_in: 1.0}
         tuning_values:          # init_D is 4π² times narrower here than in the as_printed reading
           init_D: [0.125, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 40.0, 80.0]
+        trials: 20              # Fig 4.2 trials (ch4.bootstrap.trials: 40 for the printed reading)
   xcsf:                         # XCSF velocity-kinematics models (§3.1.2, §4.4)
     seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19]  # 20 runs
     params:                     # §4.4; the other XCSF parameters keep the Java defaults

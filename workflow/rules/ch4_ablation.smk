@@ -1,6 +1,6 @@
 # Chapter 4, §4.3.2-4.3.3 with each LWPR reading's models, one change at a time from the §4.3
 # run: the bootstrap length, the loop closed on the model's own ξ̂ (§3.4), learning off during
-# control. One job per (reading, case, setting, seed); then the table of which setting
+# control. One job per (reading, case, seed) runs every setting; then the table of which setting
 # reproduces which claim, and its figure.
 # Needs from the Snakefile: config, RESULTS, MODELS, RUN_METRICS, CHAPTER_TARGETS; from
 # ch4.smk: CH4, CH4_LWPR_MODELS; from ch4_lwpr.smk: CH4_LWPR_ONLY, CH4_READINGS_DIR.
@@ -12,35 +12,37 @@ CH4_ABLATION_SETTINGS = ch4_ablation.settings(CH4_ABLATION, CH4["lwpr"]["bootstr
 
 
 def _ablation_models(wc):
-    n = CH4_ABLATION_SETTINGS[wc.setting]["bootstrap"]
     base = f"{MODELS}/ch4/{wc.model}/seed{wc.seed}"
-    return {"ee_model": f"{base}/ee_n{n}.npz", "wrist_model": f"{base}/wrist_n{n}.npz"}
+    sizes = sorted({spec["bootstrap"] for spec in CH4_ABLATION_SETTINGS.values()})
+    return [f"{base}/{frame}_n{n}.npz" for n in sizes for frame in ("ee", "wrist")]
+
+
+def _ablation_dir(setting):
+    return f"{RESULTS}/ch4/{{model}}/ablation/{{case}}/{setting}/seed{{seed}}"
 
 
 rule ch4_lwpr_ablation:
-    """One §4.3.2 or §4.3.3 run with one reading's models under one setting."""
+    """§4.3.2 or §4.3.3 with one reading's models and one seed, under every setting."""
     input:
-        unpack(_ablation_models),
+        _ablation_models,
     output:
-        metrics=f"{RESULTS}/ch4/{{model}}/ablation/{{case}}/{{setting}}/seed{{seed}}/metrics.json",
-        timeseries=(
-            f"{RESULTS}/ch4/{{model}}/ablation/{{case}}/{{setting}}/seed{{seed}}/timeseries.parquet"
-        ),
+        metrics=[f"{_ablation_dir(s)}/metrics.json" for s in CH4_ABLATION_SETTINGS],
+        timeseries=[f"{_ablation_dir(s)}/timeseries.parquet" for s in CH4_ABLATION_SETTINGS],
     wildcard_constraints:
         model=CH4_LWPR_ONLY,
         case="full|over",
-        setting="|".join(CH4_ABLATION_SETTINGS),
     params:
         case=lambda wc: CH4[wc.case],
-        setting=lambda wc: CH4_ABLATION_SETTINGS[wc.setting],
+        settings=CH4_ABLATION_SETTINGS,
+        models=lambda wc: f"{MODELS}/ch4/{wc.model}/seed{wc.seed}",
         robot=config["robot"],
         sim=config["sim"],
         control=config["control"],
         seed=lambda wc: int(wc.seed),
     log:
-        f"{RESULTS}/logs/ch4/{{model}}/ablation/{{case}}_{{setting}}_seed{{seed}}.log",
+        f"{RESULTS}/logs/ch4/{{model}}/ablation/{{case}}_seed{{seed}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/ch4/{{model}}/ablation/{{case}}_{{setting}}_seed{{seed}}.tsv"
+        f"{RESULTS}/benchmarks/ch4/{{model}}/ablation/{{case}}_seed{{seed}}.tsv"
     script:
         "../scripts/ch4_lwpr_ablation.py"
 

@@ -16,23 +16,29 @@ def tuning_values(model, stage):
     return own.get(stage, CH4_TUNING["values"][stage])
 
 
+def lwpr_budgets():
+    """Every bootstrap length a model is used at: §4.3.1, §4.3.2-4.3.3 and the ablation."""
+    return sorted({CH4["lwpr"]["bootstrap_under"], CH4["lwpr"]["bootstrap_combined"],
+                   *CH4["ablation"]["bootstraps"]})
+
+
 rule ch4_lwpr_model:
-    """An LWPR forward-kinematics model of one point, bootstrapped on n random samples."""
+    """The LWPR forward-kinematics models of one point after each bootstrap length, all from
+    one random stream (the model after n samples does not depend on the longer lengths)."""
     output:
-        f"{MODELS}/ch4/{{model}}/seed{{seed}}/{{frame}}_n{{n}}.npz",
+        [f"{MODELS}/ch4/{{model}}/seed{{seed}}/{{frame}}_n{n}.npz" for n in lwpr_budgets()],
     wildcard_constraints:
         model=CH4_LWPR_ONLY,
         frame="ee|wrist",
-        n=r"\d+",
     params:
         lwpr=lambda wc: lwpr_params(wc.model),
         robot=config["robot"],
-        n=lambda wc: int(wc.n),
+        budgets=lwpr_budgets(),
         seed=lambda wc: int(wc.seed),
     log:
-        f"{RESULTS}/logs/ch4/{{model}}/model_seed{{seed}}_{{frame}}_n{{n}}.log",
+        f"{RESULTS}/logs/ch4/{{model}}/model_seed{{seed}}_{{frame}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/ch4/{{model}}/model_seed{{seed}}_{{frame}}_n{{n}}.tsv"
+        f"{RESULTS}/benchmarks/ch4/{{model}}/model_seed{{seed}}_{{frame}}.tsv"
     script:
         "../scripts/ch4_lwpr_model.py"
 
@@ -57,13 +63,17 @@ rule ch4_lwpr_bootstrap_trial:
         "../scripts/ch4_lwpr_bootstrap_trial.py"
 
 
-CH4_TRIALS = list(range(CH4["bootstrap"]["trials"]))
+def lwpr_trials(model):
+    """Fig 4.2 trials of a reading: its own count, or ch4.bootstrap.trials."""
+    reading = CH4["lwpr"]["readings"][model]
+    return list(range(reading.get("trials", CH4["bootstrap"]["trials"])))
 
 
 rule ch4_lwpr_bootstrap_summary:
     """Fig 4.2 over all trials, one reading."""
     input:
-        expand(f"{RESULTS}/ch4/{{{{model}}}}/bootstrap/trial{{seed}}/curve.csv", seed=CH4_TRIALS),
+        lambda wc: [f"{RESULTS}/ch4/{wc.model}/bootstrap/trial{s}/curve.csv"
+                    for s in lwpr_trials(wc.model)],
     output:
         summary=f"{RESULTS}/ch4/{{model}}/bootstrap/summary.csv",
         png=report(
@@ -178,7 +188,8 @@ rule ch4_lwpr_tuning_table:
 
 
 for _model in CH4_LWPR_MODELS:
-    _lwpr_runs = [f"{RESULTS}/ch4/{_model}/bootstrap/trial{s}/metrics.json" for s in CH4_TRIALS]
+    _lwpr_runs = [f"{RESULTS}/ch4/{_model}/bootstrap/trial{s}/metrics.json"
+                  for s in lwpr_trials(_model)]
     _lwpr_runs.append(f"{RESULTS}/ch4/{_model}/tuning/metrics.json")
     RUN_METRICS += _lwpr_runs
     CHAPTER_TARGETS[4] += _lwpr_runs + [

@@ -207,6 +207,7 @@ properties:
                 label: raw
                 params: {norm_in: 1.0}
                 tuning_values: {init_D: [0.125, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 40.0, 80.0]}
+                trials: 20
             patternProperties:
               "^lwpr(_[a-z0-9]+)?$":
                 type: object
@@ -216,6 +217,10 @@ properties:
                   label: {type: string, pattern: "^[A-Za-z0-9_]+$"}
                   params: {$ref: "#/definitions/lwpr_params"}
                   tuning_values: {$ref: "#/definitions/lwpr_grids"}
+                  trials:
+                    description: Fig 4.2 trials of this reading (default ch4.bootstrap.trials)
+                    type: integer
+                    minimum: 1
 
       xcsf:
         description: XCSF velocity-kinematics models (§3.1.2, §4.4)

@@ -1,4 +1,5 @@
-"""Snakemake script: bootstrap one LWPR forward-kinematics model (§3.1.1) and save it."""
+"""Snakemake script: the LWPR forward-kinematics models of one point (§3.1.1) after each
+bootstrap length of the profile, from one random stream, each saved."""
 
 
 from redlearn.experiments import ch4_lwpr
@@ -8,8 +9,10 @@ from redlearn.smk import logged
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     analytic = analytic_arm(smk.params.robot)
-    model = ch4_lwpr.bootstrap_model(
-        analytic, smk.wildcards.frame, dict(smk.params.lwpr), smk.params.n, smk.params.seed
-    )
-    model.save(smk.output[0])
-    print(f"{smk.wildcards.frame}: {smk.params.n} samples, receptive fields {model.n_rfs}")
+    paths = dict(zip(smk.params.budgets, smk.output, strict=True))
+    for n, model in ch4_lwpr.bootstrap_models(
+        analytic, smk.wildcards.frame, dict(smk.params.lwpr), smk.params.budgets,
+        smk.params.seed,
+    ):
+        model.save(paths[n])
+        print(f"{smk.wildcards.frame}: {n} samples, receptive fields {model.n_rfs}")

@@ -205,8 +205,9 @@ def fig_ablation(table: pd.DataFrame, precision: float = 0.01):
         ax.set_title(title, fontsize=9)
         ax.grid(alpha=0.3, which="both")
     axes[0].set_ylabel("largest task-1 error after 1 s (m)")
-    axes[1].legend(fontsize=7, loc="upper right")
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=7, loc="lower center", ncol=4, frameon=False)
     fig.suptitle("What the learnt-model runs of §4.3.2-4.3.3 need (mean ± std over seeds)",
                  fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.06 + 0.035 * ((len(labels) + 3) // 4), 1, 1))
     return fig

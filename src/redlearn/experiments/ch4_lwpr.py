@@ -147,6 +147,23 @@ def bootstrap_model(
     return model
 
 
+def bootstrap_models(
+    analytic: AnalyticArm, frame: str, params: dict[str, Any], budgets: Sequence[int], seed: int
+):
+    """Models of ``frame`` after each of ``budgets`` random samples, from one stream: the model
+    after n samples is :func:`bootstrap_model` (n, seed) bit for bit, since the first n samples
+    of the seed's stream do not depend on its length. Yields (n, model) in increasing n."""
+    budgets = sorted({int(b) for b in budgets})
+    Q = random_configurations(train_rng(seed), budgets[-1])
+    X, _ = kinematics_dataset(analytic, frame, Q)
+    model = make_lwpr(params)
+    done = 0
+    for n in budgets:
+        model.partial_fit(Q[done:n], X[done:n])
+        done = n
+        yield n, model
+
+
 def lwpr_factory(paths: dict[str, str], learn: bool = True):
     """A model factory for :mod:`redlearn.experiments.ch4`: each call loads fresh copies of the
     bootstrapped models (frame -> saved LWPR file), so every run starts from the same models."""
