@@ -1,17 +1,36 @@
-"""Benchmark: control steps per second of the analytic loop (Algorithm 3) in PyBullet.
+"""Benchmark: control steps per second of the chapter 4 loop (Algorithm 3) in PyBullet.
 
 Runs the over-constrained case of §4.3.3 (two tasks, projection method, exact RNEA) on one
 core, and, in the same process, the bare simulator (torques in, state out) as a baseline, then
 times each stage of a step in isolation to show where the time goes.
 
-    .venv/bin/python bench/bench_control.py [--steps 20000]
+The same loop with learnt LWPR task models in it (issue 10), one per controlled point (ee and
+wrist, 2 outputs each, as the pipeline runs them), bootstrapped on ``--bootstrap`` (50k) random
+samples with Table 4.1's parameters under both readings of its normalisation: ``as_printed``
+(norm_in 2π, ≈ 470 RFs per output) and ``raw`` (norm_in 1, ≈ 7,300 RFs per output); learning on
+during control: each step calls predict_J on both models and update() once on each. The models
+are bootstrapped once per run of this script (``bootstrap_model``, untimed), saved to a
+temporary directory, and every timed run starts from fresh copies loaded from there
+(``lwpr_factory``, as the pipeline does), so every run does the same work. Where the time of a
+learnt step goes: one more run with predict_J and update of each learner wrapped by a timer
+(same trajectory); the rest (simulator, Eq. 3.7 inversion, RNEA, Python) is the loop's step
+time minus those.
+
+Targets, chosen before the learnt loops were measured: analytic loop > 5,000 steps/s;
+as_printed learnt loop >= 2,500 steps/s; raw learnt loop >= 1,000 steps/s. Each figure is the
+best of ``--repeat`` runs; the load average is printed (the machine is shared).
+
+    .venv/bin/python bench/bench_control.py [--steps 20000] [--learnt-steps 4000]
+        [--bootstrap 50000] [--readings as_printed raw] [--repeat 3]
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import tempfile
 import time
+from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
@@ -27,15 +46,86 @@ from redlearn.control import (  # noqa: E402
     TaskController,
     linalg,
 )
+from redlearn.experiments.ch4_lwpr import bootstrap_model, lwpr_factory  # noqa: E402
 from redlearn.robots import AnalyticArm, thesis_arm  # noqa: E402
 from redlearn.sim import PyBulletArm  # noqa: E402
 
+#: Table 4.1 (workflow/config/full.yaml, ch4.lwpr.params) under each reading of norm_in
+TABLE_4_1 = dict(init_D=20.0, update_D=True, init_alpha=1e4, w_gen=0.5, penalty=1e-6,
+                 meta=False)
+READINGS = {"as_printed": 2 * np.pi, "raw": 1.0}
+TARGETS = {"analytic": 5_000.0, "as_printed": 2_500.0, "raw": 1_000.0}  # steps/s
+FRAMES = ("ee", "wrist")
 
-def make_loop(analytic: AnalyticArm, sim: PyBulletArm) -> ControlLoop:
-    t1 = Task("ee", AnalyticTaskModel(analytic, "ee"), FixedGoal([0.2, 0.5]), TaskController(2))
-    t2 = Task("wrist", AnalyticTaskModel(analytic, "wrist"), FixedGoal([0.45, 0.25]),
-              TaskController(2))
+
+def make_loop(analytic: AnalyticArm, sim: PyBulletArm, models: dict | None = None) -> ControlLoop:
+    """The over-constrained case; analytic task models unless ``models`` (frame -> model)."""
+    if models is None:
+        models = {f: AnalyticTaskModel(analytic, f) for f in FRAMES}
+    t1 = Task("ee", models["ee"], FixedGoal([0.2, 0.5]), TaskController(2))
+    t2 = Task("wrist", models["wrist"], FixedGoal([0.45, 0.25]), TaskController(2))
     return ControlLoop(sim, [t1, t2], AnalyticDynamics(analytic), record_frames=("elbow",))
+
+
+class Timed:
+    """Accumulates the time of calls to one bound method (replaces it on its instance)."""
+
+    def __init__(self, obj: object, name: str) -> None:
+        self.fn = getattr(obj, name)
+        self.seconds = 0.0
+        self.calls = 0
+        setattr(obj, name, self)
+
+    def __call__(self, *args, **kwargs):
+        t0 = time.perf_counter()
+        out = self.fn(*args, **kwargs)
+        self.seconds += time.perf_counter() - t0
+        self.calls += 1
+        return out
+
+
+def timed_loop(arm, analytic: AnalyticArm, q0: np.ndarray, steps: int,
+               models: dict | None = None) -> tuple[float, object]:
+    """Steps/s of one run of ``steps`` steps from q0, and its record."""
+    with PyBulletArm(arm, q0=q0) as sim:
+        loop = make_loop(analytic, sim, models)
+        t0 = time.perf_counter()
+        rec = loop.run(steps * sim.dt)
+        return steps / (time.perf_counter() - t0), rec
+
+
+def learnt_loops(args: argparse.Namespace, arm, analytic: AnalyticArm,
+                 q0: np.ndarray) -> dict[str, dict]:
+    """Bootstrap both readings' models once, then time the loop on fresh copies of them."""
+    out: dict[str, dict] = {}
+    with tempfile.TemporaryDirectory(prefix="bench_control_") as tmp:
+        for reading in args.readings:
+            params = {**TABLE_4_1, "norm_in": READINGS[reading]}
+            t0 = time.perf_counter()
+            paths = {}
+            for f in FRAMES:
+                model = bootstrap_model(analytic, f, params, args.bootstrap, args.seed)
+                paths[f] = str(Path(tmp) / f"{reading}_{f}.npz")
+                model.save(paths[f])
+            r: dict = {"bootstrap_s": time.perf_counter() - t0}
+            factory = lwpr_factory(paths, learn=True)
+            r["rfs_before"] = {f: m.learner.n_rfs for f, m in factory().items()}
+            timed_loop(arm, analytic, q0, 100, factory())  # warm-up of this model size
+            runs = [timed_loop(arm, analytic, q0, args.learnt_steps, factory())
+                    for _ in range(args.repeat)]
+            r["steps_per_s"] = max(v for v, _ in runs)
+            rec = runs[0][1]
+            r["errors"] = [float(e[-1]) for e in rec.errors]
+            # where the time goes: the same run with the learners' calls timed
+            models = factory()
+            timers = {(f, name): Timed(m.learner, name) for f, m in models.items()
+                      for name in ("predict_J", "update")}
+            timed_loop(arm, analytic, q0, args.learnt_steps, models)
+            r["stages"] = {k: t.seconds / args.learnt_steps for k, t in timers.items()}
+            r["calls"] = {k: t.calls for k, t in timers.items()}
+            r["rfs_after"] = {f: m.learner.n_rfs for f, m in models.items()}
+            out[reading] = r
+    return out
 
 
 def per_call(fn, n: int) -> float:
@@ -48,29 +138,49 @@ def per_call(fn, n: int) -> float:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--steps", type=int, default=20000)
+    ap.add_argument("--steps", type=int, default=20000,
+                    help="steps of the bare simulator and of the analytic loop")
+    ap.add_argument("--learnt-steps", type=int, default=4000,
+                    help="steps of each learnt-model loop run")
+    ap.add_argument("--bootstrap", type=int, default=50_000,
+                    help="random samples the LWPR models are bootstrapped on")
+    ap.add_argument("--readings", nargs="*", choices=tuple(READINGS),
+                    default=list(READINGS), help="LWPR normalisations to run (none: analytic only)")
+    ap.add_argument("--seed", type=int, default=0, help="bootstrap seed")
+    ap.add_argument("--repeat", type=int, default=3, help="runs; the best figure of each is shown")
     args = ap.parse_args()
+    if min(args.steps, args.learnt_steps, args.bootstrap, args.repeat) < 1:
+        ap.error("--steps, --learnt-steps, --bootstrap and --repeat must be >= 1")
     arm = thesis_arm()
     analytic = AnalyticArm(arm)
     q0 = np.array([-0.3, 0.6, 0.6])
+    load0 = os.getloadavg()
 
     # warm-up (numba compilation, caches)
     with PyBulletArm(arm, q0=q0) as sim:
         make_loop(analytic, sim).run(1.0)
 
-    with PyBulletArm(arm, q0=q0) as sim:
-        tau = analytic.inverse_dynamics(q0, np.zeros(3), np.zeros(3))
-        t0 = time.perf_counter()
-        for _ in range(args.steps):
-            sim.step(tau)
-            sim.state()
-        base = args.steps / (time.perf_counter() - t0)
+    def bare() -> float:
+        with PyBulletArm(arm, q0=q0) as sim:
+            tau = analytic.inverse_dynamics(q0, np.zeros(3), np.zeros(3))
+            t0 = time.perf_counter()
+            for _ in range(args.steps):
+                sim.step(tau)
+                sim.state()
+            return args.steps / (time.perf_counter() - t0)
+
+    base = max(bare() for _ in range(args.repeat))
+    # analytic loop: repeat - 1 runs here, the last one below (its end state is the typical
+    # state of the stage timings)
+    full = max([timed_loop(arm, analytic, q0, args.steps)[0] for _ in range(args.repeat - 1)],
+               default=0.0)
 
     with PyBulletArm(arm, q0=q0) as sim:
+        tau = analytic.inverse_dynamics(q0, np.zeros(3), np.zeros(3))
         loop = make_loop(analytic, sim)
         t0 = time.perf_counter()
         loop.run(args.steps * sim.dt)
-        full = args.steps / (time.perf_counter() - t0)
+        full = max(full, args.steps / (time.perf_counter() - t0))
 
         # where the time goes: each stage of one step, in isolation, at a typical state
         n = 5000
@@ -97,12 +207,17 @@ def main() -> None:
             "inverse dynamics (RNEA)": per_call(
                 lambda: analytic.inverse_dynamics(q, qd, qd), n),
         }
+    learnt = learnt_loops(args, arm, analytic, q0)
     step_time = 1.0 / full
+    print(f"best of {args.repeat} runs; load average (1, 5, 15 min) before: "
+          f"{load0[0]:.2f} {load0[1]:.2f} {load0[2]:.2f}, after: "
+          f"{' '.join(f'{v:.2f}' for v in os.getloadavg())} (2 cores; other jobs slow this)")
     print(f"analytic control loop (Algorithm 3, 2 tasks, PyBullet): {full:10.0f} steps/s")
     print(f"bare PyBullet step + state read (baseline):            {base:10.0f} steps/s")
     print(f"ratio loop / baseline: {full / base:.2f}   (target: loop > 5000 steps/s: "
-          f"{'met' if full > 5000 else 'NOT met'})")
-    print("\nwhere the time goes (each stage timed alone, µs per step and share of a step):")
+          f"{'met' if full > TARGETS['analytic'] else 'NOT met'})")
+    print("\nanalytic loop: where the time goes (each stage timed alone, µs per step and share "
+          "of a step):")
     total = 0.0
     for name, sec in stages.items():
         total += sec
@@ -110,6 +225,28 @@ def main() -> None:
     print(f"  {'loop bookkeeping (rest)':34s} {(step_time - total) * 1e6:7.1f} µs  "
           f"{100 * (step_time - total) / step_time:5.1f} %")
 
+    for reading, r in learnt.items():
+        sps = r["steps_per_s"]
+        st = 1.0 / sps
+        rfs = ", ".join(f"{f} {'/'.join(map(str, v))}" for f, v in r["rfs_before"].items())
+        rfs_after = ", ".join(f"{f} {'/'.join(map(str, v))}" for f, v in r["rfs_after"].items())
+        print(f"\nLWPR loop, {reading} (norm_in {READINGS[reading]:.4g}), learning on, "
+              f"{args.learnt_steps} steps: {sps:10.0f} steps/s")
+        print(f"  RFs per output (x/y) after the {args.bootstrap}-sample bootstrap: {rfs}; "
+              f"after a run: {rfs_after}  (bootstrap of both models "
+              f"{r['bootstrap_s']:.1f} s, once, untimed)")
+        print(f"  ratios: {sps / full:.2f} x analytic loop, {sps / base:.2f} x bare PyBullet; "
+              f"final task errors {r['errors'][0]:.4f} m (ee), {r['errors'][1]:.4f} m (wrist)")
+        print(f"  target: >= {TARGETS[reading]:.0f} steps/s: "
+              f"{'met' if sps >= TARGETS[reading] else 'NOT met'}")
+        print("  where the time goes (learner calls timed in the loop, µs per step, share):")
+        spent = 0.0
+        for (f, name), sec in r["stages"].items():
+            spent += sec
+            print(f"    {f + ' ' + name:32s} {sec * 1e6:7.1f} µs  {100 * sec / st:5.1f} %  "
+                  f"({r['calls'][f, name] / args.learnt_steps:.0f} call/step)")
+        print(f"    {'rest of the step':32s} {(st - spent) * 1e6:7.1f} µs  "
+              f"{100 * (st - spent) / st:5.1f} %  (analytic loop step: {step_time * 1e6:.1f} µs)")
 
 if __name__ == "__main__":
     main()

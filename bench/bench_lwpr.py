@@ -1,8 +1,9 @@
-"""Benchmark: LWPR single-output updates/s and predict_J calls/s on the fk3_thesis task.
+"""Benchmark: LWPR updates/s and predict_J calls/s on the fk3_thesis and fk3_raw tasks.
 
-The ``fk3_thesis`` case of ``shared/reference/lwpr`` (thesis Table 4.1 parameters) extended to
-50,000 random samples: q ~ U[0, 2π]^3, output the x coordinate of the end effector of the
-3-link arm (0.5, 0.4, 0.2 m, links along +y at q = 0). One core; numba is warmed up first.
+Workload ``thesis``: the ``fk3_thesis`` case of ``shared/reference/lwpr`` (thesis Table 4.1
+parameters) extended to 50,000 random samples: q ~ U[0, 2π]^3, output the x coordinate of the
+end effector of the 3-link arm (0.5, 0.4, 0.2 m, links along +y at q = 0), one output.
+One core; numba is warmed up first.
 
 Baselines, in the same process:
 
@@ -13,7 +14,34 @@ Baselines, in the same process:
   binding) measured on this machine class, ≈ 50,000 updates/s and ≈ 40,000 predict_J/s at
   ≈ 450 RFs (shared/reference/lwpr/SPEC.md; noisy, ±25 %).
 
-    .venv/bin/python bench/bench_lwpr.py [--samples 50000] [--calls 20000] [--repeat 3]
+Workload ``raw`` (issue 10, second reading of Table 4.1's normalisation): the ``fk3_raw`` case,
+the same parameters with norm_in = 1 (init_D = 20 acting on raw radians), on the same 50,000
+random samples; it grows ≈ 15 times more receptive fields (≈ 2,900 per output at 5k samples,
+≈ 7,300 at 50k). Timed: the single-output model (x) and the 2-output model of the pipeline
+(x and y of the end effector, one independent RF set per output) over the whole stream, with
+the figures over its first 5k and first 20k samples; predict_J single calls (as the control
+loop makes them) and one batch call at 50k samples; update() single calls on the 2-output
+model at 50k (the control loop's learning step); the RF counts. A *model-update* is one sample
+learnt by one output's model (a 2-output model makes two per sample). Baselines:
+
+* the same plain-numpy ``predict_J`` and activation scan as above, on the single-output model;
+* labelled *external* (not run here): the reference library on fk3_raw, from the
+  ``samples_per_second`` of ``fk3_raw.npz``'s meta_json (2 outputs, 5k samples, a noisy
+  machine: 2,191 samples/s, i.e. 4,382 model-updates/s), and issue 10's side-by-side
+  measurement on 20k samples of the same task: 6,700 model-updates/s (ours 74k there);
+* a check that the fields are the reference's: the 2-output model learns the fk3_raw stream
+  itself (5k samples) and its RF counts at the reference's checkpoints are printed beside the
+  reference's (also timed: the exact stream of the external figure).
+
+Targets for ``raw``, chosen before any raw figure was measured: (1) 2-output model-updates/s over
+the whole 50k stream >= 10x issue 10's external 6,700/s (conservative: that figure is over 20k
+samples, i.e. fewer RFs to scan than over 50k); (2) samples/s of the 2-output model over the first
+5k samples >= 10x fk3_raw's 2,191/s (same footing); (3) 2-output predict_J single calls at 50k
+samples >= 5,000/s (≤ 200 µs: two such calls and two updates per control step leave a
+1,000 steps/s loop room for the rest).
+
+    .venv/bin/python bench/bench_lwpr.py [--workload thesis raw] [--samples 50000]
+        [--calls 20000] [--raw-calls 5000] [--repeat 3]
 
 Each figure is the best of ``--repeat`` runs (the machine is shared; the load average is
 printed); single-call figures include the Python call, batch figures are one compiled call.
@@ -39,6 +67,12 @@ EXTERNAL_UPDATES_PER_S = 50_000.0
 EXTERNAL_PREDICT_J_PER_S = 40_000.0
 TARGET_UPDATES_PER_S = 100_000.0
 TARGET_PREDICT_J_PER_S = 80_000.0
+# raw workload (issue 10): external figures and targets (chosen before measuring)
+EXTERNAL_RAW_MODEL_UPDATES_20K = 6_700.0  # issue 10, reference library, 20k samples of fk3_raw
+EXTERNAL_RAW_SAMPLES_PER_S_5K = 2_191.0  # fk3_raw.npz meta (2 outputs, 5k samples); file wins
+TARGET_RAW_LEAD = 10.0  # x the external figures, targets (1) and (2)
+TARGET_RAW_PREDICT_J_PER_S = 5_000.0  # 2-output model at 50k samples, single calls
+RAW_MARKS = (5_000, 20_000)  # the stream is timed in pieces ending here, then at its end
 L1, L2, L3 = 0.5, 0.4, 0.2
 
 
@@ -49,19 +83,38 @@ def fk3_x(q: np.ndarray) -> np.ndarray:
     return -(L1 * np.sin(a1) + L2 * np.sin(a2) + L3 * np.sin(a3))
 
 
-def thesis_params() -> dict:
-    """fk3_thesis parameters from its meta_json (Table 4.1 values if the file is absent)."""
-    path = REFERENCE / "fk3_thesis.npz"
+def fk3_xy(q: np.ndarray) -> np.ndarray:
+    """End-effector (x, y), (t, 2): the 2-output model's targets (fk3_raw's Y_train)."""
+    a1 = q[:, 0]
+    a2 = a1 + q[:, 1]
+    a3 = a2 + q[:, 2]
+    y = L1 * np.cos(a1) + L2 * np.cos(a2) + L3 * np.cos(a3)
+    return np.ascontiguousarray(np.stack([fk3_x(q), y], axis=1))
+
+
+def case_params(case: str = "fk3_thesis", norm_in: float = 2 * np.pi) -> dict:
+    """A reference case's parameters from its meta_json (Table 4.1 values with ``norm_in`` if
+    the file is absent)."""
+    path = REFERENCE / f"{case}.npz"
     if path.is_file():
         with np.load(path, allow_pickle=False) as ref:
             p = dict(json.loads(str(ref["meta_json"]))["params"])
     else:
-        p = dict(init_D=20.0, init_alpha=1e4, w_gen=0.5, penalty=1e-6,
-                 norm_in=[2 * np.pi] * 3)
+        p = dict(init_D=20.0, init_alpha=1e4, w_gen=0.5, penalty=1e-6, norm_in=[norm_in] * 3)
     for key in ("diag_only", "update_D", "meta"):
         if key in p:
             p[key] = bool(p[key])
     return p
+
+
+def thesis_params() -> dict:
+    """fk3_thesis parameters from its meta_json (Table 4.1 values if the file is absent)."""
+    return case_params("fk3_thesis", 2 * np.pi)
+
+
+def raw_params() -> dict:
+    """fk3_raw parameters: Table 4.1 with norm_in = 1."""
+    return case_params("fk3_raw", 1.0)
 
 
 def numpy_predict_J(model: LWPR, x: np.ndarray) -> tuple[float, np.ndarray]:
@@ -133,18 +186,24 @@ def measure(params: dict, Q: np.ndarray, Y: np.ndarray, Qt: np.ndarray) -> dict:
     return r
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--samples", type=int, default=50_000)
-    ap.add_argument("--calls", type=int, default=20_000)
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--repeat", type=int, default=3, help="runs; the best figure of each is shown")
-    args = ap.parse_args()
-    params = thesis_params()
+def streams(args: argparse.Namespace) -> tuple[np.ndarray, np.ndarray]:
+    """The training stream and the query points (the same for both workloads)."""
     rng = np.random.default_rng(args.seed)
     Q = rng.uniform(0.0, 2 * np.pi, (args.samples, 3))
-    Y = fk3_x(Q)[:, None]
     Qt = rng.uniform(0.0, 2 * np.pi, (args.calls, 3))
+    return Q, Qt
+
+
+def print_load(n_runs: int, load0: tuple[float, float, float]) -> None:
+    print(f"best of {n_runs} runs; load average (1, 5, 15 min) before: "
+          f"{load0[0]:.2f} {load0[1]:.2f} {load0[2]:.2f}, after: "
+          f"{' '.join(f'{v:.2f}' for v in os.getloadavg())} (2 cores; other jobs slow this)")
+
+
+def run_thesis(args: argparse.Namespace) -> None:
+    params = thesis_params()
+    Q, Qt = streams(args)
+    Y = fk3_x(Q)[:, None]
     load0 = os.getloadavg()
 
     # warm-up: compile (or load the cache of) every kernel used below
@@ -201,6 +260,178 @@ def main() -> None:
           f"{'met' if best['ups'] >= TARGET_UPDATES_PER_S else 'NOT met'}; "
           f"{TARGET_PREDICT_J_PER_S:.0f} predict_J/s: "
           f"{'met' if best['pj_single'] >= TARGET_PREDICT_J_PER_S else 'NOT met'}")
+
+
+
+def timed_fit(model: LWPR, Q: np.ndarray, Y: np.ndarray, ends: list[int]) -> list[tuple]:
+    """partial_fit over the stream in pieces ending at ``ends``: (start, end, s, n_rfs)."""
+    marks, a = [], 0
+    for b in ends:
+        t = time.perf_counter()
+        model.partial_fit(Q[a:b], Y[a:b])
+        marks.append((a, b, time.perf_counter() - t, model.n_rfs))
+        a = b
+    return marks
+
+
+def up_to(marks: list[tuple], end: int) -> float:
+    """Samples/s over the stream's first ``end`` samples (``end`` one of the marks)."""
+    dt = sum(m[2] for m in marks if m[1] <= end)
+    return end / dt
+
+
+def measure_raw(params: dict, Q: np.ndarray, Qt: np.ndarray, ref: dict | None) -> dict:
+    """One run of the raw workload: single- and 2-output models trained on the stream
+    (timed), single calls and a batch of predict_J on each, update() calls on the 2-output
+    model, and the fk3_raw stream itself."""
+    n = len(Q)
+    ends = [e for e in RAW_MARKS if e < n] + [n]
+    Y1 = fk3_x(Q)[:, None]
+    Y2 = fk3_xy(Q)
+    r: dict = {}
+    m1 = LWPR(3, 1, **params)
+    r["marks1"] = timed_fit(m1, Q, Y1, ends)
+    m2 = LWPR(3, 2, **params)
+    r["marks2"] = timed_fit(m2, Q, Y2, ends)
+    r["m1"], r["m2"] = m1, m2
+    r["ups1"] = up_to(r["marks1"], n)
+    r["sps2"] = up_to(r["marks2"], n)
+    for e in ends[:-1]:
+        r[f"ups1_{e}"] = up_to(r["marks1"], e)
+        r[f"sps2_{e}"] = up_to(r["marks2"], e)
+    r["pj1_single"] = 1 / per_call(m1.predict_J, list(Qt))
+    r["pj2_single"] = 1 / per_call(m2.predict_J, list(Qt))
+    for key, m in (("pj1_batch", m1), ("pj2_batch", m2)):
+        t = time.perf_counter()
+        m.predict_J(Qt)
+        r[key] = len(Qt) / (time.perf_counter() - t)
+    # last: update() changes the model (the control loop's learning step, 2 outputs)
+    nu = min(2000, len(Qt))
+    r["upd2_single"] = 1 / per_call(lambda a: m2.update(a[0], a[1]),
+                                    list(zip(Qt[:nu], fk3_xy(Qt[:nu]), strict=True)))
+    if ref is not None:
+        m = LWPR(3, 2, **params)
+        marks = timed_fit(m, ref["X_train"], ref["Y_train"], [int(c) for c in ref["checkpoints"]])
+        r["ref_sps"] = len(ref["X_train"]) / sum(mk[2] for mk in marks)
+        r["ref_rfs"] = [mk[3] for mk in marks]
+    return r
+
+
+def run_raw(args: argparse.Namespace) -> None:
+    params = raw_params()
+    Q, Qt = streams(args)
+    Qt = Qt[:args.raw_calls]
+    path = REFERENCE / "fk3_raw.npz"
+    ref, ext_sps = None, EXTERNAL_RAW_SAMPLES_PER_S_5K
+    if path.is_file():
+        with np.load(path, allow_pickle=False) as f:
+            ref = {k: f[k] for k in ("X_train", "Y_train", "checkpoints", "n_rfs")}
+            ext_sps = float(json.loads(str(f["meta_json"]))["samples_per_second"])
+    ext_ups_5k = 2 * ext_sps
+    load0 = os.getloadavg()
+
+    # warm-up: the raw parameters compile the same kernels as the thesis ones (same options)
+    warm = LWPR(3, 2, **params).partial_fit(Q[:200], fk3_xy(Q[:200]))
+    warm.update(Q[0], fk3_xy(Q[:1])[0])
+    warm.predict_J(Qt[0])
+    warm.predict_J(Qt[:2])
+    LWPR(3, 1, **params).partial_fit(Q[:200], fk3_x(Q[:200])[:, None]).predict_J(Qt[0])
+
+    runs = [measure_raw(params, Q, Qt, ref) for _ in range(max(args.repeat, 1))]
+    skip = ("m1", "m2", "marks1", "marks2", "ref_rfs")
+    best = {k: max(r[k] for r in runs) for k in runs[0] if k not in skip}
+    fastest = max(runs, key=lambda r: r["sps2"])
+    m1, m2 = fastest["m1"], fastest["m2"]
+    n = len(Q)
+
+    y0, J0 = m1.predict_J(Qt[0])
+    y1, J1 = numpy_predict_J(m1, Qt[0])
+    assert abs(y0[0] - y1) < 1e-9 and np.allclose(J0[0], J1, atol=1e-9), "baseline mismatch"
+    n_np = min(2000, len(Qt))
+    np_pj = 1 / per_call(lambda a: numpy_predict_J(m1, a), list(Qt[:n_np]))
+    np_scan = 1 / per_call(lambda a: numpy_scan(m1, a), list(Qt[:n_np]))
+
+    print(f"LWPR fk3_raw (issue 10), {n} samples, params {params}")
+    print_load(len(runs), load0)
+    for label, key in (("1 output (x)", "marks1"), ("2 outputs (x, y)", "marks2")):
+        print(f"  {label}, fastest run:")
+        for a, b, dt, rfs in fastest[key]:
+            ups = (b - a) / dt * len(rfs)
+            print(f"    samples {a:>6}-{b:<6}: {ups:10.0f} model-updates/s   "
+                  f"({'/'.join(str(v) for v in rfs)} RFs after)")
+    print(f"receptive fields at {n}: 1-output model {m1.n_rfs[0]}, 2-output model "
+          f"{'/'.join(str(v) for v in m2.n_rfs)} (x/y)")
+    print(f"model-updates/s, whole stream: 1 output {best['ups1']:10.0f}   2 outputs "
+          f"{2 * best['sps2']:10.0f} ({best['sps2']:.0f} samples/s)")
+    for e in (e for e in RAW_MARKS if e < n):
+        print(f"model-updates/s, first {e:>6}:  1 output {best[f'ups1_{e}']:10.0f}   2 outputs "
+              f"{2 * best[f'sps2_{e}']:10.0f} ({best[f'sps2_{e}']:.0f} samples/s)")
+    print(f"update() one call/sample at {n}, 2 outputs: {best['upd2_single']:10.0f} calls/s "
+          f"({2 * best['upd2_single']:.0f} model-updates/s)")
+    print(f"predict_J calls/s (one sample/call):  1 output {best['pj1_single']:10.0f}   "
+          f"2 outputs {best['pj2_single']:10.0f}")
+    print(f"predict_J samples/s (one batch call): 1 output {best['pj1_batch']:10.0f}   "
+          f"2 outputs {best['pj2_batch']:10.0f}")
+    print("baselines, same process (plain numpy, vectorised over RFs, one sample per call, "
+          "1-output model):")
+    print(f"  numpy predict_J:          {np_pj:10.0f} /s  -> predict_J ratio "
+          f"{best['pj1_single'] / np_pj:6.1f}x single call, "
+          f"{best['pj1_batch'] / np_pj:6.1f}x batch")
+    print(f"  numpy activation scan:    {np_scan:10.0f} /s  -> update ratio    "
+          f"{best['ups1'] / np_scan:6.1f}x partial_fit (scan alone is a lower bound on a numpy "
+          "update)")
+    if ref is not None:
+        cps = [int(c) for c in ref["checkpoints"]]
+        ours = "  ".join(f"{c}:{'/'.join(str(v) for v in rf)}"
+                         for c, rf in zip(cps, runs[0]["ref_rfs"], strict=True))
+        theirs = "  ".join(f"{c}:{'/'.join(str(int(v)) for v in rf)}"
+                           for c, rf in zip(cps, ref["n_rfs"], strict=True))
+        same = all(tuple(int(v) for v in b) == a
+                   for a, b in zip(runs[0]["ref_rfs"], ref["n_rfs"], strict=True))
+        print(f"fk3_raw stream itself ({len(ref['X_train'])} samples, 2 outputs): "
+              f"{best['ref_sps']:.0f} samples/s; RF counts {'identical' if same else 'DIFFER'}")
+        print(f"  ours:      {ours}")
+        print(f"  reference: {theirs}")
+    print("baselines, external (reference C library via its Python binding, not run here):")
+    print(f"  fk3_raw meta: {ext_sps:.0f} samples/s = {ext_ups_5k:.0f} model-updates/s "
+          f"(2 outputs, 5k samples, noisy machine)")
+    print(f"  issue 10: {EXTERNAL_RAW_MODEL_UPDATES_20K:.0f} model-updates/s (20k samples)")
+    parts = []
+    if 5_000 < n:
+        parts.append(f"first 5000 {2 * best['sps2_5000'] / ext_ups_5k:.1f}x fk3_raw meta")
+    if ref is not None:
+        parts.append(f"fk3_raw stream itself {best['ref_sps'] / ext_sps:.1f}x fk3_raw meta")
+    if 20_000 < n:
+        parts.append(f"first 20000 {2 * best['sps2_20000'] / EXTERNAL_RAW_MODEL_UPDATES_20K:.1f}x"
+                     " issue 10")
+    parts.append(f"whole stream {2 * best['sps2'] / EXTERNAL_RAW_MODEL_UPDATES_20K:.1f}x issue 10")
+    print("  ratios (model-updates/s, 2-output model): " + "; ".join(parts))
+    t1 = 2 * best["sps2"] >= TARGET_RAW_LEAD * EXTERNAL_RAW_MODEL_UPDATES_20K
+    t2 = 5000 < n and best["sps2_5000"] >= TARGET_RAW_LEAD * ext_sps
+    t3 = best["pj2_single"] >= TARGET_RAW_PREDICT_J_PER_S
+    print(f"targets: (1) 2-output model-updates/s over {n} >= {TARGET_RAW_LEAD:.0f}x "
+          f"{EXTERNAL_RAW_MODEL_UPDATES_20K:.0f} = "
+          f"{TARGET_RAW_LEAD * EXTERNAL_RAW_MODEL_UPDATES_20K:.0f}: {'met' if t1 else 'NOT met'};"
+          f" (2) 2-output samples/s over the first 5000 >= {TARGET_RAW_LEAD:.0f}x {ext_sps:.0f}"
+          f" = {TARGET_RAW_LEAD * ext_sps:.0f}: {'met' if t2 else 'NOT met'}; (3) 2-output "
+          f"predict_J >= {TARGET_RAW_PREDICT_J_PER_S:.0f}/s: {'met' if t3 else 'NOT met'}")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--workload", nargs="+", choices=("thesis", "raw"),
+                    default=["thesis", "raw"], help="workloads to run, in order (default both)")
+    ap.add_argument("--samples", type=int, default=50_000)
+    ap.add_argument("--calls", type=int, default=20_000)
+    ap.add_argument("--raw-calls", type=int, default=5_000,
+                    help="predict_J single calls of the raw workload (at most --calls)")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--repeat", type=int, default=3, help="runs; the best figure of each is shown")
+    args = ap.parse_args()
+    for i, w in enumerate(args.workload):
+        if i:
+            print()
+        run_thesis(args) if w == "thesis" else run_raw(args)
 
 
 if __name__ == "__main__":
