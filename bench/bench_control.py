@@ -6,11 +6,12 @@ times each stage of a step in isolation to show where the time goes.
 
 The same loop with learnt LWPR task models in it (issue 10), one per controlled point (ee and
 wrist, 2 outputs each, as the pipeline runs them), bootstrapped on ``--bootstrap`` (50k) random
-samples with Table 4.1's parameters under both readings of its normalisation: ``as_printed``
-(norm_in 2π, ≈ 470 RFs per output) and ``raw`` (norm_in 1, ≈ 7,300 RFs per output); learning on
-during control: each step calls predict_J on both models and update() once on each. The models
-are bootstrapped once per run of this script (``bootstrap_model``, untimed), saved to a
-temporary directory, and every timed run starts from fresh copies loaded from there
+samples (those of ``bootstrap_model``) with Table 4.1's parameters under both readings of its
+normalisation: ``as_printed`` (norm_in 2π, ≈ 470 RFs per output) and ``raw`` (norm_in 1,
+≈ 7,300 RFs per output); learning on during control: each step calls predict_J on both models
+and update() once on each. The models are bootstrapped once per run of this script (as
+``bootstrap_model`` does, untimed; the data computed once per frame for both readings), saved
+to a temporary directory, and every timed run starts from fresh copies loaded from there
 (``lwpr_factory``, as the pipeline does), so every run does the same work. Where the time of a
 learnt step goes: one more run with predict_J and update of each learner wrapped by a timer
 (same trajectory); the rest (simulator, Eq. 3.7 inversion, RNEA, Python) is the loop's step
@@ -20,7 +21,7 @@ Targets, chosen before the learnt loops were measured: analytic loop > 5,000 ste
 as_printed learnt loop >= 2,500 steps/s; raw learnt loop >= 1,000 steps/s. Each figure is the
 best of ``--repeat`` runs; the load average is printed (the machine is shared).
 
-    .venv/bin/python bench/bench_control.py [--steps 20000] [--learnt-steps 4000]
+    .venv/bin/python bench/bench_control.py [--steps 20000] [--learnt-steps 2000]
         [--bootstrap 50000] [--readings as_printed raw] [--repeat 3]
 """
 
@@ -46,7 +47,13 @@ from redlearn.control import (  # noqa: E402
     TaskController,
     linalg,
 )
-from redlearn.experiments.ch4_lwpr import bootstrap_model, lwpr_factory  # noqa: E402
+from redlearn.experiments.ch4_lwpr import (  # noqa: E402
+    kinematics_dataset,
+    lwpr_factory,
+    make_lwpr,
+    random_configurations,
+    train_rng,
+)
 from redlearn.robots import AnalyticArm, thesis_arm  # noqa: E402
 from redlearn.sim import PyBulletArm  # noqa: E402
 
@@ -98,13 +105,17 @@ def learnt_loops(args: argparse.Namespace, arm, analytic: AnalyticArm,
                  q0: np.ndarray) -> dict[str, dict]:
     """Bootstrap both readings' models once, then time the loop on fresh copies of them."""
     out: dict[str, dict] = {}
+    # bootstrap_model's data (its random configurations and their positions), computed once per
+    # frame for both readings
+    Q = random_configurations(train_rng(args.seed), args.bootstrap)
+    data = {f: kinematics_dataset(analytic, f, Q)[0] for f in FRAMES}
     with tempfile.TemporaryDirectory(prefix="bench_control_") as tmp:
         for reading in args.readings:
             params = {**TABLE_4_1, "norm_in": READINGS[reading]}
             t0 = time.perf_counter()
             paths = {}
             for f in FRAMES:
-                model = bootstrap_model(analytic, f, params, args.bootstrap, args.seed)
+                model = make_lwpr(params).partial_fit(Q, data[f])  # = bootstrap_model
                 paths[f] = str(Path(tmp) / f"{reading}_{f}.npz")
                 model.save(paths[f])
             r: dict = {"bootstrap_s": time.perf_counter() - t0}
@@ -140,7 +151,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--steps", type=int, default=20000,
                     help="steps of the bare simulator and of the analytic loop")
-    ap.add_argument("--learnt-steps", type=int, default=4000,
+    ap.add_argument("--learnt-steps", type=int, default=2000,
                     help="steps of each learnt-model loop run")
     ap.add_argument("--bootstrap", type=int, default=50_000,
                     help="random samples the LWPR models are bootstrapped on")
@@ -234,7 +245,7 @@ def main() -> None:
               f"{args.learnt_steps} steps: {sps:10.0f} steps/s")
         print(f"  RFs per output (x/y) after the {args.bootstrap}-sample bootstrap: {rfs}; "
               f"after a run: {rfs_after}  (bootstrap of both models "
-              f"{r['bootstrap_s']:.1f} s, once, untimed)")
+              f"{r['bootstrap_s']:.1f} s, once, untimed, data apart)")
         print(f"  ratios: {sps / full:.2f} x analytic loop, {sps / base:.2f} x bare PyBullet; "
               f"final task errors {r['errors'][0]:.4f} m (ee), {r['errors'][1]:.4f} m (wrist)")
         print(f"  target: >= {TARGETS[reading]:.0f} steps/s: "

@@ -41,7 +41,7 @@ samples >= 5,000/s (≤ 200 µs: two such calls and two updates per control step
 1,000 steps/s loop room for the rest).
 
     .venv/bin/python bench/bench_lwpr.py [--workload thesis raw] [--samples 50000]
-        [--calls 20000] [--raw-calls 5000] [--repeat 3]
+        [--calls 20000] [--raw-calls 2000] [--repeat 3]
 
 Each figure is the best of ``--repeat`` runs (the machine is shared; the load average is
 printed); single-call figures include the Python call, batch figures are one compiled call.
@@ -347,7 +347,7 @@ def run_raw(args: argparse.Namespace) -> None:
     y0, J0 = m1.predict_J(Qt[0])
     y1, J1 = numpy_predict_J(m1, Qt[0])
     assert abs(y0[0] - y1) < 1e-9 and np.allclose(J0[0], J1, atol=1e-9), "baseline mismatch"
-    n_np = min(2000, len(Qt))
+    n_np = min(500, len(Qt))  # ~5 ms a call at 7,300 RFs
     np_pj = 1 / per_call(lambda a: numpy_predict_J(m1, a), list(Qt[:n_np]))
     np_scan = 1 / per_call(lambda a: numpy_scan(m1, a), list(Qt[:n_np]))
 
@@ -423,7 +423,7 @@ def main() -> None:
                     default=["thesis", "raw"], help="workloads to run, in order (default both)")
     ap.add_argument("--samples", type=int, default=50_000)
     ap.add_argument("--calls", type=int, default=20_000)
-    ap.add_argument("--raw-calls", type=int, default=5_000,
+    ap.add_argument("--raw-calls", type=int, default=2_000,
                     help="predict_J single calls of the raw workload (at most --calls)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--repeat", type=int, default=3, help="runs; the best figure of each is shown")
