@@ -43,6 +43,7 @@ from redlearn.control import (  # noqa: E402
     AnalyticTaskModel,
     ControlLoop,
     FixedGoal,
+    Record,
     Task,
     TaskController,
     linalg,
@@ -54,7 +55,7 @@ from redlearn.experiments.ch4_lwpr import (  # noqa: E402
     random_configurations,
     train_rng,
 )
-from redlearn.robots import AnalyticArm, thesis_arm  # noqa: E402
+from redlearn.robots import AnalyticArm, PlanarArm, thesis_arm  # noqa: E402
 from redlearn.sim import PyBulletArm  # noqa: E402
 
 #: Table 4.1 (workflow/config/full.yaml, ch4.lwpr.params) under each reading of norm_in
@@ -83,7 +84,7 @@ class Timed:
         self.calls = 0
         setattr(obj, name, self)
 
-    def __call__(self, *args, **kwargs):
+    def __call__(self, *args: object, **kwargs: object) -> object:
         t0 = time.perf_counter()
         out = self.fn(*args, **kwargs)
         self.seconds += time.perf_counter() - t0
@@ -91,8 +92,8 @@ class Timed:
         return out
 
 
-def timed_loop(arm, analytic: AnalyticArm, q0: np.ndarray, steps: int,
-               models: dict | None = None) -> tuple[float, object]:
+def timed_loop(arm: PlanarArm, analytic: AnalyticArm, q0: np.ndarray, steps: int,
+               models: dict | None = None) -> tuple[float, Record]:
     """Steps/s of one run of ``steps`` steps from q0, and its record."""
     with PyBulletArm(arm, q0=q0) as sim:
         loop = make_loop(analytic, sim, models)
@@ -101,7 +102,7 @@ def timed_loop(arm, analytic: AnalyticArm, q0: np.ndarray, steps: int,
         return steps / (time.perf_counter() - t0), rec
 
 
-def learnt_loops(args: argparse.Namespace, arm, analytic: AnalyticArm,
+def learnt_loops(args: argparse.Namespace, arm: PlanarArm, analytic: AnalyticArm,
                  q0: np.ndarray) -> dict[str, dict]:
     """Bootstrap both readings' models once, then time the loop on fresh copies of them."""
     out: dict[str, dict] = {}
