@@ -73,6 +73,8 @@
   note: >-
     Projection method [Nakamura 1990], Eq. 3.7. The initial error is 0.65 m; errors are judged
     after settle_time (1 s) as in the thesis's reading of Fig 4.5.
+    For the LWPR readings, results/<profile>/ch4/lwpr_readings/ablation.md judges this claim
+    for every bootstrap length, feedback and learning setting.
 
 - id: ch4.full.task1_err_after_1s.extended
   chapter: 4
@@ -88,7 +90,10 @@
   criterion_text: largest end-effector (task 1) error after 1 s, extended Jacobian method
   models: [analytic, lwpr, lwpr_raw]
   must_hold: [analytic]
-  note: Extended Jacobian [Baillieul 1985], Eq. 3.8 and 4.2.
+  note: >-
+    Extended Jacobian [Baillieul 1985], Eq. 3.8 and 4.2.
+    For the LWPR readings, results/<profile>/ch4/lwpr_readings/ablation.md judges this claim
+    for every bootstrap length, feedback and learning setting.
 
 - id: ch4.full.methods_agree
   chapter: 4
@@ -125,6 +130,8 @@
   note: >-
     Only the projection method is run in the over-constrained case, as in the thesis (the
     extended Jacobian would need the same projection, Eq. 4.3).
+    For the LWPR readings, results/<profile>/ch4/lwpr_readings/ablation.md judges this claim
+    for every bootstrap length, feedback and learning setting.
 
 - id: ch4.over.task2_err_vs_optimum
   chapter: 4
@@ -145,6 +152,8 @@
     The optimum is the geometric minimum of the wrist-to-goal distance over the postures that
     keep the end-effector on ξ1†; the thesis gives no number, only "the minimum possible
     error". A gap of at most 0.001 m (10 % of the precision) either way is our reading.
+    For the LWPR readings, results/<profile>/ch4/lwpr_readings/ablation.md judges this claim
+    for every bootstrap length, feedback and learning setting.
 
 - id: ch4.under.adapts_during_control
   chapter: 4

@@ -165,10 +165,10 @@ ch4.bootstrap.lwpr.coverage_5000:
   atol: 1.0e-06
   source: "quick run of 9af94e3, learnt models (n=3, 1)"
 ch4.tuning.lwpr.table_4_1_nmse_ratio:
-  value: 1.4066153029083976
+  value: 4.904073092509343
   rtol: 5.0e-02
   atol: 1.0e-06
-  source: "quick run of 9af94e3, learnt models (n=1, 1)"
+  source: "quick run of 0f00f45, learnt models, the wider tuning grids of issue 10 (n=1, 1)"
 ch4.under.xcsf.reach_err_max:
   value: 0.00998160523369712
   rtol: 5.0e-02
@@ -209,3 +209,60 @@ ch4.compare.lwpr_vs_xcsf.random.lwpr_pos.nmse_vel_random:
   rtol: 5.0e-02
   atol: 1.0e-06
   source: "quick run of 9af94e3, learnt models (n=1, 1)"
+#
+# The raw reading of Table 4.1 (norm_in 1, model lwpr_raw; issue 10), same tolerances.
+ch4.under.lwpr_raw.reach_err_max:
+  value: 0.009970835373681913
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 0f00f45, learnt models (n=2, m)"
+ch4.under.lwpr_raw.deviation_improvement:
+  value: 0.06677663996957209
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 0f00f45, learnt models (n=2, m)"
+ch4.full.lwpr_raw.projection.task1_err_after_1s:
+  value: 0.019891525012703335
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 0f00f45, learnt models (n=2, m)"
+ch4.over.lwpr_raw.task1_err_after_1s:
+  value: 0.005089772372961301
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 0f00f45, learnt models (n=2, m)"
+ch4.over.lwpr_raw.task2_gap_to_optimum:
+  value: 0.000480110405844586
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 0f00f45, learnt models (n=2, m)"
+ch4.bootstrap.lwpr_raw.rfs_per_output_final:
+  value: 4159.35
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 0f00f45, learnt models (n=20, 1)"
+ch4.bootstrap.lwpr_raw.nmse_vel_final:
+  value: 0.02356322700698298
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 0f00f45, learnt models (n=20, 1)"
+ch4.bootstrap.lwpr_raw.coverage_5000:
+  value: 1.0
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 0f00f45, learnt models (n=20, 1)"
+ch4.tuning.lwpr_raw.table_4_1_nmse_ratio:
+  value: 3.0404743283893674
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 0f00f45, learnt models (n=1, 1)"
+ch4.compare.lwpr_raw_vs_xcsf.reaching.xcsf_over_lwpr_nmse_reaching:
+  value: 0.12018173752101416
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 0f00f45, learnt models (n=1, 1)"
+ch4.compare.lwpr_raw_vs_xcsf.random.lwpr_raw_pos.nmse_vel_random:
+  value: 0.08809614697097434
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 0f00f45, learnt models (n=1, 1)"
