@@ -15,6 +15,11 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 
 from redlearn.config import ConfigError, validate_config
+from redlearn.blas import pin_core
+
+# Every job inherits OPENBLAS_CORETYPE: one OpenBLAS kernel set on every CPU, so the SVDs
+# of the control loop (and the XCSF runs that learn from it) do not depend on the machine.
+pin_core()
 
 
 configfile: "workflow/config/full.yaml"

@@ -7,6 +7,8 @@ import traceback
 from collections.abc import Iterator
 from typing import TextIO
 
+from redlearn.blas import check_cores
+
 
 @contextlib.contextmanager
 def logged(path: str) -> Iterator[TextIO]:
@@ -19,3 +21,5 @@ def logged(path: str) -> Iterator[TextIO]:
             traceback.print_exc(file=log)
             log.flush()
             raise
+        # the kernels the job's SVDs ran with (a warning if not the pinned ones, redlearn.blas)
+        print(f"OpenBLAS kernels: {check_cores() or 'none loaded'}")
