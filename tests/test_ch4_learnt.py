@@ -111,11 +111,103 @@ def test_random_reaching_from_scratch(setup):
     # the same seed gives the same run
     again = ch4_xcsf.run_random_reaching(setup, params, xp, 0)[0]
     pd.testing.assert_frame_equal(curve, again)
-    ts, att, km = ch4_xcsf.run_kp_versatility(
-        setup, learner, {"kps": [5.0, 10.0], "duration": 2.0, "precision": 0.01,
-                         "goal_timeout": 1.0}, 0)
-    assert set(ts.kp) == {5.0, 10.0}
+    kp = {"kps": [2.0, 10.0], "duration": 2.0, "precision": 0.01, "goal_timeout": 1.0,
+          "stall_window": 0.5, "stall_factor": 0.9, "timeout_time_constants": None}
+    ts, att, km = ch4_xcsf.run_kp_versatility(setup, learner, kp, 0)
+    assert set(ts.kp) == {2.0, 10.0}
+    assert set(att.protocol) == {"fixed"}
     assert 0.0 <= km["ch4.xcsf_kp.xcsf.goal_success_rate"]["value"] <= 1.0
+    # the gain-scaled protocol adds rows and metrics, the fixed protocol's stay the same
+    ts2, att2, km2 = ch4_xcsf.run_kp_versatility(
+        setup, learner, {**kp, "timeout_time_constants": 5.0}, 0)
+    pd.testing.assert_frame_equal(ts, ts2)
+    pd.testing.assert_frame_equal(att, att2[att2.protocol == "fixed"].reset_index(drop=True))
+    assert all(km2[k] == v for k, v in km.items())
+    scaled = att2[att2.protocol == "gain_scaled"]
+    assert set(scaled.timeout) == {2.5, 1.0}  # max(1 s, 5/K_p)
+    # K_p = 10 has the fixed timeout: the same attempts
+    assert scaled[scaled.kp == 10.0].t_end.tolist() == att[att.kp == 10.0].t_end.tolist()
+    assert "ch4.xcsf_kp.xcsf.goal_success_rate_gain_timeout" in km2
+    # every attempt is classified; the one still pursued at the end is listed, not scored
+    assert set(att2["class"]) <= {*ch4_xcsf.ATTEMPT_CLASSES, "unfinished"}
+    assert (att2.groupby(["protocol", "kp"]).finished.apply(lambda f: (~f).sum()) == 1).all()
+    fin = att[att.finished]
+    assert km["ch4.xcsf_kp.xcsf.goals_attempted"]["value"] == len(fin)
+    assert (fin.reached == (fin["class"] == "reached")).all()
+    # the exact controller from the same state follows the exponential approach of Eq. 3.6
+    ok = att.exact_reached
+    assert ok.any()
+    np.testing.assert_allclose(att.exact_time[ok], att.t_exp[ok], atol=0.05)
+
+
+def test_exponential_time_and_classes():
+    t = ch4_xcsf.exponential_time(1.0, 0.01, 5.0)
+    assert 1.0 * np.exp(-5.0 * t) == pytest.approx(0.01)
+    assert ch4_xcsf.exponential_time(0.005, 0.01, 5.0) == 0.0
+    c = ch4_xcsf.classify_attempt
+    assert c(True, True, 0.5, 5.0, 1.0, 0.9) == "reached"
+    assert c(False, False, 6.0, 5.0, 1.0, 0.9) == "timeout_short"
+    assert c(False, False, 0.5, 5.0, 1.0, 0.9) == "singular"
+    assert c(False, True, 0.5, 5.0, 0.5, 0.9) == "slow"
+    assert c(False, True, 0.5, 5.0, 0.95, 0.9) == "stalled"
+
+
+def test_loop_gain_eigenvalue_is_one_for_an_exact_model(analytic):
+    rng = np.random.default_rng(1)
+    J = np.array([analytic.jacobian(q, "ee") for q in rng.uniform(0, 2 * np.pi, (20, 3))])
+    np.testing.assert_allclose(ch4_xcsf.loop_gain_min_eig(J, J), 1.0, atol=1e-9)
+    np.testing.assert_allclose(ch4_xcsf.loop_gain_min_eig(J, -J), -1.0, atol=1e-9)
+    assert np.all(ch4_xcsf.loop_gain_min_eig(J, 2.0 * J) == pytest.approx(0.5))
+
+
+def test_match_counts_see_the_learnt_region(analytic, cfg):
+    learner = ch4_xcsf.make_xcsf(cfg["ch4"]["xcsf"]["params"], 0)
+    q = np.array([[1.0, 2.0, 3.0]])
+    assert learner.match_counts(q).tolist() == [0]  # empty: nothing covered
+    for _ in range(50):
+        learner.update(q[0], np.ones(3), analytic.jacobian(q[0], "ee") @ np.ones(3))
+    assert learner.match_counts(q)[0] >= 1  # the covered region contains its samples
+    pop = learner.population()
+    centre = pop[["center_0", "center_1", "center_2"]].to_numpy()[0] * 2 * np.pi
+    assert learner.match_counts(centre)[0] >= 1
+
+
+def test_path_novelty_on_the_torus():
+    rng = np.random.default_rng(0)
+    seen = rng.uniform(0, 2 * np.pi, (200, 3))
+    assert ch4_xcsf.path_novelty(seen, seen[:10]) == 0.0
+    assert ch4_xcsf.path_novelty(seen, seen[:10] + 2 * np.pi) == pytest.approx(0.0, abs=1e-9)
+    far = ch4_xcsf.path_novelty(seen[:1], seen[:1] + np.array([[0.3, 0.0, 0.0]]))
+    assert far == pytest.approx(0.3)
+    assert ch4_xcsf.path_novelty(np.zeros((0, 3)), seen) == float("inf")
+
+
+def test_under_seed_table_flags_straight_runs():
+    t = np.arange(0, 2.0, 0.01)
+    x = np.where(t < 1.0, t, 2.0 - t)  # out and back along a line
+    bow = np.where(t < 1.0, 0.0, 0.05 * np.sin(np.pi * (t - 1.0)))
+    ts = pd.DataFrame({"t": t, "q1": t, "q2": 0 * t, "q3": 0 * t, "ee_x": x, "ee_y": bow})
+    reaches = pd.DataFrame({"reach": [0, 1], "t_start": [0.0, 1.0], "t_end": [1.0, 1.99],
+                            "duration": [1.0, 0.99], "max_deviation": [0.0, 0.05]})
+    table = ch4_xcsf.under_seed_table({3: (ts, reaches), 4: (ts, reaches.iloc[:1])}, 0.01)
+    assert table.straight.tolist() == [False, True]
+    assert table.n_reaches.tolist() == [2, 1]
+    assert table.novelty_last.iloc[0] > 0  # the return reach visits new q1
+
+
+def test_iid_run_learns_with_the_reaching_protocol(setup):
+    params = {"n_eval": 200, "iterations": 1500, "eval_every": 500}
+    xp = {"max_pop": 100, "eps0": 0.1, "offset": 0.0, "compaction_start": 1000}
+    curve, metrics, learner = ch4_xcsf.run_iid(setup, params, {"qdot_max": 1.0}, xp, 0)
+    assert list(curve.iteration) == [0, 500, 1000, 1500]
+    assert learner.iteration == 1500
+    assert curve.mae_x.iloc[-1] < curve.mae_x.iloc[0]  # it learns from the random samples
+    pre = "ch4.xcsf_iid.xcsf"
+    assert metrics[f"{pre}.mae_ratio_after_before_compaction"]["value"] == pytest.approx(
+        curve.mae_x.iloc[-1] / curve.mae_x.iloc[2])
+    assert not any("goal" in k for k in metrics)
+    again = ch4_xcsf.run_iid(setup, params, {"qdot_max": 1.0}, xp, 0)[0]
+    pd.testing.assert_frame_equal(curve, again)
 
 
 def test_comparison_scores_every_learner_in_velocity_space(setup, cfg):

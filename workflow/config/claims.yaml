@@ -267,6 +267,27 @@
     350 classifiers (../shared/reference/xcsf/SPEC.md); the absolute MAE is in metrics.json
     (ch4.xcsf_reaching.xcsf.mae_x_final).
 
+- id: ch4.xcsf.mae_after_compaction_iid
+  chapter: 4
+  section: "4.4"
+  figure: "Fig 4.8"
+  statement: >-
+    Nevertheless, one can see that after compaction, the prediction error gets very low.
+  thesis_value: "the prediction error gets very low after compaction"
+  unit: "1"
+  metric: "ch4.xcsf_iid.{model}.mae_ratio_after_before_compaction"
+  criterion: {op: "<=", value: 0.5}
+  criterion_text: >-
+    the ch4.xcsf.mae_after_compaction ratio for our XCSF with the Fig 4.8 settings (iterations,
+    compaction start, held-out set) trained on i.i.d. random samples instead of the reaching
+    stream
+  models: [xcsf]
+  must_hold: []
+  note: >-
+    Separates the stream from the learner: the Java XCSF on i.i.d. samples gives 0.98
+    (../shared/reference/xcsf/SPEC.md); ours on i.i.d. samples is this row, ours on the
+    reaching stream is ch4.xcsf.mae_after_compaction.
+
 - id: ch4.xcsf.macro_drop_at_compaction
   chapter: 4
   section: "4.4"
@@ -340,6 +361,28 @@
   must_hold: []
   note: >-
     The straightness of those reaches is ch4.xcsf_kp.xcsf.deviation_mean in metrics.json.
+    The goal still pursued when a run ends is not scored. Why goals are missed:
+    results/<profile>/ch4/xcsf/kp/misses.csv and fig4_9_misses.png (row
+    ch4.xcsf.kp_versatility_gain_timeout for a gain-scaled timeout).
+
+- id: ch4.xcsf.kp_versatility_gain_timeout
+  chapter: 4
+  section: "4.4"
+  figure: "Fig 4.9"
+  statement: >-
+    The system goes straight to all new goals with different operational gain values.
+  thesis_value: "all new goals reached, with every gain"
+  unit: "1"
+  metric: "ch4.xcsf_kp.{model}.goal_success_rate_gain_timeout"
+  criterion: {op: ">=", value: 0.95}
+  criterion_text: >-
+    as ch4.xcsf.kp_versatility with the timeout max(5 s, 25/K_p s), i.e. at least 25 time
+    constants of the exponential approach for every gain (12.5 s at K_p = 2 s⁻¹)
+  models: [xcsf]
+  must_hold: []
+  note: >-
+    The thesis gives no timeout; this protocol tests whether the fixed 5 s timeout is what
+    costs the small gains their goals (config ch4.xcsf.kp_versatility.timeout_time_constants).
 
 - id: ch4.compare.xcsf_as_precise_as_lwpr
   chapter: 4

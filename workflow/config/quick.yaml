@@ -51,10 +51,15 @@ ch4:
       duration: 10.0
       precision: 0.01
       goal_timeout: 5.0
+      timeout_time_constants: 25.0  # second protocol: timeout max(goal_timeout, this/K_p) s
+      stall_window: 1.0         # s: a missed goal is 'slow' if its error fell by more than
+      stall_factor: 0.9         # this factor over the last window, else 'stalled'
     under:                      # Fig 4.10: §4.3.1's point-to-point task learnt from scratch
       duration: 40.0
       windows: [[0.0, 4.0], [4.0, 8.0], [12.0, 16.0], [36.0, 40.0]]
       exploration_std: 0.05
+    iid:                        # Fig 4.8's learner on i.i.d. random samples (the Java protocol)
+      qdot_max: 1.0             # rad/s: q ~ U[0, 2π]³, q̇ ~ U[−qdot_max, qdot_max]³
   compare:                      # §4.5, §7.2.1: LWPR and XCSF on identical data (not in the thesis)
     seeds: [0]                  # one job per seed (full profile: 5)
     n_samples: 5000             # samples of each stream (full profile: 50000)

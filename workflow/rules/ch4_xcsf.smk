@@ -1,5 +1,7 @@
 # Chapter 4, §4.4 with XCSF: online learning while reaching random goals (Fig 4.8, one job per
-# run), the compacted model with several gains (Fig 4.9). Fig 4.10 is rule ch4_under_xcsf.
+# run), the same learner on i.i.d. random samples (one job per run), the compacted model with
+# several gains (Fig 4.9) and why its misses happen. Fig 4.10 is rule ch4_under_xcsf; its
+# seeds are summarised here.
 # Needs from the Snakefile: config, RESULTS, MODELS, RUN_METRICS, CHAPTER_TARGETS; from
 # ch4.smk: CH4.
 
@@ -85,10 +87,93 @@ rule ch4_xcsf_summary:
         "../scripts/ch4_xcsf_summary.py"
 
 
+rule ch4_xcsf_kp_summary:
+    """Fig 4.9 over all runs: each missed goal classified (timeout, singular, slow, stalled)."""
+    input:
+        goals=expand(f"{CH4_XCSF_DIR}/kp/seed{{seed}}/goals.csv", seed=CH4_XCSF["seeds"]),
+    output:
+        table=f"{CH4_XCSF_DIR}/kp/misses.csv",
+        fig=report(
+            f"{CH4_XCSF_DIR}/fig4_9_misses.png",
+            caption="../report/fig4_9_misses.rst",
+            category="Chapter 4",
+            subcategory="4.4 XCSF",
+            labels={"figure": "Fig 4.9 misses", "model": "xcsf"},
+        ),
+        fig_pdf=f"{CH4_XCSF_DIR}/fig4_9_misses.pdf",
+    params:
+        seeds=CH4_XCSF["seeds"],
+        precision=CH4_XCSF["kp_versatility"]["precision"],
+    log:
+        f"{RESULTS}/logs/ch4/xcsf/kp_summary.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch4/xcsf/kp_summary.tsv"
+    script:
+        "../scripts/ch4_xcsf_kp_summary.py"
+
+
+rule ch4_xcsf_iid:
+    """Fig 4.8's learner, iterations, compaction and evaluation on i.i.d. random samples."""
+    output:
+        curve=f"{CH4_XCSF_DIR}/iid/seed{{seed}}/curve.csv",
+        metrics=f"{CH4_XCSF_DIR}/iid/seed{{seed}}/metrics.json",
+    params:
+        xcsf=CH4_XCSF["params"],
+        reaching=CH4_XCSF["reaching"],
+        iid=CH4_XCSF["iid"],
+        robot=config["robot"],
+        sim=config["sim"],
+        control=config["control"],
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch4/xcsf/iid_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch4/xcsf/iid_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch4_xcsf_iid.py"
+
+
+rule ch4_xcsf_under_summary:
+    """Fig 4.10 over all seeds: the last reach of each run, deviation per reach."""
+    input:
+        timeseries=expand(f"{CH4_XCSF_DIR}/under/seed{{seed}}/timeseries.parquet",
+                          seed=CH4_XCSF["seeds"]),
+        reaches=expand(f"{CH4_XCSF_DIR}/under/seed{{seed}}/reaches.csv",
+                       seed=CH4_XCSF["seeds"]),
+    output:
+        table=f"{CH4_XCSF_DIR}/under/seeds.csv",
+        fig_seeds=report(
+            f"{CH4_XCSF_DIR}/fig4_10_seeds.png",
+            caption="../report/fig4_10_seeds.rst",
+            category="Chapter 4",
+            subcategory="4.4 XCSF",
+            labels={"figure": "Fig 4.10 seeds", "model": "xcsf"},
+        ),
+        fig_seeds_pdf=f"{CH4_XCSF_DIR}/fig4_10_seeds.pdf",
+        fig_deviation=report(
+            f"{CH4_XCSF_DIR}/fig4_10_deviation.png",
+            caption="../report/fig4_10_seeds.rst",
+            category="Chapter 4",
+            subcategory="4.4 XCSF",
+            labels={"figure": "Fig 4.10 deviation", "model": "xcsf"},
+        ),
+        fig_deviation_pdf=f"{CH4_XCSF_DIR}/fig4_10_deviation.pdf",
+    params:
+        seeds=CH4_XCSF["seeds"],
+        points=[CH4["under"]["start"], CH4["under"]["goal"]],
+        precision=CH4["under"]["precision"],
+    log:
+        f"{RESULTS}/logs/ch4/xcsf/under_summary.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch4/xcsf/under_summary.tsv"
+    script:
+        "../scripts/ch4_xcsf_under_summary.py"
+
+
 if "xcsf" in CH4["models"]:
     _xcsf_runs = [
         f"{CH4_XCSF_DIR}/{stage}/seed{s}/metrics.json"
-        for stage in ("reaching", "kp")
+        for stage in ("reaching", "kp", "iid")
         for s in CH4_XCSF["seeds"]
     ]
     RUN_METRICS += _xcsf_runs
@@ -96,4 +181,9 @@ if "xcsf" in CH4["models"]:
         f"{CH4_XCSF_DIR}/fig4_8.png",
         f"{CH4_XCSF_DIR}/fig4_9.png",
         f"{CH4_XCSF_DIR}/reaching/summary.csv",
+        f"{CH4_XCSF_DIR}/kp/misses.csv",
+        f"{CH4_XCSF_DIR}/fig4_9_misses.png",
+        f"{CH4_XCSF_DIR}/under/seeds.csv",
+        f"{CH4_XCSF_DIR}/fig4_10_seeds.png",
+        f"{CH4_XCSF_DIR}/fig4_10_deviation.png",
     ]

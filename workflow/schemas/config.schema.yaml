@@ -228,6 +228,14 @@ properties:
               duration: {$ref: "#/definitions/positive", default: 20.0}
               precision: {$ref: "#/definitions/positive", default: 0.01}
               goal_timeout: {$ref: "#/definitions/positive", default: 5.0}
+              timeout_time_constants:
+                description: >-
+                  second protocol, the timeout max(goal_timeout, timeout_time_constants/K_p) s
+                  (null: the fixed protocol only)
+                oneOf: [{$ref: "#/definitions/positive"}, {type: "null"}]
+                default: 25.0
+              stall_window: {$ref: "#/definitions/positive", default: 1.0}
+              stall_factor: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.9}
           under:
             description: Fig 4.10, the point-to-point task of §4.3.1 learnt from scratch
             type: object
@@ -245,6 +253,14 @@ properties:
                   maxItems: 2
                 default: [[0.0, 4.0], [4.0, 8.0], [12.0, 16.0], [36.0, 40.0]]
               exploration_std: {$ref: "#/definitions/nonnegative", default: 0.05}
+          iid:
+            description: >-
+              Fig 4.8's learner, iterations, compaction and evaluation on i.i.d. random samples
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              qdot_max: {$ref: "#/definitions/positive", default: 1.0}
 
       compare:
         description: §4.5 / §7.2.1, LWPR and XCSF on identical data

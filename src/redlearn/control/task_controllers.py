@@ -125,6 +125,11 @@ class RandomGoals:
         self._t_start = 0.0
         self._zero = np.zeros_like(self.goal)
 
+    @property
+    def t_start(self) -> float:
+        """When the current goal was given."""
+        return self._t_start
+
     def reference(self, xi: np.ndarray, t: float) -> Reference:
         err = float(np.linalg.norm(self.goal - xi))
         reached = err <= self.precision

@@ -64,6 +64,7 @@ from redlearn.learners.xcsf_population import (
     N_MACRO,
     N_MICRO,
     SETSIZE,
+    TINV,
     TS,
     Pop,
     n_angles,
@@ -386,6 +387,21 @@ class XCSF:
         return out[0] if single else out
 
     # ------------------------------------------------------------------ inspection
+    def match_counts(self, z: ArrayLike) -> np.ndarray:
+        """How many macro-classifiers match each z with d²(z) = |T⁻¹(z − c)|² < 1 (the hard
+        matching of Eq. 2.14, SPEC.md "Matching"), the closest-classifier fallback left out:
+        0 means z lies outside every condition, a region the model never covered. (t,) int
+        for a batch, an int array of shape (1,) for one z. Vectorised numpy, the model is not
+        changed (on the d² = 1 boundary the rounding may differ from the kernels')."""
+        (Z,), _ = self._check(z)
+        n, dz = self.n_macro, self.z_dim
+        if n == 0:
+            return np.zeros(Z.shape[0], dtype=np.int64)
+        tinv = self._pop.tf[:n, TINV]  # (n, dz, dz)
+        diff = Z[:, None, :] - self._pop.cond[None, :n, :dz]  # (t, n, dz)
+        u = np.einsum("kij,tkj->tki", tinv, diff)
+        return np.count_nonzero(np.einsum("tki,tki->tk", u, u) < 1.0, axis=1)
+
     def get_state(self) -> dict[str, np.ndarray]:
         """Copies of the live population arrays, counters and generator state (what
         :meth:`save` writes); equal states mean identical models."""

@@ -1,0 +1,19 @@
+"""Snakemake script: one run of Fig 4.8's learner on i.i.d. random samples (the Java protocol)."""
+
+import json
+
+from redlearn.experiments import ch4, ch4_xcsf
+from redlearn.smk import logged
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    curve, metrics, _ = ch4_xcsf.run_iid(
+        setup, dict(smk.params.reaching), dict(smk.params.iid), dict(smk.params.xcsf),
+        smk.params.seed,
+    )
+    curve.to_csv(smk.output.curve, index=False)
+    with open(smk.output.metrics, "w") as fh:
+        json.dump({"chapter": 4, "case": "xcsf_iid", "model": "xcsf",
+                   "seed": smk.params.seed, "metrics": metrics}, fh, indent=2)
+    print(curve.to_string())

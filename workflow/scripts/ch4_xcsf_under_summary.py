@@ -1,0 +1,25 @@
+"""Snakemake script: Fig 4.10 over every seed, what separates the straight runs."""
+
+import pandas as pd
+
+from redlearn.experiments import ch4_xcsf
+from redlearn.experiments.ch4_figures import save_figure
+from redlearn.smk import logged
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    runs = {
+        s: (pd.read_parquet(ts), pd.read_csv(r))
+        for s, ts, r in zip(smk.params.seeds, smk.input.timeseries, smk.input.reaches,
+                            strict=True)
+    }
+    precision = float(smk.params.precision)
+    table = ch4_xcsf.under_seed_table(runs, precision)
+    table.to_csv(smk.output.table, index=False)
+    save_figure(ch4_xcsf.fig_under_seeds(runs, table, smk.params.points, precision),
+                smk.output.fig_seeds[: -len(".png")])
+    save_figure(ch4_xcsf.fig_under_deviation(runs, table, precision),
+                smk.output.fig_deviation[: -len(".png")])
+    print(table.to_string())
+    if table.straight.notna().any():
+        print(table.groupby("straight").mean(numeric_only=True).T.to_string())
