@@ -264,14 +264,24 @@ point-to-point task learnt from scratch, *"After 40 seconds, the trajectories ge
 
 An empty population predicts Ĵ = 0, which would leave the arm still; a small seeded
 exploration noise on q̇* starts the learning (our choice, see `claims.yaml`).
+
+Below the thesis figures: why Fig 4.9's goals are missed (each classified: timeout too short,
+singular, slow or stalled; `kp/misses.csv`), Fig 4.10 over every seed (`under/seeds.csv`), and
+the same learner on i.i.d. random samples (`iid/`), which tells the stream from the learner.
 """),
     code('''
 xdir = CH4 / "xcsf"
 if (xdir / "fig4_8.png").is_file():
     show(xdir / "fig4_8.png")
     show(xdir / "fig4_9.png")
+    for extra in ("fig4_9_misses.png", "fig4_10_seeds.png", "fig4_10_deviation.png"):
+        if (xdir / extra).is_file():
+            show(xdir / extra)
+    for table in ("kp/misses.csv", "under/seeds.csv"):
+        if (xdir / table).is_file():
+            display(pd.read_csv(xdir / table))
     rows = []
-    for stage in ("reaching", "kp"):
+    for stage in ("reaching", "kp", "iid"):
         for d in sorted((xdir / stage).glob("seed*")):
             run = json.loads((d / "metrics.json").read_text())
             for metric_id, m in run["metrics"].items():

@@ -161,6 +161,7 @@ rule ch4_xcsf_under_summary:
     params:
         seeds=CH4_XCSF["seeds"],
         points=[CH4["under"]["start"], CH4["under"]["goal"]],
+        windows=CH4_XCSF["under"]["windows"],
         precision=CH4["under"]["precision"],
     log:
         f"{RESULTS}/logs/ch4/xcsf/under_summary.log",

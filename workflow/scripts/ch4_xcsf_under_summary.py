@@ -14,7 +14,7 @@ with logged(smk.log[0]):
                             strict=True)
     }
     precision = float(smk.params.precision)
-    table = ch4_xcsf.under_seed_table(runs, precision)
+    table = ch4_xcsf.under_seed_table(runs, precision, smk.params.windows[-1])
     table.to_csv(smk.output.table, index=False)
     save_figure(ch4_xcsf.fig_under_seeds(runs, table, smk.params.points, precision),
                 smk.output.fig_seeds[: -len(".png")])

@@ -489,7 +489,8 @@ def fig_kp_misses(att: pd.DataFrame, precision: float):
         a.plot(g.t_exp, g.exact_time, "+", ms=5, color=line.get_color(), alpha=0.7)
         miss = g[~g.reached]
         a.plot(miss.t_exp, miss.duration, "x", ms=7, mew=2, color=line.get_color())
-    a.plot([0, lim], [0, lim], "k-", lw=0.8, label="t = ln(d0/p)/K_p")
+    line_t = np.linspace(lim / 50.0, lim, 50)
+    a.plot(line_t, line_t, "k-", lw=0.8, label="t = ln(d0/p)/K_p")
     a.set_xlabel("exponential-approach time ln(d0/0.01)/K_p (s)")
     a.set_ylabel("time to reach (s); × missed at timeout")
     a.set_yscale("log")
@@ -562,12 +563,16 @@ def path_novelty(q_before: np.ndarray, q_path: np.ndarray) -> float:
 
 
 def under_seed_table(
-    runs: dict[int, tuple[pd.DataFrame, pd.DataFrame]], precision: float
+    runs: dict[int, tuple[pd.DataFrame, pd.DataFrame]], precision: float,
+    final_window: Sequence[float] = (36.0, 40.0),
 ) -> pd.DataFrame:
     """One row per seed of Fig 4.10 (``runs``: seed -> (time series, reaches table)): reaches
     completed, the first and last reach (duration, deviation from the straight segment), when
-    the last reach starts, its novelty (:func:`path_novelty`) and whether it is straight
-    (deviation ≤ precision, the ch4.xcsf.trajectories_straight_40s criterion)."""
+    the last reach starts, its novelty (:func:`path_novelty`), whether it is straight
+    (deviation ≤ precision, the ch4.xcsf.trajectories_straight_40s criterion), and over the
+    reaches ending in ``final_window`` (Fig 4.10d: 36-40 s) the median deviation and the
+    fraction that are straight."""
+    lo, hi = float(final_window[0]), float(final_window[1])
     rows = []
     for seed, (ts, reaches) in sorted(runs.items()):
         q = ts[["q1", "q2", "q3"]].to_numpy()
@@ -587,6 +592,12 @@ def under_seed_table(
                 "novelty_last": path_novelty(q[before], q[during]),
                 "straight": bool(last.max_deviation <= precision),
             })
+            fin = reaches[(reaches.t_end >= lo - 1e-9) & (reaches.t_end <= hi + 1e-9)]
+            row["final_window_reaches"] = len(fin)
+            row["final_window_deviation_median"] = (
+                float(fin.max_deviation.median()) if len(fin) else float("nan"))
+            row["final_window_straight_frac"] = (
+                float((fin.max_deviation <= precision).mean()) if len(fin) else float("nan"))
         rows.append(row)
     return pd.DataFrame(rows)
 
