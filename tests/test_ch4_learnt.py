@@ -134,6 +134,9 @@ def test_random_reaching_from_scratch(setup):
     fin = att[att.finished]
     assert km["ch4.xcsf_kp.xcsf.goals_attempted"]["value"] == len(fin)
     assert (fin.reached == (fin["class"] == "reached")).all()
+    # the diagnostics see each attempt's own errors (a miss never got under the precision)
+    assert (fin.err_min[fin.reached] <= 0.01).all() and (fin.err_min[~fin.reached] > 0.01).all()
+    assert (att.d0 >= att.err_min).all()
     # the exact controller from the same state follows the exponential approach of Eq. 3.6
     ok = att.exact_reached
     assert ok.any()

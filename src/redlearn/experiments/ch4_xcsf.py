@@ -284,8 +284,11 @@ def attempt_diagnostics(
     J_hat = learner.predict_J(q_path)
     rel = np.linalg.norm(J_hat - J, axis=(1, 2)) / np.linalg.norm(J, axis=(1, 2))
     lam = loop_gain_min_eig(J, J_hat)
+    # at a switch step the recorded error is already to the next goal: this attempt's own
+    # errors are err[i0:i1], then attempt.error at its end
+    own = np.append(err[i0:i1], attempt.error)
     window = max(1, int(round(float(params["stall_window"]) / setup.dt)))
-    stall_ratio = float(err[i1] / err[max(i0, i1 - window)])
+    stall_ratio = float(own[-1] / own[max(0, len(own) - 1 - window)])
     exact_time = _exact_replay(replay_sim, analytic, setup, rec.q[i0], rec.qd[i0],
                                np.asarray(attempt.goal, float), kp, precision, timeout)
     q_end = wrap_joint(rec.q[i1])
@@ -296,7 +299,7 @@ def attempt_diagnostics(
         "goal_radius": float(np.linalg.norm(attempt.goal)),
         "d0": d0, "duration": float(attempt.t_end - attempt.t_start), "t_exp": t_exp,
         "exact_time": exact_time, "exact_reached": bool(np.isfinite(exact_time)),
-        "err_min": float(err[i0:i1 + 1].min()), "stall_ratio": stall_ratio,
+        "err_min": float(own.min()), "stall_ratio": stall_ratio,
         "jac_rel_err_mean": float(rel.mean()), "jac_rel_err_end": float(rel[-1]),
         "covered_frac": float(np.mean(learner.match_counts(q_path) > 0)),
         "loop_eig_min_end": float(lam[-1]), "loop_eig_neg_frac": float(np.mean(lam < 0.0)),
