@@ -185,6 +185,15 @@ def test_path_novelty_on_the_torus():
     assert ch4_xcsf.path_novelty(np.zeros((0, 3)), seen) == float("inf")
 
 
+def test_posture_drift_sees_self_motion_only():
+    t = np.arange(6) * 1.0
+    a, b = np.array([0.1, 0.2, 0.3]), np.array([1.0, 1.0, 1.0])
+    q = np.array([a, b, a, b, a + [0.0, 0.0, 2 * np.pi], b + [0.0, 0.3, -0.3]])
+    drift = ch4_xcsf.posture_drift(t, q, t)
+    assert np.isnan(drift[:2]).all()
+    np.testing.assert_allclose(drift[2:], [0.0, 0.0, 0.0, np.hypot(0.3, 0.3)], atol=1e-12)
+
+
 def test_under_seed_table_flags_straight_runs():
     t = np.arange(0, 2.0, 0.01)
     x = np.where(t < 1.0, t, 2.0 - t)  # out and back along a line

@@ -23,3 +23,5 @@ with logged(smk.log[0]):
     print(table.to_string())
     if table.straight.notna().any():
         print(table.groupby("straight").mean(numeric_only=True).T.to_string())
+        # what goes with the deviation of the last reach, over seeds (rank correlation)
+        print(table.corr(method="spearman", numeric_only=True)["deviation_final"].to_string())

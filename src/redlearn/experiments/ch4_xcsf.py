@@ -565,6 +565,20 @@ def path_novelty(q_before: np.ndarray, q_path: np.ndarray) -> float:
     return float(np.mean(d))
 
 
+def posture_drift(t: np.ndarray, q: np.ndarray, t_ends: np.ndarray) -> np.ndarray:
+    """For each reach k of the cyclic two-goal task of §4.3.1, the joint-space distance (rad,
+    angles wrapped to [−π, π)) between the configurations at which reach k and reach k − 2
+    arrived at the same goal; NaN for the first two. The task fixes only the end-effector
+    (2 of 3 DOF): a nonzero value is the posture moving along the self-motion manifold."""
+    idx = np.minimum(np.searchsorted(t, np.asarray(t_ends, float) - 1e-9), len(t) - 1)
+    arrive = q[idx]
+    out = np.full(len(idx), np.nan)
+    if len(idx) > 2:
+        d = np.mod(arrive[2:] - arrive[:-2] + np.pi, TWO_PI) - np.pi
+        out[2:] = np.linalg.norm(d, axis=1)
+    return out
+
+
 def under_seed_table(
     runs: dict[int, tuple[pd.DataFrame, pd.DataFrame]], precision: float,
     final_window: Sequence[float] = (36.0, 40.0),
@@ -595,6 +609,13 @@ def under_seed_table(
                 "novelty_last": path_novelty(q[before], q[during]),
                 "straight": bool(last.max_deviation <= precision),
             })
+            drift = posture_drift(t, q, reaches.t_end.to_numpy())
+            in_win = (reaches.t_end >= lo - 1e-9).to_numpy() & (
+                reaches.t_end <= hi + 1e-9).to_numpy()
+            row["posture_drift_mean"] = float(np.nanmean(drift)) if len(drift) > 2 else np.nan
+            row["posture_drift_final_window"] = (
+                float(np.nanmean(drift[in_win])) if np.any(in_win & np.isfinite(drift))
+                else float("nan"))
             fin = reaches[(reaches.t_end >= lo - 1e-9) & (reaches.t_end <= hi + 1e-9)]
             row["final_window_reaches"] = len(fin)
             row["final_window_deviation_median"] = (
@@ -650,14 +671,16 @@ def fig_under_deviation(
 ):
     """Fig 4.10 over every seed: (a) each reach's largest deviation from the straight segment
     against the time it ends, one line per seed (green: the last reach is straight); (b) the
-    last reach's deviation against its novelty (:func:`path_novelty`)."""
+    last reach's deviation against its novelty (:func:`path_novelty`); (c) over the reaches
+    ending in the last window, the median deviation against the posture drift
+    (:func:`posture_drift`)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     info = table.set_index("seed")
-    fig, ax = plt.subplots(1, 2, figsize=(10.0, 3.8))
+    fig, ax = plt.subplots(1, 3, figsize=(14.0, 3.8))
     for seed, (_, reaches) in sorted(runs.items()):
         if not len(reaches):
             continue
@@ -680,6 +703,18 @@ def fig_under_deviation(
     ax[1].set_ylabel("deviation of the last reach (m)")
     ax[1].legend(fontsize=7)
     ax[1].set_title("(b) last reach against what the model has seen", fontsize=9)
+    for ok, color in ((True, "tab:green"), (False, "tab:red")):
+        g = t[t.straight == ok]
+        ax[2].loglog(g.posture_drift_final_window, g.final_window_deviation_median, "o",
+                     color=color, label="straight" if ok else "not straight")
+        for _, r in g.iterrows():
+            ax[2].annotate(f"{int(r.seed)}", (r.posture_drift_final_window,
+                                              r.final_window_deviation_median), fontsize=6)
+    ax[2].axhline(precision, color="k", ls=":", lw=0.8)
+    ax[2].set_xlabel("posture drift between arrivals at the same goal (rad)")
+    ax[2].set_ylabel("median deviation of the reaches (m)")
+    ax[2].legend(fontsize=7)
+    ax[2].set_title("(c) last window (Fig 4.10d): self-motion against deviation", fontsize=9)
     for a in ax:
         a.grid(alpha=0.3)
     fig.tight_layout()
