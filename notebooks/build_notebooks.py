@@ -266,7 +266,7 @@ An empty population predicts Ĵ = 0, which would leave the arm still; a small se
 exploration noise on q̇* starts the learning (our choice, see `claims.yaml`).
 
 Below the thesis figures: why Fig 4.9's goals are missed (each classified: timeout too short,
-singular, slow or stalled; `kp/misses.csv`), Fig 4.10 over every seed (`under/seeds.csv`), and
+singular, slow or stalled; `kp/misses.csv`), Fig 4.10 over every seed (`under_seeds.csv`), and
 the same learner on i.i.d. random samples (`iid/`), which tells the stream from the learner.
 """),
     code('''
@@ -277,7 +277,7 @@ if (xdir / "fig4_8.png").is_file():
     for extra in ("fig4_9_misses.png", "fig4_10_seeds.png", "fig4_10_deviation.png"):
         if (xdir / extra).is_file():
             show(xdir / extra)
-    for table in ("kp/misses.csv", "under/seeds.csv"):
+    for table in ("kp/misses.csv", "under_seeds.csv"):
         if (xdir / table).is_file():
             display(pd.read_csv(xdir / table))
     rows = []

@@ -141,7 +141,7 @@ rule ch4_xcsf_under_summary:
         reaches=expand(f"{CH4_XCSF_DIR}/under/seed{{seed}}/reaches.csv",
                        seed=CH4_XCSF["seeds"]),
     output:
-        table=f"{CH4_XCSF_DIR}/under/seeds.csv",
+        table=f"{CH4_XCSF_DIR}/under_seeds.csv",
         fig_seeds=report(
             f"{CH4_XCSF_DIR}/fig4_10_seeds.png",
             caption="../report/fig4_10_seeds.rst",
@@ -184,7 +184,7 @@ if "xcsf" in CH4["models"]:
         f"{CH4_XCSF_DIR}/reaching/summary.csv",
         f"{CH4_XCSF_DIR}/kp/misses.csv",
         f"{CH4_XCSF_DIR}/fig4_9_misses.png",
-        f"{CH4_XCSF_DIR}/under/seeds.csv",
+        f"{CH4_XCSF_DIR}/under_seeds.csv",
         f"{CH4_XCSF_DIR}/fig4_10_seeds.png",
         f"{CH4_XCSF_DIR}/fig4_10_deviation.png",
     ]
