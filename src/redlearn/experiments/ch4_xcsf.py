@@ -525,7 +525,7 @@ def fig_kp_misses(att: pd.DataFrame, precision: float):
     a.set_xlabel("mean ‖Ĵ − J‖_F / ‖J‖_F along the attempt")
     a.set_ylabel("fraction of the attempt with λ_min(sym(JĴ⁺)) < 0")
     a.legend(fontsize=7)
-    a.set_title("(d) misses happen where the learnt Ĵ turns the loop indefinite", fontsize=9)
+    a.set_title("(d) where the learnt Ĵ makes the loop indefinite (sym(JĴ⁺) ⊁ 0)", fontsize=9)
     for a in ax.flat:
         a.grid(alpha=0.3)
     fig.suptitle(f"Fig 4.9 diagnostics: {att.seed.nunique() if 'seed' in att else 1} runs, "
