@@ -305,7 +305,8 @@
   note: >-
     Separates the stream from the learner: the Java XCSF on i.i.d. samples gives 0.98
     (../shared/reference/xcsf/SPEC.md); ours on i.i.d. samples is this row, ours on the
-    reaching stream is ch4.xcsf.mae_after_compaction. Full profile, 20 seeds: MAE 0.194 ->
+    reaching stream is ch4.xcsf.mae_after_compaction. Full profile, 20 seeds (before the OpenBLAS
+    kernel pin, README): MAE 0.194 ->
     0.184 m/s (ratio 0.956 ± 0.077) and 327 -> 17.7 macro-classifiers, as the Java's 0.190 ->
     0.186 and 327 -> 16.8; on the reaching stream the ratio is 0.89 ± 0.10 with a higher MAE. Neither
     stream makes compaction lower the error much: with 350 classifiers the learner, ours and
@@ -367,7 +368,7 @@
   must_hold: []
   note: >-
     The point-to-point task of §4.3.1 with a model learnt from scratch during the run. Full
-    profile, 20 seeds: 6 straight (0, 11, 15, 16, 18, 19), deviation 3.1 ± 3.9 cm. The seeds
+    profile, 20 seeds (before the OpenBLAS kernel pin, README): 6 straight (0, 11, 15, 16, 18, 19), deviation 3.1 ± 3.9 cm. The seeds
     do not differ in reaches completed (47 either way) nor in a stuck first reach (rank
     correlation with the final deviation 0.02); they differ in self-motion: the task fixes 2
     of the 3 DOF and in the non-straight runs the posture keeps drifting along the
@@ -396,7 +397,7 @@
   note: >-
     The straightness of those reaches is ch4.xcsf_kp.xcsf.deviation_mean in metrics.json.
     The goal still pursued when a run ends is not scored. Why goals are missed (full
-    profile, 20 seeds; results/<profile>/ch4/xcsf/kp/misses.csv, goals.csv and
+    profile, 20 seeds, before the OpenBLAS kernel pin (README); results/<profile>/ch4/xcsf/kp/misses.csv, goals.csv and
     fig4_9_misses.png): not the timeout nor the geometry, the exact-Jacobian controller
     replayed from the same state reaching every goal within 0.17 s of ln(d0/0.01)/K_p;
     of 182 missed goals (all gains), 128 stalled (the error stops falling far from the goal) and 54 slow (still falling at the timeout, at least twice as slow as e^(−K_p t)). Along missed attempts sym(J Ĵ⁺) has a negative eigenvalue 65% (against 34% along a reached one) of the
