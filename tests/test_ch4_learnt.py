@@ -239,3 +239,17 @@ def test_comparison_scores_every_learner_in_velocity_space(setup, cfg):
         best = sub.loc[sub[f"nmse_vel_{test}_mean"].idxmin(), "learner"]
         assert f"{best} wins" in line
     assert "ch4.compare.lwpr_vs_xcsf.random.lwpr_pos.nmse_vel_random" in metrics["lwpr_vs_xcsf"]
+
+
+def test_tuning_table_flags_choices_on_grid_edges(analytic, cfg):
+    thesis = dict(cfg["ch4"]["lwpr"]["params"])
+    selected = {**thesis, "init_D": 40.0, "penalty": 1e-8}
+    values = {"init_D": [10.0, 20.0, 40.0], "penalty": [1e-10, 1e-8, 1e-6]}
+    table, metrics = ch4_lwpr.tuning_table(analytic, "ee", thesis, selected, ["init_D", "penalty"],
+                                           values, 200, [0], 50, "lwpr_raw")
+    t = table.set_index("parameter")
+    # 1e-8 is inside its grid, even though np.isclose's default atol would match it to 1e-10
+    assert bool(t.on_grid_edge["init_D"]) and not bool(t.on_grid_edge["penalty"])
+    assert not bool(t.match["init_D"]) and not bool(t.match["penalty"])
+    assert metrics["ch4.tuning.lwpr_raw.choices_on_grid_edge"]["value"] == 1.0
+    assert metrics["ch4.tuning.lwpr_raw.selected.penalty"]["value"] == 1e-8

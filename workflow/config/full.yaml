@@ -100,9 +100,9 @@ ch4:
     order: [init_D, w_gen, penalty, init_alpha]
     values:                     # wide enough that no choice sits on an edge (a reading's tuning_values replace them)
       init_D: [5.0, 10.0, 20.0, 40.0, 80.0, 160.0, 320.0, 640.0, 1280.0, 2560.0]
-      w_gen: [0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9]
+      w_gen: [0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 0.95, 0.98]
       penalty: [1.0e-10, 1.0e-9, 1.0e-8, 1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3]
-      init_alpha: [1.0, 10.0, 100.0, 1000.0, 10000.0, 100000.0, 1000000.0]
+      init_alpha: [0.001, 0.01, 0.1, 1.0, 10.0, 100.0, 1000.0, 10000.0, 100000.0, 1000000.0]
   under:                        # §4.3.1, Fig 4.3
     kp: 5.0                     # s⁻¹
     duration: 22.0              # s

@@ -297,6 +297,12 @@ def run_tuning_stage(
     return stage, {**selected, name: float(best)}
 
 
+def _same(a: float, b: float) -> bool:
+    """Equal to a relative 1e-9 (np.isclose's default atol of 1e-8 would call a penalty of 1e-8
+    equal to one of 1e-10)."""
+    return bool(np.isclose(a, b, rtol=1e-9, atol=0.0))
+
+
 def tuning_table(
     analytic: AnalyticArm, frame: str, thesis: dict[str, Any], selected: dict[str, Any],
     swept: Sequence[str], values: dict[str, Sequence[Any]], n_samples: int,
@@ -318,9 +324,8 @@ def tuning_table(
     rows = [
         {"parameter": k, "candidates": " ".join(f"{v:g}" for v in values[k]),
          "selected": selected[k], "thesis_table_4_1": thesis[k],
-         "match": bool(np.isclose(selected[k], thesis[k])),
-         "on_grid_edge": bool(np.isclose(selected[k], min(values[k]))
-                              or np.isclose(selected[k], max(values[k])))}
+         "match": _same(selected[k], thesis[k]),
+         "on_grid_edge": _same(selected[k], min(values[k])) or _same(selected[k], max(values[k]))}
         for k in swept
     ]
     table = pd.DataFrame(rows)
