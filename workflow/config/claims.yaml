@@ -201,8 +201,9 @@
     the reference library grows 2,926 / 4,148 / 5,451 / 7,306 per output at 5k / 10k / 20k /
     50k samples (one seed, measured for issue 10; its fk3_raw vectors, which this project
     matches, give 2,936 at 5k): the thesis's range "depending on the duration of the bootstrap
-    stage", which favours the raw reading. The thesis_value column holds the lower end of the
-    range.
+    stage", which favours the raw reading. This project's LWPR, full profile: 474 ± 9 (as
+    printed, 40 trials) and 2,916 / 4,159 / 5,457 / 7,280 ± 24 (raw, 20 trials) at 5k / 10k /
+    20k / 50k. The thesis_value column holds the lower end of the range.
 
 - id: ch4.bootstrap.coverage_5000
   chapter: 4
