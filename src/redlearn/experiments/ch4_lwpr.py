@@ -140,10 +140,7 @@ def bootstrap_model(
     analytic: AnalyticArm, frame: str, params: dict[str, Any], n_samples: int, seed: int
 ):
     """An LWPR model of ``frame``'s forward kinematics trained on n random samples."""
-    Q = random_configurations(train_rng(seed), n_samples)
-    X, _ = kinematics_dataset(analytic, frame, Q)
-    model = make_lwpr(params)
-    model.partial_fit(Q, X)
+    ((_, model),) = bootstrap_models(analytic, frame, params, [n_samples], seed)
     return model
 
 
