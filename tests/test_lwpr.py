@@ -484,3 +484,78 @@ def test_many_inputs_learn_in_a_thread_with_a_small_stack() -> None:
     r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
                        timeout=600)
     assert r.returncode == 0 and r.stdout.strip().endswith("ok"), (r.returncode, r.stderr[-2000:])
+
+
+def _predict_J_in_order(m: LWPR, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[float]]:
+    """Eq. 2.8 and 2.13 for one sample, written as scalar loops over every RF in index order
+    (diagonal D, Gaussian kernel, cutoff 0): the sums the kernel must reproduce bit for bit,
+    whichever of its two paths it takes. Also returns the share of contributing RFs per output."""
+    import math
+
+    from redlearn.learners.lwpr_kernels import Q_NEGLIGIBLE
+    from redlearn.learners.lwpr_layout import C_N_RFS, P_NORM_IN
+
+    o, n, S, par = m._layout, m.n_in, m._S, m._par
+    xn = [float(x[i]) / par[P_NORM_IN + i] for i in range(n)]
+    Y, J, shares = np.zeros(m.n_out), np.zeros((m.n_out, n)), []
+    for d in range(m.n_out):
+        nrf = int(m._cnt[d, C_N_RFS])
+        qs = []
+        for k in range(nrf):
+            q = 0.0
+            for i in range(n):
+                u = xn[i] - S[d, o.s_c + i, k]
+                q += u * (S[d, o.s_D + i * (n + 1), k] * u)
+            qs.append(q)
+        trust = [S[d, o.s_trust, k] != 0.0 for k in range(nrf)]
+        q_lim = min(q for q, tr in zip(qs, trust, strict=True) if tr) + Q_NEGLIGIBLE
+        sw = swy = 0.0
+        sdw, sj = [0.0] * n, [0.0] * n
+        nc = 0
+        for k in range(nrf):
+            if not trust[k] or qs[k] > q_lim:
+                continue
+            w = math.exp(-0.5 * qs[k])
+            if not w > 0.0:
+                continue
+            nc += 1
+            dwdq = -0.5 * w
+            y = S[d, o.s_beta0, k]
+            for i in range(n):
+                y += S[d, o.s_slope + i, k] * (xn[i] - S[d, o.s_mean_x + i, k])
+            sw += w
+            swy += w * y
+            for i in range(n):
+                gw = 2.0 * dwdq * (S[d, o.s_D + i * (n + 1), k] * (xn[i] - S[d, o.s_c + i, k]))
+                sdw[i] += gw
+                sj[i] += y * gw + w * S[d, o.s_slope + i, k]
+        no = par[P_NORM_IN + n + d]
+        yv = swy / sw
+        Y[d] = yv * no
+        for i in range(n):
+            J[d, i] = (sj[i] - yv * sdw[i]) / sw * no / par[P_NORM_IN + i]
+        shares.append(nc / nrf)
+    return Y, J, shares
+
+
+def test_prediction_paths_equal_the_sums_in_order(stream) -> None:
+    """Both paths of the prediction kernel -- gathering the few contributing RFs, or running
+    over all RFs with zeros for the others -- give the sums over the contributing RFs in index
+    order, bit for bit: the printed reading of Table 4.1 takes the second path, the raw reading
+    (norm_in 1: ~10 % of the RFs contributing) the first."""
+    from redlearn.learners.lwpr_kernels import SPARSE_SHARE
+
+    q, y = stream
+    dense = LWPR(3, 2, **THESIS).partial_fit(q, y)
+    sparse = LWPR(3, 2, **dict(THESIS, norm_in=1.0)).partial_fit(q, y)
+    X = np.random.default_rng(5).uniform(0.0, 2 * np.pi, (12, 3))
+    taken = set()
+    for m in (dense, sparse):
+        for x in X:
+            Y_ref, J_ref, shares = _predict_J_in_order(m, x)
+            taken.update(s <= SPARSE_SHARE for s in shares)
+            Y1, J1 = m.predict_J(x)  # the single-sample kernel
+            Yb, Jb = m.predict_J(x[None])  # the batch kernel
+            for a, b in ((Y1, Y_ref), (J1, J_ref), (Yb[0], Y_ref), (Jb[0], J_ref)):
+                np.testing.assert_array_equal(a, b)
+    assert taken == {True, False}  # both paths were exercised

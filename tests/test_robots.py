@@ -173,6 +173,29 @@ def test_pybullet_is_deterministic(arm):
     assert np.array_equal(a, b)
 
 
+def test_pybullet_state_reads_are_fresh_and_equal_uncached_queries(arm):
+    """``state`` answers from the last read until the simulation changes (a step, a reset),
+    with arrays of its own; ``frame_positions_velocities`` equals the two separate queries."""
+    import pybullet as p
+
+    rng = np.random.default_rng(4)
+    with PyBulletArm(arm, q0=np.array([0.3, -0.2, 0.5])) as sim:
+        for k in range(60):
+            if k % 20 == 0:
+                sim.reset(rng.uniform(-3, 3, 3), rng.uniform(-2, 2, 3))
+            q, qd = sim.state()
+            q[:] = np.nan  # the caller's copy: the next answer is unaffected
+            raw = p.getJointStates(sim.body, sim.joints, physicsClientId=sim.cid)
+            q2, qd2 = sim.state()
+            assert np.array_equal(q2, [s[0] for s in raw])
+            assert np.array_equal(qd2, [s[1] for s in raw]) and np.array_equal(qd2, qd)
+            x, v = sim.frame_positions_velocities(FRAMES)
+            assert np.array_equal(x, sim.frame_positions(FRAMES))
+            assert np.array_equal(v, sim.frame_velocities(FRAMES))
+            sim.step(rng.uniform(-2, 2, 3))
+            assert not np.array_equal(sim.state()[1], qd2)  # a step is seen at once
+
+
 def test_two_link_variant():
     arm2 = thesis_arm(2)
     assert arm2.lengths == (0.5, 0.4) and arm2.frame_names == ("elbow", "ee")

@@ -2,7 +2,7 @@
 # Run one profile end to end in a temporary copy of the working tree, build its report, then
 # `redlearn check`.
 #   tools/e2e.sh [PROFILE]          (default: quick; KEEP=1 keeps the copy)
-# The copy leaves out .venv, results, .snakemake and .git, so no result is reused; it
+# The copy leaves out .venv, results, models, data, .snakemake and .git, so no result is reused; it
 # runs with this tree's venv and its editable redlearn (so numba's compiled kernels are reused).
 set -euo pipefail
 
@@ -23,7 +23,8 @@ finish() {
 trap finish EXIT
 
 tar -C "$root" -c \
-    --exclude=./.venv --exclude=./results --exclude=./.snakemake --exclude=./.git \
+    --exclude=./.venv --exclude=./results --exclude=./models --exclude=./data --exclude=./.snakemake \
+    --exclude=./.git \
     --exclude='__pycache__' --exclude=./.pytest_cache --exclude=./.ruff_cache . \
     | tar -C "$tmp" -x
 

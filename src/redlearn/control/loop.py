@@ -193,8 +193,13 @@ class ControlLoop:
 
     def step(self, t: float) -> tuple:
         q, qd = self.backend.state()
-        xi_meas = self.backend.frame_positions(self.frames)
-        xi_vel = self.backend.frame_velocities(self.frames) if self._want_velocity else None
+        if not self._want_velocity:
+            xi_meas, xi_vel = self.backend.frame_positions(self.frames), None
+        elif hasattr(self.backend, "frame_positions_velocities"):  # one query of the simulator
+            xi_meas, xi_vel = self.backend.frame_positions_velocities(self.frames)
+        else:
+            xi_meas = self.backend.frame_positions(self.frames)
+            xi_vel = self.backend.frame_velocities(self.frames)
         qd_des, goals, xis = self.desired_velocity(q, xi_meas, t, qd)
         if self.exploration_std > 0:
             qd_des = qd_des + self._explore_rng.normal(0.0, self.exploration_std, qd_des.shape)

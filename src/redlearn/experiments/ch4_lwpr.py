@@ -63,11 +63,13 @@ def kinematics_dataset(
     return xs, js
 
 
-def velocity_nmse(model, Q: np.ndarray, J: np.ndarray, qdot: float = 1.0) -> float:
+def velocity_nmse(model, Q: np.ndarray, J: np.ndarray, qdot: float = 1.0,
+                  J_hat: np.ndarray | None = None) -> float:
     """NMSE of Ĵ(q)·q̇ against J(q)·q̇, q̇ = qdot on every joint (§4.2.2), averaged over the
-    task dimensions."""
+    task dimensions; ``J_hat``: the model's Ĵ(Q) if already predicted."""
     qd = np.full(Q.shape[1], float(qdot))
-    _, J_hat = model.predict_J(Q)
+    if J_hat is None:
+        _, J_hat = model.predict_J(Q)
     return nmse(J @ qd, np.asarray(J_hat) @ qd)
 
 
@@ -95,10 +97,12 @@ def bootstrap_curve(
         model.partial_fit(Q[done:c], X[done:c])
         done = c
         rfs = np.asarray(model.n_rfs)
+        # one pass for ξ̂ and Ĵ (the same kernel computes ξ̂ as model.predict does, bit for bit)
+        X_hat, J_hat = model.predict_J(Qt)
         rows.append({
             "seed": seed, "n_samples": c,
-            "nmse_vel": velocity_nmse(model, Qt, Jt, qdot),
-            "nmse_pos": nmse(Xt, model.predict(Qt)),
+            "nmse_vel": velocity_nmse(model, Qt, Jt, qdot, J_hat),
+            "nmse_pos": nmse(Xt, X_hat),
             "coverage": coverage(model, Qt),
             **{f"rfs_out{k + 1}": int(r) for k, r in enumerate(rfs)},
             "rfs_mean": float(rfs.mean()),

@@ -37,9 +37,13 @@ number unchanged, bit for bit; ``bench/bench_lwpr.py`` measures the speed):
 * What only predictions read — the scan-table copies of slope, mean_x, beta0 and the
   trustworthy flag, and the cached slope of the local model — is refreshed once per stream for
   the RFs an update touched (:func:`_refresh_scan`), not after each of their updates.
-* Predictions: the local predictions of all RFs are computed like the distances; the Jacobian
-  sums run over all RFs, the non-contributing ones adding exact zeros (see ``_predict_rows``),
-  so that the loop over RFs holds no small inner loop.
+* Predictions: the distances of all RFs, then the list of the contributing ones. With most RFs
+  contributing (the printed reading of Table 4.1, ~470 RFs), the local predictions of all RFs
+  are computed like the distances and the Jacobian sums run over all RFs, the others adding
+  exact zeros, so that the loop over RFs holds no small inner loop. With few contributing
+  (the raw reading: ~750 of ~7,300), the sums gather the entries of the listed RFs only: the
+  scan table is then read once instead of ~5 times, which bounds the speed at that size (2x).
+  Same numbers either way (see ``_predict_rows``).
 * No ``fastmath``: the kernels reproduce the reference's rounding, and the add/prune decisions
   depend on it. The update kernel uses numba's ``error_model="numpy"``: a division by zero
   gives inf or NaN, as in the reference's C, instead of raising mid-update; it also drops a
@@ -831,10 +835,16 @@ def kernel_options(par: np.ndarray) -> tuple[int, bool, bool, bool, bool]:
 
 def predict_work_size(n: int, cap: int) -> int:
     """Length of the scratch vector ``work`` of :func:`predict_one` (capacity ``cap``)."""
-    return (2 * n + 4) * cap + 2 * n
+    return (2 * n + 5) * cap + 2 * n
 
 
 _predict_work_size_nb = njit(cache=True, inline="always")(predict_work_size)
+
+SPARSE_SHARE = 0.25
+"""A prediction whose contributing RFs are at most this share of all RFs gathers their entries
+one RF at a time; above it, it runs over the rows of the scan table (vectorised) with zeros for
+the others. Both give the same numbers, bit for bit (see ``_predict_rows``); only the speed
+differs."""
 
 
 @njit(cache=True, inline="always")
@@ -844,8 +854,15 @@ def _predict_rows(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, 
     (t, n_out, n_in) or ``C`` (t, n_out) (see :func:`predict_batch`); ``work`` is scratch of
     length :func:`predict_work_size`.
 
-    Per output: the distances and the local predictions of all RFs (vectorised loops over the
-    scan table), then the contributing RFs in order, then the sums over them in that order.
+    Per output: the distances of all RFs (a vectorised loop over the scan table), then the list
+    of the contributing RFs in order with their activations, then the local predictions and the
+    sums (prediction, Jacobian, confidence) in that order. A non-contributing RF would add
+    exact zeros to every sum, which leave a sum that starts at +0 unchanged, so the sums may run
+    over the list (the entries of each RF gathered: few contributors among thousands of RFs, as
+    in the raw reading of Table 4.1, where reading the whole scan table five times would bound
+    the speed) or over all RFs, the others adding zeros (rows of the scan table, vectorised:
+    most RFs contributing, as in the printed reading); :data:`SPARSE_SHARE` chooses. The
+    numbers are the same, bit for bit.
     """
     n_out = S.shape[0]
     cap = S.shape[2] - S_PAD
@@ -855,29 +872,22 @@ def _predict_rows(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, 
     diag_d = par[P_DIAG_D] != 0.0
     two_n = 2.0 * n
     qs = work[0:cap]
-    yl = work[cap:2 * cap]  # local predictions ŷ_k = β0 + slope·(xn - mean_x) of all RFs
-    wk = work[2 * cap:3 * cap]  # w and dw/dq of the contributing RFs, 0 for the others
+    # ŷ_k = β0 + slope·(xn - mean_x), w_k, dw_k/dq: of the contributing RFs in order (sparse),
+    # or of all RFs, 0 for the non-contributing ones (dense)
+    yl = work[cap:2 * cap]
+    wk = work[2 * cap:3 * cap]
     dk = work[3 * cap:4 * cap]
+    ik = work[4 * cap:5 * cap]  # indices of the contributing RFs (exact in float64)
     # tmp[n + i, k]: (D_k (xn - c_k))_i, from _distances
-    tmp = work[4 * cap:(2 * n + 4) * cap].reshape(2 * n, cap)
-    xn = work[(2 * n + 4) * cap:(2 * n + 4) * cap + n]
-    z = work[(2 * n + 4) * cap + n:(2 * n + 4) * cap + 2 * n]
+    tmp = work[5 * cap:(2 * n + 5) * cap].reshape(2 * n, cap)
+    xn = work[(2 * n + 5) * cap:(2 * n + 5) * cap + n]
+    z = work[(2 * n + 5) * cap + n:(2 * n + 5) * cap + 2 * n]
     for t in range(X.shape[0]):
         for i in range(n):
             xn[i] = X[t, i] / par[P_NORM_IN + i]
         for d in range(n_out):
             nrf = cnt[d, C_N_RFS]
-            _distances(S, d, nrf, o, n, diag_d, xn, qs, tmp, True)
-            # ŷ_k, summed in the order of the scalar "y = β0; for i: y += slope_i (xn_i - m_i)"
-            b0 = S[d, o.s_beta0]
-            for k in range(nrf):
-                yl[k] = b0[k]
-            for i in range(n):
-                xi = xn[i]
-                sl = S[d, o.s_slope + i]
-                mx = S[d, o.s_mean_x + i]
-                for k in range(nrf):
-                    yl[k] += sl[k] * (xi - mx[k])
+            _distances(S, d, nrf, o, n, diag_d, xn, qs, tmp, False)
             # the smallest q of the trustworthy RFs
             trust = S[d, o.s_trust]
             q_min = np.inf
@@ -887,59 +897,122 @@ def _predict_rows(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, 
             q_lim = q_cut
             if kernel == KERNEL_GAUSSIAN and q_min + Q_NEGLIGIBLE < q_lim:
                 q_lim = q_min + Q_NEGLIGIBLE
-            # the contributing RFs (trustworthy, q <= q_lim, w > cutoff), in order, and the sums
-            # of the prediction (thesis Eq. 2.8); wk, dk: their w and dw/dq, 0 for the others
-            sw = 0.0
-            swy = 0.0
+            # the contributing RFs (trustworthy, q <= q_lim, w > cutoff), in order
+            nc = 0
             for k in range(nrf):
                 q = qs[k]
-                wk[k] = 0.0
-                dk[k] = 0.0
                 if trust[k] == 0.0 or q > q_lim:
                     continue
                 w, dwdq, _ = _weight(q, kernel)
                 if not w > cutoff:
                     continue
-                wk[k] = w
-                dk[k] = dwdq
-                sw += w
-                swy += w * yl[k]
+                ik[nc] = k
+                wk[nc] = w
+                dk[nc] = dwdq
+                nc += 1
+            sparse = nc <= SPARSE_SHARE * nrf
+            if not sparse:
+                # w, dw/dq spread over all RFs, 0 for the others (in place, from the last
+                # contributor: the c-th one's index is >= c), the (D_k (xn - c_k))_i and the
+                # local predictions of all RFs
+                for k in range(nc, nrf):
+                    wk[k] = 0.0
+                    dk[k] = 0.0
+                for c in range(nc - 1, -1, -1):
+                    k = int(ik[c])
+                    w = wk[c]
+                    dwdq = dk[c]
+                    wk[c] = 0.0
+                    dk[c] = 0.0
+                    wk[k] = w
+                    dk[k] = dwdq
+                _distances(S, d, nrf, o, n, diag_d, xn, qs, tmp, True)
+                b0 = S[d, o.s_beta0]
+                for k in range(nrf):
+                    yl[k] = b0[k]
+                for i in range(n):
+                    xi = xn[i]
+                    sl = S[d, o.s_slope + i]
+                    mx = S[d, o.s_mean_x + i]
+                    for k in range(nrf):
+                        yl[k] += sl[k] * (xi - mx[k])
+            # the sums of the prediction (thesis Eq. 2.8), in the order of the RFs; ŷ_k summed
+            # in the order of the scalar "y = β0; for i: y += slope_i (xn_i - m_i)"
+            sw = 0.0
+            swy = 0.0
+            if sparse:
+                for c in range(nc):
+                    k = int(ik[c])
+                    y = S[d, o.s_beta0, k]
+                    for i in range(n):
+                        y += S[d, o.s_slope + i, k] * (xn[i] - S[d, o.s_mean_x + i, k])
+                    yl[c] = y
+                    w = wk[c]
+                    sw += w
+                    swy += w * y
+            else:
+                for k in range(nrf):
+                    w = wk[k]
+                    sw += w
+                    swy += w * yl[k]
             no = par[P_NORM_IN + n + d]
             yv = swy / sw if sw > 0.0 else 0.0
             Y[t, d] = yv * no
             if mode == 1:
                 # Jacobian (thesis Eq. 2.13, SPEC §Jacobian), dw_k/dx = 2 dw/dq D_k (xn - c_k):
-                # per input, the sums over the contributing RFs in order. They run over all
-                # RFs, the others adding exact zeros (w = dw/dq = 0), which leaves a sum that
-                # starts at +0 unchanged -- as long as their terms are finite; a non-finite sum
-                # is therefore recomputed over the contributing RFs only.
+                # per input, the sums over the contributing RFs in order ((D_k (xn - c_k))_i
+                # summed as _distances sums it)
                 for i in range(n):
-                    a = tmp[n + i]
-                    sl = S[d, o.s_slope + i]
                     sdw = 0.0
                     sj = 0.0
-                    for k in range(nrf):
-                        gw = 2.0 * dk[k] * a[k]
-                        sdw += gw
-                        sj += yl[k] * gw + wk[k] * sl[k]
-                    if not (np.isfinite(sdw) and np.isfinite(sj)):
-                        sdw = 0.0
-                        sj = 0.0
+                    if sparse:
+                        sl = S[d, o.s_slope + i]
+                        if diag_d:
+                            dii = S[d, o.s_D + i * (n + 1)]
+                            ci = S[d, o.s_c + i]
+                            xi = xn[i]
+                            for c in range(nc):
+                                k = int(ik[c])
+                                gw = 2.0 * dk[c] * (dii[k] * (xi - ci[k]))
+                                sdw += gw
+                                sj += yl[c] * gw + wk[c] * sl[k]
+                        else:
+                            for c in range(nc):
+                                k = int(ik[c])
+                                a = 0.0
+                                for j in range(n):
+                                    a += S[d, o.s_D + i * n + j, k] * (xn[j] - S[d, o.s_c + j, k])
+                                gw = 2.0 * dk[c] * a
+                                sdw += gw
+                                sj += yl[c] * gw + wk[c] * sl[k]
+                    else:
+                        # over all RFs, the others adding exact zeros (w = dw/dq = 0) -- as long
+                        # as their terms are finite; a non-finite sum is therefore recomputed
+                        # over the contributing RFs only
+                        a = tmp[n + i]
+                        sl = S[d, o.s_slope + i]
                         for k in range(nrf):
-                            if wk[k] == 0.0:  # not contributing (w > cutoff >= 0 if it is)
-                                continue
                             gw = 2.0 * dk[k] * a[k]
                             sdw += gw
                             sj += yl[k] * gw + wk[k] * sl[k]
+                        if not (np.isfinite(sdw) and np.isfinite(sj)):
+                            sdw = 0.0
+                            sj = 0.0
+                            for k in range(nrf):
+                                if wk[k] == 0.0:  # not contributing (w > cutoff >= 0 if it is)
+                                    continue
+                                gw = 2.0 * dk[k] * a[k]
+                                sdw += gw
+                                sj += yl[k] * gw + wk[k] * sl[k]
                     J[t, d, i] = (sj - yv * sdw) / sw * no / par[P_NORM_IN + i] if sw > 0.0 else 0.0
             elif mode == 2:
                 # confidence bound (SPEC §Prediction)
                 swyy = 0.0
                 sconf = 0.0
-                for k in range(nrf):
-                    w = wk[k]
-                    if w == 0.0:  # not contributing
-                        continue
+                for c in range(nc):
+                    k = int(ik[c])
+                    e = c if sparse else k
+                    w = wk[e]
                     R = int(F[d, k, o.n_reg])
                     if F[d, k, o.n_data + R - 1] <= two_n:
                         R -= 1
@@ -957,7 +1030,7 @@ def _predict_rows(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, 
                     sigma2 = (F[d, k, o.sum_e_cv2 + r1]
                               / (F[d, k, o.sum_w + r1] - F[d, k, o.SSp]) * (1.0 + w * hs))
                     sconf += w * sigma2
-                    swyy += w * yl[k] * yl[k]
+                    swyy += w * yl[e] * yl[e]
                 if sw > 0.0:
                     C[t, d] = np.sqrt(abs(sconf + swyy - swy * yv)) / sw * no
                 else:

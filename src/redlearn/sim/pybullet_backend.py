@@ -78,6 +78,7 @@ class PyBulletArm:
             physicsClientId=self.cid,
         )
         self.t = 0.0
+        self._state: tuple[np.ndarray, np.ndarray] | None = None  # (q, q̇) since the last change
         self.reset(np.zeros(self.n) if q0 is None else q0, qd0)
 
     # ---------------------------------------------------------------- state
@@ -88,14 +89,17 @@ class PyBulletArm:
             raise ValueError(f"q and qd must have shape ({self.n},)")
         for j, qi, vi in zip(self.joints, q, qd, strict=True):
             p.resetJointState(self.body, j, float(qi), float(vi), physicsClientId=self.cid)
+        self._state = None
         self.t = 0.0
 
     def state(self) -> tuple[np.ndarray, np.ndarray]:
-        """Joint positions and velocities (q, q̇)."""
-        states = p.getJointStates(self.body, self.joints, physicsClientId=self.cid)
-        q = np.array([s[0] for s in states])
-        qd = np.array([s[1] for s in states])
-        return q, qd
+        """Joint positions and velocities (q, q̇), fresh arrays. Read from the simulator once
+        per change of its state (the control loop asks after a step and again at the start of
+        the next one)."""
+        if self._state is None:
+            states = p.getJointStates(self.body, self.joints, physicsClientId=self.cid)
+            self._state = (np.array([s[0] for s in states]), np.array([s[1] for s in states]))
+        return self._state[0].copy(), self._state[1].copy()
 
     def frame_positions(self, frames: Sequence[str]) -> np.ndarray:
         """(k, 2) x-y positions of the named frames, read from the simulator."""
@@ -116,6 +120,16 @@ class PyBulletArm:
             physicsClientId=self.cid,
         )
         return np.array([s[6][:2] for s in states])
+
+    def frame_positions_velocities(self, frames: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
+        """``frame_positions`` and ``frame_velocities`` from one query of the simulator (the
+        same numbers: the positions do not depend on the velocity flag)."""
+        idx = [self.frame_index[f] for f in frames]
+        states = p.getLinkStates(
+            self.body, idx, computeLinkVelocity=1, computeForwardKinematics=1,
+            physicsClientId=self.cid,
+        )
+        return np.array([s[0][:2] for s in states]), np.array([s[6][:2] for s in states])
 
     def point_world(self, link: int, point: np.ndarray) -> np.ndarray:
         """World position (3,) of a point given in the local frame of ``link`` (0-based)."""
@@ -160,6 +174,7 @@ class PyBulletArm:
                 physicsClientId=self.cid,
             )
         p.stepSimulation(physicsClientId=self.cid)
+        self._state = None
         self.t += self.dt
 
     def close(self) -> None:
