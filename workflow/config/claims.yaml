@@ -306,10 +306,9 @@
   note: >-
     Separates the stream from the learner: the Java XCSF on i.i.d. samples gives 0.98
     (../shared/reference/xcsf/SPEC.md); ours on i.i.d. samples is this row, ours on the
-    reaching stream is ch4.xcsf.mae_after_compaction. Full profile, 20 seeds (before the OpenBLAS
-    kernel pin, README): MAE 0.194 ->
+    reaching stream is ch4.xcsf.mae_after_compaction. Full profile, 20 seeds: MAE 0.194 ->
     0.184 m/s (ratio 0.956 ± 0.077) and 327 -> 17.7 macro-classifiers, as the Java's 0.190 ->
-    0.186 and 327 -> 16.8; on the reaching stream the ratio is 0.89 ± 0.10 with a higher MAE. Neither
+    0.186 and 327 -> 16.8; on the reaching stream the ratio is 0.88 ± 0.06 (0.278 -> 0.243 m/s). Neither
     stream makes compaction lower the error much: with 350 classifiers the learner, ours and
     the Java, stays near 0.19 m/s (0.25 m/s for a zero prediction).
 
@@ -369,15 +368,15 @@
   must_hold: []
   note: >-
     The point-to-point task of §4.3.1 with a model learnt from scratch during the run. Full
-    profile, 20 seeds (before the OpenBLAS kernel pin, README): 6 straight (0, 11, 15, 16, 18, 19), deviation 3.1 ± 3.9 cm. The seeds
-    do not differ in reaches completed (47 either way) nor in a stuck first reach (rank
-    correlation with the final deviation 0.02); they differ in self-motion: the task fixes 2
-    of the 3 DOF and in the non-straight runs the posture keeps drifting along the
-    self-motion manifold, 0.92 rad between arrivals at the same goal over 36-40 s against
-    0.12 rad in the straight ones (Spearman 0.88 with the final deviation), so each reach
+    profile, 20 seeds: 6 straight (3, 11, 15, 16, 18, 19), deviation 4.5 ± 8.7 cm. The seeds
+    do not differ in reaches completed (47 either way) and hardly in the first reach (rank
+    correlation of its deviation with the final one 0.19); they differ in self-motion: the
+    task fixes 2 of the 3 DOF and in the non-straight runs the posture keeps drifting along
+    the self-motion manifold, 0.64 rad between arrivals at the same goal over 36-40 s against
+    0.16 rad in the straight ones (Spearman 0.79 with the final deviation), so each reach
     crosses configurations the online model has not yet learnt (mean distance to visited q
-    0.12 rad against 0.03 rad). The last reach is representative, not a draw: the median
-    deviation over 36-40 s correlates 0.93 with it. results/<profile>/ch4/xcsf/under_seeds.csv,
+    0.15 rad against 0.02 rad). The last reach is representative, not a draw: the median
+    deviation over 36-40 s has rank correlation 0.89 with it. results/<profile>/ch4/xcsf/under_seeds.csv,
     fig4_10_seeds.png, fig4_10_deviation.png.
 
 - id: ch4.xcsf.kp_versatility
@@ -398,12 +397,12 @@
   note: >-
     The straightness of those reaches is ch4.xcsf_kp.xcsf.deviation_mean in metrics.json.
     The goal still pursued when a run ends is not scored. Why goals are missed (full
-    profile, 20 seeds, before the OpenBLAS kernel pin (README); results/<profile>/ch4/xcsf/kp/misses.csv, goals.csv and
+    profile, 20 seeds; results/<profile>/ch4/xcsf/kp/misses.csv, goals.csv and
     fig4_9_misses.png): not the timeout nor the geometry, the exact-Jacobian controller
-    replayed from the same state reaching every goal within 0.17 s of ln(d0/0.01)/K_p;
-    of 182 missed goals (all gains), 128 stalled (the error stops falling far from the goal) and 54 slow (still falling at the timeout, at least twice as slow as e^(−K_p t)). Along missed attempts sym(J Ĵ⁺) has a negative eigenvalue 65% (against 34% along a reached one) of the
+    replayed from the same state reaching every goal within 0.07 s of ln(d0/0.01)/K_p;
+    of 182 missed goals (all gains), 120 stalled (the error stops falling far from the goal) and 62 slow (still falling at the timeout, at least twice as slow as e^(−K_p t)). Along missed attempts sym(J Ĵ⁺) has a negative eigenvalue 66% (against 38% along a reached one) of the
     time; attempts passing near a singular configuration (σ_min(J) < 0.05 m) succeed
-    60% of the time against 88% otherwise. A gain-scaled timeout is row ch4.xcsf.kp_versatility_gain_timeout.
+    67% of the time against 82% otherwise. A gain-scaled timeout is row ch4.xcsf.kp_versatility_gain_timeout.
 
 - id: ch4.xcsf.kp_versatility_gain_timeout
   chapter: 4
@@ -423,7 +422,7 @@
   note: >-
     The thesis gives no timeout; this protocol tests whether the fixed 5 s timeout is what
     costs the small gains their goals (config ch4.xcsf.kp_versatility.timeout_time_constants;
-    the run is lengthened in proportion). It changes K_p = 2 only (0.52 → 0.63 of its goals, full profile):
+    the run is lengthened in proportion). It changes K_p = 2 only (0.51 → 0.59 of its goals, mean over 20 seeds, full profile):
     its misses stall rather than run late.
 
 - id: ch4.compare.xcsf_as_precise_as_lwpr
