@@ -209,6 +209,16 @@ def summarise_trials(curves: Sequence[pd.DataFrame]) -> pd.DataFrame:
     return out.reset_index()
 
 
+def _log_band(ax, n, m, s, color, alpha: float = 0.2) -> None:
+    """mean ± std on a log axis: the band where mean − std > 0, its upper edge everywhere (a
+    thin line), so that a spread larger than the mean shows as a tall edge, not as a band down
+    to an arbitrary floor."""
+    m, s = np.asarray(m, float), np.asarray(s, float)
+    lo = np.where(m - s > 0, m - s, np.nan)
+    ax.fill_between(n, lo, m + s, color=color, alpha=alpha, linewidth=0)
+    ax.plot(n, m + s, color=color, alpha=min(1.0, 2.5 * alpha), linewidth=0.8)
+
+
 def fig_bootstrap(summary: pd.DataFrame, label: str = ""):
     """Fig 4.2: NMSE of the task-space velocity (plain, left) and receptive fields per output
     (dashed, right) against the number of random samples, mean ± std over trials; ``label``
@@ -222,7 +232,7 @@ def fig_bootstrap(summary: pd.DataFrame, label: str = ""):
     n = summary.n_samples
     m, s = summary.nmse_vel_mean, summary.nmse_vel_std
     ax.plot(n, m, "-o", color="tab:blue", ms=3, label="NMSE of Ĵ(q)·q̇")
-    ax.fill_between(n, np.maximum(m - s, 1e-6), m + s, color="tab:blue", alpha=0.2)
+    _log_band(ax, n, m, s, "tab:blue")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("random samples")
@@ -264,7 +274,7 @@ def fig_bootstrap_readings(summaries: dict[str, pd.DataFrame]):
         trials = int(summary.n_trials.min())
         m, s = summary.nmse_vel_mean, summary.nmse_vel_std
         ax.plot(n, m, "-o", color=c, ms=3, label=f"{label} ({trials} trials)")
-        ax.fill_between(n, np.maximum(m - s, 1e-6), m + s, color=c, alpha=0.2)
+        _log_band(ax, n, m, s, c)
         r, rs = summary.rfs_mean_mean, summary.rfs_mean_std
         ax2.plot(n, r, "--s", color=c, ms=3, label=label)
         ax2.fill_between(n, np.maximum(r - rs, 0.5), r + rs, color=c, alpha=0.15)
@@ -278,8 +288,8 @@ def fig_bootstrap_readings(summaries: dict[str, pd.DataFrame]):
         a.legend(fontsize=8)
     ax.set_ylabel("NMSE of the task-space velocity Ĵ(q)·q̇")
     ax2.set_ylabel("receptive fields per output")
-    fig.suptitle("Fig 4.2 for each reading of Table 4.1's normalisation (mean ± std)",
-                 fontsize=10)
+    fig.suptitle("Fig 4.2 for each reading of Table 4.1's normalisation (mean ± std; where the "
+                 "std exceeds the mean, only the upper edge)", fontsize=10)
     fig.tight_layout()
     return fig
 
