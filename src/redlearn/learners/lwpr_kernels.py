@@ -131,10 +131,10 @@ def _weight(q: float, kernel: int) -> tuple[float, float, float]:
 
 
 @njit(cache=True, inline="always")
-def _distances(S, d: int, nrf: int, o, n: int, diag_d: bool, xn, qs, tmp, keep: bool) -> None:
-    """``qs[k] = (xn - c_k)^T D_k (xn - c_k)`` for the first ``nrf`` RFs of output ``d``, and,
-    if ``keep`` (predictions: the Jacobian uses them) or D is not diagonal,
-    ``tmp[n + i, k] = (D_k (xn - c_k))_i``; ``tmp`` is (2 n, capacity).
+def _distances(S, d: int, nrf: int, o, n: int, diag_d: bool, xn, qs, tmp) -> None:
+    """``qs[k] = (xn - c_k)^T D_k (xn - c_k)`` for the first ``nrf`` RFs of output ``d``; a
+    non-diagonal D also leaves ``tmp[n + i, k] = (D_k (xn - c_k))_i`` (the Jacobian of a
+    prediction reads it); ``tmp`` is (2 n, capacity).
 
     RF index innermost (vectorised where the loop vectorizer is on); per RF the sums run over the
     coordinates in the same order as the scalar ``q = 0; for i: a_i = Σ_j D_ij u_j; q += u_i a_i``,
@@ -147,17 +147,9 @@ def _distances(S, d: int, nrf: int, o, n: int, diag_d: bool, xn, qs, tmp, keep: 
             xi = xn[i]
             c = S[d, o.s_c + i]
             dii = S[d, o.s_D + i * (n + 1)]
-            a = tmp[n + i]
-            if keep:
-                for k in range(nrf):
-                    u = xi - c[k]
-                    v = dii[k] * u
-                    a[k] = v
-                    qs[k] += u * v
-            else:
-                for k in range(nrf):
-                    u = xi - c[k]
-                    qs[k] += u * (dii[k] * u)
+            for k in range(nrf):
+                u = xi - c[k]
+                qs[k] += u * (dii[k] * u)
     else:
         for j in range(n):
             xj = xn[j]
@@ -371,7 +363,7 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                 nrf = cnt[d, C_N_RFS]
                 # SPEC §Update 1: activations of all RFs, then the update of those with w > 0.001.
                 # Computing every q first is exact: an RF's update changes only that RF.
-                _distances(S, d, nrf, o, n, diag_d, xn, qs, tmp, False)
+                _distances(S, d, nrf, o, n, diag_d, xn, qs, tmp)
                 # RFs with q > q_skip (w below every threshold that an activation is compared
                 # with during an update) can neither be updated nor change an add/prune
                 # decision. They are filtered out without branches ("not >" keeps a NaN, as a
@@ -878,7 +870,7 @@ def _predict_rows(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, 
     wk = work[2 * cap:3 * cap]
     dk = work[3 * cap:4 * cap]
     ik = work[4 * cap:5 * cap]  # indices of the contributing RFs (exact in float64)
-    # tmp[n + i, k]: (D_k (xn - c_k))_i, from _distances
+    # tmp: scratch of _distances; tmp[n + i, k] = (D_k (xn - c_k))_i for a non-diagonal D
     tmp = work[5 * cap:(2 * n + 5) * cap].reshape(2 * n, cap)
     xn = work[(2 * n + 5) * cap:(2 * n + 5) * cap + n]
     z = work[(2 * n + 5) * cap + n:(2 * n + 5) * cap + 2 * n]
@@ -887,7 +879,7 @@ def _predict_rows(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, 
             xn[i] = X[t, i] / par[P_NORM_IN + i]
         for d in range(n_out):
             nrf = cnt[d, C_N_RFS]
-            _distances(S, d, nrf, o, n, diag_d, xn, qs, tmp, False)
+            _distances(S, d, nrf, o, n, diag_d, xn, qs, tmp)
             # the smallest q of the trustworthy RFs
             trust = S[d, o.s_trust]
             q_min = np.inf
@@ -913,8 +905,8 @@ def _predict_rows(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, 
             sparse = nc <= SPARSE_SHARE * nrf
             if not sparse:
                 # w, dw/dq spread over all RFs, 0 for the others (in place, from the last
-                # contributor: the c-th one's index is >= c), the (D_k (xn - c_k))_i and the
-                # local predictions of all RFs
+                # contributor: the c-th one's index is >= c), and the local predictions of all
+                # RFs
                 for k in range(nc, nrf):
                     wk[k] = 0.0
                     dk[k] = 0.0
@@ -926,7 +918,6 @@ def _predict_rows(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, 
                     dk[c] = 0.0
                     wk[k] = w
                     dk[k] = dwdq
-                _distances(S, d, nrf, o, n, diag_d, xn, qs, tmp, True)
                 b0 = S[d, o.s_beta0]
                 for k in range(nrf):
                     yl[k] = b0[k]
@@ -965,34 +956,25 @@ def _predict_rows(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, 
                 for i in range(n):
                     sdw = 0.0
                     sj = 0.0
+                    sl = S[d, o.s_slope + i]
+                    dii = S[d, o.s_D + i * (n + 1)]
+                    ci = S[d, o.s_c + i]
+                    a = tmp[n + i]  # non-diagonal D: from _distances
+                    xi = xn[i]
                     if sparse:
-                        sl = S[d, o.s_slope + i]
-                        if diag_d:
-                            dii = S[d, o.s_D + i * (n + 1)]
-                            ci = S[d, o.s_c + i]
-                            xi = xn[i]
-                            for c in range(nc):
-                                k = int(ik[c])
-                                gw = 2.0 * dk[c] * (dii[k] * (xi - ci[k]))
-                                sdw += gw
-                                sj += yl[c] * gw + wk[c] * sl[k]
-                        else:
-                            for c in range(nc):
-                                k = int(ik[c])
-                                a = 0.0
-                                for j in range(n):
-                                    a += S[d, o.s_D + i * n + j, k] * (xn[j] - S[d, o.s_c + j, k])
-                                gw = 2.0 * dk[c] * a
-                                sdw += gw
-                                sj += yl[c] * gw + wk[c] * sl[k]
+                        for c in range(nc):
+                            k = int(ik[c])
+                            ak = dii[k] * (xi - ci[k]) if diag_d else a[k]
+                            gw = 2.0 * dk[c] * ak
+                            sdw += gw
+                            sj += yl[c] * gw + wk[c] * sl[k]
                     else:
                         # over all RFs, the others adding exact zeros (w = dw/dq = 0) -- as long
                         # as their terms are finite; a non-finite sum is therefore recomputed
                         # over the contributing RFs only
-                        a = tmp[n + i]
-                        sl = S[d, o.s_slope + i]
                         for k in range(nrf):
-                            gw = 2.0 * dk[k] * a[k]
+                            ak = dii[k] * (xi - ci[k]) if diag_d else a[k]
+                            gw = 2.0 * dk[k] * ak
                             sdw += gw
                             sj += yl[k] * gw + wk[k] * sl[k]
                         if not (np.isfinite(sdw) and np.isfinite(sj)):
@@ -1001,7 +983,8 @@ def _predict_rows(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, 
                             for k in range(nrf):
                                 if wk[k] == 0.0:  # not contributing (w > cutoff >= 0 if it is)
                                     continue
-                                gw = 2.0 * dk[k] * a[k]
+                                ak = dii[k] * (xi - ci[k]) if diag_d else a[k]
+                                gw = 2.0 * dk[k] * ak
                                 sdw += gw
                                 sj += yl[k] * gw + wk[k] * sl[k]
                     J[t, d, i] = (sj - yv * sdw) / sw * no / par[P_NORM_IN + i] if sw > 0.0 else 0.0

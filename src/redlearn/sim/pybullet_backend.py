@@ -114,12 +114,7 @@ class PyBulletArm:
 
     def frame_velocities(self, frames: Sequence[str]) -> np.ndarray:
         """(k, 2) x-y linear velocities of the named frames (J(q) q̇, measured)."""
-        idx = [self.frame_index[f] for f in frames]
-        states = p.getLinkStates(
-            self.body, idx, computeLinkVelocity=1, computeForwardKinematics=1,
-            physicsClientId=self.cid,
-        )
-        return np.array([s[6][:2] for s in states])
+        return self.frame_positions_velocities(frames)[1]
 
     def frame_positions_velocities(self, frames: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
         """``frame_positions`` and ``frame_velocities`` from one query of the simulator (the
