@@ -280,6 +280,32 @@ def test_exploration_noise_is_seeded_and_moves_an_untrained_arm(analytic):
     assert not np.array_equal(moved, run(0.1, 4))
 
 
+def test_exploration_noise_drawn_in_blocks_is_the_sequence_of_single_draws(analytic):
+    """The loop draws its exploration noise a block at a time; the vectors are those that one
+    generator call per step would give, across block boundaries."""
+    from redlearn.control.loop import _NOISE_BLOCK
+
+    with PyBulletArm(analytic.arm, q0=np.array([0.2, 0.5, 0.5])) as sim:
+        task = Task("ee", AnalyticTaskModel(analytic, "ee"), FixedGoal([0.2, 0.6]),
+                    TaskController(2))
+        loop = ControlLoop(sim, [task], AnalyticDynamics(analytic), exploration_std=0.07,
+                           exploration_seed=11)
+        drawn = np.array([loop._exploration(3) for _ in range(2 * _NOISE_BLOCK + 5)])
+    rng = np.random.default_rng(11)
+    single = np.array([rng.normal(0.0, 0.07, 3) for _ in range(2 * _NOISE_BLOCK + 5)])
+    np.testing.assert_array_equal(drawn, single)
+
+
+def test_goal_distance_is_numpys_norm():
+    """The goal sources' distance (a dispatch-free sqrt(d·d)) is np.linalg.norm's number."""
+    from redlearn.control.task_controllers import _norm
+
+    rng = np.random.default_rng(5)
+    for scale in (1e-9, 1e-3, 1.0, 1e3):
+        for d in rng.normal(0.0, scale, (20_000, 2)):
+            assert _norm(d) == float(np.linalg.norm(d))
+
+
 def test_model_feedback_settles_where_the_model_believes(analytic):
     """§3.4: a model whose position is off by δ (its Jacobian exact) brings the measured point
     onto the goal with measured feedback, and leaves it δ away with the model's own ξ̂."""

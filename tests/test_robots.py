@@ -65,6 +65,25 @@ def test_jacobian_matches_finite_differences(analytic):
         np.testing.assert_allclose(J, fd, atol=1e-8)
 
 
+def test_batch_kinematics_equal_the_single_calls(analytic):
+    """positions_jacobians gives position_jacobian's numbers row by row, bit for bit, and
+    leaves the kinematic cache consistent with its last row."""
+    Q = np.random.default_rng(2).uniform(-7.0, 7.0, (500, 3))
+    for frame in ("ee", "wrist"):
+        xs, js = analytic.positions_jacobians(Q, frame)
+        for i in (0, 17, 499):
+            x, J = analytic.position_jacobian(Q[i], frame)
+            np.testing.assert_array_equal(xs[i], x)
+            np.testing.assert_array_equal(js[i], J)
+    analytic.positions_jacobians(Q[:5], "ee")
+    np.testing.assert_array_equal(analytic.position(Q[4], "wrist"),
+                                  analytic.positions_jacobians(Q[4:5], "wrist")[0][0])
+    np.testing.assert_array_equal(analytic.position(Q[0], "ee"),
+                                  analytic.positions_jacobians(Q[:1], "ee")[0][0])
+    with pytest.raises(ValueError, match="shape"):
+        analytic.positions_jacobians(Q[:, :2])
+
+
 def test_mass_matrix_and_dynamics_consistent(analytic):
     rng = np.random.default_rng(5)
     q, qd, qdd = rng.normal(size=(3, 3))

@@ -28,6 +28,7 @@ METHODS = ("projection", "extended")
 #: or the task model's own prediction ξ̂ of it (§3.4: with a learnt model "the controlled point
 #: is perceived at another position")
 FEEDBACKS = ("measured", "model")
+_NOISE_BLOCK = 1024  # exploration noise vectors drawn per call of the generator
 
 
 @dataclass
@@ -133,6 +134,8 @@ class ControlLoop:
             raise ValueError("exploration_std must be >= 0")
         self.exploration_std = float(exploration_std)
         self._explore_rng = np.random.default_rng(exploration_seed)
+        self._noise = np.empty((0, 0))
+        self._noise_row = 0
         self.dt = backend.dt
         frames: list[str] = []
         for name in [t.frame for t in self.tasks] + list(record_frames):
@@ -154,6 +157,15 @@ class ControlLoop:
         ]
         self._want_velocity = any(getattr(m, "wants_task_velocity", False)
                                   for m in self._learners)
+        # how the frames are read each step: positions only, positions and velocities from one
+        # query of the simulator, or two queries
+        if not self._want_velocity:
+            self._query = 0
+        elif hasattr(backend, "frame_positions_velocities"):
+            self._query = 1
+        else:
+            self._query = 2
+        self._single = self.tasks[0] if len(self.tasks) == 1 else None
 
     # ------------------------------------------------------------------ one step
     def desired_velocity(
@@ -161,23 +173,19 @@ class ControlLoop:
     ) -> tuple[np.ndarray, list[np.ndarray], list[np.ndarray]]:
         """Steps 1-2: desired operational velocities and the joint velocity resolving them.
         Returns q̇*, the references and the measured task positions."""
+        task = self._single
+        if task is not None:  # one task: q̇* = J⁺ν* (Eq. 1.28); the same numbers as below
+            nu, J, ref, xi = self._task_command(task, self._task_rows[0], self._selectors[0],
+                                                q, xi_meas, t, qd)
+            return linalg.pinv(J, self.sv_tol, self.damping) @ nu, [ref], [xi]
         Js, nus, goals, xis = [], [], [], []
         for task, row, sel in zip(self.tasks, self._task_rows, self._selectors, strict=True):
-            xi = xi_meas[row, sel]
-            xi_hat, J = task.model.predict(q)
-            J = J[sel]
-            xi_ctrl = np.asarray(xi_hat)[sel] if self.model_feedback else xi
-            ref = task.goal.reference(xi_ctrl, t)
-            nu = task.controller.command(
-                ref, xi_ctrl, J @ qd if task.controller.needs_velocity else None, self.dt
-            )
+            nu, J, ref, xi = self._task_command(task, row, sel, q, xi_meas, t, qd)
             Js.append(J)
             nus.append(nu)
-            goals.append(ref.position)
+            goals.append(ref)
             xis.append(xi)
-        if len(self.tasks) == 1:
-            qd_des = linalg.pinv(Js[0], self.sv_tol, self.damping) @ nus[0]
-        elif self.method == "extended":
+        if self.method == "extended":
             if len(self.tasks) == 2:
                 qd_des = linalg.extended(Js[0], nus[0], Js[1], nus[1], self.sv_tol, self.damping)
             else:
@@ -191,36 +199,63 @@ class ControlLoop:
             )
         return qd_des, goals, xis
 
+    def _task_command(
+        self, task: Task, row: int, sel, q: np.ndarray, xi_meas: np.ndarray, t: float,
+        qd: np.ndarray,
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Step 1 for one task: ν* (Eq. 3.6), its Jacobian Ĵ, the reference ξ† and the
+        measured position ξ."""
+        xi = xi_meas[row, sel]
+        xi_hat, J = task.model.predict(q)
+        J = J[sel]
+        xi_ctrl = np.asarray(xi_hat)[sel] if self.model_feedback else xi
+        ref = task.goal.reference(xi_ctrl, t)
+        ctrl = task.controller
+        nu = ctrl.command(ref, xi_ctrl, J @ qd if ctrl.needs_velocity else None, self.dt)
+        return nu, J, ref.position, xi
+
+    def _exploration(self, n: int) -> np.ndarray:
+        """The next exploration noise vector. Drawn from the generator in blocks of
+        ``_NOISE_BLOCK`` rows: the generator fills a block in order, so row k is the vector k
+        single draws of ``n`` values would give (the same numbers, one call per block)."""
+        if self._noise_row >= self._noise.shape[0] or self._noise.shape[1] != n:
+            self._noise = self._explore_rng.normal(0.0, self.exploration_std, (_NOISE_BLOCK, n))
+            self._noise_row = 0
+        row = self._noise[self._noise_row]
+        self._noise_row += 1
+        return row
+
     def step(self, t: float) -> tuple:
-        q, qd = self.backend.state()
-        if not self._want_velocity:
-            xi_meas, xi_vel = self.backend.frame_positions(self.frames), None
-        elif hasattr(self.backend, "frame_positions_velocities"):  # one query of the simulator
-            xi_meas, xi_vel = self.backend.frame_positions_velocities(self.frames)
+        backend = self.backend
+        q, qd = backend.state()
+        if self._query == 0:
+            xi_meas, xi_vel = backend.frame_positions(self.frames), None
+        elif self._query == 1:  # one query of the simulator
+            xi_meas, xi_vel = backend.frame_positions_velocities(self.frames)
         else:
-            xi_meas = self.backend.frame_positions(self.frames)
-            xi_vel = self.backend.frame_velocities(self.frames)
+            xi_meas = backend.frame_positions(self.frames)
+            xi_vel = backend.frame_velocities(self.frames)
         qd_des, goals, xis = self.desired_velocity(q, xi_meas, t, qd)
         if self.exploration_std > 0:
-            qd_des = qd_des + self._explore_rng.normal(0.0, self.exploration_std, qd_des.shape)
+            qd_des = qd_des + self._exploration(qd_des.shape[0])
         force = self.external_force
         if self.dynamics is None:
             tau = None
-            self.backend.step(qd_des)
+            backend.step(qd_des)
         else:
             qdd_des = (qd_des - qd) / self.dt
             tau = self.dynamics.torques(q, qd, qdd_des)
             if force is not None and force.active(t):
-                self.backend.step(tau, force=force.force, force_link=force.link,
-                                  force_point=force.point)
+                backend.step(tau, force=force.force, force_link=force.link,
+                             force_point=force.point)
             else:
-                self.backend.step(tau)
+                backend.step(tau)
         if self._learners:
-            _, qd_next = self.backend.state()
+            _, qd_next = backend.state()
+            frames = self.frames
             sample = StepSample(
-                t, q, qd, (qd_next - qd) / self.dt, tau,
-                {f: xi_meas[i] for i, f in enumerate(self.frames)},
-                None if xi_vel is None else {f: xi_vel[i] for i, f in enumerate(self.frames)},
+                t, q, qd, (qd_next - qd) / self.dt, tau, dict(zip(frames, xi_meas, strict=True)),
+                None if xi_vel is None else dict(zip(frames, xi_vel, strict=True)),
             )
             for m in self._learners:
                 m.observe(sample)

@@ -12,6 +12,7 @@ reached (§4.3.1), or a moving reference such as chapter 5's circle.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
@@ -38,7 +39,13 @@ def as_gain(gain: float | Sequence[float] | np.ndarray, dim: int, name: str) -> 
     return g
 
 
-@dataclass
+def _norm(d: np.ndarray) -> float:
+    """‖d‖₂ as ``np.linalg.norm`` computes it for a real vector (sqrt(d·d)), without its
+    dispatch: the same number."""
+    return math.sqrt(d.dot(d))
+
+
+@dataclass(slots=True)
 class Reference:
     """ξ†(t) with its derivatives ν†(t) and ν̇†(t) (zero for a fixed goal)."""
 
@@ -86,7 +93,8 @@ class GoalSequence:
         self._zero = np.zeros_like(self.goals[0])
 
     def reference(self, xi: np.ndarray, t: float) -> Reference:
-        err = float(np.linalg.norm(self.goals[self.index] - xi))
+        d = self.goals[self.index] - xi
+        err = _norm(d)
         if err <= self.precision:
             self.switches.append(GoalSwitch(t, self.index, err))
             if self.index + 1 < len(self.goals):
@@ -131,7 +139,8 @@ class RandomGoals:
         return self._t_start
 
     def reference(self, xi: np.ndarray, t: float) -> Reference:
-        err = float(np.linalg.norm(self.goal - xi))
+        d = self.goal - xi
+        err = _norm(d)
         reached = err <= self.precision
         if reached or t - self._t_start >= self.timeout:
             self.attempts.append(GoalAttempt(self._t_start, t, self.goal, reached, err))

@@ -53,10 +53,7 @@ def random_stream(analytic: AnalyticArm, n: int, rng: np.random.Generator) -> di
     """q ~ U[0, 2π]³, q̇ ~ U[−1, 1]³ and the end-effector's ξ and ν = J q̇."""
     Q = rng.uniform(0.0, TWO_PI, (n, DOF))
     Qd = rng.uniform(-1.0, 1.0, (n, DOF))
-    X = np.empty((n, 2))
-    J = np.empty((n, 2, DOF))
-    for i, q in enumerate(Q):
-        X[i], J[i] = analytic.position_jacobian(q, "ee")
+    X, J = analytic.positions_jacobians(Q, "ee")
     return {"q": Q, "qd": Qd, "xi": X, "nu": np.einsum("tij,tj->ti", J, Qd), "J": J}
 
 

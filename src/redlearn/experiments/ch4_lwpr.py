@@ -56,11 +56,7 @@ def kinematics_dataset(
     analytic: AnalyticArm, frame: str, Q: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
     """Positions (n, 2) and Jacobians (n, 2, dof) of ``frame`` at each configuration."""
-    xs = np.empty((len(Q), 2))
-    js = np.empty((len(Q), 2, Q.shape[1]))
-    for i, q in enumerate(Q):
-        xs[i], js[i] = analytic.position_jacobian(q, frame)
-    return xs, js
+    return analytic.positions_jacobians(Q, frame)
 
 
 def velocity_nmse(model, Q: np.ndarray, J: np.ndarray, qdot: float = 1.0,

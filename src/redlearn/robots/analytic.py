@@ -74,6 +74,28 @@ class AnalyticArm:
             pin.getFrameJacobian(self.model, self.data, fid, _LWA)[:2, :].copy(),
         )
 
+    def positions_jacobians(
+        self, Q: np.ndarray, frame: str = "ee"
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`position_jacobian` of every row of ``Q`` (t, n): (t, 2) positions and
+        (t, 2, n) Jacobians (Eq. 1.7, 1.12), the same Pinocchio calls on the same q, so the
+        same numbers, without the per-call Python overhead."""
+        Q = np.ascontiguousarray(Q, dtype=float)
+        if Q.ndim != 2 or Q.shape[1] != self.n:
+            raise ValueError(f"Q must have shape (t, {self.n}), got {Q.shape}")
+        fid = self._frame_id(frame)
+        model, data = self.model, self.data
+        xs = np.empty((Q.shape[0], 2))
+        js = np.empty((Q.shape[0], 2, self.n))
+        for i in range(Q.shape[0]):
+            pin.computeJointJacobians(model, data, Q[i])
+            pin.updateFramePlacements(model, data)
+            xs[i] = data.oMf[fid].translation[:2]
+            js[i] = pin.getFrameJacobian(model, data, fid, _LWA)[:2, :]
+        if Q.shape[0]:
+            self._q_kin = Q[-1].tobytes()  # data now holds the kinematics of the last row
+        return xs, js
+
     def positions(self, q: np.ndarray) -> dict[str, np.ndarray]:
         """Every named frame's (x, y), plus the base at the origin, in chain order."""
         return {name: self.position(q, name) for name in self.arm.frame_names}

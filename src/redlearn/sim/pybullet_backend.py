@@ -8,6 +8,7 @@ limits, gravity set by hand along -y. The integration is PyBullet's semi-implici
 
 from __future__ import annotations
 
+import math
 import os
 import tempfile
 from collections.abc import Sequence
@@ -149,11 +150,11 @@ class PyBulletArm:
         """Apply joint torques τ (and optionally a world force at a point of a link, held for
         this step) and integrate one step dt."""
         tau = np.asarray(tau, dtype=float)
-        if tau.shape != (self.n,) or not np.all(np.isfinite(tau)):
+        forces = tau.tolist()
+        if tau.shape != (self.n,) or not all(map(math.isfinite, forces)):
             raise ValueError(f"torques must be {self.n} finite values, got {tau}")
         p.setJointMotorControlArray(
-            self.body, self.joints, p.TORQUE_CONTROL, forces=tau.tolist(),
-            physicsClientId=self.cid,
+            self.body, self.joints, p.TORQUE_CONTROL, forces=forces, physicsClientId=self.cid,
         )
         if force is not None:
             link = force_link % self.n
