@@ -209,7 +209,7 @@ def test_shipped_claims_file() -> None:
         "ch4.tuning.table_4_1": "ch4.tuning.{model}.table_4_1_nmse_ratio",
     }
     assert {k: c.metric for k, c in claims.items()
-            if not k.startswith(("ch4.xcsf.", "ch4.compare."))} == {
+            if not k.startswith(("ch4.xcsf.", "ch4.compare.", "ch6."))} == {
         **expected, **lwpr_only}
     for k in expected:  # the analytic baseline must hold in CI; learnt models are reported
         assert claims[k].must_hold == ("analytic",) and claims[k].statement
@@ -229,6 +229,17 @@ def test_shipped_claims_file() -> None:
                                     else ("lwpr", "lwpr_raw"))
     for k, metric in xcsf_only.items():
         assert claims[k].metric == metric and claims[k].models == ("xcsf",)
+    ch6 = {
+        "ch6.id_bootstrap.nmae_tau1": "ch6.id_bootstrap.{model}.nmae_tau1_final",
+        "ch6.id_bootstrap.rfs_bound": "ch6.id_bootstrap.{model}.rfs_per_output_final",
+        "ch6.id_bootstrap.rfs_reach_thesis": "ch6.id_bootstrap.{model}.rfs_per_output_final",
+        "ch6.id_bootstrap.nmae_stable": "ch6.id_bootstrap.{model}.nmae_tau1_change_last_window",
+        "ch6.id_bootstrap.rfs_stable": "ch6.id_bootstrap.{model}.rfs_growth_last_window",
+    }
+    assert {k: c.metric for k, c in claims.items() if k.startswith("ch6.")} == ch6
+    for k in ch6:  # learnt inverse dynamics: reported, never required
+        assert claims[k].chapter == 6 and claims[k].must_hold == ()
+        assert claims[k].models == ("lwpr",)
     assert claims["ch4.over.task2_err_vs_optimum"].criterion == Criterion("abs<=", 0.001)
     assert claims["ch4.under.straightness_final"].criterion == Criterion("<=", 1.05)
 

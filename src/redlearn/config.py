@@ -159,4 +159,19 @@ def _cross_checks(config: dict[str, Any]) -> list[str]:
                 f"config key 'ch4.ablation.variants.{name}': names n<samples> are the "
                 "bootstrap-length settings; choose another name"
             )
+    boot6 = config.get("ch6", {}).get("id_bootstrap", {})
+    if {"stability_window", "n_samples"} <= set(boot6):
+        window, n = boot6["stability_window"], boot6["n_samples"]
+        if isinstance(window, int) and isinstance(n, int) and 2 * window > n:
+            messages.append(
+                f"config key 'ch6.id_bootstrap.stability_window': {window} must be at most half "
+                f"of ch6.id_bootstrap.n_samples ({n}): the last window is compared with the one "
+                "before"
+            )
+        every = boot6.get("eval_every")
+        if isinstance(window, int) and isinstance(every, int) and every > window:
+            messages.append(
+                f"config key 'ch6.id_bootstrap.eval_every': {every} must be at most "
+                f"ch6.id_bootstrap.stability_window ({window}), so the window holds a checkpoint"
+            )
     return messages

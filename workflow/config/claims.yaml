@@ -445,3 +445,109 @@
   note: >-
     The thesis leaves the comparison undone (§4.5, §7.2.1); this is the measurement it calls
     for. The other data sets and model sizes are in results/<profile>/ch4/compare/.
+
+# ------------------------------------------------------------------ chapter 6
+# §6.1.1, Fig 6.1: LWPR learns the inverse dynamics τ = ID(q, q̇, q̈) of the chapter 4 arm from
+# i.i.d. random states, Table 6.1's parameters (norm_in 2π / 10 / 200 per joint kind, init_D
+# 0.1, init_alpha 1e4, w_gen 0.5, penalty 1e-6). Learnt-model claims: none must hold in CI.
+
+- id: ch6.id_bootstrap.nmae_tau1
+  chapter: 6
+  section: "6.1.1"
+  figure: "Fig 6.1"
+  statement: >-
+    One can see that the normalized error is stabilized approximatively to 0.4.
+  thesis_value: 0.4
+  unit: "1"
+  metric: "ch6.id_bootstrap.{model}.nmae_tau1_final"
+  criterion: {op: between, low: 0.3, high: 0.5}
+  criterion_text: >-
+    NMAE of τ̂1 on held-out random states (the thesis's formula: mean |τ̂1 − τ1| over the
+    points divided by the largest predicted |τ̂1|), mean over the checkpoints of the last
+    stability window of the bootstrap
+  models: [lwpr]
+  must_hold: []
+  note: >-
+    "Approximatively" is read as within ±25 %. The reference LWPR library on the Fig 6.1
+    protocol (3 seeds, 30,000 samples; measured for issue 11) gives an NMAE of τ1 of about 0.2
+    by the thesis's formula, as this project's does, so the thesis's 0.4 does not follow from
+    Table 6.1 on this bootstrap. Its other reading of the normalisation (norm_in 1) makes the
+    library create a receptive field for every sample and never predict, so it explains
+    nothing either.
+
+- id: ch6.id_bootstrap.rfs_bound
+  chapter: 6
+  section: "6.1.1"
+  figure: "Fig 6.1"
+  statement: >-
+    This is explained by our parameter set-up that prevents the number of receptive fields to
+    grow above 2300.
+  thesis_value: 2300
+  unit: "1"
+  metric: "ch6.id_bootstrap.{model}.rfs_per_output_final"
+  criterion: {op: "<=", value: 2300}
+  criterion_text: receptive fields of the largest of the three output models at the end
+  models: [lwpr]
+  must_hold: []
+  note: >-
+    The bound holds by a wide margin: see ch6.id_bootstrap.rfs_reach_thesis for the count the
+    thesis's words imply.
+
+- id: ch6.id_bootstrap.rfs_reach_thesis
+  chapter: 6
+  section: "6.1.1"
+  figure: "Fig 6.1"
+  statement: >-
+    the normalized error is stabilized approximatively to 0.4. This is explained by our
+    parameter set-up that prevents the number of receptive fields to grow above 2300.
+  thesis_value: 2300
+  unit: "1"
+  metric: "ch6.id_bootstrap.{model}.rfs_per_output_final"
+  criterion: {op: between, low: 1725, high: 2300}
+  criterion_text: >-
+    receptive fields of the largest output model at the end, within 25 % under the thesis's
+    2300 (the cap the thesis says its error is due to, so reached)
+  models: [lwpr]
+  must_hold: []
+  note: >-
+    Our reading: a count the thesis invokes to explain its error level was reached. The
+    reference LWPR library on the same protocol (3 seeds, 30,000 samples) grows about 290
+    receptive fields per output, still growing by about one per 107 samples.
+
+- id: ch6.id_bootstrap.nmae_stable
+  chapter: 6
+  section: "6.1.1"
+  figure: "Fig 6.1"
+  statement: >-
+    Given the selected parameters, the approximated model is stabilized both in terms of
+    prediction error and in term of number of receptive fields after 3.10^4 training samples.
+  thesis_value: 30000
+  unit: "1"
+  metric: "ch6.id_bootstrap.{model}.nmae_tau1_change_last_window"
+  criterion: {op: "<=", value: 0.1}
+  criterion_text: >-
+    relative change of the mean NMAE of τ̂1 between the last two stability windows (10,000
+    samples each in the full profile) of a 30,000-sample bootstrap
+  models: [lwpr]
+  must_hold: []
+  note: '"Stabilized" is read as the error level moving by at most 10 % over the last window.'
+
+- id: ch6.id_bootstrap.rfs_stable
+  chapter: 6
+  section: "6.1.1"
+  figure: "Fig 6.1"
+  statement: >-
+    Given the selected parameters, the approximated model is stabilized both in terms of
+    prediction error and in term of number of receptive fields after 3.10^4 training samples.
+  thesis_value: 30000
+  unit: "1"
+  metric: "ch6.id_bootstrap.{model}.rfs_growth_last_window"
+  criterion: {op: "<=", value: 0.05}
+  criterion_text: >-
+    relative growth of the receptive fields of the largest output over the last stability
+    window (10,000 samples in the full profile) of a 30,000-sample bootstrap
+  models: [lwpr]
+  must_hold: []
+  note: >-
+    "Stabilized" is read as at most 5 % more receptive fields over the last window. The
+    reference library keeps adding about one receptive field per 107 samples at 30,000.

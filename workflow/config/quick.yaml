@@ -128,3 +128,21 @@ ch4:
     initial_distance: 0.65
     initial_posture: [0.0, 0.6, 0.6]
     settle_time: 1.0
+
+ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2), the chapter 4 arm
+  models: [lwpr]                # learners of the inverse dynamics run in chapter 6
+  id_bootstrap:                 # Fig 6.1 (§6.1.1, Table 6.1) at test size
+    trials: 2                   # one job per trial
+    params:                     # Table 6.1; the other LWPR parameters keep the library defaults
+      norm_in: [6.283185307179586, 10.0, 200.0]  # per joint kind (q, q̇, q̈), the same on every joint
+      init_D: 0.1
+      update_D: true
+      init_alpha: 10000.0
+      w_gen: 0.5
+      penalty: 1.0e-6
+    n_samples: 6000             # random samples (the thesis: 3.10^4)
+    eval_every: 200             # samples between two evaluations (the thesis: 50)
+    n_test: 500                 # held-out random states (the thesis: 1000)
+    qd_max: 10.0                # rad/s, q̇ ~ U[-qd_max, qd_max]
+    qdd_max: 200.0              # rad/s², q̈ ~ U[-qdd_max, qdd_max]
+    stability_window: 2000      # samples: the final level is the mean over the last window

@@ -72,6 +72,36 @@ definitions:
       add_threshold: {$ref: "#/definitions/positive"}
       kernel: {type: string, enum: [gaussian, bisquare]}
 
+  lwpr_id_params:
+    description: >-
+      LWPR parameters of an inverse-dynamics model (Table 6.1): norm_in is one value per joint
+      kind (q, q̇, q̈), used on every joint
+    type: object
+    additionalProperties: false
+    required: [norm_in]
+    properties:
+      norm_in:
+        type: array
+        items: {$ref: "#/definitions/positive"}
+        minItems: 3
+        maxItems: 3
+      norm_out: {oneOf: [{$ref: "#/definitions/positive"}, {$ref: "#/definitions/positive_list"}]}
+      init_D: {oneOf: [{$ref: "#/definitions/positive"}, {$ref: "#/definitions/positive_list"}]}
+      init_alpha: {oneOf: [{$ref: "#/definitions/positive"}, {$ref: "#/definitions/positive_list"}]}
+      w_gen: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      w_prune: {type: number, exclusiveMinimum: 0}
+      penalty: {$ref: "#/definitions/nonnegative"}
+      diag_only: {type: boolean}
+      update_D: {type: boolean}
+      meta: {type: boolean}
+      meta_rate: {$ref: "#/definitions/positive"}
+      init_lambda: {type: number, exclusiveMinimum: 0, maximum: 1}
+      final_lambda: {type: number, exclusiveMinimum: 0, maximum: 1}
+      tau_lambda: {type: number, exclusiveMinimum: 0, maximum: 1}
+      init_S2: {$ref: "#/definitions/positive"}
+      add_threshold: {$ref: "#/definitions/positive"}
+      kernel: {type: string, enum: [gaussian, bisquare]}
+
 properties:
   profile:
     description: name of the profile; outputs go to <results_dir>/<profile>/
@@ -544,3 +574,70 @@ properties:
           settle_time:
             $ref: "#/definitions/nonnegative"
             default: 1.0
+
+  ch6:
+    description: chapter 6, learnt inverse dynamics (§6.1-6.2) on the chapter 4 arm
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      models:
+        description: learners of the inverse dynamics run in chapter 6
+        type: array
+        items:
+          type: string
+          enum: [lwpr]
+        minItems: 1
+        uniqueItems: true
+        default: [lwpr]
+      id_bootstrap:
+        description: Fig 6.1 (§6.1.1, Table 6.1), LWPR inverse dynamics from random states
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          trials:
+            description: one job per trial
+            type: integer
+            minimum: 1
+            default: 10
+          params:
+            description: LWPR parameters (Table 6.1); the others keep the library defaults
+            $ref: "#/definitions/lwpr_id_params"
+            default:
+              norm_in: [6.283185307179586, 10.0, 200.0]
+              init_D: 0.1
+              update_D: true
+              init_alpha: 10000.0
+              w_gen: 0.5
+              penalty: 1.0e-6
+          n_samples:
+            description: random samples learnt (the horizon of Fig 6.1)
+            type: integer
+            minimum: 2
+            default: 30000
+          eval_every:
+            description: the model is scored every this many samples (§6.1.1, 50)
+            type: integer
+            minimum: 1
+            default: 50
+          n_test:
+            description: held-out random states of the NMAE (n_p)
+            type: integer
+            minimum: 1
+            default: 1000
+          qd_max:
+            description: joint velocities are drawn in [-qd_max, qd_max], rad/s
+            $ref: "#/definitions/positive"
+            default: 10.0
+          qdd_max:
+            description: joint accelerations are drawn in [-qdd_max, qdd_max], rad/s²
+            $ref: "#/definitions/positive"
+            default: 200.0
+          stability_window:
+            description: >-
+              samples over which the final NMAE is averaged and against whose predecessor its
+              change and the growth of the receptive fields are measured (at most n_samples / 2)
+            type: integer
+            minimum: 1
+            default: 10000

@@ -146,6 +146,23 @@ class AnalyticArm:
             tau -= tau_ext
         return tau
 
+    def inverse_dynamics_batch(
+        self, Q: np.ndarray, Qd: np.ndarray, Qdd: np.ndarray
+    ) -> np.ndarray:
+        """:meth:`inverse_dynamics` of every row of (Q, Q̇, Q̈) (t, n): (t, n) torques by RNEA
+        (Eq. 1.17), the same Pinocchio call on the same values, without the per-call overhead."""
+        arrays = [np.ascontiguousarray(a, dtype=float) for a in (Q, Qd, Qdd)]
+        for name, a in zip(("Q", "Qd", "Qdd"), arrays, strict=True):
+            if a.ndim != 2 or a.shape[1] != self.n or a.shape[0] != arrays[0].shape[0]:
+                raise ValueError(f"{name} must have shape (t, {self.n}) like Q, got {a.shape}")
+        Q, Qd, Qdd = arrays
+        model, data = self.model, self.data
+        tau = np.empty(Q.shape)
+        for i in range(Q.shape[0]):
+            tau[i] = pin.rnea(model, data, Q[i], Qd[i], Qdd[i])
+        self._q_kin = None  # rnea overwrites the kinematic cache in data
+        return tau
+
     def mass_matrix(self, q: np.ndarray) -> np.ndarray:
         """Inertia matrix A(q) (Eq. 1.15), symmetric."""
         m = pin.crba(self.model, self.data, self._check_q(q))

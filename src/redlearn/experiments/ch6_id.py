@@ -1,0 +1,196 @@
+"""Chapter 6, §6.1.1: LWPR learns the inverse dynamics of the 3-DOF arm from random states
+(Fig 6.1, Table 6.1).
+
+The model is ID_LWPR = LWPR_learn([q, q̇, q̈], τ) (Eq. 6.1), one LWPR output per joint torque,
+inputs normalised per joint kind by Table 6.1's norm_in = (2π, 10, 200). The random bootstrap
+draws i.i.d. states q ∈ [0, 2π], q̇ ∈ [-10, 10], q̈ ∈ [-200, 200] (the thesis's "estimated
+ranges") and labels them with the analytic inverse dynamics (RNEA, Eq. 1.17). Every
+``eval_every`` samples the model is scored on ``n_test`` held-out random states by the NMAE of
+§6.1.1,
+
+    NMAE = Σ_i |τ̂_i − τ_i| / (n_p · max_i |τ̂_i|)       (per joint; the thesis plots τ1)
+
+and its receptive fields are counted per output; the NMSE of each torque (MSE over the
+variance of τ_j on the held-out states) is recorded beside it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from redlearn.experiments.ch4_lwpr import make_lwpr  # noqa: F401  (re-exported for tests)
+from redlearn.robots.analytic import AnalyticArm
+
+TWO_PI = 2.0 * np.pi
+#: Table 6.1's per-joint-kind normalisation (q, q̇, q̈)
+KINDS = ("q", "qd", "qdd")
+
+
+def id_norm_in(norm: Sequence[float], dof: int) -> np.ndarray:
+    """Table 6.1's norm_in, one value per joint kind (q, q̇, q̈), spread over the 3·dof inputs
+    [q_1..q_n, q̇_1..q̇_n, q̈_1..q̈_n] ("we have normalized identically each joint")."""
+    norm = [float(v) for v in norm]
+    if len(norm) != len(KINDS):
+        raise ValueError(f"norm_in needs one value per joint kind {KINDS}, got {len(norm)}")
+    if not all(np.isfinite(v) and v > 0 for v in norm):
+        raise ValueError(f"norm_in values must be positive and finite, got {norm}")
+    return np.repeat(np.asarray(norm), dof)
+
+
+def id_params(params: dict[str, Any], dof: int) -> dict[str, Any]:
+    """LWPR keyword arguments from a chapter 6 parameter section (norm_in per joint kind)."""
+    out = dict(params)
+    out["norm_in"] = id_norm_in(params["norm_in"], dof)
+    return out
+
+
+def random_states(
+    rng: np.random.Generator, n: int, dof: int, qd_max: float, qdd_max: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """i.i.d. states (q, q̇, q̈) in the §6.1.1 ranges: q ~ U[0, 2π], q̇ ~ U[-qd_max, qd_max],
+    q̈ ~ U[-qdd_max, qdd_max] on every joint, drawn in that order."""
+    Q = rng.uniform(0.0, TWO_PI, (n, dof))
+    Qd = rng.uniform(-qd_max, qd_max, (n, dof))
+    Qdd = rng.uniform(-qdd_max, qdd_max, (n, dof))
+    return Q, Qd, Qdd
+
+
+def id_dataset(analytic: AnalyticArm, Q: np.ndarray, Qd: np.ndarray, Qdd: np.ndarray
+               ) -> tuple[np.ndarray, np.ndarray]:
+    """LWPR inputs [q, q̇, q̈] (t, 3·dof) and analytic torques τ = ID(q, q̇, q̈) (t, dof)."""
+    return np.hstack([Q, Qd, Qdd]), analytic.inverse_dynamics_batch(Q, Qd, Qdd)
+
+
+def nmae(tau_hat: np.ndarray, tau: np.ndarray) -> np.ndarray:
+    """§6.1.1's NMAE per joint: mean |τ̂ − τ| over the points, divided by the largest predicted
+    |τ̂| (NaN where the model predicts 0 everywhere)."""
+    tau_hat = np.asarray(tau_hat, dtype=float)
+    scale = np.max(np.abs(tau_hat), axis=0)
+    mae = np.mean(np.abs(tau_hat - np.asarray(tau, dtype=float)), axis=0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(scale > 0, mae / np.where(scale > 0, scale, 1.0), np.nan)
+
+
+def bootstrap_curve(
+    analytic: AnalyticArm, params: dict[str, Any], n_samples: int, eval_every: int,
+    n_test: int, qd_max: float, qdd_max: float, seed: int,
+) -> pd.DataFrame:
+    """Fig 6.1 for one trial: NMAE of each torque and receptive fields per output every
+    ``eval_every`` random samples, up to ``n_samples``."""
+    if n_samples < 1 or eval_every < 1 or n_test < 1:
+        raise ValueError("n_samples, eval_every and n_test must be positive")
+    dof = analytic.n
+    X, T = id_dataset(analytic, *random_states(np.random.default_rng([int(seed), 60]),
+                                               n_samples, dof, qd_max, qdd_max))
+    Xt, Tt = id_dataset(analytic, *random_states(np.random.default_rng([int(seed), 61]),
+                                                 n_test, dof, qd_max, qdd_max))
+    model = make_lwpr(id_params(params, dof), n_in=3 * dof, n_out=dof)
+    checkpoints = list(range(eval_every, n_samples + 1, eval_every))
+    if checkpoints[-1] != n_samples:
+        checkpoints.append(n_samples)
+    rows, done = [], 0
+    for c in checkpoints:
+        model.partial_fit(X[done:c], T[done:c])
+        done = c
+        pred = model.predict(Xt)
+        err = nmae(pred, Tt)
+        mse = np.mean((pred - Tt) ** 2, axis=0) / np.var(Tt, axis=0)
+        rfs = np.asarray(model.n_rfs)
+        rows.append({
+            "seed": seed, "n_samples": c,
+            **{f"nmae_tau{j + 1}": float(err[j]) for j in range(dof)},
+            **{f"nmse_tau{j + 1}": float(mse[j]) for j in range(dof)},
+            **{f"rfs_out{j + 1}": int(rfs[j]) for j in range(dof)},
+            "rfs_max": int(rfs.max()),
+        })
+    return pd.DataFrame(rows)
+
+
+def trial_metrics(curve: pd.DataFrame, window: int) -> dict[str, dict[str, Any]]:
+    """Per-trial metrics of Fig 6.1 for the ledger (the thesis: "stabilized both in terms of
+    prediction error and in term of number of receptive fields after 3·10⁴ training samples";
+    "the normalized error is stabilized approximatively to 0.4"):
+
+    * the level of the NMAE of τ1: its mean over the checkpoints of the last ``window``
+      samples (one checkpoint's NMAE moves with the held-out draw of τ̂_max);
+    * its change: |mean over the last window / mean over the window before − 1|;
+    * the receptive fields of the largest output at the end, and their growth over the last
+      window (end / ``window`` samples before − 1).
+    """
+    n = curve.n_samples.to_numpy()
+    n_end = int(n[-1])
+    if window <= 0 or 2 * window > n_end:
+        raise ValueError(f"the stability window must lie in (0, {n_end // 2}], got {window}")
+    last = curve[n > n_end - window]
+    prev = curve[(n > n_end - 2 * window) & (n <= n_end - window)]
+    at_start = curve[n <= n_end - window]
+    if prev.empty or at_start.empty:
+        raise ValueError(f"no checkpoint in the window before the last {window} samples")
+    level = float(last.nmae_tau1.mean())
+    pre = "ch6.id_bootstrap.lwpr"
+    end = curve.iloc[-1]
+    return {
+        f"{pre}.nmae_tau1_final": {"value": level, "unit": "1"},
+        f"{pre}.nmae_tau1_change_last_window": {
+            "value": float(abs(level / prev.nmae_tau1.mean() - 1.0)), "unit": "1"},
+        f"{pre}.rfs_per_output_final": {"value": float(end.rfs_max), "unit": "1"},
+        f"{pre}.rfs_growth_last_window": {
+            "value": float(end.rfs_max / at_start.iloc[-1].rfs_max - 1.0), "unit": "1"},
+        f"{pre}.n_samples_final": {"value": float(n_end), "unit": "1"},
+        # not thesis claims: how good each torque is (NMSE 1 = the variance of τ_j)
+        **{f"{pre}.nmse_tau{j}_final": {"value": float(last[f"nmse_tau{j}"].mean()), "unit": "1"}
+           for j in range(1, 10) if f"nmse_tau{j}" in curve},
+    }
+
+
+def summarise_trials(curves: Sequence[pd.DataFrame]) -> pd.DataFrame:
+    """Mean and standard deviation over trials at each checkpoint."""
+    allc = pd.concat(curves, ignore_index=True)
+    cols = [c for c in allc.columns if c.startswith(("nmae_tau", "nmse_tau", "rfs_"))]
+    g = allc.groupby("n_samples")[cols]
+    out = g.mean().add_suffix("_mean").join(g.std(ddof=1).fillna(0.0).add_suffix("_std"))
+    out["n_trials"] = allc.groupby("n_samples").size()
+    return out.reset_index()
+
+
+#: what the thesis reports for Fig 6.1 (§6.1.1)
+THESIS_NMAE = 0.4
+THESIS_RFS = 2300.0
+
+
+def fig_id_bootstrap(summary: pd.DataFrame):
+    """Fig 6.1: NMAE of τ1 (left axis) and receptive fields per output (right axis) against the
+    random samples, mean ± std over trials, with the thesis's 0.4 and 2300."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    n = summary.n_samples
+    m, s = summary.nmae_tau1_mean, summary.nmae_tau1_std
+    ax.plot(n, m, "-", color="tab:blue", label="NMAE of τ̂1")
+    ax.fill_between(n, np.maximum(m - s, 0.0), m + s, color="tab:blue", alpha=0.2)
+    ax.axhline(THESIS_NMAE, color="tab:blue", ls=":", lw=1, label=f"thesis: ≈ {THESIS_NMAE}")
+    ax.set_xlabel("random samples")
+    ax.set_ylabel("NMAE of τ1", color="tab:blue")
+    ax.set_ylim(0.0, max(1.0, float((m + s).max()) * 1.05))
+    ax2 = ax.twinx()
+    cols = sorted(c for c in summary.columns if c.startswith("rfs_out") and c.endswith("_mean"))
+    for k, col in enumerate(cols):
+        ax2.plot(n, summary[col], "--", color="tab:red", alpha=1.0 - 0.25 * k,
+                 label=f"receptive fields, τ{k + 1}")
+    ax2.axhline(THESIS_RFS, color="tab:red", ls=":", lw=1, label=f"thesis: ≤ {THESIS_RFS:.0f}")
+    ax2.set_ylabel("receptive fields per output", color="tab:red")
+    ax.grid(alpha=0.3)
+    trials = int(summary.n_trials.min())
+    ax.set_title(f"Fig 6.1: LWPR inverse dynamics, random bootstrap (mean ± std over {trials} "
+                 "trials)", fontsize=10)
+    lines = ax.get_lines()[:2] + ax2.get_lines()
+    ax.legend(lines, [ln.get_label() for ln in lines], fontsize=7, loc="upper right")
+    fig.tight_layout()
+    return fig

@@ -1,0 +1,94 @@
+"""Chapter 6, §6.1.1 (Fig 6.1): the LWPR inverse-dynamics bootstrap."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from redlearn.experiments import ch6_id
+from redlearn.robots import AnalyticArm, thesis_arm
+
+TABLE_6_1 = {"norm_in": [2 * np.pi, 10.0, 200.0], "init_D": 0.1, "update_D": True,
+             "init_alpha": 1.0e4, "w_gen": 0.5, "penalty": 1.0e-6}
+
+
+@pytest.fixture(scope="module")
+def analytic() -> AnalyticArm:
+    return AnalyticArm(thesis_arm())
+
+
+def test_batch_inverse_dynamics_equal_the_single_calls(analytic):
+    rng = np.random.default_rng(0)
+    Q, Qd, Qdd = ch6_id.random_states(rng, 300, 3, 10.0, 200.0)
+    tau = analytic.inverse_dynamics_batch(Q, Qd, Qdd)
+    for i in (0, 1, 150, 299):
+        np.testing.assert_array_equal(tau[i], analytic.inverse_dynamics(Q[i], Qd[i], Qdd[i]))
+    # and the kinematic cache is not left stale by RNEA
+    np.testing.assert_array_equal(analytic.position(Q[5], "ee"),
+                                  analytic.positions_jacobians(Q[5:6], "ee")[0][0])
+    with pytest.raises(ValueError, match="shape"):
+        analytic.inverse_dynamics_batch(Q, Qd[:10], Qdd)
+
+
+def test_random_states_lie_in_the_thesis_ranges():
+    Q, Qd, Qdd = ch6_id.random_states(np.random.default_rng(1), 5000, 3, 10.0, 200.0)
+    assert Q.min() >= 0 and Q.max() < 2 * np.pi
+    assert np.abs(Qd).max() <= 10.0 and np.abs(Qdd).max() <= 200.0
+    # the ranges are used, not a corner of them
+    assert Qd.min() < -9.0 and Qd.max() > 9.0 and Qdd.min() < -180 and Qdd.max() > 180
+
+
+def test_norm_in_is_spread_per_joint_kind():
+    np.testing.assert_array_equal(ch6_id.id_norm_in([6.0, 10.0, 200.0], 2),
+                                  [6.0, 6.0, 10.0, 10.0, 200.0, 200.0])
+    with pytest.raises(ValueError, match="joint kind"):
+        ch6_id.id_norm_in([6.0, 10.0], 3)
+    with pytest.raises(ValueError, match="positive"):
+        ch6_id.id_norm_in([6.0, -10.0, 200.0], 3)
+
+
+def test_nmae_is_the_thesis_formula():
+    tau = np.array([[1.0, 0.0], [-2.0, 0.0], [3.0, 0.0]])
+    tau_hat = np.array([[1.5, 0.0], [-2.0, 0.0], [4.0, 0.0]])
+    # τ1: mean |error| 0.5, largest predicted |τ̂| 4; τ2 predicted 0 everywhere: undefined
+    err = ch6_id.nmae(tau_hat, tau)
+    assert err[0] == pytest.approx(0.5 / 4.0)
+    assert np.isnan(err[1])
+
+
+def test_the_bootstrap_learns_the_inverse_dynamics(analytic):
+    """On held-out random states the learnt τ1 beats the best constant guess by far, and
+    with w_prune at its default no receptive field is ever removed."""
+    curve = ch6_id.bootstrap_curve(analytic, TABLE_6_1, 3000, 500, 400, 10.0, 200.0, seed=3)
+    assert list(curve.n_samples) == [500, 1000, 1500, 2000, 2500, 3000]
+    for j in (1, 2, 3):
+        assert np.all(np.diff(curve[f"rfs_out{j}"]) >= 0)
+    X, T = ch6_id.id_dataset(analytic, *ch6_id.random_states(
+        np.random.default_rng([3, 61]), 400, 3, 10.0, 200.0))
+    model = ch6_id.make_lwpr(ch6_id.id_params(TABLE_6_1, 3), n_in=9, n_out=3)
+    Xtr, Ttr = ch6_id.id_dataset(analytic, *ch6_id.random_states(
+        np.random.default_rng([3, 60]), 3000, 3, 10.0, 200.0))
+    model.partial_fit(Xtr, Ttr)
+    mae = np.mean(np.abs(model.predict(X) - T), axis=0)
+    mae_const = np.mean(np.abs(T - np.median(Ttr, axis=0)), axis=0)
+    assert mae[0] < 0.7 * mae_const[0]  # τ1; τ2 and τ3 are barely learnt at 3,000 samples
+    # the curve's last NMAE is this model's (the same stream, the same held-out states)
+    assert curve.nmae_tau1.iloc[-1] == pytest.approx(ch6_id.nmae(model.predict(X), T)[0])
+
+
+def test_trial_metrics_windows():
+    n = np.arange(100, 3001, 100)
+    curve = pd.DataFrame({
+        "n_samples": n,
+        "nmae_tau1": np.where(n > 2000, 0.2, np.where(n > 1000, 0.25, 0.5)),
+        "rfs_max": n // 10,
+    })
+    m = ch6_id.trial_metrics(curve, 1000)
+    pre = "ch6.id_bootstrap.lwpr"
+    assert m[f"{pre}.nmae_tau1_final"]["value"] == pytest.approx(0.2)
+    assert m[f"{pre}.nmae_tau1_change_last_window"]["value"] == pytest.approx(0.2)
+    assert m[f"{pre}.rfs_per_output_final"]["value"] == 300
+    assert m[f"{pre}.rfs_growth_last_window"]["value"] == pytest.approx(300 / 200 - 1)
+    with pytest.raises(ValueError, match="window"):
+        ch6_id.trial_metrics(curve, 2000)

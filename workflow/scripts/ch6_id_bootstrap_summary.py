@@ -1,0 +1,14 @@
+"""Snakemake script: Fig 6.1 over all trials (mean ± std)."""
+
+import pandas as pd
+
+from redlearn.experiments import ch6_id
+from redlearn.experiments.ch4_figures import save_figure
+from redlearn.smk import logged
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    summary = ch6_id.summarise_trials([pd.read_csv(p) for p in smk.input])
+    summary.to_csv(smk.output.summary, index=False)
+    save_figure(ch6_id.fig_id_bootstrap(summary), smk.output.png[: -len(".png")])
+    print(summary.iloc[:: max(1, len(summary) // 20)].to_string())
