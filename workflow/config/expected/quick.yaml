@@ -266,3 +266,43 @@ ch4.compare.lwpr_raw_vs_xcsf.random.lwpr_raw_pos.nmse_vel_random:
   rtol: 5.0e-02
   atol: 1.0e-06
   source: "quick run of 0f00f45, learnt models (n=1, 1)"
+ch6.id_bootstrap.lwpr.n_samples_final:
+  value: 6000.0
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 1a216c7, learnt models (n=2, 1)"
+ch6.id_bootstrap.lwpr.nmae_tau1_change_last_window:
+  value: 0.05172713380131527
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 1a216c7, learnt models (n=2, 1)"
+ch6.id_bootstrap.lwpr.nmae_tau1_final:
+  value: 0.24759104547289768
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 1a216c7, learnt models (n=2, 1)"
+ch6.id_bootstrap.lwpr.nmse_tau1_final:
+  value: 0.4351821463541581
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 1a216c7, learnt models (n=2, 1)"
+ch6.id_bootstrap.lwpr.nmse_tau2_final:
+  value: 0.6044132867891845
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 1a216c7, learnt models (n=2, 1)"
+ch6.id_bootstrap.lwpr.nmse_tau3_final:
+  value: 0.9790879603356273
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 1a216c7, learnt models (n=2, 1)"
+ch6.id_bootstrap.lwpr.rfs_growth_last_window:
+  value: 0.5218790218790219
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 1a216c7, learnt models (n=2, 1)"
+ch6.id_bootstrap.lwpr.rfs_per_output_final:
+  value: 60.0
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 1a216c7, learnt models (n=2, 1)"
