@@ -473,7 +473,11 @@
     by the thesis's formula, as this project's does, so the thesis's 0.4 does not follow from
     Table 6.1 on this bootstrap. Its other reading of the normalisation (norm_in 1) makes the
     library create a receptive field for every sample and never predict, so it explains
-    nothing either.
+    nothing either; nor does the number of fields: with init_D 1 this project's LWPR grows
+    11,400 per output in 30,000 samples and its NMAE of τ1 stays at 0.25 (one seed, issue 11).
+    This project, full profile (10 trials): 0.210 ± 0.008. The NMSE of τ1 / τ2 / τ3 is
+    0.31 / 0.54 / 1.00: the third torque is not learnt from random states at all, in line with
+    §6.1.1's "not enough to bootstrap the process for a three degrees of freedom robot".
 
 - id: ch6.id_bootstrap.rfs_bound
   chapter: 6
@@ -512,7 +516,8 @@
   note: >-
     Our reading: a count the thesis invokes to explain its error level was reached. The
     reference LWPR library on the same protocol (3 seeds, 30,000 samples) grows about 290
-    receptive fields per output, still growing by about one per 107 samples.
+    receptive fields per output, still growing by about one per 107 samples; this project's
+    LWPR, full profile: 302 ± 4 (10 trials).
 
 - id: ch6.id_bootstrap.nmae_stable
   chapter: 6
@@ -530,7 +535,10 @@
     samples each in the full profile) of a 30,000-sample bootstrap
   models: [lwpr]
   must_hold: []
-  note: '"Stabilized" is read as the error level moving by at most 10 % over the last window.'
+  note: >-
+    "Stabilized" is read as the error level moving by at most 10 % over the last window. Full
+    profile: 2.0 ± 1.4 % (10 trials); the level is reached within the first few thousand
+    samples (Fig 6.1).
 
 - id: ch6.id_bootstrap.rfs_stable
   chapter: 6
@@ -550,4 +558,5 @@
   must_hold: []
   note: >-
     "Stabilized" is read as at most 5 % more receptive fields over the last window. The
-    reference library keeps adding about one receptive field per 107 samples at 30,000.
+    reference library keeps adding about one receptive field per 107 samples at 30,000; this
+    project's LWPR adds 50 ± 1 % over the last 10,000 (full profile), one per ~100 samples.

@@ -191,6 +191,6 @@ def fig_id_bootstrap(summary: pd.DataFrame):
     ax.set_title(f"Fig 6.1: LWPR inverse dynamics, random bootstrap (mean ± std over {trials} "
                  "trials)", fontsize=10)
     lines = ax.get_lines()[:2] + ax2.get_lines()
-    ax.legend(lines, [ln.get_label() for ln in lines], fontsize=7, loc="upper right")
+    ax.legend(lines, [ln.get_label() for ln in lines], fontsize=7, loc="center right")
     fig.tight_layout()
     return fig
