@@ -94,6 +94,17 @@ def write_ch4_results(results: Path, model: str = "analytic", seeds: tuple[int, 
     return metric_files
 
 
+def write_ch6_results(results: Path, ee_err_max: float = 0.001) -> list[Path]:
+    """Write the chapter-6 baseline run (``results/ch6/tasks/seed0/metrics_analytic.json``, the
+    analytic inverse dynamics) that the must-hold claim ch6.tasks.ee_err_bound reads."""
+    run = results / "ch6" / "tasks" / "seed0"
+    run.mkdir(parents=True, exist_ok=True)
+    doc = {"chapter": 6, "case": "tasks", "model": "analytic", "seed": 0,
+           "metrics": {"ch6.tasks.analytic.ee_err_max": {"value": ee_err_max, "unit": "m"}}}
+    (run / "metrics_analytic.json").write_text(json.dumps(doc))
+    return [run / "metrics_analytic.json"]
+
+
 # Values that meet every shipped chapter-4 criterion (synthetic, for the plumbing tests).
 ALL_PASS = {"reach_err_max": 0.008, "straightness_final": 1.01,
             "projection.task1_err_after_1s": 0.005, "extended.task1_err_after_1s": 0.0052,
@@ -111,9 +122,9 @@ def make_project(tmp_path: Path, values: dict[str, float], expected: dict) -> Pa
     (cfg / "claims.yaml").write_text((ROOT / "workflow/config/claims.yaml").read_text())
     (cfg / "expected" / "quick.yaml").write_text(yaml.safe_dump(expected))
     results = tmp_path / "results" / "quick"
-    files = write_ch4_results(results, values=values)
+    files = write_ch4_results(results, values=values) + write_ch6_results(results)
     write_aggregate(files, results / "metrics.json", results / "metrics_runs.csv")
     ledger = evaluate(load_claims(cfg / "claims.yaml"), read_runs(results / "metrics_runs.csv"),
-                      chapter_models={4: ["analytic"]})  # the fakes are analytic runs only
+                      chapter_models={4: ["analytic"], 6: ["analytic"]})  # analytic runs only
     write_ledger(ledger, results / "claims.csv", results / "claims.md")
     return tmp_path

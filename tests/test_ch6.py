@@ -92,3 +92,92 @@ def test_trial_metrics_windows():
     assert m[f"{pre}.rfs_growth_last_window"]["value"] == pytest.approx(300 / 200 - 1)
     with pytest.raises(ValueError, match="window"):
         ch6_id.trial_metrics(curve, 2000)
+
+
+# ------------------------------------------------------------------ Fig 6.2-6.4
+from redlearn.control.models import StepSample  # noqa: E402
+from redlearn.experiments import ch6_tasks  # noqa: E402
+from redlearn.experiments.ch4 import Setup  # noqa: E402
+from redlearn.learners.dynamics_models import LWPRDynamicsModel  # noqa: E402
+
+TASKS = {"ee_goal": [0.0, 0.5], "wrist_goals": [-0.15, 0.15], "precision": 0.001,
+         "kp1": 40.0, "kp2": 0.5, "start_guess": [0.0, 0.6, 0.6], "duration": 8.0,
+         "settle_time": 1.0}
+SETUP = Setup((0.5, 0.4, 0.2), (1.0, 0.8, 0.2), 9.81, 0.01, 1e-6, 0.0)
+
+
+class ScaledInertia:
+    """The exact ID with its inertia scaled: τ = A(q) (k q̈) + b(q, q̇) + g(q)."""
+
+    learns = False
+
+    def __init__(self, analytic: AnalyticArm, k: float) -> None:
+        self.analytic, self.k = analytic, k
+
+    def torques(self, q, qd, qdd):
+        return self.analytic.inverse_dynamics(q, qd, self.k * np.asarray(qdd))
+
+    def observe(self, sample) -> None:
+        pass
+
+
+def test_start_posture_meets_both_tasks(analytic):
+    q0 = ch6_tasks.start_posture(analytic, [0.0, 0.5], 0.15, [0.0, 0.6, 0.6])
+    np.testing.assert_allclose(analytic.position(q0, "ee"), [0.0, 0.5], atol=1e-10)
+    assert analytic.position(q0, "wrist")[0] == pytest.approx(0.15, abs=1e-10)
+
+
+def test_algorithm_5_loop_tolerates_inertia_errors_below_twice(analytic):
+    """q̈* = (q̇* − q̇)/dt makes the joint-velocity loop deadbeat: the two tasks are held with
+    the exact ID and with half its inertia, and lost with 2.2 times it, unless K_v is lowered
+    (the loop's error factor is I − K_v dt A⁻¹Â)."""
+    q0 = ch6_tasks.start_posture(analytic, [0.0, 0.5], 0.15, [0.0, 0.6, 0.6])
+    from redlearn.control import AnalyticDynamics
+
+    _, exact = ch6_tasks.run_test(SETUP, analytic, q0, TASKS, AnalyticDynamics(analytic))
+    _, half = ch6_tasks.run_test(SETUP, analytic, q0, TASKS, ScaledInertia(analytic, 0.5))
+    _, over = ch6_tasks.run_test(SETUP, analytic, q0, TASKS, ScaledInertia(analytic, 2.2))
+    _, slow = ch6_tasks.run_test(SETUP, analytic, q0, {**TASKS, "velocity_gain": 5.0},
+                                 ScaledInertia(analytic, 2.2))
+    assert exact["ee_err_max"] < 1e-3 and half["ee_err_max"] < 1e-3
+    assert over["ee_err_max"] > 0.1
+    assert slow["ee_err_max"] < 5e-3
+
+
+def test_lwpr_dynamics_model_is_eq_6_1(analytic):
+    """Torques are the LWPR prediction at [q mod 2π, q̇, q̈]; observe learns the applied τ
+    against the acceleration the step produced."""
+    model = ch6_tasks.ch6_id.make_lwpr(ch6_id.id_params(TABLE_6_1, 3), n_in=9, n_out=3)
+    X, T = ch6_id.id_dataset(analytic, *ch6_id.random_states(np.random.default_rng(7), 500, 3,
+                                                             10.0, 200.0))
+    model.partial_fit(X, T)
+    dyn = LWPRDynamicsModel(model)
+    q, qd, qdd = np.array([7.0, -1.0, 0.5]), np.array([0.1, 0.2, -0.3]), np.array([1.0, 2.0, 3.0])
+    x = np.concatenate([np.mod(q, 2 * np.pi), qd, qdd])
+    np.testing.assert_array_equal(dyn.torques(q, qd, qdd), model.predict(x))
+    tau = analytic.inverse_dynamics(q, qd, qdd)
+    before = np.abs(dyn.torques(q, qd, qdd) - tau).sum()
+    for _ in range(30):
+        dyn.observe(StepSample(0.0, q, qd, qdd, tau, {}))
+    assert np.abs(dyn.torques(q, qd, qdd) - tau).sum() < 0.5 * before
+    frozen = LWPRDynamicsModel(model, learn=False)
+    n = model.n_data
+    frozen.observe(StepSample(0.0, q, qd, qdd, tau, {}))
+    assert model.n_data == n
+    with pytest.raises(ValueError, match="3·n inputs"):
+        LWPRDynamicsModel(ch6_tasks.ch6_id.make_lwpr({}, n_in=3, n_out=2))
+
+
+def test_refine_and_test_plumbing():
+    """One tiny seed: the analytic baseline holds, the learnt ID is tested after each count of
+    refining movements (the refinement reaching them), and each model's metrics carry its id."""
+    params = {**TASKS, "duration": 3.0, "refine_init_D": 5.0, "refine_movements": [0, 1],
+              "refine_timeout": 30.0, "accuracy_ratio": 1.5, "velocity_gain": None}
+    boot = {"params": TABLE_6_1, "n_samples": 300, "qd_max": 10.0, "qdd_max": 200.0}
+    table, series, metrics = ch6_tasks.refine_and_test(SETUP, params, boot, seed=0)
+    assert list(table.refine_movements) == [0, 1] and table.refine_reached.all()
+    assert table.refine_time.iloc[1] > 5.0  # one wrist movement at K_p2 = 0.5 takes seconds
+    assert set(series) == {"analytic", "lwpr"} and len(series["lwpr"]) == 300
+    assert metrics["analytic"]["ch6.tasks.analytic.ee_err_max"]["value"] < 1e-3
+    assert all(k.startswith("ch6.tasks.lwpr.") for k in metrics["lwpr"])
+    assert "ch6.tasks.lwpr.refine_movements_needed" in metrics["lwpr"]

@@ -235,11 +235,15 @@ def test_shipped_claims_file() -> None:
         "ch6.id_bootstrap.rfs_reach_thesis": "ch6.id_bootstrap.{model}.rfs_per_output_final",
         "ch6.id_bootstrap.nmae_stable": "ch6.id_bootstrap.{model}.nmae_tau1_change_last_window",
         "ch6.id_bootstrap.rfs_stable": "ch6.id_bootstrap.{model}.rfs_growth_last_window",
+        "ch6.refine.movements_needed": "ch6.tasks.{model}.refine_movements_needed",
     }
-    assert {k: c.metric for k, c in claims.items() if k.startswith("ch6.")} == ch6
+    assert {k: c.metric for k, c in claims.items() if k.startswith("ch6.")} == {
+        **ch6, "ch6.tasks.ee_err_bound": "ch6.tasks.{model}.ee_err_max"}
     for k in ch6:  # learnt inverse dynamics: reported, never required
         assert claims[k].chapter == 6 and claims[k].must_hold == ()
         assert claims[k].models == ("lwpr",)
+    bound = claims["ch6.tasks.ee_err_bound"]  # the exact RNEA is the baseline that must hold
+    assert bound.must_hold == ("analytic",) and bound.models == ("analytic", "lwpr")
     assert claims["ch4.over.task2_err_vs_optimum"].criterion == Criterion("abs<=", 0.001)
     assert claims["ch4.under.straightness_final"].criterion == Criterion("<=", 1.05)
 
@@ -307,7 +311,7 @@ def test_check_passes_on_good_run(tmp_path: Path, capsys) -> None:
     root = make_project(tmp_path, ALL_PASS, expected)
     assert cli.main(["check", "--profile", "quick", "--root", str(root)]) == 0
     out = capsys.readouterr().out
-    assert "8 passed, 0 failed" in out
+    assert "9 passed, 0 failed" in out  # 8 must-hold claims (7 of ch4, 1 of ch6), 1 metric
 
 
 def test_check_catches_metric_out_of_tolerance(tmp_path: Path) -> None:
@@ -360,4 +364,5 @@ def test_claims_command_prints_ledger(tmp_path: Path, capsys) -> None:
     root = make_project(tmp_path, ALL_PASS, {})
     assert cli.main(["claims", "--profile", "quick", "--root", str(root)]) == 0
     out = capsys.readouterr().out
-    assert "ch4.over.task2_err_vs_optimum" in out and "reproduced: 7" in out
+    # the 8 analytic must-hold rows (7 of chapter 4, 1 of chapter 6)
+    assert "ch4.over.task2_err_vs_optimum" in out and "reproduced: 8" in out

@@ -559,3 +559,30 @@ def test_prediction_paths_equal_the_sums_in_order(stream) -> None:
             for a, b in ((Y1, Y_ref), (J1, J_ref), (Yb[0], Y_ref), (Jb[0], J_ref)):
                 np.testing.assert_array_equal(a, b)
     assert taken == {True, False}  # both paths were exercised
+
+
+def test_set_init_D_applies_to_new_fields_only(tmp_path):
+    """§6.1.1's refinement: init_D changed after a bootstrap; fields made before keep their
+    metric, fields made after, away from the old ones (no trustworthy template within
+    0.1·w_gen, SPEC step 2), start from the new one, and a saved model keeps the setting."""
+    rng = np.random.default_rng(4)
+    X = rng.uniform(0.0, 1.0, (400, 2))
+    Y = np.sin(3.0 * X[:, :1]) + X[:, 1:]
+    model = LWPR(2, 1, init_D=0.5, update_D=False, w_gen=0.5)
+    model.partial_fit(X, Y)
+    before = model.n_rfs[0]
+    D_before = model.receptive_fields()["D"]
+    model.set_init_D(50.0)
+    model.partial_fit(rng.uniform(10.0, 11.0, (200, 2)), rng.normal(size=(200, 1)))
+    rf = model.receptive_fields()
+    assert model.n_rfs[0] > before
+    np.testing.assert_array_equal(rf["D"][:before], D_before)
+    np.testing.assert_allclose(rf["D"][before:], np.broadcast_to(50.0 * np.eye(2),
+                                                                  rf["D"][before:].shape))
+    path = tmp_path / "m.npz"
+    model.save(path)
+    assert LWPR.load(path).params["init_D"] == (50.0 * np.eye(2)).tolist()
+    with pytest.raises(ValueError, match="diagonal"):
+        model.set_init_D([[2.0, 0.5], [0.5, 2.0]])
+    with pytest.raises(ValueError, match="positive definite"):
+        model.set_init_D(-1.0)

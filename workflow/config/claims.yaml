@@ -560,3 +560,53 @@
     "Stabilized" is read as at most 5 % more receptive fields over the last window. The
     reference library keeps adding about one receptive field per 107 samples at 30,000; this
     project's LWPR adds 50 ± 1 % over the last 10,000 (full profile), one per ~100 samples.
+
+# §6.1.1, Fig 6.2-6.4: two compatible tasks under torque control (Algorithm 5), analytic
+# kinematics; `analytic` is the exact RNEA (the baseline), `lwpr` the LWPR inverse dynamics
+# bootstrapped on random states (Table 6.1), refined along the task, learning on while it
+# controls. The learnt-kinematics condition is the next stage of issue 11.
+
+- id: ch6.tasks.ee_err_bound
+  chapter: 6
+  section: "6.1.1"
+  figure: "Fig 6.4"
+  statement: >-
+    The errors, inferior to 0.015m, are due to the limited precision of the dynamics model and
+    not due to the kinematic one.
+  thesis_value: 0.015
+  unit: m
+  metric: "ch6.tasks.{model}.ee_err_max"
+  criterion: {op: "<", value: 0.015}
+  criterion_text: >-
+    largest end-effector error after the first second of a test run (40 s in the full profile),
+    the wrist moving between x = -0.15 and +0.15 m
+  models: [analytic, lwpr]
+  must_hold: [analytic]
+  note: >-
+    The lwpr row is the model refined over the most movements of ch6.tasks.refine_movements.
+    Full profile (5 seeds): the exact RNEA 4.3e-5 m; the refined LWPR ID 1.59 m (the arm lost;
+    see ch6.refine.movements_needed).
+
+- id: ch6.refine.movements_needed
+  chapter: 6
+  section: "6.1.1"
+  figure: "Fig 6.2"
+  statement: >-
+    After few forward and backward movements, it becomes possible to control the system as
+    accurately as with the analytical model.
+  thesis_value: "after few forward and backward movements"
+  unit: "1"
+  metric: "ch6.tasks.{model}.refine_movements_needed"
+  criterion: {op: "<=", value: 4}
+  criterion_text: >-
+    fewest refining wrist movements (of ch6.tasks.refine_movements) after which the learnt ID's
+    largest end-effector error is within 1.5 times the analytic ID's (accuracy_ratio); none
+    (NaN) fails
+  models: [lwpr]
+  must_hold: []
+  note: >-
+    "Few" is read as at most four movements (two forward and backward). Full profile: no count
+    up to 8 gives control on any of 5 seeds; the learnt ID loses the arm (end-effector error
+    1.59 ± 0.003 m, the arm's reach) after 0, 1, 2, 4 and 8 refining movements alike. The
+    README's "Chapter 6 so far" gives the measured cause: Algorithm 5's deadbeat velocity loop
+    and the inertia ∂τ̂/∂q̈ the LWPR model implies.

@@ -130,7 +130,7 @@ ch4:
     settle_time: 1.0
 
 ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2), the chapter 4 arm
-  models: [lwpr]                # learners of the inverse dynamics run in chapter 6
+  models: [analytic, lwpr]      # inverse dynamics run in chapter 6: the exact RNEA (baseline), LWPR
   id_bootstrap:                 # Fig 6.1 (§6.1.1, Table 6.1): LWPR ID from i.i.d. random states
     trials: 10                  # one job per trial
     params:                     # Table 6.1; the other LWPR parameters keep the library defaults
@@ -147,3 +147,19 @@ ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2)
     qdd_max: 200.0              # rad/s², q̈ ~ U[-qdd_max, qdd_max]
     stability_window: 10000     # samples: the final level is the mean over the last window, its
                                 # change is against the window before (thesis silent)
+  tasks:                        # Fig 6.2-6.4 (§6.1.1, Algorithm 5): two compatible tasks, analytic kinematics
+    seeds: [0, 1, 2, 3, 4]      # one job per seed (the seed of the LWPR ID's random bootstrap)
+    bootstrap_samples: 30000    # random states of the ID's bootstrap (Fig 6.1's protocol and parameters)
+    ee_goal: [0.00, 0.50]       # m, ξ1†
+    wrist_goals: [-0.15, 0.15]  # m, wrist x alternately; the arm starts at the last one
+    precision: 0.001            # m, task 2's goal switches when within it
+    kp1: 40.0                   # s⁻¹
+    kp2: 0.5                    # s⁻¹
+    start_guess: [0.0, 0.6, 0.6]  # rad, IK guess of the start posture (thesis silent)
+    duration: 40.0              # s of each test run (thesis silent)
+    settle_time: 1.0            # s, errors judged after it
+    refine_init_D: 5.0          # init_D of the fields created while refining (§6.1.1)
+    refine_movements: [0, 1, 2, 4, 8]  # wrist movements refined along before each test
+    refine_timeout: 300.0       # s, longest refinement run
+    accuracy_ratio: 1.5         # "as accurately as with the analytical model": within 1.5x its largest error
+    velocity_gain: null         # s⁻¹, q̈* = K_v (q̇* − q̇); null = 1/dt as Algorithms 5-6

@@ -1,5 +1,7 @@
 # Chapter 6, §6.1.1: LWPR learns the inverse dynamics of the chapter 4 arm from random states
-# (Fig 6.1, Table 6.1), one job per trial: results/<profile>/ch6/lwpr/id_bootstrap/.
+# (Fig 6.1, Table 6.1), one job per trial: results/<profile>/ch6/lwpr/id_bootstrap/; then two
+# compatible tasks under torque control (Fig 6.2-6.4, Algorithm 5), the analytic ID against
+# the LWPR ID refined along the task, one job per seed: results/<profile>/ch6/tasks/.
 # Needs from the Snakefile: config, RESULTS, RUN_METRICS, CHAPTER_TARGETS.
 
 CH6 = config["ch6"]
@@ -48,11 +50,68 @@ rule ch6_id_bootstrap_summary:
         "../scripts/ch6_id_bootstrap_summary.py"
 
 
+CH6_TASKS = CH6["tasks"]
+CH6_TASKS_DIR = f"{RESULTS}/ch6/tasks"
+CH6_TASK_SEEDS = CH6_TASKS["seeds"] if {"analytic", "lwpr"} <= set(CH6["models"]) else []
+
+
+rule ch6_tasks_seed:
+    """Fig 6.2-6.4, one seed: the analytic-ID run, and the LWPR ID (bootstrapped on random
+    states, refined along the task with the analytic ID driving) tested after each number of
+    refining movements."""
+    output:
+        table=f"{CH6_TASKS_DIR}/seed{{seed}}/refinement.csv",
+        analytic=f"{CH6_TASKS_DIR}/seed{{seed}}/analytic.parquet",
+        lwpr=f"{CH6_TASKS_DIR}/seed{{seed}}/lwpr.parquet",
+        metrics_analytic=f"{CH6_TASKS_DIR}/seed{{seed}}/metrics_analytic.json",
+        metrics_lwpr=f"{CH6_TASKS_DIR}/seed{{seed}}/metrics_lwpr.json",
+        png=f"{CH6_TASKS_DIR}/seed{{seed}}/fig6_4.png",
+    params:
+        tasks=CH6_TASKS,
+        bootstrap=CH6_ID_BOOT,
+        robot=config["robot"],
+        sim=config["sim"],
+        control=config["control"],
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch6/tasks/seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch6/tasks/seed{{seed}}.tsv"
+    script:
+        "../scripts/ch6_tasks_seed.py"
+
+
+rule ch6_tasks_summary:
+    """Fig 6.2 over seeds: the learnt ID's error after each number of refining movements."""
+    input:
+        tables=[f"{CH6_TASKS_DIR}/seed{s}/refinement.csv" for s in CH6_TASK_SEEDS],
+        metrics_analytic=[f"{CH6_TASKS_DIR}/seed{s}/metrics_analytic.json"
+                          for s in CH6_TASK_SEEDS],
+    output:
+        table=f"{CH6_TASKS_DIR}/refinement.csv",
+        png=report(
+            f"{CH6_TASKS_DIR}/fig6_2.png",
+            caption="../report/fig6_2.rst",
+            category="Chapter 6",
+            subcategory="6.1 Learning inverse dynamics",
+            labels={"figure": "Fig 6.2"},
+        ),
+    log:
+        f"{RESULTS}/logs/ch6/tasks/summary.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch6/tasks/summary.tsv"
+    script:
+        "../scripts/ch6_tasks_summary.py"
+
+
 CH6_RUN_METRICS = [f"{CH6_ID_DIR}/trial{s}/metrics.json" for s in CH6_ID_TRIALS]
+CH6_RUN_METRICS += [f"{CH6_TASKS_DIR}/seed{s}/metrics_{m}.json"
+                    for s in CH6_TASK_SEEDS for m in ("analytic", "lwpr")]
 RUN_METRICS += CH6_RUN_METRICS
 CHAPTER_TARGETS[6] = CH6_RUN_METRICS + (
     [f"{CH6_ID_DIR}/summary.csv", f"{CH6_ID_DIR}/fig6_1.png"] if CH6_ID_TRIALS else []
-)
+) + ([f"{CH6_TASKS_DIR}/refinement.csv", f"{CH6_TASKS_DIR}/fig6_2.png"]
+     + [f"{CH6_TASKS_DIR}/seed{s}/fig6_4.png" for s in CH6_TASK_SEEDS] if CH6_TASK_SEEDS else [])
 
 
 rule ch6:

@@ -582,14 +582,14 @@ properties:
     default: {}
     properties:
       models:
-        description: learners of the inverse dynamics run in chapter 6
+        description: inverse dynamics run in chapter 6 (analytic = the exact RNEA, the baseline)
         type: array
         items:
           type: string
-          enum: [lwpr]
+          enum: [analytic, lwpr]
         minItems: 1
         uniqueItems: true
-        default: [lwpr]
+        default: [analytic, lwpr]
       id_bootstrap:
         description: Fig 6.1 (§6.1.1, Table 6.1), LWPR inverse dynamics from random states
         type: object
@@ -641,3 +641,73 @@ properties:
             type: integer
             minimum: 1
             default: 10000
+      tasks:
+        description: >-
+          Fig 6.2-6.4 (§6.1.1, Algorithm 5), two compatible tasks under torque control with
+          analytic kinematics; the LWPR ID bootstrapped (Fig 6.1's parameters), refined along
+          the task and tested
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          seeds:
+            description: one job per seed (the seed of the ID's random bootstrap)
+            $ref: "#/definitions/seed_list"
+            default: [0, 1, 2, 3, 4]
+          bootstrap_samples:
+            description: random states of the ID's bootstrap
+            type: integer
+            minimum: 1
+            default: 30000
+          ee_goal:
+            $ref: "#/definitions/point2"
+            default: [0.0, 0.5]
+          wrist_goals:
+            description: wrist x goals, m, taken in turn; the arm starts at the last one
+            type: array
+            items: {type: number}
+            minItems: 2
+            default: [-0.15, 0.15]
+          precision:
+            $ref: "#/definitions/positive"
+            default: 0.001
+          kp1:
+            $ref: "#/definitions/positive"
+            default: 40.0
+          kp2:
+            $ref: "#/definitions/positive"
+            default: 0.5
+          start_guess:
+            $ref: "#/definitions/posture"
+            default: [0.0, 0.6, 0.6]
+          duration:
+            description: s of each test run
+            $ref: "#/definitions/positive"
+            default: 40.0
+          settle_time:
+            $ref: "#/definitions/nonnegative"
+            default: 1.0
+          refine_init_D:
+            description: init_D of the receptive fields created while refining (§6.1.1)
+            $ref: "#/definitions/positive"
+            default: 5.0
+          refine_movements:
+            description: numbers of wrist movements refined along before each test
+            type: array
+            items: {type: integer, minimum: 0}
+            minItems: 1
+            uniqueItems: true
+            default: [0, 1, 2, 4, 8]
+          refine_timeout:
+            description: s, longest refinement run
+            $ref: "#/definitions/positive"
+            default: 300.0
+          accuracy_ratio:
+            description: the learnt ID is as accurate as the analytic one within this factor
+            type: number
+            minimum: 1
+            default: 1.5
+          velocity_gain:
+            description: K_v of q̈* = K_v (q̇* − q̇), s⁻¹; null = 1/dt (Algorithms 5-6)
+            oneOf: [{type: "null"}, {$ref: "#/definitions/positive"}]
+            default: null

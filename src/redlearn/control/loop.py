@@ -5,6 +5,7 @@ Each step:
   2. q̇* = J1⁺ν1* + (J2 P_J1)⁺(ν2* − J2 J1⁺ ν1*)             projection method (Eq. 3.7, Alg. 3)
      or q̇* = [J1; J2]⁻¹ [ν1*; ν2*]                          extended Jacobian (Eq. 3.8, Alg. 4)
   3. q̈* = (q̇* − q̇)/dt                                      desired joint acceleration
+     (or K_v (q̇* − q̇) with ``velocity_gain`` K_v, not in the thesis)
   4. τ = ID(q, q̇, q̈*)                                       desired torques
   5. simulator step
 A velocity-controlled backend (chapter 5) takes q̇* directly. Models learn from each step's
@@ -98,6 +99,12 @@ class ControlLoop:
         feedback: "measured" (the controllers see the simulator's position of each point) or
             "model" (they see the task model's prediction ξ̂(q), §3.4; the goal switches on
             it too). Recorded errors are always measured ones.
+        velocity_gain: K_v (s⁻¹) of q̈* = K_v (q̇* − q̇); None is the algorithms' 1/dt (step 3),
+            which makes the joint-velocity loop deadbeat: stable only if the inertia the
+            dynamics model implies, Â = ∂τ/∂q̈, satisfies |eig(I − A⁻¹Â)| < 1. A smaller K_v
+            tolerates a worse Â (|eig(I − K_v dt A⁻¹Â)| < 1).
+        observers: models that learn from every step without acting on it (§6.1.1: a learnt
+            ID refined while the analytic one drives the arm); anything with ``observe``.
     """
 
     def __init__(
@@ -113,6 +120,8 @@ class ControlLoop:
         exploration_std: float = 0.0,
         exploration_seed: int = 0,
         feedback: str = "measured",
+        velocity_gain: float | None = None,
+        observers: Sequence = (),
     ) -> None:
         if method not in METHODS:
             raise ValueError(f"method must be one of {METHODS}, got {method!r}")
@@ -137,6 +146,9 @@ class ControlLoop:
         self._noise = np.empty((0, 0))
         self._noise_row = 0
         self.dt = backend.dt
+        if velocity_gain is not None and not (np.isfinite(velocity_gain) and velocity_gain > 0):
+            raise ValueError(f"velocity_gain must be positive and finite, got {velocity_gain}")
+        self.velocity_gain = None if velocity_gain is None else float(velocity_gain)
         frames: list[str] = []
         for name in [t.frame for t in self.tasks] + list(record_frames):
             if name not in frames:
@@ -152,7 +164,7 @@ class ControlLoop:
             for t in self.tasks
         ]
         self._learners = [
-            m for m in [t.model for t in self.tasks] + [dynamics]
+            m for m in [t.model for t in self.tasks] + [dynamics] + list(observers)
             if m is not None and getattr(m, "learns", True)
         ]
         self._want_velocity = any(getattr(m, "wants_task_velocity", False)
@@ -243,7 +255,10 @@ class ControlLoop:
             tau = None
             backend.step(qd_des)
         else:
-            qdd_des = (qd_des - qd) / self.dt
+            if self.velocity_gain is None:
+                qdd_des = (qd_des - qd) / self.dt  # Algorithms 3-6
+            else:
+                qdd_des = self.velocity_gain * (qd_des - qd)
             tau = self.dynamics.torques(q, qd, qdd_des)
             if force is not None and force.active(t):
                 backend.step(tau, force=force.force, force_link=force.link,

@@ -130,6 +130,19 @@ def _matrix(value: ArrayLike, n: int, name: str, scalar_fill: str) -> Array:
     return np.ascontiguousarray(a)
 
 
+def _init_metric(init_D: ArrayLike, n: int) -> tuple[Array, Array]:
+    """init_D as a symmetric positive-definite n×n D and its factor M (D = MᵀM, M upper
+    triangular, SPEC §Parameters)."""
+    D0 = _matrix(init_D, n, "init_D", "eye")
+    if not np.allclose(D0, D0.T, rtol=1e-12, atol=0.0):
+        raise ValueError("init_D must be symmetric")
+    try:
+        L = np.linalg.cholesky(D0)
+    except np.linalg.LinAlgError:
+        raise ValueError("init_D must be positive definite") from None
+    return D0, np.ascontiguousarray(np.triu(L.T))
+
+
 class LWPR:
     """Incremental LWPR regressor with ``n_out`` independent single-output sub-models.
 
@@ -196,14 +209,7 @@ class LWPR:
             raise ValueError(f"penalty must be >= 0, got {penalty!r}")
         ni = _per_dim(norm_in, n_in, "norm_in")
         no = _per_dim(norm_out, n_out, "norm_out")
-        D0 = _matrix(init_D, n_in, "init_D", "eye")
-        if not np.allclose(D0, D0.T, rtol=1e-12, atol=0.0):
-            raise ValueError("init_D must be symmetric")
-        try:
-            L = np.linalg.cholesky(D0)
-        except np.linalg.LinAlgError:
-            raise ValueError("init_D must be positive definite") from None
-        M0 = np.ascontiguousarray(np.triu(L.T))  # D = M^T M, M upper triangular
+        D0, M0 = _init_metric(init_D, n_in)
         A0 = _matrix(init_alpha, n_in, "init_alpha", "ones")
         if np.any(A0 < 0.0):
             raise ValueError("init_alpha must be >= 0")
@@ -287,6 +293,20 @@ class LWPR:
     def params(self) -> dict[str, Any]:
         """Constructor parameters (JSON-compatible copy)."""
         return {"n_in": self._n_in, "n_out": self._n_out, **_deep_copy(self._params)}
+
+    def set_init_D(self, init_D: ArrayLike) -> None:
+        """The metric D of the receptive fields created from now on (the reference library's
+        setter of init_D); the existing fields keep theirs. §6.1.1 refines the inverse
+        dynamics along the trajectory with init_D 5 after a random bootstrap with 0.1. A model
+        whose metrics are all diagonal (diag_only and a diagonal init_D) only takes a diagonal
+        one, since its kernels assume it."""
+        n = self._n_in
+        D0, M0 = _init_metric(init_D, n)
+        if self._par[P_DIAG_D] != 0.0 and np.count_nonzero(D0 - np.diag(np.diag(D0))):
+            raise ValueError("this model's metrics are diagonal: init_D must be diagonal too")
+        start = N_SCALAR_PARAMS + n + self._n_out
+        self._par[start:start + 2 * n * n] = np.concatenate([D0.ravel(), M0.ravel()])
+        self._params["init_D"] = D0.tolist()
 
     def receptive_fields(self, dim: int = 0) -> dict[str, Array]:
         """Copies of the main RF quantities of output ``dim``: centres (raw input units),

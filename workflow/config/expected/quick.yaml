@@ -306,3 +306,18 @@ ch6.id_bootstrap.lwpr.rfs_per_output_final:
   rtol: 5.0e-02
   atol: 1.0e-06
   source: "quick run of 1a216c7, learnt models (n=2, 1)"
+ch6.tasks.analytic.ee_err_max:
+  value: 3.036592639800983e-05
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 3083c92 + the Fig 6.2-6.4 stage, analytic ID, deterministic (n=1, m)"
+ch6.tasks.analytic.ee_err_mean:
+  value: 2.544409544614593e-06
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 3083c92 + the Fig 6.2-6.4 stage, analytic ID, deterministic (n=1, m)"
+ch6.tasks.analytic.wrist_movements:
+  value: 1.0
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 3083c92 + the Fig 6.2-6.4 stage, analytic ID, deterministic (n=1, 1)"

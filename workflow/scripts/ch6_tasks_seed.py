@@ -1,0 +1,30 @@
+"""Snakemake script: Fig 6.2-6.4 for one seed (§6.1.1, Algorithm 5)."""
+
+import json
+import math
+
+from redlearn.experiments import ch4, ch6_tasks
+from redlearn.experiments.ch4_figures import save_figure
+from redlearn.smk import logged
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    boot = {**dict(smk.params.bootstrap), "n_samples": smk.params.tasks["bootstrap_samples"]}
+    table, series, metrics = ch6_tasks.refine_and_test(
+        setup, dict(smk.params.tasks), boot, smk.params.seed)
+    table.to_csv(smk.output.table, index=False)
+    series["analytic"].to_parquet(smk.output.analytic, index=False)
+    series["lwpr"].to_parquet(smk.output.lwpr, index=False)
+    save_figure(ch6_tasks.fig_errors(series), smk.output.png[: -len(".png")])
+    for model, out in (("analytic", smk.output.metrics_analytic),
+                       ("lwpr", smk.output.metrics_lwpr)):
+        for m in metrics[model].values():  # not measurable (never as accurate): null, NaN
+            if isinstance(m["value"], float) and math.isnan(m["value"]):
+                m["value"] = None
+        with open(out, "w") as fh:
+            json.dump({"chapter": 6, "case": "tasks", "model": model, "seed": smk.params.seed,
+                       "metrics": metrics[model]}, fh, indent=2)
+        for key, m in metrics[model].items():
+            print(key, m["value"])
+    print(table.to_string())

@@ -1,0 +1,20 @@
+"""Snakemake script: Fig 6.2 over seeds (the learnt ID's error against refining movements)."""
+
+import json
+
+import numpy as np
+import pandas as pd
+
+from redlearn.experiments import ch6_tasks
+from redlearn.experiments.ch4_figures import save_figure
+from redlearn.smk import logged
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    table = pd.concat([pd.read_csv(p) for p in smk.input.tables], ignore_index=True)
+    table.to_csv(smk.output.table, index=False)
+    analytic = [json.load(open(p))["metrics"]["ch6.tasks.analytic.ee_err_max"]["value"]
+                for p in smk.input.metrics_analytic]
+    save_figure(ch6_tasks.fig_refinement(table, float(np.mean(analytic))),
+                smk.output.png[: -len(".png")])
+    print(table.to_string())
