@@ -181,3 +181,42 @@ def test_refine_and_test_plumbing():
     assert metrics["analytic"]["ch6.tasks.analytic.ee_err_max"]["value"] < 1e-3
     assert all(k.startswith("ch6.tasks.lwpr.") for k in metrics["lwpr"])
     assert "ch6.tasks.lwpr.refine_movements_needed" in metrics["lwpr"]
+
+
+# ------------------------------------------------------------------ Fig 6.5
+def test_xcsf_dynamics_model_learns_eq_6_2(analytic):
+    """XCSF's condition is (q mod 2π, q̇), its input q̈, its output τ; the online error is the
+    prediction before each update; a state faster than qd_max is counted, not learnt."""
+    from redlearn.experiments import ch6_xcsf
+    from redlearn.learners.dynamics_models import XCSFDynamicsModel
+
+    params = {"max_pop": 200, "min_stretch": 0.25, "compaction_type": 0, "closest_match": True}
+    model = XCSFDynamicsModel(ch6_xcsf.make_xcsf_id(params, 3, 10.0, seed=1), 10.0)
+    rng = np.random.default_rng(2)
+    q = rng.uniform(0.0, 2 * np.pi, 3)
+    qd = np.array([0.5, -0.2, 0.1])
+    for _ in range(300):  # one state, accelerations varying: τ is linear in q̈ there
+        qdd = rng.uniform(-50.0, 50.0, 3)
+        model.observe(StepSample(0.0, q + 2 * np.pi, qd, qdd,
+                                 analytic.inverse_dynamics(q, qd, qdd), {}))
+    err = model.take_errors()
+    assert err.shape == (300, 3) and model.take_errors().shape == (0, 3)
+    assert err[-50:, 0].mean() < 0.2 * err[:50, 0].mean()
+    qdd = np.array([10.0, -5.0, 3.0])
+    np.testing.assert_allclose(model.torques(q, qd, qdd), analytic.inverse_dynamics(q, qd, qdd),
+                               rtol=0.05, atol=0.05)
+    model.observe(StepSample(0.0, q, np.array([11.0, 0.0, 0.0]), qdd, np.zeros(3), {}))
+    assert model.skipped == 1 and model.take_errors().shape == (0, 3)
+
+
+def test_fig_6_5_run_fills_the_population():
+    from redlearn.experiments import ch6_xcsf
+
+    params = {"iterations": 1500, "eval_every": 500, "kp": 5.0, "precision": 0.01,
+              "goal_timeout": 10.0, "qd_max": 10.0}
+    xp = {"max_pop": 40, "min_stretch": 0.25, "compaction_type": 0, "closest_match": True}
+    curve, _ = ch6_xcsf.run_learning_curve(SETUP, params, xp, seed=0)
+    assert list(curve.iteration) == [500, 1000, 1500]
+    assert np.all(np.diff(curve.n_micro) >= 0) and curve.n_micro.iloc[-1] == 40  # fills up
+    m = ch6_xcsf.run_metrics(curve, 40, 500)
+    assert m["ch6.xcsf_id.xcsf.micro_share_final"]["value"] == 1.0

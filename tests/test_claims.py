@@ -237,11 +237,17 @@ def test_shipped_claims_file() -> None:
         "ch6.id_bootstrap.rfs_stable": "ch6.id_bootstrap.{model}.rfs_growth_last_window",
         "ch6.refine.movements_needed": "ch6.tasks.{model}.refine_movements_needed",
     }
+    ch6_xcsf = {
+        "ch6.xcsf_id.micro_at_max": "ch6.xcsf_id.{model}.micro_share_final",
+        "ch6.xcsf_id.macro_stable": "ch6.xcsf_id.{model}.macro_growth_last_window",
+    }
     assert {k: c.metric for k, c in claims.items() if k.startswith("ch6.")} == {
-        **ch6, "ch6.tasks.ee_err_bound": "ch6.tasks.{model}.ee_err_max"}
+        **ch6, **ch6_xcsf, "ch6.tasks.ee_err_bound": "ch6.tasks.{model}.ee_err_max"}
     for k in ch6:  # learnt inverse dynamics: reported, never required
         assert claims[k].chapter == 6 and claims[k].must_hold == ()
         assert claims[k].models == ("lwpr",)
+    for k in ch6_xcsf:
+        assert claims[k].must_hold == () and claims[k].models == ("xcsf",)
     bound = claims["ch6.tasks.ee_err_bound"]  # the exact RNEA is the baseline that must hold
     assert bound.must_hold == ("analytic",) and bound.models == ("analytic", "lwpr")
     assert claims["ch4.over.task2_err_vs_optimum"].criterion == Criterion("abs<=", 0.001)

@@ -174,4 +174,11 @@ def _cross_checks(config: dict[str, Any]) -> list[str]:
                 f"config key 'ch6.id_bootstrap.eval_every': {every} must be at most "
                 f"ch6.id_bootstrap.stability_window ({window}), so the window holds a checkpoint"
             )
+    xid = config.get("ch6", {}).get("xcsf_id", {})
+    window, n = xid.get("stability_window"), xid.get("iterations")
+    if isinstance(window, int) and isinstance(n, int) and window >= n:
+        messages.append(
+            f"config key 'ch6.xcsf_id.stability_window': {window} must be less than "
+            f"ch6.xcsf_id.iterations ({n})"
+        )
     return messages

@@ -610,3 +610,41 @@
     1.59 ± 0.003 m, the arm's reach) after 0, 1, 2, 4 and 8 refining movements alike. The
     README's "Chapter 6 so far" gives the measured cause: Algorithm 5's deadbeat velocity loop
     and the inertia ∂τ̂/∂q̈ the LWPR model implies.
+
+# §6.1.2, Fig 6.5: XCSF learns the inverse dynamics (Eq. 6.2) while the arm reaches random goals
+# with the analytic models; one population for the three torques.
+
+- id: ch6.xcsf_id.micro_at_max
+  chapter: 6
+  section: "6.1.2"
+  figure: "Fig 6.5"
+  statement: >-
+    The number of micro-classifiers increases until it stabilizes at its maximum value.
+  thesis_value: 1000
+  unit: "1"
+  metric: "ch6.xcsf_id.{model}.micro_share_final"
+  criterion: {op: ">=", value: 0.99}
+  criterion_text: micro-classifiers at the end of the run as a share of the maximum (1,000)
+  models: [xcsf]
+  must_hold: []
+  note: >-
+    The run length is not stated; 50,000 control steps in the full profile.
+
+- id: ch6.xcsf_id.macro_stable
+  chapter: 6
+  section: "6.1.2"
+  figure: "Fig 6.5"
+  statement: >-
+    Since there is no compaction, the number of macro-classifiers also increases until it
+    stabilizes.
+  thesis_value: "the macro-classifiers increase, then stabilize"
+  unit: "1"
+  metric: "ch6.xcsf_id.{model}.macro_growth_last_window"
+  criterion: {op: "abs<=", value: 0.05}
+  criterion_text: >-
+    relative change of the macro-classifiers over the last stability window (10,000 steps in
+    the full profile)
+  models: [xcsf]
+  must_hold: []
+  note: >-
+    "Stabilizes" is read as moving by at most 5 % over the last window.

@@ -130,7 +130,7 @@ ch4:
     settle_time: 1.0
 
 ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2), the chapter 4 arm
-  models: [analytic, lwpr]      # inverse dynamics run in chapter 6: the exact RNEA (baseline), LWPR
+  models: [analytic, lwpr, xcsf]  # inverse dynamics run in chapter 6: the exact RNEA (baseline), LWPR, XCSF
   id_bootstrap:                 # Fig 6.1 (§6.1.1, Table 6.1): LWPR ID from i.i.d. random states
     trials: 10                  # one job per trial
     params:                     # Table 6.1; the other LWPR parameters keep the library defaults
@@ -163,3 +163,17 @@ ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2)
     refine_timeout: 300.0       # s, longest refinement run
     accuracy_ratio: 1.5         # "as accurately as with the analytical model": within 1.5x its largest error
     velocity_gain: null         # s⁻¹, q̈* = K_v (q̇* − q̇); null = 1/dt as Algorithms 5-6
+  xcsf_id:                      # Fig 6.5 (§6.1.2, Eq. 6.2): XCSF learns the ID while reaching random goals
+    seeds: [0, 1, 2, 3, 4]      # one run (job) per seed
+    params:                     # §6.1.2; the other XCSF parameters keep the Java defaults
+      max_pop: 1000             # micro-classifiers
+      min_stretch: 0.25         # "minimum size of the classifiers at creation ... 0.250 in each dimension"
+      compaction_type: 0        # "there is no compaction"
+      closest_match: true       # "the closest classifier matching is always activated"
+    iterations: 50000           # control steps, one update each (thesis silent)
+    eval_every: 1000            # steps between two points of the curve
+    stability_window: 10000     # steps: the last window's MAE and macro growth
+    kp: 5.0                     # s⁻¹, the §4.4 random reaching
+    precision: 0.01             # m
+    goal_timeout: 10.0          # s
+    qd_max: 10.0                # rad/s: z's velocity range (LWPR's norm_in); faster states are not learnt

@@ -1,7 +1,8 @@
 # Chapter 6, §6.1.1: LWPR learns the inverse dynamics of the chapter 4 arm from random states
 # (Fig 6.1, Table 6.1), one job per trial: results/<profile>/ch6/lwpr/id_bootstrap/; then two
 # compatible tasks under torque control (Fig 6.2-6.4, Algorithm 5), the analytic ID against
-# the LWPR ID refined along the task, one job per seed: results/<profile>/ch6/tasks/.
+# the LWPR ID refined along the task, one job per seed: results/<profile>/ch6/tasks/; and XCSF
+# learning the inverse dynamics while reaching (Fig 6.5), one job per seed: ch6/xcsf/id/.
 # Needs from the Snakefile: config, RESULTS, RUN_METRICS, CHAPTER_TARGETS.
 
 CH6 = config["ch6"]
@@ -104,14 +105,64 @@ rule ch6_tasks_summary:
         "../scripts/ch6_tasks_summary.py"
 
 
+CH6_XID = CH6["xcsf_id"]
+CH6_XID_DIR = f"{RESULTS}/ch6/xcsf/id"
+CH6_XID_SEEDS = CH6_XID["seeds"] if "xcsf" in CH6["models"] else []
+
+
+rule ch6_xcsf_id:
+    """Fig 6.5, one run: XCSF learns the inverse dynamics (Eq. 6.2) while the arm reaches
+    random goals with the analytic models."""
+    output:
+        curve=f"{CH6_XID_DIR}/seed{{seed}}/curve.csv",
+        metrics=f"{CH6_XID_DIR}/seed{{seed}}/metrics.json",
+    params:
+        xcsf_id=CH6_XID,
+        robot=config["robot"],
+        sim=config["sim"],
+        control=config["control"],
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch6/xcsf/id_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch6/xcsf/id_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch6_xcsf_id.py"
+
+
+rule ch6_xcsf_id_summary:
+    """Fig 6.5 over runs (mean ± std)."""
+    input:
+        [f"{CH6_XID_DIR}/seed{s}/curve.csv" for s in CH6_XID_SEEDS],
+    output:
+        summary=f"{CH6_XID_DIR}/summary.csv",
+        png=report(
+            f"{CH6_XID_DIR}/fig6_5.png",
+            caption="../report/fig6_5.rst",
+            category="Chapter 6",
+            subcategory="6.1 Learning inverse dynamics",
+            labels={"figure": "Fig 6.5"},
+        ),
+    params:
+        max_pop=CH6_XID["params"]["max_pop"],
+    log:
+        f"{RESULTS}/logs/ch6/xcsf/id_summary.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch6/xcsf/id_summary.tsv"
+    script:
+        "../scripts/ch6_xcsf_id_summary.py"
+
+
 CH6_RUN_METRICS = [f"{CH6_ID_DIR}/trial{s}/metrics.json" for s in CH6_ID_TRIALS]
 CH6_RUN_METRICS += [f"{CH6_TASKS_DIR}/seed{s}/metrics_{m}.json"
                     for s in CH6_TASK_SEEDS for m in ("analytic", "lwpr")]
+CH6_RUN_METRICS += [f"{CH6_XID_DIR}/seed{s}/metrics.json" for s in CH6_XID_SEEDS]
 RUN_METRICS += CH6_RUN_METRICS
 CHAPTER_TARGETS[6] = CH6_RUN_METRICS + (
     [f"{CH6_ID_DIR}/summary.csv", f"{CH6_ID_DIR}/fig6_1.png"] if CH6_ID_TRIALS else []
 ) + ([f"{CH6_TASKS_DIR}/refinement.csv", f"{CH6_TASKS_DIR}/fig6_2.png"]
-     + [f"{CH6_TASKS_DIR}/seed{s}/fig6_4.png" for s in CH6_TASK_SEEDS] if CH6_TASK_SEEDS else [])
+     + [f"{CH6_TASKS_DIR}/seed{s}/fig6_4.png" for s in CH6_TASK_SEEDS] if CH6_TASK_SEEDS else []
+) + ([f"{CH6_XID_DIR}/summary.csv", f"{CH6_XID_DIR}/fig6_5.png"] if CH6_XID_SEEDS else [])
 
 
 rule ch6:

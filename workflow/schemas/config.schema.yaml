@@ -586,10 +586,10 @@ properties:
         type: array
         items:
           type: string
-          enum: [analytic, lwpr]
+          enum: [analytic, lwpr, xcsf]
         minItems: 1
         uniqueItems: true
-        default: [analytic, lwpr]
+        default: [analytic, lwpr, xcsf]
       id_bootstrap:
         description: Fig 6.1 (§6.1.1, Table 6.1), LWPR inverse dynamics from random states
         type: object
@@ -711,3 +711,52 @@ properties:
             description: K_v of q̈* = K_v (q̇* − q̇), s⁻¹; null = 1/dt (Algorithms 5-6)
             oneOf: [{type: "null"}, {$ref: "#/definitions/positive"}]
             default: null
+      xcsf_id:
+        description: Fig 6.5 (§6.1.2, Eq. 6.2), XCSF learns the inverse dynamics while reaching
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          seeds:
+            description: one run (job) per seed
+            $ref: "#/definitions/seed_list"
+            default: [0, 1, 2, 3, 4]
+          params:
+            description: XCSF parameters (§6.1.2); the others keep the Java defaults
+            type: object
+            additionalProperties: false
+            default: {max_pop: 1000, min_stretch: 0.25, compaction_type: 0, closest_match: true}
+            properties:
+              max_pop: {type: integer, minimum: 1}
+              min_stretch: {$ref: "#/definitions/nonnegative"}
+              compaction_type: {type: integer, enum: [0, 1, 2, 3]}
+              closest_match: {type: boolean}
+              eps0: {$ref: "#/definitions/positive"}
+              offset: {$ref: "#/definitions/nonnegative"}
+          iterations:
+            description: control steps of random reaching, one XCSF update each
+            type: integer
+            minimum: 2
+            default: 50000
+          eval_every:
+            type: integer
+            minimum: 1
+            default: 1000
+          stability_window:
+            description: steps of the last window (less than iterations)
+            type: integer
+            minimum: 1
+            default: 10000
+          kp:
+            $ref: "#/definitions/positive"
+            default: 5.0
+          precision:
+            $ref: "#/definitions/positive"
+            default: 0.01
+          goal_timeout:
+            $ref: "#/definitions/positive"
+            default: 10.0
+          qd_max:
+            description: velocity range of the condition z, rad/s; faster states are not learnt
+            $ref: "#/definitions/positive"
+            default: 10.0

@@ -47,3 +47,56 @@ class LWPRDynamicsModel:
         """Eq. 6.1: learn the torques applied at t against the acceleration they produced."""
         if self.learns and sample.tau is not None:
             self.learner.update(self._input(sample.q, sample.qd, sample.qdd), sample.tau)
+
+
+class XCSFDynamicsModel:
+    """A dynamics model backed by XCSF (§3.2.2, Eq. 6.2): condition z = (q mod 2π, q̇), the
+    prediction input x = q̈(t+dt), output τ^con, so that with the offset on each classifier's
+    linear model is τ ≈ Â(q, q̇) q̈ + b̂(q, q̇) (Eq. 3.10). The learner normalises z with its
+    ``z_low``/``z_high`` (q ∈ [0, 2π], q̇ ∈ [−qd_max, qd_max], as LWPR's norm_in, §6.1.2);
+    a sample whose velocity leaves that box is not learnt and is counted in ``skipped``.
+    ``errors`` collects |τ̂ − τ| of the prediction made before each update (the online error
+    of Fig 6.5) until :meth:`take_errors` empties it."""
+
+    def __init__(self, learner, qd_max: float, learn: bool = True) -> None:
+        if learner.z_dim != 2 * learner.x_dim or learner.y_dim != learner.x_dim:
+            raise ValueError(
+                f"an inverse-dynamics XCSF has z = (q, q̇) of 2·n, x = q̈ of n and y = τ of n, "
+                f"got {learner.z_dim}, {learner.x_dim}, {learner.y_dim}"
+            )
+        self.learner = learner
+        self.n = learner.x_dim
+        self.qd_max = float(qd_max)
+        self.learns = bool(learn)
+        self.skipped = 0
+        self.errors: list[np.ndarray] = []
+        self._z = np.empty(2 * self.n)
+
+    def _cond(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+        z = self._z
+        z[:self.n] = wrap_joint(np.asarray(q, dtype=float))
+        z[self.n:] = qd
+        return z
+
+    def torques(self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> np.ndarray:
+        """τ^con = XCSF_predict(ID_XCSF, [q, q̇], [q̈]) (Eq. 6.3)."""
+        return np.array(self.learner.predict(self._cond(q, qd).copy(),
+                                             np.asarray(qdd, dtype=float)), dtype=float)
+
+    def observe(self, sample: StepSample) -> None:
+        """Eq. 6.2: learn τ^con(t) against q̈(t+dt) in the condition (q(t), q̇(t))."""
+        if not self.learns or sample.tau is None:
+            return
+        if np.max(np.abs(sample.qd)) > self.qd_max:
+            self.skipped += 1
+            return
+        before = self.learner.update(self._cond(sample.q, sample.qd).copy(),
+                                     np.ascontiguousarray(sample.qdd, dtype=float),
+                                     np.ascontiguousarray(sample.tau, dtype=float))
+        self.errors.append(np.abs(before - sample.tau))
+
+    def take_errors(self) -> np.ndarray:
+        """The online errors collected since the last call, (k, n)."""
+        out = np.array(self.errors).reshape(-1, self.n)
+        self.errors = []
+        return out

@@ -1,0 +1,156 @@
+"""Chapter 6, §6.1.2 (Fig 6.5): XCSF learns the inverse dynamics of the chapter 4 arm while it
+reaches random goals.
+
+The arm is driven as in §4.4 (random reachable goals for the end-effector, K_p = 5 s⁻¹,
+precision 0.01 m, analytic kinematics and analytic inverse dynamics) and XCSF learns
+ID_XCSF = XCSF_learn([q(t), q̇(t)], [q̈(t+dt)], [τ^con(t)]) (Eq. 6.2) from every step, one
+population for the three torques, with the thesis's settings (at most 1,000
+micro-classifiers, minimum condition size 0.25, no compaction, closest-classifier matching
+on; the other parameters the Java defaults). Every ``eval_every`` steps: the mean absolute
+error of the predictions made before each update since the last checkpoint (the error
+"computed while performing random reaching"), per joint, and the macro- and
+micro-classifiers.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from redlearn.control import (
+    AnalyticDynamics,
+    AnalyticTaskModel,
+    ControlLoop,
+    RandomGoals,
+    Task,
+    TaskController,
+)
+from redlearn.experiments.ch4 import Setup
+from redlearn.experiments.ch4_xcsf import reachable_goal_sampler
+from redlearn.learners.dynamics_models import XCSFDynamicsModel
+from redlearn.robots.analytic import AnalyticArm
+from redlearn.sim.pybullet_backend import PyBulletArm
+
+TWO_PI = 2.0 * np.pi
+
+
+def make_xcsf_id(params: dict[str, Any], dof: int, qd_max: float, seed: int):
+    """XCSF(z = (q mod 2π, q̇), x = q̈, y = τ) with z mapped from [0, 2π]ⁿ × [−qd_max, qd_max]ⁿ
+    to [0, 1] (§6.1.2: the state "normalized by its maximum values chosen identically to the
+    input normalization of LWPR")."""
+    from redlearn.learners.xcsf import XCSF
+
+    low = np.concatenate([np.zeros(dof), np.full(dof, -float(qd_max))])
+    high = np.concatenate([np.full(dof, TWO_PI), np.full(dof, float(qd_max))])
+    return XCSF(2 * dof, dof, dof, seed=int(seed), z_low=low, z_high=high, **params)
+
+
+def run_learning_curve(
+    setup: Setup, params: dict[str, Any], xcsf_params: dict[str, Any], seed: int,
+    progress: bool = False,
+) -> tuple[pd.DataFrame, XCSFDynamicsModel]:
+    """Fig 6.5 for one run: online MAE of each torque and the classifier counts every
+    ``eval_every`` control steps over ``iterations`` steps of random reaching."""
+    from tqdm.auto import tqdm
+
+    arm = setup.arm()
+    analytic = AnalyticArm(arm)
+    dof = analytic.n
+    rng = np.random.default_rng([int(seed), 65])
+    goals = RandomGoals(reachable_goal_sampler(analytic, rng), float(params["precision"]),
+                        float(params["goal_timeout"]))
+    model = XCSFDynamicsModel(make_xcsf_id(xcsf_params, dof, float(params["qd_max"]), seed),
+                              float(params["qd_max"]))
+    n_iter, every = int(params["iterations"]), int(params["eval_every"])
+    if n_iter < 1 or every < 1:
+        raise ValueError("iterations and eval_every must be positive")
+    q0 = rng.uniform(0.0, TWO_PI, dof)
+    rows = []
+    with PyBulletArm(arm, setup.dt, q0=q0) as sim:
+        task = Task("ee", AnalyticTaskModel(analytic, "ee"), goals,
+                    TaskController(2, kp=float(params["kp"])))
+        loop = ControlLoop(sim, [task], AnalyticDynamics(analytic), sv_tol=setup.sv_tol,
+                           damping=setup.damping, observers=[model])
+        for k in tqdm(range(n_iter), desc=f"ch6 xcsf id s{seed}", disable=not progress,
+                      mininterval=2.0):
+            loop.step(k * setup.dt)
+            if (k + 1) % every == 0 or k + 1 == n_iter:
+                err = model.take_errors()
+                mae = err.mean(axis=0) if len(err) else np.full(dof, np.nan)
+                rows.append({
+                    "seed": seed, "iteration": k + 1,
+                    **{f"mae_tau{j + 1}": float(mae[j]) for j in range(dof)},
+                    "n_macro": int(model.learner.n_macro), "n_micro": int(model.learner.n_micro),
+                    "skipped": int(model.skipped),
+                    "goals_reached": sum(a.reached for a in goals.attempts),
+                })
+    return pd.DataFrame(rows), model
+
+
+def run_metrics(curve: pd.DataFrame, max_pop: int, window: int) -> dict[str, dict[str, Any]]:
+    """Per-run metrics of Fig 6.5: micro-classifiers at the end as a share of the maximum,
+    growth of the macro-classifiers over the last ``window`` steps, the online MAE of τ1 over
+    that window and the ratio of the other joints' MAE to it."""
+    it = curve.iteration.to_numpy()
+    end = int(it[-1])
+    if window <= 0 or window >= end:
+        raise ValueError(f"the stability window must lie in (0, {end}), got {window}")
+    start = curve[it <= end - window]
+    if start.empty:
+        raise ValueError(f"no checkpoint at or before {end - window} steps")
+    last = curve[it > end - window]
+    fin = curve.iloc[-1]
+    pre = "ch6.xcsf_id.xcsf"
+    mae = {j: float(last[f"mae_tau{j}"].mean()) for j in (1, 2, 3) if f"mae_tau{j}" in curve}
+    return {
+        f"{pre}.micro_share_final": {"value": float(fin.n_micro) / float(max_pop), "unit": "1"},
+        f"{pre}.macro_final": {"value": float(fin.n_macro), "unit": "1"},
+        f"{pre}.macro_growth_last_window": {
+            "value": float(fin.n_macro) / float(start.iloc[-1].n_macro) - 1.0, "unit": "1"},
+        f"{pre}.mae_tau1_final": {"value": mae[1], "unit": "N m"},
+        **{f"{pre}.mae_tau{j}_final": {"value": v, "unit": "N m"} for j, v in mae.items()
+           if j != 1},
+        f"{pre}.skipped_share": {"value": float(fin.skipped) / float(end), "unit": "1"},
+    }
+
+
+def summarise_runs(curves: list[pd.DataFrame]) -> pd.DataFrame:
+    """Mean and standard deviation over runs at each checkpoint."""
+    allc = pd.concat(curves, ignore_index=True)
+    cols = [c for c in allc.columns if c.startswith(("mae_tau", "n_macro", "n_micro"))]
+    g = allc.groupby("iteration")[cols]
+    out = g.mean().add_suffix("_mean").join(g.std(ddof=1).fillna(0.0).add_suffix("_std"))
+    out["n_runs"] = allc.groupby("iteration").size()
+    return out.reset_index()
+
+
+def fig_learning_curve(summary: pd.DataFrame, max_pop: int):
+    """Fig 6.5: online MAE of τ̂1 (left) and macro/micro-classifiers (right) against the
+    control steps, mean ± std over runs."""
+    from redlearn.experiments.ch6_tasks import _pyplot
+
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    n = summary.iteration
+    m, s = summary.mae_tau1_mean, summary.mae_tau1_std
+    ax.plot(n, m, "-", color="tab:blue", label="MAE of τ̂1 (online)")
+    ax.fill_between(n, np.maximum(m - s, 0), m + s, color="tab:blue", alpha=0.2)
+    ax.set_xlabel("control steps (random reaching)")
+    ax.set_ylabel("MAE of τ1 (N·m)", color="tab:blue")
+    ax.set_yscale("log")
+    ax2 = ax.twinx()
+    for col, style, label in (("n_micro", "--", "micro-classifiers"),
+                              ("n_macro", ":", "macro-classifiers")):
+        ax2.plot(n, summary[f"{col}_mean"], style, color="tab:red", label=label)
+    ax2.axhline(max_pop, color="0.5", lw=0.8, label=f"maximum ({max_pop})")
+    ax2.set_ylabel("classifiers", color="tab:red")
+    ax.grid(alpha=0.3, which="both")
+    runs = int(summary.n_runs.min())
+    ax.set_title(f"Fig 6.5: XCSF inverse dynamics during random reaching ({runs} runs)",
+                 fontsize=10)
+    lines = ax.get_lines()[:1] + ax2.get_lines()
+    ax.legend(lines, [ln.get_label() for ln in lines], fontsize=7, loc="center right")
+    fig.tight_layout()
+    return fig

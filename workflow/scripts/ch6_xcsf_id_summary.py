@@ -1,0 +1,15 @@
+"""Snakemake script: Fig 6.5 over runs (mean ± std)."""
+
+import pandas as pd
+
+from redlearn.experiments import ch6_xcsf
+from redlearn.experiments.ch4_figures import save_figure
+from redlearn.smk import logged
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    summary = ch6_xcsf.summarise_runs([pd.read_csv(p) for p in smk.input])
+    summary.to_csv(smk.output.summary, index=False)
+    save_figure(ch6_xcsf.fig_learning_curve(summary, int(smk.params.max_pop)),
+                smk.output.png[: -len(".png")])
+    print(summary.to_string())
