@@ -628,7 +628,10 @@
   models: [xcsf]
   must_hold: []
   note: >-
-    The run length is not stated; 50,000 control steps in the full profile.
+    The run length is not stated; 50,000 control steps in the full profile. Full profile (5
+    runs): the population is full (1,000) from about 9,000 steps on; the online MAE of τ1 stays
+    at 2.8 ± 0.5 N·m (τ2 1.4, τ3 0.12) over the last 10,000 steps; 5 % of the steps are faster
+    than 10 rad/s on some joint and are not learnt.
 
 - id: ch6.xcsf_id.macro_stable
   chapter: 6
@@ -647,4 +650,5 @@
   models: [xcsf]
   must_hold: []
   note: >-
-    "Stabilizes" is read as moving by at most 5 % over the last window.
+    "Stabilizes" is read as moving by at most 5 % over the last window. Full profile: 966 ± 7
+    macro-classifiers at 50,000 steps, +0.7 ± 0.6 % over the last 10,000.

@@ -139,7 +139,7 @@ def fig_learning_curve(summary: pd.DataFrame, max_pop: int):
     ax.fill_between(n, np.maximum(m - s, 0), m + s, color="tab:blue", alpha=0.2)
     ax.set_xlabel("control steps (random reaching)")
     ax.set_ylabel("MAE of τ1 (N·m)", color="tab:blue")
-    ax.set_yscale("log")
+    ax.set_ylim(bottom=0.0)
     ax2 = ax.twinx()
     for col, style, label in (("n_micro", "--", "micro-classifiers"),
                               ("n_macro", ":", "macro-classifiers")):

@@ -321,3 +321,38 @@ ch6.tasks.analytic.wrist_movements:
   rtol: 1.0e-06
   atol: 1.0e-09
   source: "quick run of 3083c92 + the Fig 6.2-6.4 stage, analytic ID, deterministic (n=1, 1)"
+ch6.xcsf_id.xcsf.macro_final:
+  value: 748.0
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 94778f5, learnt models (n=1, 1)"
+ch6.xcsf_id.xcsf.macro_growth_last_window:
+  value: 1.0606060606060606
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 94778f5, learnt models (n=1, 1)"
+ch6.xcsf_id.xcsf.mae_tau1_final:
+  value: 3.162500488479765
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 94778f5, learnt models (n=1, N m)"
+ch6.xcsf_id.xcsf.mae_tau2_final:
+  value: 0.9346755363899851
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 94778f5, learnt models (n=1, N m)"
+ch6.xcsf_id.xcsf.mae_tau3_final:
+  value: 0.0743971626498877
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 94778f5, learnt models (n=1, N m)"
+ch6.xcsf_id.xcsf.micro_share_final:
+  value: 0.847
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 94778f5, learnt models (n=1, 1)"
+ch6.xcsf_id.xcsf.skipped_share:
+  value: 0.05516666666666667
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 94778f5, learnt models (n=1, 1)"
