@@ -234,3 +234,24 @@ def test_ablation_variant_names_and_values() -> None:
     cfg = load("quick")
     cfg["ch4"]["lwpr"]["feedback"] = "estimated"
     assert "ch4.lwpr.feedback" in errors_of(cfg)
+
+
+def test_bad_chapter_6_values_are_named() -> None:
+    cfg = load("quick")
+    cfg["ch6"]["id_bootstrap"]["params"]["norm_in"] = [6.28, 10.0]
+    assert "ch6.id_bootstrap.params.norm_in" in errors_of(cfg)
+    cfg = load("quick")
+    cfg["ch6"]["id_bootstrap"]["stability_window"] = 4000  # more than half of 6,000 samples
+    assert "config key 'ch6.id_bootstrap.stability_window'" in errors_of(cfg)
+    cfg = load("quick")
+    cfg["ch6"]["xcsf_id"]["stability_window"] = cfg["ch6"]["xcsf_id"]["iterations"]
+    assert "config key 'ch6.xcsf_id.stability_window'" in errors_of(cfg)
+    cfg = load("quick")
+    cfg["ch6"]["tasks"]["kp2"] = -0.5
+    assert "ch6.tasks.kp2" in errors_of(cfg)
+    cfg = load("quick")
+    cfg["ch6"]["tasks"]["velocity_gain"] = 0.0
+    assert "ch6.tasks.velocity_gain" in errors_of(cfg)
+    cfg = load("quick")
+    cfg["ch6"]["tasks"]["force"] = 30.0  # not a key (yet): a typo must not pass silently
+    assert "ch6.tasks" in errors_of(cfg) and "force" in errors_of(cfg)
