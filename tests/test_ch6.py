@@ -220,3 +220,36 @@ def test_fig_6_5_run_fills_the_population():
     assert np.all(np.diff(curve.n_micro) >= 0) and curve.n_micro.iloc[-1] == 40  # fills up
     m = ch6_xcsf.run_metrics(curve, 40, 500)
     assert m["ch6.xcsf_id.xcsf.micro_share_final"]["value"] == 1.0
+
+
+# ------------------------------------------------------------------ Fig 6.6
+class OracleXCSF:
+    """Stands in for an XCSF inverse dynamics: the exact ID at (z = (q, q̇), x = q̈)."""
+
+    z_dim, x_dim, y_dim = 6, 3, 3
+
+    def __init__(self, analytic: AnalyticArm, nan: bool = False) -> None:
+        self.analytic, self.nan = analytic, nan
+
+    def predict(self, z, x):
+        if self.nan:
+            return np.full(3, np.nan)
+        return self.analytic.inverse_dynamics(z[:3], z[3:], x)
+
+    def update(self, z, x, y):
+        return self.predict(z, x)
+
+
+def test_fig_6_6_run_with_an_exact_model_goes_straight(analytic):
+    from redlearn.experiments import ch6_xcsf
+
+    p = {"start": [0.1, 1.0], "goal": [0.2, 0.5], "precision": 0.01, "kp": 5.0,
+         "duration": 4.0, "ik_guess": [0.0, 0.6, 0.6], "learn": True, "velocity_gain": None}
+    ts, m = ch6_xcsf.run_point_to_point(SETUP, p, OracleXCSF(analytic), 10.0)
+    pre = "ch6.xcsf_p2p.xcsf"
+    assert m[f"{pre}.n_reaches"]["value"] >= 1
+    assert m[f"{pre}.straightness_final"]["value"] <= 1.05
+    assert np.isnan(m[f"{pre}.diverged_at"]["value"]) and len(ts) == 400
+    ts, m = ch6_xcsf.run_point_to_point(SETUP, p, OracleXCSF(analytic, nan=True), 10.0)
+    assert m[f"{pre}.diverged_at"]["value"] == 0.0 and m[f"{pre}.n_reaches"]["value"] == 0
+    assert np.isnan(m[f"{pre}.straightness_final"]["value"])

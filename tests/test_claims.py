@@ -240,6 +240,7 @@ def test_shipped_claims_file() -> None:
     ch6_xcsf = {
         "ch6.xcsf_id.micro_at_max": "ch6.xcsf_id.{model}.micro_share_final",
         "ch6.xcsf_id.macro_stable": "ch6.xcsf_id.{model}.macro_growth_last_window",
+        "ch6.xcsf_p2p.straight": "ch6.xcsf_p2p.{model}.straightness_final",
     }
     assert {k: c.metric for k, c in claims.items() if k.startswith("ch6.")} == {
         **ch6, **ch6_xcsf, "ch6.tasks.ee_err_bound": "ch6.tasks.{model}.ee_err_max"}

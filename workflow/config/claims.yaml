@@ -652,3 +652,27 @@
   note: >-
     "Stabilizes" is read as moving by at most 5 % over the last window. Full profile: 966 ± 7
     macro-classifiers at 50,000 steps, +0.7 ± 0.6 % over the last 10,000.
+
+- id: ch6.xcsf_p2p.straight
+  chapter: 6
+  section: "6.1.2"
+  figure: "Fig 6.6"
+  statement: >-
+    The performed trajectory evolves until reaching a quasi-straight line.
+  thesis_value: "a quasi-straight line"
+  unit: "1"
+  metric: "ch6.xcsf_p2p.{model}.straightness_final"
+  criterion: {op: "<=", value: 1.05}
+  criterion_text: >-
+    path length over straight distance of the last completed reach of the run (80 s in the
+    full profile); no completed reach (NaN) fails
+  models: [xcsf]
+  must_hold: []
+  note: >-
+    "Quasi-straight" is read as at most 5 % longer than the segment, as for Fig 4.3. The XCSF
+    model is the seed's Fig 6.5 one (50,000 steps of random reaching); the thesis does not say
+    how its model started. Full profile (5 seeds): the arm is lost at once, joint velocities
+    reach PyBullet's 10⁶ rad/s clamp, and the few "reaches" are the flailing arm crossing a
+    goal (path 970-8,100 times the segment). XCSF's Â = ∂τ̂/∂q̈ has the wrong sign on the
+    diagonal at most postures (README, "Chapter 6 so far"), the same deadbeat-loop
+    instability as the LWPR ID.

@@ -176,3 +176,13 @@ ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2)
     precision: 0.01             # m
     goal_timeout: 10.0          # s
     qd_max: 10.0                # rad/s: z's velocity range (LWPR's norm_in); faster states are not learnt
+  xcsf_p2p:                     # Fig 6.6 (§6.1.2, Eq. 6.3): point to point with XCSF's torques, analytic kinematics
+    start: [0.10, 1.00]         # m, ξ1 initial (the §4.3.1 targets)
+    goal: [0.20, 0.50]          # m
+    precision: 0.01             # m
+    kp: 5.0                     # s⁻¹
+    duration: 20.0              # s (the thesis: 80)
+    windows: [[0.0, 4.0], [16.0, 20.0]]   # s
+    ik_guess: [0.0, 0.6, 0.6]   # rad, initial guess of the IK placing ξ1 at `start`
+    learn: true                 # the XCSF keeps learning (Eq. 6.2) while it controls
+    velocity_gain: null         # s⁻¹, q̈* = K_v (q̇* − q̇); null = 1/dt as printed

@@ -3,7 +3,8 @@
 # compatible tasks under torque control (Fig 6.2-6.4, Algorithm 5), the analytic ID against
 # the LWPR ID refined along the task, one job per seed: results/<profile>/ch6/tasks/; and XCSF
 # learning the inverse dynamics while reaching (Fig 6.5), one job per seed: ch6/xcsf/id/.
-# Needs from the Snakefile: config, RESULTS, RUN_METRICS, CHAPTER_TARGETS.
+# Fig 6.6: the point-to-point task driven by each seed's Fig 6.5 model: ch6/xcsf/p2p/.
+# Needs from the Snakefile: config, RESULTS, MODELS, RUN_METRICS, CHAPTER_TARGETS.
 
 CH6 = config["ch6"]
 CH6_ID_BOOT = CH6["id_bootstrap"]
@@ -116,6 +117,7 @@ rule ch6_xcsf_id:
     output:
         curve=f"{CH6_XID_DIR}/seed{{seed}}/curve.csv",
         metrics=f"{CH6_XID_DIR}/seed{{seed}}/metrics.json",
+        model=f"{MODELS}/ch6/xcsf/seed{{seed}}/id.npz",
     params:
         xcsf_id=CH6_XID,
         robot=config["robot"],
@@ -153,16 +155,52 @@ rule ch6_xcsf_id_summary:
         "../scripts/ch6_xcsf_id_summary.py"
 
 
+CH6_P2P = CH6["xcsf_p2p"]
+CH6_P2P_DIR = f"{RESULTS}/ch6/xcsf/p2p"
+
+
+rule ch6_xcsf_p2p:
+    """Fig 6.6, one run: the point-to-point task driven by the torques of the seed's Fig 6.5
+    XCSF model (Eq. 6.3), learning on."""
+    input:
+        model=f"{MODELS}/ch6/xcsf/seed{{seed}}/id.npz",
+    output:
+        series=f"{CH6_P2P_DIR}/seed{{seed}}/timeseries.parquet",
+        metrics=f"{CH6_P2P_DIR}/seed{{seed}}/metrics.json",
+        png=report(
+            f"{CH6_P2P_DIR}/seed{{seed}}/fig6_6.png",
+            caption="../report/fig6_6.rst",
+            category="Chapter 6",
+            subcategory="6.1 Learning inverse dynamics",
+            labels={"figure": "Fig 6.6", "seed": "{seed}"},
+        ),
+    params:
+        p2p=CH6_P2P,
+        qd_max=CH6_XID["qd_max"],
+        robot=config["robot"],
+        sim=config["sim"],
+        control=config["control"],
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch6/xcsf/p2p_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch6/xcsf/p2p_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch6_xcsf_p2p.py"
+
+
 CH6_RUN_METRICS = [f"{CH6_ID_DIR}/trial{s}/metrics.json" for s in CH6_ID_TRIALS]
 CH6_RUN_METRICS += [f"{CH6_TASKS_DIR}/seed{s}/metrics_{m}.json"
                     for s in CH6_TASK_SEEDS for m in ("analytic", "lwpr")]
 CH6_RUN_METRICS += [f"{CH6_XID_DIR}/seed{s}/metrics.json" for s in CH6_XID_SEEDS]
+CH6_RUN_METRICS += [f"{CH6_P2P_DIR}/seed{s}/metrics.json" for s in CH6_XID_SEEDS]
 RUN_METRICS += CH6_RUN_METRICS
 CHAPTER_TARGETS[6] = CH6_RUN_METRICS + (
     [f"{CH6_ID_DIR}/summary.csv", f"{CH6_ID_DIR}/fig6_1.png"] if CH6_ID_TRIALS else []
 ) + ([f"{CH6_TASKS_DIR}/refinement.csv", f"{CH6_TASKS_DIR}/fig6_2.png"]
      + [f"{CH6_TASKS_DIR}/seed{s}/fig6_4.png" for s in CH6_TASK_SEEDS] if CH6_TASK_SEEDS else []
-) + ([f"{CH6_XID_DIR}/summary.csv", f"{CH6_XID_DIR}/fig6_5.png"] if CH6_XID_SEEDS else [])
+) + ([f"{CH6_XID_DIR}/summary.csv", f"{CH6_XID_DIR}/fig6_5.png"]
+     + [f"{CH6_P2P_DIR}/seed{s}/fig6_6.png" for s in CH6_XID_SEEDS] if CH6_XID_SEEDS else [])
 
 
 rule ch6:

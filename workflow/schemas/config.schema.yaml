@@ -760,3 +760,46 @@ properties:
             description: velocity range of the condition z, rad/s; faster states are not learnt
             $ref: "#/definitions/positive"
             default: 10.0
+      xcsf_p2p:
+        description: >-
+          Fig 6.6 (§6.1.2, Eq. 6.3), the §4.3.1 point-to-point task with analytic kinematics
+          and the torques of the Fig 6.5 XCSF model of the same seed
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          start:
+            $ref: "#/definitions/point2"
+            default: [0.1, 1.0]
+          goal:
+            $ref: "#/definitions/point2"
+            default: [0.2, 0.5]
+          precision:
+            $ref: "#/definitions/positive"
+            default: 0.01
+          kp:
+            $ref: "#/definitions/positive"
+            default: 5.0
+          duration:
+            $ref: "#/definitions/positive"
+            default: 80.0
+          windows:
+            description: time windows of the figure, s
+            type: array
+            items:
+              type: array
+              items: {type: number, minimum: 0}
+              minItems: 2
+              maxItems: 2
+            minItems: 1
+            default: [[0.0, 4.0], [24.0, 28.0], [52.0, 56.0], [76.0, 80.0]]
+          ik_guess:
+            $ref: "#/definitions/posture"
+            default: [0.0, 0.6, 0.6]
+          learn:
+            type: boolean
+            default: true
+          velocity_gain:
+            description: K_v of q̈* = K_v (q̇* − q̇), s⁻¹; null = 1/dt (Algorithms 5-6)
+            oneOf: [{type: "null"}, {$ref: "#/definitions/positive"}]
+            default: null

@@ -12,6 +12,7 @@ with logged(smk.log[0]):
     curve, model = ch6_xcsf.run_learning_curve(setup, p, dict(p["params"]), smk.params.seed,
                                                progress=True)
     curve.to_csv(smk.output.curve, index=False)
+    model.learner.save(smk.output.model)
     metrics = ch6_xcsf.run_metrics(curve, int(p["params"]["max_pop"]), int(p["stability_window"]))
     with open(smk.output.metrics, "w") as fh:
         json.dump({"chapter": 6, "case": "xcsf_id", "model": "xcsf", "seed": smk.params.seed,

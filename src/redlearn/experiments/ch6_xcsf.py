@@ -154,3 +154,101 @@ def fig_learning_curve(summary: pd.DataFrame, max_pop: int):
     ax.legend(lines, [ln.get_label() for ln in lines], fontsize=7, loc="center right")
     fig.tight_layout()
     return fig
+
+
+# ------------------------------------------------------------------ Fig 6.6
+class _BoxedPrediction:
+    """The XCSF dynamics model with the condition's velocity clipped into its box for the
+    prediction only (XCSF conditions live in [0, 1]; learning still skips such states)."""
+
+    def __init__(self, model: XCSFDynamicsModel) -> None:
+        self.model = model
+        self.learns = model.learns
+
+    def torques(self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> np.ndarray:
+        return self.model.torques(q, np.clip(qd, -self.model.qd_max, self.model.qd_max), qdd)
+
+    def observe(self, sample) -> None:
+        self.model.observe(sample)
+
+
+def run_point_to_point(
+    setup: Setup, params: dict[str, Any], learner, qd_max: float,
+) -> tuple[pd.DataFrame, dict[str, dict[str, Any]]]:
+    """Fig 6.6 for one run: the §4.3.1 point-to-point task with analytic kinematics and the
+    torques of the XCSF inverse dynamics (Eq. 6.3), learning on (Eq. 6.2), for
+    ``params["duration"]`` s. A run whose torques stop being finite ends there (recorded in
+    ``diverged_at``)."""
+    from redlearn.control import GoalSequence
+    from redlearn.control.ik import solve_ik
+    from redlearn.metrics import segment_reaches
+
+    arm = setup.arm()
+    analytic = AnalyticArm(arm)
+    start = np.asarray(params["start"], float)
+    q0 = solve_ik(AnalyticTaskModel(analytic, "ee").predict, start,
+                  np.asarray(params["ik_guess"], float))
+    goals = GoalSequence([params["goal"], start], float(params["precision"]), cyclic=True)
+    model = XCSFDynamicsModel(learner, qd_max, learn=bool(params["learn"]))
+    n = int(round(float(params["duration"]) / setup.dt))
+    t = np.arange(n) * setup.dt
+    path = np.full((n, 2), np.nan)
+    err = np.full(n, np.nan)
+    qd_abs = np.full(n, np.nan)
+    diverged_at = float("nan")
+    gain = params.get("velocity_gain")
+    with PyBulletArm(arm, setup.dt, q0=q0) as sim:
+        task = Task("ee", AnalyticTaskModel(analytic, "ee"), goals,
+                    TaskController(2, kp=float(params["kp"])))
+        loop = ControlLoop(sim, [task], _BoxedPrediction(model), sv_tol=setup.sv_tol,
+                           damping=setup.damping,
+                           velocity_gain=None if gain is None else float(gain))
+        for k in range(n):
+            try:
+                _, qd, _, _, xi, refs, _ = loop.step(t[k])
+            except ValueError:  # non-finite torques from the learnt model
+                diverged_at = float(t[k])
+                break
+            path[k] = xi[0]
+            err[k] = float(np.linalg.norm(refs[0] - xi[0]))
+            qd_abs[k] = float(np.max(np.abs(qd)))
+    ts = pd.DataFrame({"t": t, "ee_x": path[:, 0], "ee_y": path[:, 1], "err": err,
+                       "qd_abs_max": qd_abs})
+    ok = np.isfinite(err)
+    reaches = (segment_reaches(t[ok], path[ok], [s.t for s in goals.switches],
+                               [s.error for s in goals.switches]) if ok.any()
+               else pd.DataFrame(columns=["straightness", "max_deviation"]))  # diverged at once
+    nr = len(reaches)
+    pre = "ch6.xcsf_p2p.xcsf"
+    metrics = {
+        f"{pre}.n_reaches": {"value": float(nr), "unit": "1"},
+        f"{pre}.straightness_final": {
+            "value": float(reaches.straightness.iloc[-1]) if nr else float("nan"), "unit": "1"},
+        f"{pre}.deviation_final": {
+            "value": float(reaches.max_deviation.iloc[-1]) if nr else float("nan"), "unit": "m"},
+        f"{pre}.qd_abs_max": {
+            "value": float(np.max(qd_abs[ok])) if ok.any() else float("nan"), "unit": "rad/s"},
+        f"{pre}.diverged_at": {"value": diverged_at, "unit": "s"},
+    }
+    return ts, metrics
+
+
+def fig_point_to_point(ts: pd.DataFrame, windows, goal, start, precision: float):
+    """Fig 6.6: the end-effector path in each time window."""
+    plt = __import__("redlearn.experiments.ch6_tasks", fromlist=["_pyplot"])._pyplot()
+    fig, axes = plt.subplots(1, len(windows), figsize=(3.0 * len(windows), 3.2), squeeze=False)
+    for ax, (a, b) in zip(axes[0], windows, strict=True):
+        sel = (ts.t >= a) & (ts.t < b)
+        ax.plot(ts.ee_x[sel], ts.ee_y[sel], "-", lw=1)
+        for p in (goal, start):
+            ax.add_patch(plt.Circle(p, precision, color="r", fill=False))
+        ax.plot([start[0], goal[0]], [start[1], goal[1]], ":", color="0.5", lw=0.8)
+        ax.set_title(f"{a:g}-{b:g} s", fontsize=9)
+        ax.set_aspect("equal")
+        ax.set_xlim(-1.2, 1.2)
+        ax.set_ylim(-1.2, 1.2)
+        ax.grid(alpha=0.3)
+    fig.suptitle("Fig 6.6: point to point with the XCSF inverse dynamics (learning on)",
+                 fontsize=10)
+    fig.tight_layout()
+    return fig

@@ -1,0 +1,28 @@
+"""Snakemake script: one run of Fig 6.6 (§6.1.2), point to point with XCSF's torques."""
+
+import json
+import math
+
+from redlearn.experiments import ch4, ch6_xcsf
+from redlearn.experiments.ch4_figures import save_figure
+from redlearn.learners.xcsf import XCSF
+from redlearn.smk import logged
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    p = dict(smk.params.p2p)
+    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    ts, metrics = ch6_xcsf.run_point_to_point(setup, p, XCSF.load(smk.input.model),
+                                              float(smk.params.qd_max))
+    ts.to_parquet(smk.output.series, index=False)
+    save_figure(ch6_xcsf.fig_point_to_point(ts, p["windows"], p["goal"], p["start"],
+                                            float(p["precision"])),
+                smk.output.png[: -len(".png")])
+    for m in metrics.values():  # not measurable (no reach completed): null, kept as NaN
+        if isinstance(m["value"], float) and math.isnan(m["value"]):
+            m["value"] = None
+    with open(smk.output.metrics, "w") as fh:
+        json.dump({"chapter": 6, "case": "xcsf_p2p", "model": "xcsf", "seed": smk.params.seed,
+                   "metrics": metrics}, fh, indent=2)
+    for key, m in metrics.items():
+        print(key, m["value"])
