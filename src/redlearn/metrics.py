@@ -110,3 +110,16 @@ def max_after(t: np.ndarray, values: np.ndarray, t_from: float) -> float:
     t, values = np.asarray(t, float), np.asarray(values, float)
     sel = t >= t_from - 1e-9
     return float(np.max(values[sel])) if np.any(sel) else float("nan")
+
+
+def mean_std_by(
+    curves: Sequence[pd.DataFrame], key: str, columns: Sequence[str], count: str,
+) -> pd.DataFrame:
+    """Learning curves of several runs summarised at each value of ``key`` (a checkpoint):
+    ``<column>_mean`` and ``<column>_std`` (sample std, 0 for a single run) of each column,
+    and ``count`` runs."""
+    allc = pd.concat(curves, ignore_index=True)
+    g = allc.groupby(key)[list(columns)]
+    out = g.mean().add_suffix("_mean").join(g.std(ddof=1).fillna(0.0).add_suffix("_std"))
+    out[count] = allc.groupby(key).size()
+    return out.reset_index()

@@ -18,7 +18,7 @@ import numpy as np
 import pandas as pd
 
 from redlearn.learners.kinematic_models import TWO_PI
-from redlearn.metrics import nmse
+from redlearn.metrics import mean_std_by, nmse
 from redlearn.robots import AnalyticArm
 
 #: LWPR keyword arguments the pipeline may set (the rest keep the library defaults).
@@ -197,12 +197,8 @@ def trial_metrics(
 
 def summarise_trials(curves: Sequence[pd.DataFrame]) -> pd.DataFrame:
     """Mean and standard deviation over trials at each checkpoint."""
-    allc = pd.concat(curves, ignore_index=True)
-    cols = ["nmse_vel", "nmse_pos", "coverage", "rfs_mean"]
-    g = allc.groupby("n_samples")[cols]
-    out = g.mean().add_suffix("_mean").join(g.std(ddof=1).fillna(0.0).add_suffix("_std"))
-    out["n_trials"] = allc.groupby("n_samples").size()
-    return out.reset_index()
+    return mean_std_by(curves, "n_samples", ["nmse_vel", "nmse_pos", "coverage", "rfs_mean"],
+                       "n_trials")
 
 
 def _log_band(ax, n, m, s, color, alpha: float = 0.2) -> None:

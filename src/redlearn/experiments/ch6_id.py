@@ -23,6 +23,7 @@ import numpy as np
 import pandas as pd
 
 from redlearn.experiments.ch4_lwpr import make_lwpr  # noqa: F401  (re-exported for tests)
+from redlearn.metrics import mean_std_by
 from redlearn.robots.analytic import AnalyticArm
 
 TWO_PI = 2.0 * np.pi
@@ -71,8 +72,9 @@ def nmae(tau_hat: np.ndarray, tau: np.ndarray) -> np.ndarray:
     tau_hat = np.asarray(tau_hat, dtype=float)
     scale = np.max(np.abs(tau_hat), axis=0)
     mae = np.mean(np.abs(tau_hat - np.asarray(tau, dtype=float)), axis=0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(scale > 0, mae / np.where(scale > 0, scale, 1.0), np.nan)
+    out = np.full(mae.shape, np.nan)
+    np.divide(mae, scale, out=out, where=scale > 0)
+    return out
 
 
 def bootstrap_curve(
@@ -149,12 +151,8 @@ def trial_metrics(curve: pd.DataFrame, window: int) -> dict[str, dict[str, Any]]
 
 def summarise_trials(curves: Sequence[pd.DataFrame]) -> pd.DataFrame:
     """Mean and standard deviation over trials at each checkpoint."""
-    allc = pd.concat(curves, ignore_index=True)
-    cols = [c for c in allc.columns if c.startswith(("nmae_tau", "nmse_tau", "rfs_"))]
-    g = allc.groupby("n_samples")[cols]
-    out = g.mean().add_suffix("_mean").join(g.std(ddof=1).fillna(0.0).add_suffix("_std"))
-    out["n_trials"] = allc.groupby("n_samples").size()
-    return out.reset_index()
+    cols = [c for c in curves[0].columns if c.startswith(("nmae_tau", "nmse_tau", "rfs_"))]
+    return mean_std_by(curves, "n_samples", cols, "n_trials")
 
 
 #: what the thesis reports for Fig 6.1 (§6.1.1)
@@ -165,10 +163,7 @@ THESIS_RFS = 2300.0
 def fig_id_bootstrap(summary: pd.DataFrame):
     """Fig 6.1: NMAE of τ1 (left axis) and receptive fields per output (right axis) against the
     random samples, mean ± std over trials, with the thesis's 0.4 and 2300."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from redlearn.experiments.ch4_figures import plt
 
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
     n = summary.n_samples

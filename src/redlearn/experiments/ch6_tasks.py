@@ -164,19 +164,10 @@ def refine_and_test(
     return table, {"analytic": ts_analytic, "lwpr": ts_learnt}, metrics
 
 
-def _pyplot():
-    """matplotlib's pyplot on the Agg backend (figures are files here)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 def fig_errors(series: dict[str, pd.DataFrame], bound: float = 0.015):
     """Fig 6.4: the end-effector error over time for each condition, the thesis's 0.015 m."""
-    plt = _pyplot()
+    from redlearn.experiments.ch4_figures import plt
+
     fig, ax = plt.subplots(figsize=(6.4, 3.6))
     labels = {"analytic": "analytic kinematics + analytic ID",
               "lwpr": "analytic kinematics + LWPR ID (refined)"}
@@ -196,7 +187,8 @@ def fig_errors(series: dict[str, pd.DataFrame], bound: float = 0.015):
 def fig_refinement(table: pd.DataFrame, analytic_err: float):
     """Fig 6.2's claim: the end-effector error of the learnt ID after each number of refining
     movements, against the analytic ID's."""
-    plt = _pyplot()
+    from redlearn.experiments.ch4_figures import plt
+
     fig, ax = plt.subplots(figsize=(5.6, 3.6))
     for seed, g in table.groupby("seed"):
         ax.plot(g.refine_movements, g.ee_err_max, "-o", ms=3, alpha=0.7, label=f"seed {seed}")

@@ -30,6 +30,7 @@ from redlearn.control import (
 from redlearn.experiments.ch4 import Setup
 from redlearn.experiments.ch4_xcsf import reachable_goal_sampler
 from redlearn.learners.dynamics_models import XCSFDynamicsModel
+from redlearn.metrics import mean_std_by, segment_reaches
 from redlearn.robots.analytic import AnalyticArm
 from redlearn.sim.pybullet_backend import PyBulletArm
 
@@ -118,20 +119,15 @@ def run_metrics(curve: pd.DataFrame, max_pop: int, window: int) -> dict[str, dic
 
 def summarise_runs(curves: list[pd.DataFrame]) -> pd.DataFrame:
     """Mean and standard deviation over runs at each checkpoint."""
-    allc = pd.concat(curves, ignore_index=True)
-    cols = [c for c in allc.columns if c.startswith(("mae_tau", "n_macro", "n_micro"))]
-    g = allc.groupby("iteration")[cols]
-    out = g.mean().add_suffix("_mean").join(g.std(ddof=1).fillna(0.0).add_suffix("_std"))
-    out["n_runs"] = allc.groupby("iteration").size()
-    return out.reset_index()
+    cols = [c for c in curves[0].columns if c.startswith(("mae_tau", "n_macro", "n_micro"))]
+    return mean_std_by(curves, "iteration", cols, "n_runs")
 
 
 def fig_learning_curve(summary: pd.DataFrame, max_pop: int):
     """Fig 6.5: online MAE of τ̂1 (left) and macro/micro-classifiers (right) against the
     control steps, mean ± std over runs."""
-    from redlearn.experiments.ch6_tasks import _pyplot
+    from redlearn.experiments.ch4_figures import plt
 
-    plt = _pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
     n = summary.iteration
     m, s = summary.mae_tau1_mean, summary.mae_tau1_std
@@ -181,7 +177,6 @@ def run_point_to_point(
     ``diverged_at``)."""
     from redlearn.control import GoalSequence
     from redlearn.control.ik import solve_ik
-    from redlearn.metrics import segment_reaches
 
     arm = setup.arm()
     analytic = AnalyticArm(arm)
@@ -193,7 +188,7 @@ def run_point_to_point(
     n = int(round(float(params["duration"]) / setup.dt))
     t = np.arange(n) * setup.dt
     path = np.full((n, 2), np.nan)
-    err = np.full(n, np.nan)
+    ref = np.full((n, 2), np.nan)
     qd_abs = np.full(n, np.nan)
     diverged_at = float("nan")
     gain = params.get("velocity_gain")
@@ -210,8 +205,9 @@ def run_point_to_point(
                 diverged_at = float(t[k])
                 break
             path[k] = xi[0]
-            err[k] = float(np.linalg.norm(refs[0] - xi[0]))
-            qd_abs[k] = float(np.max(np.abs(qd)))
+            ref[k] = refs[0]
+            qd_abs[k] = np.max(np.abs(qd))
+    err = np.linalg.norm(ref - path, axis=1)
     ts = pd.DataFrame({"t": t, "ee_x": path[:, 0], "ee_y": path[:, 1], "err": err,
                        "qd_abs_max": qd_abs})
     ok = np.isfinite(err)
@@ -235,7 +231,8 @@ def run_point_to_point(
 
 def fig_point_to_point(ts: pd.DataFrame, windows, goal, start, precision: float):
     """Fig 6.6: the end-effector path in each time window."""
-    plt = __import__("redlearn.experiments.ch6_tasks", fromlist=["_pyplot"])._pyplot()
+    from redlearn.experiments.ch4_figures import plt
+
     fig, axes = plt.subplots(1, len(windows), figsize=(3.0 * len(windows), 3.2), squeeze=False)
     for ax, (a, b) in zip(axes[0], windows, strict=True):
         sel = (ts.t >= a) & (ts.t < b)

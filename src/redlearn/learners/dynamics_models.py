@@ -80,8 +80,8 @@ class XCSFDynamicsModel:
 
     def torques(self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> np.ndarray:
         """τ^con = XCSF_predict(ID_XCSF, [q, q̇], [q̈]) (Eq. 6.3)."""
-        return np.array(self.learner.predict(self._cond(q, qd).copy(),
-                                             np.asarray(qdd, dtype=float)), dtype=float)
+        return np.array(self.learner.predict(self._cond(q, qd), np.asarray(qdd, dtype=float)),
+                        dtype=float)
 
     def observe(self, sample: StepSample) -> None:
         """Eq. 6.2: learn τ^con(t) against q̈(t+dt) in the condition (q(t), q̇(t))."""
@@ -90,7 +90,7 @@ class XCSFDynamicsModel:
         if np.max(np.abs(sample.qd)) > self.qd_max:
             self.skipped += 1
             return
-        before = self.learner.update(self._cond(sample.q, sample.qd).copy(),
+        before = self.learner.update(self._cond(sample.q, sample.qd),
                                      np.ascontiguousarray(sample.qdd, dtype=float),
                                      np.ascontiguousarray(sample.tau, dtype=float))
         self.errors.append(np.abs(before - sample.tau))
