@@ -373,7 +373,145 @@ whose parameters changed, and this notebook is executed again on the new results
 """),
 ]
 
-NOTEBOOKS = {"ch4_task_combination.ipynb": CH4_CELLS}
+CH6_CELLS = [
+    md("""
+# Chapter 6 — learnt inverse dynamics under torque control (Salaün 2010)
+
+This notebook reads what the pipeline produced for chapter 6 of *Learning models to control
+redundancy in robotics*: LWPR learning the inverse dynamics of the 3-DOF arm from random states
+(§6.1.1, Fig 6.1, Table 6.1), two compatible tasks under torque control with the exact and the
+learnt inverse dynamics (Fig 6.2-6.4, Algorithm 5), XCSF learning the inverse dynamics while the
+arm reaches random goals (§6.1.2, Fig 6.5) and controlling with it (Fig 6.6). Each section
+quotes the thesis, shows the figures made here and the measured numbers; the ledger rows close.
+Stages not run yet (issue 11 adds them one by one) are reported as missing.
+
+Run the pipeline first (`make reproduce PROFILE=quick`), or execute this notebook with
+`papermill notebooks/ch6_dynamics.ipynb out.ipynb -p PROFILE quick`.
+"""),
+    code('''
+PROFILE = "quick"  # which results/<PROFILE>/ to read
+RESULTS = None  # folder of the results; None -> results/<PROFILE> under the project root
+''', tags=["parameters"]),
+    code('''
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import pandas as pd
+from IPython.display import Image, display
+
+
+def project_root(start=None):
+    """Nearest folder at or above the current one holding the Snakefile."""
+    here = Path(start or Path.cwd()).resolve()
+    for folder in (here, *here.parents):
+        if (folder / "Snakefile").is_file():
+            return folder
+    raise FileNotFoundError("run this notebook inside the redlearn project")
+
+
+ROOT = project_root()
+RESULTS = ROOT / "results" / PROFILE if RESULTS is None else Path(RESULTS)
+if not RESULTS.is_absolute():
+    RESULTS = ROOT / RESULTS
+CH6 = RESULTS / "ch6"
+if not CH6.is_dir():
+    print(f"no chapter 6 results under {RESULTS}: run `make reproduce PROFILE={PROFILE}` "
+          "(or `redlearn run --profile " + PROFILE + " --chapter 6`) first")
+
+
+def show(path):
+    """Display a figure the pipeline made, or say that its stage has not run."""
+    path = Path(path)
+    if path.is_file():
+        print(path.relative_to(ROOT) if path.is_relative_to(ROOT) else path)
+        display(Image(filename=str(path)))
+    else:
+        print(f"missing: {path} (its stage has not run in this profile)")
+
+
+def table(path, **kw):
+    """A stored table, or None (and a note) if its stage has not run."""
+    path = Path(path)
+    if not path.is_file():
+        print(f"missing: {path}")
+        return None
+    return pd.read_csv(path, **kw)
+
+
+print("results:", RESULTS)
+'''),
+    md("""
+## Fig 6.1 — LWPR inverse dynamics from random states (§6.1.1)
+
+> Given the selected parameters, the approximated model is stabilized both in terms of
+> prediction error and in term of number of receptive fields after 3.10^4 training samples.
+> One can see that the normalized error is stabilized approximatively to 0.4. [...] prevents
+> the number of receptive fields to grow above 2300.
+"""),
+    code('''
+show(CH6 / "lwpr/id_bootstrap/fig6_1.png")
+summary = table(CH6 / "lwpr/id_bootstrap/summary.csv")
+if summary is not None:
+    last = summary.iloc[-1]
+    print(f"last checkpoint, {int(last.n_samples)} samples: NMAE of τ1 "
+          f"{last.nmae_tau1_mean:.3f}, receptive fields {last.rfs_max_mean:.0f} (largest "
+          "output); the ledger's level is the mean over the last stability window")
+    # re-plot from the stored table: the NMSE of each torque (1 = no better than its mean)
+    fig, ax = plt.subplots(figsize=(5.5, 3.2))
+    for j in (1, 2, 3):
+        ax.plot(summary.n_samples, summary[f"nmse_tau{j}_mean"], label=f"τ{j}")
+    ax.axhline(1.0, color="0.5", ls=":")
+    ax.set_xlabel("random samples")
+    ax.set_ylabel("NMSE on held-out states")
+    ax.legend()
+    plt.show()
+'''),
+    md("""
+## Fig 6.2-6.4 — two compatible tasks under torque control (Algorithm 5)
+
+> After few forward and backward movements, it becomes possible to control the system as
+> accurately as with the analytical model. [...] The errors, inferior to 0.015m, are due to
+> the limited precision of the dynamics model.
+
+The exact inverse dynamics is the baseline; the LWPR model is bootstrapped on random states,
+refined along the task while the exact one drives, then tested alone (learning on). The
+README's "Chapter 6 so far" explains what the numbers show.
+"""),
+    code('''
+show(CH6 / "tasks/fig6_2.png")
+show(CH6 / "tasks/seed0/fig6_4.png")
+refinement = table(CH6 / "tasks/refinement.csv")
+if refinement is not None:
+    display(refinement.groupby("refine_movements")[["ee_err_max", "ee_err_mean", "rfs_max"]]
+            .agg(["mean", "std"]))
+'''),
+    md("""
+## Fig 6.5-6.6 — XCSF inverse dynamics (§6.1.2)
+
+> The number of micro-classifiers increases until it stabilizes at its maximum value. [...]
+> The performed trajectory evolves until reaching a quasi-straight line.
+"""),
+    code('''
+show(CH6 / "xcsf/id/fig6_5.png")
+show(CH6 / "xcsf/p2p/seed0/fig6_6.png")
+'''),
+    md("""
+## The claims ledger, chapter 6
+
+Every quantitative statement of chapter 6 is a row of `claims.csv` per model, with the
+criterion our reading of the thesis's words gives and the verdict; the notes are in
+`workflow/config/claims.yaml`.
+"""),
+    code('''
+ledger = table(RESULTS / "claims.csv")
+if ledger is not None:
+    ch6 = ledger[ledger.chapter == 6]
+    display(ch6[["claim_id", "model", "thesis_value", "reproduced_mean", "reproduced_std",
+                 "n_runs", "verdict"]])
+'''),
+]
+
+NOTEBOOKS = {"ch4_task_combination.ipynb": CH4_CELLS, "ch6_dynamics.ipynb": CH6_CELLS}
 
 
 def build(cells: list[nbformat.NotebookNode]) -> nbformat.NotebookNode:

@@ -46,3 +46,27 @@ def test_notebook_runs_on_results_in_the_documented_format(tmp_path: Path) -> No
     text = "".join(o.get("text", "") for c in nb.cells if c.cell_type == "code"
                    for o in c.outputs)
     assert str(project / "results" / "quick") in text
+
+
+CH6_NOTEBOOK = ROOT / "notebooks" / "ch6_dynamics.ipynb"
+
+
+def test_ch6_notebook_is_parameterised_and_says_what_is_missing(tmp_path: Path) -> None:
+    """On a project whose chapter 6 stages have not run, the notebook still runs and names
+    each missing output instead of failing."""
+    nb = nbformat.read(CH6_NOTEBOOK, as_version=4)
+    first = next(c for c in nb.cells if c.cell_type == "code")
+    assert first.metadata.get("tags") == ["parameters"] and 'PROFILE = "quick"' in first.source
+    (tmp_path / "project").mkdir()
+    project = make_project(tmp_path / "project", ALL_PASS, {})
+    (project / "notebooks").mkdir()
+    out = tmp_path / "out.ipynb"
+    proc = subprocess.run(
+        [sys.executable, "-m", "papermill", str(CH6_NOTEBOOK), str(out), "-k", "python3",
+         "-p", "PROFILE", "quick"],
+        cwd=project / "notebooks", capture_output=True, text=True, timeout=600,
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    text = "".join(o.get("text", "") for c in nbformat.read(out, as_version=4).cells
+                   if c.cell_type == "code" for o in c.outputs)
+    assert "missing:" in text and "fig6_1.png" in text

@@ -6,7 +6,8 @@ localrules: all, aggregate_metrics, claims
 
 
 # chapter number -> executed notebook
-NOTEBOOKS = {4: f"{RESULTS}/notebooks/ch4_task_combination.ipynb"}
+NOTEBOOKS = {4: f"{RESULTS}/notebooks/ch4_task_combination.ipynb",
+             6: f"{RESULTS}/notebooks/ch6_dynamics.ipynb"}
 
 
 rule aggregate_metrics:
@@ -63,6 +64,27 @@ rule notebook_ch4:
         f"{RESULTS}/logs/notebook_ch4.log",
     benchmark:
         f"{RESULTS}/benchmarks/notebook_ch4.tsv"
+    shell:
+        "{params.python:q} -m papermill {input.notebook:q} {output:q} -k python3"
+        " -p PROFILE {params.profile:q} -p RESULTS {params.results:q} > {log:q} 2>&1"
+
+
+rule notebook_ch6:
+    """Execute the chapter 6 reader notebook on this profile's results."""
+    input:
+        notebook="notebooks/ch6_dynamics.ipynb",
+        chapter=lambda wc: CHAPTER_TARGETS[6],
+        claims=rules.claims.output.csv,
+    output:
+        NOTEBOOKS[6],
+    params:
+        profile=PROFILE,
+        results=RESULTS,
+        python=PYTHON,
+    log:
+        f"{RESULTS}/logs/notebook_ch6.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/notebook_ch6.tsv"
     shell:
         "{params.python:q} -m papermill {input.notebook:q} {output:q} -k python3"
         " -p PROFILE {params.profile:q} -p RESULTS {params.results:q} > {log:q} 2>&1"
