@@ -21,8 +21,20 @@ Targets, chosen before the learnt loops were measured: analytic loop > 5,000 ste
 as_printed learnt loop >= 2,500 steps/s; raw learnt loop >= 1,000 steps/s. Each figure is the
 best of ``--repeat`` runs; the load average is printed (the machine is shared).
 
+Chapter 6 (``--chapters 6``, issue 11): the torque loop of Algorithm 5 (the two compatible
+tasks of §6.1.1, projection method, q̈* = (q̇* − q̇)/dt) with the inverse dynamics given by the
+exact RNEA (baseline), by LWPR (Table 6.1, bootstrapped on ``--id-bootstrap`` random states,
+9 inputs, 3 outputs; learning on: one predict and one update per step), by LWPR with the
+kinematics learnt by LWPR too (Table 4.1 as printed, ``--bootstrap`` samples; 2 more predict_J
+and 2 more updates per step), and by XCSF (§6.1.2's settings, bootstrapped on the same random
+states; one predict and one update per step). The learnt IDs lose the arm in this loop (README,
+"Chapter 6"), as the pipeline's runs do, so each run is the work the pipeline does. Where the
+time goes: the learners' calls timed in the loop. Target, chosen before measuring (issue 11):
+>= 3,000 steps/s with both models learnt by LWPR.
+
     .venv/bin/python bench/bench_control.py [--steps 20000] [--learnt-steps 2000]
-        [--bootstrap 50000] [--readings as_printed raw] [--repeat 3]
+        [--bootstrap 50000] [--readings as_printed raw] [--repeat 3] [--chapters 4 6]
+        [--id-bootstrap 30000]
 """
 
 from __future__ import annotations
@@ -140,6 +152,107 @@ def learnt_loops(args: argparse.Namespace, arm: PlanarArm, analytic: AnalyticArm
     return out
 
 
+CH6_TARGET_BOTH_LWPR = 3_000.0  # steps/s, issue 11
+CH6_TASKS = {"ee_goal": [0.0, 0.5], "wrist_goals": [-0.15, 0.15], "precision": 0.001,
+             "kp1": 40.0, "kp2": 0.5, "start_guess": [0.0, 0.6, 0.6], "velocity_gain": None}
+TABLE_6_1 = {"norm_in": [2 * np.pi, 10.0, 200.0], "init_D": 0.1, "update_D": True,
+             "init_alpha": 1e4, "w_gen": 0.5, "penalty": 1e-6}
+XCSF_6_1_2 = {"max_pop": 1000, "min_stretch": 0.25, "compaction_type": 0, "closest_match": True}
+
+
+def ch6_loops(args: argparse.Namespace, arm: PlanarArm, analytic: AnalyticArm) -> dict:
+    """Steps/s of the Algorithm 5 loop with each inverse dynamics, and where the time goes."""
+    import copy
+
+    from redlearn.experiments import ch6_id, ch6_tasks
+    from redlearn.experiments.ch4 import Setup
+    from redlearn.experiments.ch6_xcsf import BoxedPrediction, make_xcsf_id
+    from redlearn.learners.dynamics_models import LWPRDynamicsModel, XCSFDynamicsModel
+    from redlearn.learners.kinematic_models import LWPRTaskModel, wrap_joint
+
+    setup = Setup(arm.lengths, arm.masses, arm.gravity, 0.01, 1e-6, 0.0)
+    q0 = ch6_tasks.start_posture(analytic, CH6_TASKS["ee_goal"], CH6_TASKS["wrist_goals"][-1],
+                                 CH6_TASKS["start_guess"])
+    rng = np.random.default_rng([args.seed, 62])
+    X, T = ch6_id.id_dataset(analytic, *ch6_id.random_states(rng, args.id_bootstrap, 3, 10.0,
+                                                             200.0))
+    lwpr_id = ch6_id.make_lwpr(ch6_id.id_params(TABLE_6_1, 3), n_in=9, n_out=3).partial_fit(X, T)
+    xcsf_id = make_xcsf_id(XCSF_6_1_2, 3, 10.0, args.seed)
+    xcsf_id.partial_fit(np.hstack([wrap_joint(X[:, :3]), X[:, 3:6]]),
+                        np.ascontiguousarray(X[:, 6:]), T)
+    Q = random_configurations(train_rng(args.seed), args.bootstrap)
+    kin = {f: make_lwpr({**TABLE_4_1, "norm_in": READINGS["as_printed"]}).partial_fit(
+        Q, kinematics_dataset(analytic, f, Q)[0]) for f in FRAMES}
+
+    def build(name: str):
+        """(dynamics, kinematics or None, {label: (object, method)} to time)."""
+        if name == "analytic":
+            return AnalyticDynamics(analytic), None, {}
+        if name == "xcsf_id":
+            m = copy.deepcopy(xcsf_id)
+            return (BoxedPrediction(XCSFDynamicsModel(m, 10.0)), None,
+                    {"ID predict": (m, "predict"), "ID update": (m, "update")})
+        m = copy.deepcopy(lwpr_id)
+        timed = {"ID predict": (m, "predict"), "ID update": (m, "update")}
+        if name == "lwpr_id":
+            return LWPRDynamicsModel(m), None, timed
+        k = {f: copy.deepcopy(v) for f, v in kin.items()}
+        for f, v in k.items():
+            timed[f"{f} predict_J"] = (v, "predict_J")
+            timed[f"{f} update"] = (v, "update")
+        return LWPRDynamicsModel(m), {f: LWPRTaskModel(v, f) for f, v in k.items()}, timed
+
+    def run(name: str, steps: int, timing: bool = False):
+        dyn, kinematics, timed = build(name)
+        timers = {k: Timed(o, meth) for k, (o, meth) in timed.items()} if timing else {}
+        with PyBulletArm(arm, setup.dt, q0=q0) as sim:
+            loop, _ = ch6_tasks._loop(setup, analytic, sim, CH6_TASKS, dyn,
+                                      kinematics=kinematics)
+            t0 = time.perf_counter()
+            for k in range(steps):
+                loop.step(k * setup.dt)
+            sps = steps / (time.perf_counter() - t0)
+        return sps, {k: t.seconds / steps for k, t in timers.items()}
+
+    out = {}
+    for name in ("analytic", "lwpr_id", "lwpr_both", "xcsf_id"):
+        run(name, 50)  # warm-up
+        best = max(run(name, args.learnt_steps)[0] for _ in range(args.repeat))
+        out[name] = {"steps_per_s": best, "stages": run(name, args.learnt_steps, True)[1]}
+    out["_sizes"] = {"lwpr_id_rfs": lwpr_id.n_rfs, "xcsf_macro": xcsf_id.n_macro,
+                     "kin_rfs": {f: v.n_rfs for f, v in kin.items()}}
+    return out
+
+
+def print_ch6(r: dict, args: argparse.Namespace) -> None:
+    sizes = r["_sizes"]
+    kin = ", ".join(f"{f} {'/'.join(map(str, v))}" for f, v in sizes["kin_rfs"].items())
+    print(f"\nchapter 6: Algorithm 5 torque loop (two compatible tasks, projection method), "
+          f"{args.learnt_steps} steps, learning on")
+    print(f"  models: LWPR ID {'/'.join(map(str, sizes['lwpr_id_rfs']))} RFs per output after "
+          f"{args.id_bootstrap} random states; XCSF ID {sizes['xcsf_macro']} macro-classifiers; "
+          f"LWPR kinematics {kin} RFs after {args.bootstrap} samples")
+    base = r["analytic"]["steps_per_s"]
+    labels = {"analytic": "analytic kinematics + RNEA (baseline)",
+              "lwpr_id": "analytic kinematics + LWPR ID",
+              "lwpr_both": "LWPR kinematics + LWPR ID",
+              "xcsf_id": "analytic kinematics + XCSF ID"}
+    for name, label in labels.items():
+        sps = r[name]["steps_per_s"]
+        st = 1.0 / sps
+        print(f"  {label:40s} {sps:8.0f} steps/s  ({sps / base:.2f} x baseline)")
+        spent = 0.0
+        for k, sec in r[name]["stages"].items():
+            spent += sec
+            print(f"      {k:20s} {sec * 1e6:7.1f} µs  {100 * sec / st:5.1f} %")
+        if r[name]["stages"]:
+            print(f"      {'rest of the step':20s} {(st - spent) * 1e6:7.1f} µs  "
+                  f"{100 * (st - spent) / st:5.1f} %")
+    both = r["lwpr_both"]["steps_per_s"]
+    print(f"  target: both models learnt by LWPR >= {CH6_TARGET_BOTH_LWPR:.0f} steps/s: "
+          f"{'met' if both >= CH6_TARGET_BOTH_LWPR else 'NOT met'}")
+
+
 def per_call(fn, n: int) -> float:
     """Seconds per call of fn over n calls."""
     t0 = time.perf_counter()
@@ -160,6 +273,10 @@ def main() -> None:
                     default=list(READINGS), help="LWPR normalisations to run (none: analytic only)")
     ap.add_argument("--seed", type=int, default=0, help="bootstrap seed")
     ap.add_argument("--repeat", type=int, default=3, help="runs; the best figure of each is shown")
+    ap.add_argument("--chapters", nargs="+", type=int, choices=(4, 6), default=[4, 6],
+                    help="loops to time: 4 (Algorithm 3, velocity tasks) and/or 6 (torques)")
+    ap.add_argument("--id-bootstrap", type=int, default=30_000,
+                    help="random states the chapter 6 inverse dynamics are bootstrapped on")
     args = ap.parse_args()
     if min(args.steps, args.learnt_steps, args.bootstrap, args.repeat) < 1:
         ap.error("--steps, --learnt-steps, --bootstrap and --repeat must be >= 1")
@@ -167,6 +284,13 @@ def main() -> None:
     analytic = AnalyticArm(arm)
     q0 = np.array([-0.3, 0.6, 0.6])
     load0 = os.getloadavg()
+    if 4 not in args.chapters:
+        r6 = ch6_loops(args, arm, analytic)
+        print(f"best of {args.repeat} runs; load average (1, 5, 15 min) before: "
+              f"{load0[0]:.2f} {load0[1]:.2f} {load0[2]:.2f}, after: "
+              f"{' '.join(f'{v:.2f}' for v in os.getloadavg())} (2 cores)")
+        print_ch6(r6, args)
+        return
 
     # warm-up (numba compilation, caches)
     with PyBulletArm(arm, q0=q0) as sim:
@@ -259,6 +383,8 @@ def main() -> None:
                   f"({r['calls'][f, name] / args.learnt_steps:.0f} call/step)")
         print(f"    {'rest of the step':32s} {(st - spent) * 1e6:7.1f} µs  "
               f"{100 * (st - spent) / st:5.1f} %  (analytic loop step: {step_time * 1e6:.1f} µs)")
+    if 6 in args.chapters:
+        print_ch6(ch6_loops(args, arm, analytic), args)
 
 if __name__ == "__main__":
     main()

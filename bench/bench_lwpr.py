@@ -40,8 +40,32 @@ samples, i.e. fewer RFs to scan than over 50k); (2) samples/s of the 2-output mo
 samples >= 5,000/s (≤ 200 µs: two such calls and two updates per control step leave a
 1,000 steps/s loop room for the rest).
 
-    .venv/bin/python bench/bench_lwpr.py [--workload thesis raw] [--samples 50000]
-        [--calls 20000] [--raw-calls 2000] [--repeat 3]
+Workload ``ch6`` (issue 11): the inverse-dynamics models of chapter 6, with Table 6.1's
+parameters (norm_in (2π, 10, 200) per joint kind, init_D 0.1, 3 outputs for the 3-DOF arm):
+
+* ``id3_table61`` itself (12k Table 6.1 states fed to the reference library): our samples/s
+  beside the file's ``samples_per_second`` (same machine class), RF counts checked equal;
+* Fig 6.1's i.i.d. stream, ``--id-samples`` (20k) random states: model-updates/s beside issue
+  11's side-by-side figure for the reference library (73k model-updates/s);
+* the refinement of Fig 6.2: the model bootstrapped on 30k random states, init_D set to 5,
+  then the stream the pipeline feeds it while the analytic ID drives the two tasks of §6.1.1
+  (``--refine-steps`` steps, recorded once from PyBullet);
+* the perturbation of Fig 6.7: the 2-DOF model with w_prune 0.9 bootstrapped on 30k random
+  states, then the stream of the pipeline's run under the 30 N force (learning on, the
+  printed loop: the arm is lost and fields are created and pruned all the time), recorded once
+  by running it; and ``id2_traj_prune`` (the reference library on a smooth 2-DOF trajectory
+  with w_prune 0.9) beside its file's samples/s, RF counts checked.
+
+For the two recorded streams: updates/s replaying the stream on a fresh copy of the
+bootstrapped model (the same updates the run made), single predict() calls/s on the final model
+(as the loop makes them, one per step), and the RF counts. Targets, chosen before measuring:
+(1) ``id3_table61`` samples/s >= 10x the file's; (2) Fig 6.1 stream >= 10x 73k model-updates/s;
+(3) refinement and perturbation replays >= 20,000 samples/s (an update <= 50 µs, leaving a
+3,000 steps/s loop room) and single predict() >= 20,000 calls/s on their final models.
+
+    .venv/bin/python bench/bench_lwpr.py [--workload thesis raw ch6] [--samples 50000]
+        [--calls 20000] [--raw-calls 2000] [--repeat 3] [--id-samples 20000]
+        [--refine-steps 4000] [--perturb-steps 6000]
 
 Each figure is the best of ``--repeat`` runs (the machine is shared; the load average is
 printed); single-call figures include the Python call, batch figures are one compiled call.
@@ -417,10 +441,174 @@ def run_raw(args: argparse.Namespace) -> None:
           f"predict_J >= {TARGET_RAW_PREDICT_J_PER_S:.0f}/s: {'met' if t3 else 'NOT met'}")
 
 
+EXTERNAL_ID3_IID_MODEL_UPDATES = 73_000.0  # issue 11: the reference library, 20k i.i.d. states
+TARGET_CH6_LEAD = 10.0  # x the external figures, targets (1) and (2)
+TARGET_CH6_STREAM = 20_000.0  # samples/s and predict() calls/s, target (3)
+TABLE_6_1 = {"norm_in": [2 * np.pi, 10.0, 200.0], "init_D": 0.1, "update_D": True,
+             "init_alpha": 1e4, "w_gen": 0.5, "penalty": 1e-6}
+
+
+class _Recorder:
+    """Wraps a dynamics model: records what it learns ([q mod 2π, q̇, q̈], τ) and learns it."""
+
+    def __init__(self, model) -> None:
+        self.model, self.learns, self.X, self.T = model, True, [], []
+
+    def torques(self, q, qd, qdd):
+        return self.model.torques(q, qd, qdd)
+
+    def observe(self, sample) -> None:
+        from redlearn.learners.kinematic_models import wrap_joint
+
+        if sample.tau is not None:
+            self.X.append(np.concatenate([wrap_joint(sample.q), sample.qd, sample.qdd]))
+            self.T.append(np.array(sample.tau, dtype=float))
+        self.model.observe(sample)
+
+
+def ch6_streams(args: argparse.Namespace) -> dict:
+    """The chapter 6 models and streams (built once, untimed)."""
+    import copy
+
+    from redlearn.control import AnalyticDynamics
+    from redlearn.experiments import ch6_id, ch6_perturb, ch6_tasks
+    from redlearn.experiments.ch4 import Setup
+    from redlearn.learners.dynamics_models import LWPRDynamicsModel
+    from redlearn.robots import AnalyticArm, thesis_arm
+    from redlearn.sim import PyBulletArm
+
+    out: dict = {}
+    setup = Setup((0.5, 0.4, 0.2), (1.0, 0.8, 0.2), 9.81, 0.01, 1e-6, 0.0)
+    # Fig 6.1 i.i.d. stream and the refinement's bootstrap (3 DOF)
+    an3 = AnalyticArm(thesis_arm(3))
+    rng = np.random.default_rng([args.seed, 62])
+    out["iid"] = ch6_id.id_dataset(an3, *ch6_id.random_states(rng, args.id_samples, 3, 10.0,
+                                                              200.0))
+    Xb, Tb = ch6_id.id_dataset(an3, *ch6_id.random_states(np.random.default_rng([args.seed, 63]),
+                                                          30_000, 3, 10.0, 200.0))
+    boot3 = ch6_id.make_lwpr(ch6_id.id_params(TABLE_6_1, 3), n_in=9, n_out=3).partial_fit(Xb, Tb)
+    boot3.set_init_D(5.0)
+    tasks = {"ee_goal": [0.0, 0.5], "wrist_goals": [-0.15, 0.15], "precision": 0.001,
+             "kp1": 40.0, "kp2": 0.5, "start_guess": [0.0, 0.6, 0.6], "velocity_gain": None}
+    q0 = ch6_tasks.start_posture(an3, tasks["ee_goal"], -0.15, tasks["start_guess"])
+    rec = _Recorder(LWPRDynamicsModel(copy.deepcopy(boot3)))
+    with PyBulletArm(setup.arm(), setup.dt, q0=q0) as sim:
+        loop, _ = ch6_tasks._loop(setup, an3, sim, tasks, AnalyticDynamics(an3), observers=[rec])
+        for k in range(args.refine_steps):
+            loop.step(k * setup.dt)
+    out["refine"] = (boot3, np.array(rec.X), np.array(rec.T))
+    # Fig 6.7: the 2-DOF model with w_prune 0.9 under the force, as the pipeline runs it
+    params = {"bootstrap_samples": 30_000, "lwpr": {"w_prune": 0.9}, "goals_x": [-0.4, 0.4],
+              "height": 0.5, "ik_guess": [-0.3, 0.8], "precision": 0.05, "kp": 2.0,
+              "force": 30.0, "force_direction": "down", "force_application": "joint_torque",
+              "velocity_gain": None}
+    boot = {"params": TABLE_6_1, "qd_max": 10.0, "qdd_max": 200.0}
+    an2 = AnalyticArm(thesis_arm(2))
+    dyn = ch6_perturb.make_model("lwpr", an2, params, boot, {}, args.seed)
+    boot2 = copy.deepcopy(dyn.learner)
+    rec = _Recorder(dyn)
+    ch6_perturb.run_reaching(setup, params, rec, 0.0, None, args.perturb_steps * setup.dt)
+    out["perturb"] = (boot2, np.array(rec.X), np.array(rec.T))
+    return out
+
+
+def run_ch6(args: argparse.Namespace) -> None:
+    import copy
+
+    load0 = os.getloadavg()
+    refs = {}
+    for name in ("id3_table61", "id2_traj_prune"):
+        path = REFERENCE / f"{name}.npz"
+        if path.is_file():
+            with np.load(path, allow_pickle=False) as f:
+                refs[name] = {k: f[k] for k in ("X_train", "Y_train", "checkpoints", "n_rfs")}
+                meta = json.loads(str(f["meta_json"]))
+                refs[name]["sps"] = float(meta["samples_per_second"])
+                refs[name]["params"] = meta["params"]
+                refs[name]["norm_out"] = meta.get("norm_out", 1.0)
+    data = ch6_streams(args)
+    X, T = data["iid"]
+
+    def lwpr_from(ref: dict, n_in: int, n_out: int) -> LWPR:
+        p = dict(ref["params"])
+        for k in ("update_D", "meta", "diag_only"):
+            p[k] = bool(p[k])
+        return LWPR(n_in, n_out, norm_out=ref["norm_out"], **p)
+
+    # warm-up (compilation)
+    from redlearn.experiments import ch6_id
+
+    ch6_id.make_lwpr(ch6_id.id_params(TABLE_6_1, 3), n_in=9, n_out=3).partial_fit(X[:300], T[:300])
+    runs = []
+    for _ in range(max(args.repeat, 1)):
+        r: dict = {}
+        for name, ref in refs.items():
+            n_in, n_out = ref["X_train"].shape[1], ref["Y_train"].shape[1]
+            m = lwpr_from(ref, n_in, n_out)
+            marks = timed_fit(m, ref["X_train"], ref["Y_train"],
+                              [int(c) for c in ref["checkpoints"]])
+            r[f"{name}_sps"] = len(ref["X_train"]) / sum(mk[2] for mk in marks)
+            r[f"{name}_same"] = all(tuple(int(v) for v in b) == a for a, b in
+                                    zip([mk[3] for mk in marks], ref["n_rfs"], strict=True))
+        m = ch6_id.make_lwpr(ch6_id.id_params(TABLE_6_1, 3), n_in=9, n_out=3)
+        t = time.perf_counter()
+        m.partial_fit(X, T)
+        r["iid_mups"] = 3 * len(X) / (time.perf_counter() - t)
+        r["iid_rfs"] = m.n_rfs
+        for key in ("refine", "perturb"):
+            boot, Xs, Ts = data[key]
+            m = copy.deepcopy(boot)
+            t = time.perf_counter()
+            for x, y in zip(Xs, Ts, strict=True):  # one update() per step, as the loop does
+                m.update(x, y)
+            r[f"{key}_sps"] = len(Xs) / (time.perf_counter() - t)
+            r[f"{key}_rfs"] = (boot.n_rfs, m.n_rfs)
+            r[f"{key}_pred"] = 1 / per_call(m.predict, list(Xs[-min(2000, len(Xs)):]))
+        runs.append(r)
+    best = {k: max(r[k] for r in runs) for k in runs[0] if k.endswith(("sps", "mups", "pred"))}
+    r0 = runs[0]
+    print("LWPR chapter 6 inverse dynamics (issue 11), Table 6.1 parameters")
+    print_load(len(runs), load0)
+    for name, ref in refs.items():
+        lead = best[f"{name}_sps"] / ref["sps"]
+        print(f"  {name} stream ({len(ref['X_train'])} samples, {ref['Y_train'].shape[1]} "
+              f"outputs): {best[f'{name}_sps']:10.0f} samples/s vs the reference library's "
+              f"{ref['sps']:.0f} (its file): {lead:.1f}x; RF counts "
+              f"{'identical' if r0[f'{name}_same'] else 'DIFFER'}")
+    print(f"  Fig 6.1 i.i.d. stream ({len(X)} states, 3 outputs): {best['iid_mups']:10.0f} "
+          f"model-updates/s vs issue 11's {EXTERNAL_ID3_IID_MODEL_UPDATES:.0f}: "
+          f"{best['iid_mups'] / EXTERNAL_ID3_IID_MODEL_UPDATES:.1f}x "
+          f"({'/'.join(map(str, r0['iid_rfs']))} RFs)")
+    for key, label in (("refine", f"Fig 6.2 refinement (init_D 5, {args.refine_steps} steps)"),
+                       ("perturb", f"Fig 6.7 perturbation (2 DOF, w_prune 0.9, "
+                                   f"{args.perturb_steps} steps)")):
+        before, after = r0[f"{key}_rfs"]
+        print(f"  {label}: {best[f'{key}_sps']:10.0f} samples/s "
+              f"({best[f'{key}_sps'] * len(before):.0f} model-updates/s), predict() "
+              f"{best[f'{key}_pred']:10.0f} calls/s; RFs {'/'.join(map(str, before))} -> "
+              f"{'/'.join(map(str, after))}")
+    t1 = all(best[f"{n}_sps"] >= TARGET_CH6_LEAD * ref["sps"] for n, ref in refs.items()
+             if n == "id3_table61")
+    t2 = best["iid_mups"] >= TARGET_CH6_LEAD * EXTERNAL_ID3_IID_MODEL_UPDATES
+    t3 = all(best[f"{k}_{v}"] >= TARGET_CH6_STREAM for k in ("refine", "perturb")
+             for v in ("sps", "pred"))
+    print(f"targets: (1) id3_table61 >= {TARGET_CH6_LEAD:.0f}x the reference: "
+          f"{'met' if t1 and 'id3_table61' in refs else 'NOT met'}; (2) Fig 6.1 stream >= "
+          f"{TARGET_CH6_LEAD * EXTERNAL_ID3_IID_MODEL_UPDATES:.0f} model-updates/s: "
+          f"{'met' if t2 else 'NOT met'}; (3) refinement and perturbation >= "
+          f"{TARGET_CH6_STREAM:.0f} samples/s and predict() calls/s: {'met' if t3 else 'NOT met'}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--workload", nargs="+", choices=("thesis", "raw"),
-                    default=["thesis", "raw"], help="workloads to run, in order (default both)")
+    ap.add_argument("--workload", nargs="+", choices=("thesis", "raw", "ch6"),
+                    default=["thesis", "raw", "ch6"], help="workloads to run, in order")
+    ap.add_argument("--id-samples", type=int, default=20_000,
+                    help="i.i.d. Table 6.1 states of the ch6 workload")
+    ap.add_argument("--refine-steps", type=int, default=4_000,
+                    help="steps of the recorded Fig 6.2 refinement stream")
+    ap.add_argument("--perturb-steps", type=int, default=6_000,
+                    help="steps of the recorded Fig 6.7 perturbation stream")
     ap.add_argument("--samples", type=int, default=50_000)
     ap.add_argument("--calls", type=int, default=20_000)
     ap.add_argument("--raw-calls", type=int, default=2_000,
@@ -431,7 +619,7 @@ def main() -> None:
     for i, w in enumerate(args.workload):
         if i:
             print()
-        run_thesis(args) if w == "thesis" else run_raw(args)
+        {"thesis": run_thesis, "raw": run_raw, "ch6": run_ch6}[w](args)
 
 
 if __name__ == "__main__":

@@ -380,10 +380,12 @@ CH6_CELLS = [
 This notebook reads what the pipeline produced for chapter 6 of *Learning models to control
 redundancy in robotics*: LWPR learning the inverse dynamics of the 3-DOF arm from random states
 (§6.1.1, Fig 6.1, Table 6.1), two compatible tasks under torque control with the exact and the
-learnt inverse dynamics (Fig 6.2-6.4, Algorithm 5), XCSF learning the inverse dynamics while the
-arm reaches random goals (§6.1.2, Fig 6.5) and controlling with it (Fig 6.6). Each section
-quotes the thesis, shows the figures made here and the measured numbers; the ledger rows close.
-Stages not run yet (issue 11 adds them one by one) are reported as missing.
+learnt inverse dynamics and kinematics (Fig 6.2-6.4, Algorithm 5), XCSF learning the inverse
+dynamics while the arm reaches random goals (§6.1.2, Fig 6.5) and controlling with it (Fig
+6.6), the 2-DOF arm adapting to an unknown 30 N force and its after-effects (§6.2, Fig 6.7-6.8,
+Algorithm 6) with LWPR and XCSF, the kinematics and dynamics learnt at once (§6.3) and the
+models' sizes. Each section quotes the thesis, shows the figures made here and the measured
+numbers; the ledger rows close. A stage not run in this profile is reported as missing.
 
 Run the pipeline first (`make reproduce PROFILE=quick`), or execute this notebook with
 `papermill notebooks/ch6_dynamics.ipynb out.ipynb -p PROFILE quick`.
@@ -475,15 +477,36 @@ if summary is not None:
 
 The exact inverse dynamics is the baseline; the LWPR model is bootstrapped on random states,
 refined along the task while the exact one drives, then tested alone (learning on). The
-README's "Chapter 6 so far" explains what the numbers show.
+README's "Chapter 6" explains what the numbers show.
 """),
     code('''
 show(CH6 / "tasks/fig6_2.png")
-show(CH6 / "tasks/seed0/fig6_4.png")
+show(CH6 / "tasks/fig6_3.png")
+show(CH6 / "tasks/fig6_4.png")
 refinement = table(CH6 / "tasks/refinement.csv")
 if refinement is not None:
     display(refinement.groupby("refine_movements")[["ee_err_max", "ee_err_mean", "rfs_max"]]
             .agg(["mean", "std"]))
+'''),
+    md("""
+The third condition, learnt kinematics, runs chapter 4's LWPR models of each reading of Table
+4.1 with the seed's refined inverse dynamics; the per-seed scores of every condition:
+"""),
+    code('''
+import json
+
+rows = []
+for path in sorted((CH6 / "tasks").glob("seed*/metrics_*.json")):
+    data = json.loads(path.read_text())
+    for key, m in data["metrics"].items():
+        if key.endswith((".ee_err_max", ".ee_err_mean")):
+            rows.append({"seed": data["seed"], "condition": data["model"],
+                         "metric": key.rsplit(".", 1)[1], "value": m["value"]})
+if rows:
+    display(pd.DataFrame(rows).pivot_table(index="condition", columns="metric",
+                                           values="value", aggfunc=["mean", "std"]))
+else:
+    print("missing: the Fig 6.2-6.4 stage has not run in this profile")
 '''),
     md("""
 ## Fig 6.5-6.6 — XCSF inverse dynamics (§6.1.2)
@@ -494,6 +517,44 @@ if refinement is not None:
     code('''
 show(CH6 / "xcsf/id/fig6_5.png")
 show(CH6 / "xcsf/p2p/seed0/fig6_6.png")
+'''),
+    md("""
+## Fig 6.7-6.8 — an unknown force, adaptation and after-effects (§6.2, Algorithm 6)
+
+> When the learning algorithm is off, the deviation is not compensated for. However, when
+> learning is active, [...] after a short time, the learnt model is adapted to the new
+> encountered force and compensates for it. [...] The end-effector takes an average of 0.4s to
+> go from a point to another and it takes approximately 20 seconds to get back to a straight
+> trajectory. [...] XCSF requires more time to perform an adaptation in comparison to LWPR.
+
+The 2-DOF arm, τ^perturb = Jᵀf; LWPR (Table 6.1, w_prune 0.9) as the thesis, XCSF beside it
+(the thesis shows no XCSF result), both bootstrapped on the same random states without the
+force. The analytic ID is the reference: it does not know the force either.
+"""),
+    code('''
+for learner in ("lwpr", "xcsf"):
+    show(CH6 / f"perturbation/{learner}/fig6_7.png")
+    show(CH6 / f"perturbation/{learner}/fig6_8.png")
+    reaches = table(CH6 / f"perturbation/{learner}/reaches.csv")
+    if reaches is not None:
+        done = reaches[reaches.complete]
+        print(learner, "completed reaches per run and phase, median vertical deviation (m), "
+              "share of reaches with the arm lost:")
+        display(done.groupby(["run", "phase"]).agg(reaches=("reach", "size"),
+                                                    v_dev_median=("v_dev", "median"),
+                                                    lost=("lost", "mean")))
+'''),
+    md("""
+## §6.3 — kinematics and dynamics learnt at once, and the models' sizes
+
+> learning simultaneously both models should be possible as they are defined on different
+> spaces [...] While LWPR uses 2300 receptive fields to learn an inverse dynamic model for
+> each of the three dimensions, [...] XCSF only uses 1000 classifiers.
+"""),
+    code('''
+show(CH6 / "joint/schedules.png")
+sizes = RESULTS / "ch6/sizes.md"
+print(sizes.read_text() if sizes.is_file() else f"missing: {sizes}")
 '''),
     md("""
 ## The claims ledger, chapter 6

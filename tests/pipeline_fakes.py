@@ -102,7 +102,13 @@ def write_ch6_results(results: Path, ee_err_max: float = 0.001) -> list[Path]:
     doc = {"chapter": 6, "case": "tasks", "model": "analytic", "seed": 0,
            "metrics": {"ch6.tasks.analytic.ee_err_max": {"value": ee_err_max, "unit": "m"}}}
     (run / "metrics_analytic.json").write_text(json.dumps(doc))
-    return [run / "metrics_analytic.json"]
+    pert = results / "ch6" / "perturbation" / "analytic"  # the §6.2 baselines (must hold)
+    pert.mkdir(parents=True, exist_ok=True)
+    doc = {"chapter": 6, "case": "perturb", "model": "analytic", "seed": 0,
+           "metrics": {"ch6.perturb.analytic.force_check_max_diff": {"value": 1e-15, "unit": "m"},
+                       "ch6.perturb.analytic.free_dev_max": {"value": 0.004, "unit": "m"}}}
+    (pert / "metrics.json").write_text(json.dumps(doc))
+    return [run / "metrics_analytic.json", pert / "metrics.json"]
 
 
 # Values that meet every shipped chapter-4 criterion (synthetic, for the plumbing tests).

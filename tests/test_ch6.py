@@ -253,3 +253,124 @@ def test_fig_6_6_run_with_an_exact_model_goes_straight(analytic):
     ts, m = ch6_xcsf.run_point_to_point(SETUP, p, OracleXCSF(analytic, nan=True), 10.0)
     assert m[f"{pre}.diverged_at"]["value"] == 0.0 and m[f"{pre}.n_reaches"]["value"] == 0
     assert np.isnan(m[f"{pre}.straightness_final"]["value"])
+
+
+# ------------------------------------------------------------------ Fig 6.7-6.8
+from redlearn.experiments import ch6_perturb  # noqa: E402
+from redlearn.sim.perturbation import JointTorquePerturbation  # noqa: E402
+from redlearn.sim.pybullet_backend import PyBulletArm  # noqa: E402
+
+PERTURB = {"bootstrap_samples": 2000, "lwpr": {"w_prune": 0.9}, "goals_x": [-0.4, 0.4],
+           "height": 0.5, "ik_guess": [-0.3, 0.8], "precision": 0.05, "kp": 2.0,
+           "force": 30.0, "force_direction": "down", "force_application": "joint_torque",
+           "adapt_duration": 3.0, "switch_timeout": 3.0, "after_duration": 3.0,
+           "reaches_shown": 5, "straight_tol": 0.01, "lost_deviation": 0.6,
+           "velocity_gain": None,
+           "task_reading": {"q_margin": 0.5, "ik_points": 9, "qd_max": 2.0, "qdd_max": 20.0,
+                            "init_D": 5.0}}
+BOOT = {"params": {"norm_in": [6.283185307179586, 10.0, 200.0], "init_D": 0.1,
+                   "update_D": True, "init_alpha": 10000.0, "w_gen": 0.5, "penalty": 1e-6},
+        "qd_max": 10.0, "qdd_max": 200.0}
+
+
+@pytest.fixture(scope="module")
+def analytic2() -> AnalyticArm:
+    return AnalyticArm(thesis_arm(2))
+
+
+def test_the_perturbation_adds_jt_f_to_the_applied_torques(analytic2):
+    """Algorithm 6's integration: one step under τ gives the acceleration of τ + Jᵀf."""
+    q0, tau = np.array([0.3, 1.1]), np.array([1.5, -0.7])
+    f = np.array([0.0, -30.0])
+    with PyBulletArm(thesis_arm(2), 0.01, q0=q0) as sim:
+        b = JointTorquePerturbation(sim, analytic2, f)
+        b.step(tau)
+        _, qd = sim.state()
+    tau_ext = analytic2.jacobian(q0, "ee").T @ f
+    expected = analytic2.forward_dynamics(q0, np.zeros(2), tau + tau_ext) * 0.01
+    np.testing.assert_allclose(qd, expected, rtol=1e-9, atol=1e-12)
+    assert np.linalg.norm(tau_ext) > 1.0  # the force matters at this posture
+    b.force = None
+    np.testing.assert_array_equal(b.perturbation(q0), np.zeros(2))
+    with pytest.raises(ValueError, match="two finite values"):
+        b.force = [0.0, np.nan]
+
+
+def test_analytic_runs_check_both_force_applications(analytic2):
+    """τ^perturb = Jᵀf and PyBullet's external force move the arm the same way, and the
+    unperturbed analytic ID reaches the goals straight while the force deviates it."""
+    p = {**PERTURB, "adapt_duration": 4.0}
+    _, reaches, m = ch6_perturb.run_analytic(SETUP, p)
+    pre = "ch6.perturb.analytic"
+    assert m[f"{pre}.force_check_max_diff"]["value"] < 1e-9
+    assert m[f"{pre}.free_reaches"]["value"] >= 2
+    assert m[f"{pre}.free_dev_max"]["value"] < 0.01
+    assert m[f"{pre}.force_dev_max"]["value"] > 0.1  # the exact ID does not know the force
+    assert set(reaches.run) == {"free", "force", "force_pybullet"}
+
+
+def test_reach_settle_time():
+    r = pd.DataFrame({"t_start": [0.0, 1.0, 2.0, 3.0, 4.0], "complete": [True] * 4 + [False],
+                      "v_dev": [0.2, 0.005, 0.05, 0.004, 0.3]})
+    assert ch6_perturb.settle_time(r, 0.5, 0.01) == pytest.approx(2.5)  # reach 3 onwards
+    r.loc[3, "v_dev"] = 0.02
+    assert np.isnan(ch6_perturb.settle_time(r, 0.0, 0.01))  # the last completed one is bent
+    r.loc[:3, "v_dev"] = 0.001
+    assert ch6_perturb.settle_time(r, 0.0, 0.01) == 0.0
+
+
+@pytest.mark.parametrize("learner", ["lwpr", "lwpr_task", "xcsf"])
+def test_perturbation_run_plumbing(learner):
+    series, reaches, m = ch6_perturb.run_learner(SETUP, PERTURB, BOOT, {
+        "max_pop": 200, "min_stretch": 0.25, "compaction_type": 0, "closest_match": True},
+        learner, 0)
+    pre = f"ch6.perturb.{learner}"
+    assert {"on", "off"} <= set(series) and set(reaches.run) <= {"on", "off"}
+    assert len(series["off"]) <= 300 and series["off"].force_on.all()
+    on = series["on"]
+    removed = m[f"{pre}.force_removed_at"]["value"]
+    if np.isfinite(removed):  # the force is removed at a goal switch, then 3 s more
+        # the step that reaches the goal still has it; the next ones do not
+        assert not on[on.t > removed + 1e-9].force_on.any()
+        assert on[on.t <= removed + 1e-9].force_on.all()
+        assert on.t.iloc[-1] < removed + 3.0
+    for k in ("on_dev_first", "off_dev_last", "after_recovery_time", "on_adapt_time"):
+        assert f"{pre}.{k}" in m
+    size = "rfs_max" if learner.startswith("lwpr") else "macro"
+    assert m[f"{pre}.size_bootstrap_{size}"]["value"] > 0
+
+
+def test_learning_off_leaves_the_model_unchanged(analytic2):
+    dyn = ch6_perturb.make_model("lwpr", analytic2, PERTURB, BOOT, {}, 0)
+    ch6_perturb.set_learning(dyn, False)
+    x = np.array([0.0, 1.57, 0.1, -0.1, 1.0, -1.0])
+    before = (list(dyn.learner.n_rfs), np.array(dyn.learner.predict(x)))
+    ts, _, _ = ch6_perturb.run_reaching(SETUP, PERTURB, dyn, 0.0, None, 1.0)
+    assert len(ts) == 100 and list(dyn.learner.n_rfs) == before[0]
+    np.testing.assert_array_equal(dyn.learner.predict(x), before[1])
+    ch6_perturb.set_learning(dyn, True)  # learning on: the same run changes the model
+    ch6_perturb.run_reaching(SETUP, PERTURB, dyn, 0.0, None, 1.0)
+    assert not np.array_equal(dyn.learner.predict(x), before[1])
+    with pytest.raises(ValueError, match="unknown chapter 6 learner"):
+        ch6_perturb.make_model("gp", analytic2, PERTURB, BOOT, {}, 0)
+
+
+def test_task_region_bootstrap_covers_the_segment(analytic2):
+    """lwpr_task's states lie in the joint box of the segment between the goals, which holds
+    the configurations of every point of it; velocities and accelerations in the narrow
+    ranges; the labels are the exact ID of the unwrapped q; new fields get init_D 5."""
+    reading = PERTURB["task_reading"]
+    lo, hi = ch6_perturb.task_joint_box(analytic2, PERTURB, 0.0, 9)
+    for x in (-0.4, -0.1, 0.25, 0.4):  # every point of the segment has a posture in the box
+        q = ch6_perturb.solve_ik(lambda v: analytic2.position_jacobian(v, "ee"),
+                                 np.array([x, 0.5]), 0.5 * (lo + hi))
+        np.testing.assert_allclose(analytic2.position(q, "ee"), [x, 0.5], atol=1e-9)
+        assert np.all(q >= lo - 0.05) and np.all(q <= hi + 0.05)
+    X, T = ch6_perturb.task_region_states(analytic2, PERTURB, reading, 500, 0)
+    assert np.all((X[:, :2] >= 0) & (X[:, :2] < 2 * np.pi))
+    assert np.max(np.abs(X[:, 2:4])) <= 2.0 and np.max(np.abs(X[:, 4:])) <= 20.0
+    np.testing.assert_allclose(T, analytic2.inverse_dynamics_batch(X[:, :2], X[:, 2:4],
+                                                                   X[:, 4:]), atol=1e-9)
+    dyn = ch6_perturb.make_model("lwpr_task", analytic2, {**PERTURB, "bootstrap_samples": 500},
+                                 BOOT, {}, 0)
+    assert dyn.learner.params["init_D"] == (5.0 * np.eye(6)).tolist()

@@ -242,15 +242,36 @@ def test_shipped_claims_file() -> None:
         "ch6.xcsf_id.macro_stable": "ch6.xcsf_id.{model}.macro_growth_last_window",
         "ch6.xcsf_p2p.straight": "ch6.xcsf_p2p.{model}.straightness_final",
     }
+    ch6_perturb = {  # Fig 6.7-6.8: learnt by LWPR (the thesis) and XCSF (not in the thesis)
+        "ch6.perturb.off_not_compensated": "ch6.perturb.{model}.off_dev_last",
+        "ch6.perturb.on_straight": "ch6.perturb.{model}.on_dev_fifth",
+        "ch6.after.deviation_at_first": "ch6.perturb.{model}.after_dev_first",
+        "ch6.after.reach_time": "ch6.perturb.{model}.after_reach_time",
+        "ch6.after.recovery_time": "ch6.perturb.{model}.after_recovery_time",
+    }
+    ch6_baselines = {  # the exact models: must hold
+        "ch6.perturb.force_check": "ch6.perturb.{model}.force_check_max_diff",
+        "ch6.perturb.analytic_straight": "ch6.perturb.{model}.free_dev_max",
+    }
     assert {k: c.metric for k, c in claims.items() if k.startswith("ch6.")} == {
-        **ch6, **ch6_xcsf, "ch6.tasks.ee_err_bound": "ch6.tasks.{model}.ee_err_max"}
+        **ch6, **ch6_xcsf, **ch6_perturb, **ch6_baselines,
+        "ch6.tasks.ee_err_bound": "ch6.tasks.{model}.ee_err_max",
+        "ch6.tasks.learnt_conditions_alike": "ch6.tasks.{model}.ee_err_mean_gap_vs_learnt_id",
+        "ch6.perturb_compare.xcsf_slower": "ch6.perturb_compare.{model}.on_adapt_time_ratio",
+        "ch6.joint.simultaneous_possible": "ch6.joint.{model}.simultaneous_ee_err_max"}
+    for k in ch6_perturb:
+        assert claims[k].must_hold == () and claims[k].models == ("lwpr", "lwpr_task", "xcsf")
+    for k in ch6_baselines:
+        assert claims[k].must_hold == ("analytic",) and claims[k].models == ("analytic",)
+    assert claims["ch6.tasks.learnt_conditions_alike"].models == ("kin_lwpr", "kin_lwpr_raw")
     for k in ch6:  # learnt inverse dynamics: reported, never required
         assert claims[k].chapter == 6 and claims[k].must_hold == ()
         assert claims[k].models == ("lwpr",)
     for k in ch6_xcsf:
         assert claims[k].must_hold == () and claims[k].models == ("xcsf",)
     bound = claims["ch6.tasks.ee_err_bound"]  # the exact RNEA is the baseline that must hold
-    assert bound.must_hold == ("analytic",) and bound.models == ("analytic", "lwpr")
+    assert bound.must_hold == ("analytic",)
+    assert bound.models == ("analytic", "lwpr", "kin_lwpr", "kin_lwpr_raw")
     assert claims["ch4.over.task2_err_vs_optimum"].criterion == Criterion("abs<=", 0.001)
     assert claims["ch4.under.straightness_final"].criterion == Criterion("<=", 1.05)
 
@@ -318,7 +339,7 @@ def test_check_passes_on_good_run(tmp_path: Path, capsys) -> None:
     root = make_project(tmp_path, ALL_PASS, expected)
     assert cli.main(["check", "--profile", "quick", "--root", str(root)]) == 0
     out = capsys.readouterr().out
-    assert "9 passed, 0 failed" in out  # 8 must-hold claims (7 of ch4, 1 of ch6), 1 metric
+    assert "11 passed, 0 failed" in out  # 10 must-hold claims (7 of ch4, 3 of ch6), 1 metric
 
 
 def test_check_catches_metric_out_of_tolerance(tmp_path: Path) -> None:
@@ -371,5 +392,5 @@ def test_claims_command_prints_ledger(tmp_path: Path, capsys) -> None:
     root = make_project(tmp_path, ALL_PASS, {})
     assert cli.main(["claims", "--profile", "quick", "--root", str(root)]) == 0
     out = capsys.readouterr().out
-    # the 8 analytic must-hold rows (7 of chapter 4, 1 of chapter 6)
-    assert "ch4.over.task2_err_vs_optimum" in out and "reproduced: 8" in out
+    # the 10 analytic must-hold rows (7 of chapter 4, 3 of chapter 6)
+    assert "ch4.over.task2_err_vs_optimum" in out and "reproduced: 10" in out

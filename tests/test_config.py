@@ -255,3 +255,25 @@ def test_bad_chapter_6_values_are_named() -> None:
     cfg = load("quick")
     cfg["ch6"]["tasks"]["force"] = 30.0  # not a key (yet): a typo must not pass silently
     assert "ch6.tasks" in errors_of(cfg) and "force" in errors_of(cfg)
+
+
+def test_bad_perturbation_values_are_named() -> None:
+    cfg = load("quick")
+    cfg["ch6"]["perturbation"]["force"] = -30.0  # a negative magnitude
+    assert "ch6.perturbation.force" in errors_of(cfg)
+    cfg = load("quick")
+    cfg["ch6"]["perturbation"]["force_direction"] = "sideways"
+    assert "ch6.perturbation.force_direction" in errors_of(cfg)
+    cfg = load("quick")
+    cfg["ch6"]["perturbation"]["force_magnitude"] = 30.0  # not a key
+    assert "ch6.perturbation" in errors_of(cfg) and "force_magnitude" in errors_of(cfg)
+    cfg = load("quick")
+    cfg["ch6"]["perturbation"]["height"] = 0.05  # (±0.4, 0.05) is 0.403 m away: reachable
+    cfg["ch6"]["perturbation"]["goals_x"] = [-0.95, 0.4]  # 0.951 m: beyond 0.9 m
+    assert "config key 'ch6.perturbation.goals_x.0'" in errors_of(cfg)
+    cfg = load("quick")
+    cfg["ch6"]["models"] = ["analytic", "lwpr"]
+    assert "config key 'ch6.perturbation.learners.1'" in errors_of(cfg)
+    cfg = load("quick")
+    cfg["ch6"]["perturbation"]["lwpr"]["w_prune"] = 0.0
+    assert "ch6.perturbation.lwpr.w_prune" in errors_of(cfg)

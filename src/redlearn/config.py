@@ -174,6 +174,47 @@ def _cross_checks(config: dict[str, Any]) -> list[str]:
                 f"config key 'ch6.id_bootstrap.eval_every': {every} must be at most "
                 f"ch6.id_bootstrap.stability_window ({window}), so the window holds a checkpoint"
             )
+    ch6 = config.get("ch6", {})
+    tasks6 = ch6.get("tasks", {})
+    ch4_models = ch4.get("models", [])
+    for i, reading in enumerate(tasks6.get("kinematics_readings", [])):
+        if reading not in readings or reading not in ch4_models:
+            messages.append(
+                f"config key 'ch6.tasks.kinematics_readings.{i}': {reading!r} is not an LWPR "
+                f"reading run in chapter 4 (ch4.models with ch4.lwpr.readings)"
+            )
+    lw = ch4.get("lwpr", {})
+    budgets = {lw.get("bootstrap_under"), lw.get("bootstrap_combined"),
+               *ch4.get("ablation", {}).get("bootstraps", [])} - {None}
+    n_kin = tasks6.get("kinematics_samples")
+    if tasks6.get("kinematics_readings") and budgets and n_kin not in budgets:
+        messages.append(
+            f"config key 'ch6.tasks.kinematics_samples': {n_kin} is not one of chapter 4's "
+            f"bootstrap lengths ({', '.join(str(b) for b in sorted(budgets))})"
+        )
+    joint_reading = ch6.get("joint", {}).get("reading")
+    if joint_reading is not None and readings and joint_reading not in readings:
+        messages.append(
+            f"config key 'ch6.joint.reading': {joint_reading!r} is not a reading of "
+            f"ch4.lwpr.readings ({', '.join(sorted(readings))})"
+        )
+    pert = ch6.get("perturbation", {})
+    for i, learner in enumerate(pert.get("learners", [])):
+        if learner.split("_")[0] not in ch6.get("models", [learner.split("_")[0]]):
+            messages.append(
+                f"config key 'ch6.perturbation.learners.{i}': {learner!r} is not in ch6.models"
+            )
+    lengths = config.get("robot", {}).get("lengths", [])
+    gx, h = pert.get("goals_x"), pert.get("height")
+    if len(lengths) >= 2 and isinstance(gx, list) and isinstance(h, int | float):
+        inner, outer = abs(lengths[0] - lengths[1]), lengths[0] + lengths[1]
+        for i, x in enumerate(gx):
+            r = (float(x) ** 2 + float(h) ** 2) ** 0.5
+            if not inner < r < outer:
+                messages.append(
+                    f"config key 'ch6.perturbation.goals_x.{i}': the goal ({x}, {h}) is {r:.3f} m "
+                    f"from the base, outside the 2-DOF arm's reach ({inner:.3f}, {outer:.3f}) m"
+                )
     xid = config.get("ch6", {}).get("xcsf_id", {})
     window, n = xid.get("stability_window"), xid.get("iterations")
     if isinstance(window, int) and isinstance(n, int) and window >= n:

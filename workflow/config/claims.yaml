@@ -580,12 +580,37 @@
   criterion_text: >-
     largest end-effector error after the first second of a test run (40 s in the full profile),
     the wrist moving between x = -0.15 and +0.15 m
-  models: [analytic, lwpr]
+  models: [analytic, lwpr, kin_lwpr, kin_lwpr_raw]
   must_hold: [analytic]
   note: >-
     The lwpr row is the model refined over the most movements of ch6.tasks.refine_movements.
     Full profile (5 seeds): the exact RNEA 4.3e-5 m; the refined LWPR ID 1.59 m (the arm lost;
     see ch6.refine.movements_needed).
+
+- id: ch6.tasks.learnt_conditions_alike
+  chapter: 6
+  section: "6.1.1"
+  figure: "Fig 6.4"
+  statement: >-
+    there is no significant difference between the results obtained when only learning the
+    inverse dynamics model or when learning both kinematics and dynamics models.
+  thesis_value: "no significant difference"
+  unit: m
+  metric: "ch6.tasks.{model}.ee_err_mean_gap_vs_learnt_id"
+  criterion: {op: "<=", value: 0.005}
+  criterion_text: >-
+    |mean end-effector error with learnt kinematics − with analytic kinematics|, same seed and
+    the same refined LWPR ID, within a third of the thesis's 0.015 m bound
+  models: [kin_lwpr, kin_lwpr_raw]
+  must_hold: []
+  note: >-
+    The learnt kinematics are chapter 4's LWPR models of each reading of Table 4.1 after
+    50,000 random samples (ch6.tasks.kinematics_samples; the thesis does not say what this
+    condition starts from), learning on, with the seed's most refined LWPR ID. Full profile (5
+    seeds): with either reading the arm is lost (largest error 1.04-1.60 m), as with the
+    analytic kinematics, so the gap compares two failures: 0.12 ± 0.25 m (lwpr) and 0.011 ±
+    0.009 m (lwpr_raw) between mean errors of about 0.74 m. Not reproduced, for the learnt ID's
+    reason (ch6.refine.movements_needed), not the kinematics'.
 
 - id: ch6.refine.movements_needed
   chapter: 6
@@ -608,7 +633,7 @@
     "Few" is read as at most four movements (two forward and backward). Full profile: no count
     up to 8 gives control on any of 5 seeds; the learnt ID loses the arm (end-effector error
     1.59 ± 0.003 m, the arm's reach) after 0, 1, 2, 4 and 8 refining movements alike. The
-    README's "Chapter 6 so far" gives the measured cause: Algorithm 5's deadbeat velocity loop
+    README's "Chapter 6" gives the measured cause: Algorithm 5's deadbeat velocity loop
     and the inertia ∂τ̂/∂q̈ the LWPR model implies.
 
 # §6.1.2, Fig 6.5: XCSF learns the inverse dynamics (Eq. 6.2) while the arm reaches random goals
@@ -674,5 +699,213 @@
     how its model started. Full profile (5 seeds): the arm is lost at once, joint velocities
     reach PyBullet's 10⁶ rad/s clamp, and the few "reaches" are the flailing arm crossing a
     goal (path 970-8,100 times the segment). XCSF's Â = ∂τ̂/∂q̈ has the wrong sign on the
-    diagonal at most postures (README, "Chapter 6 so far"), the same deadbeat-loop
+    diagonal at most postures (README, "Chapter 6"), the same deadbeat-loop
     instability as the LWPR ID.
+
+- id: ch6.perturb.off_not_compensated
+  chapter: 6
+  section: "6.2.1"
+  figure: "Fig 6.7"
+  statement: >-
+    When the learning algorithm is off, the deviation is not compensated for.
+  thesis_value: "the deviation stays"
+  unit: m
+  metric: "ch6.perturb.{model}.off_dev_last"
+  criterion: {op: ">", value: 0.01}
+  criterion_text: >-
+    vertical deviation of the last −0.40 → +0.40 m reach (complete or not) of the run under the
+    force with learning off (60 s in the full profile) above the straightness tolerance
+    ch6.perturbation.straight_tol (0.01 m)
+  models: [lwpr, lwpr_task, xcsf]
+  must_hold: []
+  note: >-
+    The 2-DOF arm, goals at y = 0.50 m (thesis silent), the force τ = Jᵀf downwards, the model
+    bootstrapped on 30,000 random states without the force. Full profile (5 seeds): the claim
+    holds for every model, but for lwpr and xcsf trivially: with learning off neither controls
+    the arm, so the "deviation" is the arm lost (1.17 m for LWPR, 1.38 m for XCSF, on a 0.9 m
+    arm). lwpr_task (the same LWPR bootstrapped on the task's region, README) shows the
+    thesis's picture: the arm sags 0.39-0.40 m under the force in 4 of 5 seeds (0.75 m in one)
+    and never reaches +0.40 m, as the exact ID, which does not know the force either, sags
+    0.46 m (ch6.perturb.analytic.force_dev_max).
+
+- id: ch6.perturb.on_straight
+  chapter: 6
+  section: "6.2.1"
+  figure: "Fig 6.7"
+  statement: >-
+    When learning is active, the dynamics model is incrementally updated and, after a short
+    time, the learnt model is adapted to the new encountered force and compensates for it.
+  thesis_value: "a straight line after five reaches"
+  unit: m
+  metric: "ch6.perturb.{model}.on_dev_fifth"
+  criterion: {op: "<=", value: 0.01}
+  criterion_text: >-
+    vertical deviation of the fifth −0.40 → +0.40 m reach under the force, learning on, within
+    ch6.perturbation.straight_tol (0.01 m, about three times the analytic ID's 3.5 mm without
+    the force); fewer than five such reaches (NaN) fails
+  models: [lwpr, lwpr_task, xcsf]
+  must_hold: []
+  note: >-
+    Full profile (5 seeds). LWPR (Table 6.1 and w_prune 0.9, as §6.2.1): not reproduced, the
+    arm is lost from the first reach in every seed (deviation 1.4 m) and the model grows from
+    283 to about 5,300 receptive fields per output while it flails; the same happens without
+    the force, so the printed loop (q̈* = (q̇* − q̇)/dt, Algorithm 6) with this learnt ID is
+    unstable before any force acts (as in Fig 6.2-6.4). lwpr_task, the reading found by a
+    probe under which the learnt LWPR controls this arm without the force (45 reaches in 60 s
+    on 4 of 4 seeds, 6-14 mm; README): under 30 N the first reach deviates 16-23 cm and the
+    fifth 6-12 cm in 4 seeds, but only 2 of 5 seeds keep the arm to the end of the 60 s (the
+    probe: at 10 N 4 of 6 seeds adapt to 1.8-3.3 cm). XCSF (the thesis shows none): in 3 of 5
+    seeds the arm keeps reaching under the force and the fifth reach deviates 1.5-2.8 cm (the
+    first 6.5-17 cm), so it adapts, but not to the 1 cm tolerance; in 2 seeds the arm is lost.
+
+- id: ch6.after.deviation_at_first
+  chapter: 6
+  section: "6.2.2"
+  figure: "Fig 6.8"
+  statement: >-
+    We can see that the trajectory is very perturbed at the beginning of the experiment.
+  thesis_value: "very perturbed"
+  unit: m
+  metric: "ch6.perturb.{model}.after_dev_first"
+  criterion: {op: ">", value: 0.01}
+  criterion_text: >-
+    vertical deviation of the first −0.40 → +0.40 m reach after the force is removed above
+    the straightness tolerance (0.01 m)
+  models: [lwpr, lwpr_task, xcsf]
+  must_hold: []
+  note: >-
+    The force is removed at the first goal switch after 60 s of adaptation. Full profile: holds
+    for all three, but for lwpr only because the arm was already lost under the force. XCSF, in
+    the 3 seeds that adapted: the first reach after the removal deviates 10-14 cm, the
+    after-effect, larger than its last reaches under the force (1.3-4 cm); lwpr_task, in the 2
+    seeds that kept the arm: 3.5 and 9.9 cm.
+
+- id: ch6.after.reach_time
+  chapter: 6
+  section: "6.2.2"
+  figure: "Fig 6.8"
+  statement: >-
+    The end-effector takes an average of 0.4s to go from a point to another.
+  thesis_value: 0.4
+  unit: s
+  metric: "ch6.perturb.{model}.after_reach_time"
+  criterion: {op: between, low: 0.3, high: 0.5}
+  criterion_text: mean duration of the completed reaches after the force is removed, 0.4 s ± 25 %
+  models: [lwpr, lwpr_task, xcsf]
+  must_hold: []
+  note: >-
+    0.4 s cannot follow from the printed K_p = 2 s⁻¹: with a first-order task law a reach of
+    0.8 m to within 0.05 m takes ln(16)/2 = 1.39 s, and the exact models take 1.35 s
+    (ch6.perturb.analytic.free_reach_time). Full profile: XCSF 1.23-1.28 s and lwpr_task
+    1.28-1.57 s in the seeds that keep the arm, LWPR 5.3 s (the lost arm crossing the goals).
+
+- id: ch6.after.recovery_time
+  chapter: 6
+  section: "6.2.2"
+  figure: "Fig 6.8"
+  statement: >-
+    It takes approximately 20 seconds to get back to a straight trajectory.
+  thesis_value: 20
+  unit: s
+  metric: "ch6.perturb.{model}.after_recovery_time"
+  criterion: {op: between, low: 10.0, high: 40.0}
+  criterion_text: >-
+    seconds from the removal of the force to the start of the first reach after which every
+    completed reach stays within 0.01 m of vertical deviation (60 s of after-effects in the
+    full profile); never (NaN) fails
+  models: [lwpr, lwpr_task, xcsf]
+  must_hold: []
+  note: >-
+    "Approximately 20 s" is read as within a factor of two. Full profile: LWPR never (the arm
+    is lost); XCSF 55 s in one seed, never within 60 s in the others (its reaches settle at
+    1-5 cm, above the tolerance); lwpr_task never (its two seeds that keep the arm end at
+    1.2-1.8 cm).
+
+- id: ch6.perturb_compare.xcsf_slower
+  chapter: 6
+  section: "6.2.2"
+  figure: null
+  statement: >-
+    XCSF requires more time to perform an adaptation in comparison to LWPR.
+  thesis_value: "slower than LWPR"
+  unit: "1"
+  metric: "ch6.perturb_compare.{model}.on_adapt_time_ratio"
+  criterion: {op: ">", value: 1.0}
+  criterion_text: >-
+    XCSF's adaptation time over LWPR's, same seed (each: from the force's onset to the first
+    reach after which every completed reach is within 0.01 m); NaN when either never adapts
+  models: [xcsf]
+  must_hold: []
+  note: >-
+    The thesis shows no XCSF result ("first results ... not presented here"). Full profile:
+    neither adapts to the 1 cm tolerance in any seed, so the ratio is not measurable. What the
+    runs do show goes the other way: under the force XCSF keeps the arm in 3 of 5 seeds and
+    straightens its reaches to 1.5-2.8 cm by the fifth, while the LWPR ID as printed loses the
+    arm in every seed and bootstrapped on the task's region (lwpr_task) keeps it in 2 of 5 with
+    6-10 cm at the fifth reach.
+
+- id: ch6.perturb.force_check
+  chapter: 6
+  section: "6.2.1"
+  figure: null
+  statement: >-
+    In order to simulate the application of such a force in ARBORIS, a disturbance torque
+    τ^perturb = Jᵀf is applied at the joint level.
+  thesis_value: "the same motion as a force at the tip"
+  unit: m
+  metric: "ch6.perturb.{model}.force_check_max_diff"
+  criterion: {op: "<=", value: 1.0e-9}
+  criterion_text: >-
+    largest end-effector distance between the runs with τ^perturb = Jᵀf and with PyBullet's
+    external force at the tip (analytic ID, 60 s)
+  models: [analytic]
+  must_hold: [analytic]
+  note: >-
+    Both ways of applying the force give the same motion to rounding (7e-16 m in the full
+    profile), so the joint-torque reading of the thesis is the physical force.
+
+- id: ch6.perturb.analytic_straight
+  chapter: 6
+  section: "6.2.1"
+  figure: "Fig 6.7"
+  statement: >-
+    The deviation is visible since the system is reaching a goal and not tracking a
+    trajectory.
+  thesis_value: "a quasi-straight path without the force"
+  unit: m
+  metric: "ch6.perturb.{model}.free_dev_max"
+  criterion: {op: "<=", value: 0.01}
+  criterion_text: >-
+    the exact models' largest vertical deviation over the reaches without the force, within
+    the straightness tolerance (0.01 m)
+  models: [analytic]
+  must_hold: [analytic]
+  note: >-
+    The baseline the learnt models' straightness is judged against: 3.5 mm, a reach every
+    1.35 s. It fixes the tolerance at about three times what the task law itself gives.
+
+- id: ch6.joint.simultaneous_possible
+  chapter: 6
+  section: "6.3"
+  figure: null
+  statement: >-
+    learning simultaneously both models should be possible as they are defined on different
+    spaces
+  thesis_value: "possible (future work)"
+  unit: m
+  metric: "ch6.joint.{model}.simultaneous_ee_err_max"
+  criterion: {op: "<", value: 0.015}
+  criterion_text: >-
+    largest end-effector error over the last 20 s of the two compatible tasks (Fig 6.4's task
+    and bound) with the LWPR kinematics and inverse dynamics learnt together from short random
+    bootstraps (5,000 samples each, full profile) for 60 s in all
+  models: [lwpr]
+  must_hold: []
+  note: >-
+    Not in the thesis's results: §6.3 leaves it as future work. The kinematics use Table 4.1's
+    raw reading (ch6.joint.reading), which chapter 4's evidence favours. The sequential
+    schedule of the same length (20 s kinematics with the analytic ID, 20 s ID refinement, 20 s
+    both learnt) is reported beside it (ch6.joint.lwpr.sequential_*, err_mean_ratio). Full
+    profile (5 seeds): not reproduced; both schedules lose the arm (largest errors 1.59-1.60 m,
+    mean errors 0.73-0.75 m, ratio 1.01 ± 0.01): the learnt inverse dynamics fails in the
+    Algorithm 5 loop whichever way the kinematics is learnt (ch6.refine.movements_needed).

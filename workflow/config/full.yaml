@@ -163,6 +163,10 @@ ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2)
     refine_timeout: 300.0       # s, longest refinement run
     accuracy_ratio: 1.5         # "as accurately as with the analytical model": within 1.5x its largest error
     velocity_gain: null         # s⁻¹, q̈* = K_v (q̇* − q̇); null = 1/dt as Algorithms 5-6
+    kinematics_readings: [lwpr, lwpr_raw]  # the learnt-kinematics condition: chapter 4's LWPR models of each reading
+    kinematics_samples: 50000    # ... after this many random samples (one of chapter 4's bootstrap lengths; thesis silent)
+    strobe_every: 0.5           # s between two drawn postures of Fig 6.3
+    strobe_duration: 10.0       # s of Fig 6.3
   xcsf_id:                      # Fig 6.5 (§6.1.2, Eq. 6.2): XCSF learns the ID while reaching random goals
     seeds: [0, 1, 2, 3, 4]      # one run (job) per seed
     params:                     # §6.1.2; the other XCSF parameters keep the Java defaults
@@ -187,3 +191,38 @@ ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2)
     ik_guess: [0.0, 0.6, 0.6]   # rad, initial guess of the IK placing ξ1 at `start`
     learn: true                 # the XCSF keeps learning (Eq. 6.2) while it controls
     velocity_gain: null         # s⁻¹, q̈* = K_v (q̇* − q̇); null = 1/dt as printed
+  perturbation:                 # Fig 6.7-6.8 (§6.2, Algorithm 6): the 2-DOF arm under an unknown force
+    seeds: [0, 1, 2, 3, 4]      # one job per learner and seed (the seed of the random bootstrap)
+    learners: [lwpr, lwpr_task, xcsf]  # lwpr: the thesis's; lwpr_task: bootstrapped on the task's region; xcsf: §6.2.2's "not presented"
+    task_reading:               # lwpr_task's bootstrap (not in the thesis: the reading under which the learnt ID controls the arm)
+      q_margin: 0.5             # rad around the joint box of the segment between the goals
+      ik_points: 9              # IK points along that segment
+      qd_max: 2.0               # rad/s (Fig 6.1: 10)
+      qdd_max: 20.0             # rad/s² (Fig 6.1: 200)
+      init_D: 5.0               # of the fields created during control (§6.1.1's refinement value)
+    bootstrap_samples: 30000     # random states without the force (Fig 6.1's protocol and ranges)
+    lwpr:                       # LWPR parameters changed from Fig 6.1's (Table 6.1)
+      w_prune: 0.9              # §6.2.1: "we have change the parameter w_prune to 0.9"
+    goals_x: [-0.40, 0.40]      # m, the end-effector's goals along x, in turn; the arm starts at the first
+    height: 0.50                # m, the goals' y (thesis silent)
+    ik_guess: [-0.3, 0.8]       # rad, guess of the start posture's IK (elbow side; thesis silent)
+    precision: 0.05             # m, goal switch
+    kp: 2.0                     # s⁻¹
+    force: 30.0                 # N, magnitude of the vertical force at the tip (§6.2.1)
+    force_direction: down       # its sense along y (thesis silent)
+    force_application: joint_torque  # joint_torque: τ^perturb = Jᵀf (ARBORIS, as the thesis); pybullet: applyExternalForce
+    adapt_duration: 60.0         # s under the force; it is removed at the next goal switch after it
+    switch_timeout: 20.0        # s: the longest wait for that switch
+    after_duration: 60.0         # s of after-effects (Fig 6.8)
+    reaches_shown: 5            # "the five different curves in Figure 6.7"
+    straight_tol: 0.01          # m: a reach is straight within it (about 3x the analytic ID's deviation without force)
+    lost_deviation: 0.6         # m: a reach further than this from the goals' height has lost the arm (the exact ID sags 0.46 m under the force)
+    velocity_gain: null         # s⁻¹, q̈* = K_v (q̇* − q̇); null = 1/dt as Algorithm 6
+  joint:                        # §6.3's future work: kinematics and dynamics learnt at once or one after the other
+    seeds: [0, 1, 2, 3, 4]      # one job per seed (both schedules, the same bootstraps)
+    reading: lwpr_raw           # Table 4.1's reading of the kinematics (one of ch4.lwpr.readings)
+    kin_samples: 5000             # random configurations of the kinematics' short bootstrap
+    id_samples: 5000              # random states of the inverse dynamics' short bootstrap (Fig 6.1's ranges)
+    kin_time: 20.0               # s, sequential: the kinematics learns with the analytic ID driving
+    id_time: 20.0                # s, sequential: then the ID learns along the task, the analytic ID driving
+    duration: 20.0                # s, then both learnt models drive; the last duration s of both schedules are scored

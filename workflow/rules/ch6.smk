@@ -4,6 +4,8 @@
 # the LWPR ID refined along the task, one job per seed: results/<profile>/ch6/tasks/; and XCSF
 # learning the inverse dynamics while reaching (Fig 6.5), one job per seed: ch6/xcsf/id/.
 # Fig 6.6: the point-to-point task driven by each seed's Fig 6.5 model: ch6/xcsf/p2p/.
+# Fig 6.7-6.8: the 2-DOF arm under an unknown force and after it, one job per learner and
+# seed: ch6/perturbation/<learner>/seed<k>/.
 # Needs from the Snakefile: config, RESULTS, MODELS, RUN_METRICS, CHAPTER_TARGETS.
 
 CH6 = config["ch6"]
@@ -68,6 +70,7 @@ rule ch6_tasks_seed:
         metrics_analytic=f"{CH6_TASKS_DIR}/seed{{seed}}/metrics_analytic.json",
         metrics_lwpr=f"{CH6_TASKS_DIR}/seed{{seed}}/metrics_lwpr.json",
         png=f"{CH6_TASKS_DIR}/seed{{seed}}/fig6_4.png",
+        model=f"{MODELS}/ch6/lwpr/tasks_seed{{seed}}/id_refined.npz",
     params:
         tasks=CH6_TASKS,
         bootstrap=CH6_ID_BOOT,
@@ -104,6 +107,76 @@ rule ch6_tasks_summary:
         f"{RESULTS}/benchmarks/ch6/tasks/summary.tsv"
     script:
         "../scripts/ch6_tasks_summary.py"
+
+
+CH6_KIN_READINGS = [r for r in CH6_TASKS["kinematics_readings"] if r in CH4_LWPR_MODELS]
+CH6_KIN_SEEDS = [s for s in CH6_TASK_SEEDS if s in CH4["lwpr"]["seeds"]]
+CH6_CONDITIONS = (["analytic", "lwpr"] + [f"kin_{r}" for r in CH6_KIN_READINGS]
+                  if CH6_TASK_SEEDS else [])
+
+
+rule ch6_tasks_kin:
+    """Fig 6.3-6.4's third condition, one reading and seed: chapter 4's LWPR kinematics of
+    the reading (ch6.tasks.kinematics_samples random samples) with the seed's refined LWPR
+    ID, both learning."""
+    input:
+        id_model=f"{MODELS}/ch6/lwpr/tasks_seed{{seed}}/id_refined.npz",
+        ee=f"{MODELS}/ch4/{{reading}}/seed{{seed}}/ee_n{CH6_TASKS['kinematics_samples']}.npz",
+        wrist=f"{MODELS}/ch4/{{reading}}/seed{{seed}}/wrist_n{CH6_TASKS['kinematics_samples']}.npz",
+        metrics_lwpr=f"{CH6_TASKS_DIR}/seed{{seed}}/metrics_lwpr.json",
+    output:
+        series=f"{CH6_TASKS_DIR}/seed{{seed}}/kin_{{reading}}.parquet",
+        metrics=f"{CH6_TASKS_DIR}/seed{{seed}}/metrics_kin_{{reading}}.json",
+    wildcard_constraints:
+        reading=CH4_LWPR_ONLY,
+    params:
+        tasks=CH6_TASKS,
+        robot=config["robot"],
+        sim=config["sim"],
+        control=config["control"],
+        reading=lambda wc: wc.reading,
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch6/tasks/kin_{{reading}}_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch6/tasks/kin_{{reading}}_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch6_tasks_kin.py"
+
+
+rule ch6_tasks_figures:
+    """Fig 6.3 (stroboscope of the first seed) and Fig 6.4 over seeds, every condition."""
+    input:
+        analytic=[f"{CH6_TASKS_DIR}/seed{s}/analytic.parquet" for s in CH6_TASK_SEEDS],
+        lwpr=[f"{CH6_TASKS_DIR}/seed{s}/lwpr.parquet" for s in CH6_TASK_SEEDS],
+        kin=[f"{CH6_TASKS_DIR}/seed{s}/kin_{r}.parquet"
+             for r in CH6_KIN_READINGS for s in CH6_KIN_SEEDS],
+    output:
+        fig63=report(
+            f"{CH6_TASKS_DIR}/fig6_3.png",
+            caption="../report/fig6_3.rst",
+            category="Chapter 6",
+            subcategory="6.1 Learning inverse dynamics",
+            labels={"figure": "Fig 6.3"},
+        ),
+        fig64=report(
+            f"{CH6_TASKS_DIR}/fig6_4.png",
+            caption="../report/fig6_4.rst",
+            category="Chapter 6",
+            subcategory="6.1 Learning inverse dynamics",
+            labels={"figure": "Fig 6.4"},
+        ),
+    params:
+        tasks=CH6_TASKS,
+        robot=config["robot"],
+        sim=config["sim"],
+        control=config["control"],
+        readings=CH6_KIN_READINGS,
+        kin_seeds=CH6_KIN_SEEDS,
+    log:
+        f"{RESULTS}/logs/ch6/tasks/figures.log",
+    script:
+        "../scripts/ch6_tasks_figures.py"
 
 
 CH6_XID = CH6["xcsf_id"]
@@ -189,18 +262,193 @@ rule ch6_xcsf_p2p:
         "../scripts/ch6_xcsf_p2p.py"
 
 
+CH6_PERT = CH6["perturbation"]
+CH6_PERT_DIR = f"{RESULTS}/ch6/perturbation"
+CH6_PERT_LEARNERS = [m for m in CH6_PERT["learners"] if m.split("_")[0] in CH6["models"]]
+CH6_PERT_SEEDS = CH6_PERT["seeds"] if CH6_PERT_LEARNERS else []
+
+
+rule ch6_perturb_run:
+    """Fig 6.7-6.8, one learner and seed: the 2-DOF arm under the force with learning on (then
+    the force removed: after-effects) and with learning off."""
+    output:
+        on=f"{CH6_PERT_DIR}/{{learner}}/seed{{seed}}/on.parquet",
+        off=f"{CH6_PERT_DIR}/{{learner}}/seed{{seed}}/off.parquet",
+        reaches=f"{CH6_PERT_DIR}/{{learner}}/seed{{seed}}/reaches.csv",
+        metrics=f"{CH6_PERT_DIR}/{{learner}}/seed{{seed}}/metrics.json",
+    wildcard_constraints:
+        learner="lwpr|lwpr_task|xcsf",
+    params:
+        perturbation=CH6_PERT,
+        bootstrap=CH6_ID_BOOT,
+        xcsf=CH6["xcsf_id"]["params"],
+        robot=config["robot"],
+        sim=config["sim"],
+        control=config["control"],
+        learner=lambda wc: wc.learner,
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch6/perturbation/{{learner}}_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch6/perturbation/{{learner}}_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch6_perturb_run.py"
+
+
+rule ch6_perturb_analytic:
+    """The analytic ID under the same task: without the force (the baseline), under τ = Jᵀf
+    and under PyBullet's external force (the check that both apply the same force)."""
+    output:
+        reaches=f"{CH6_PERT_DIR}/analytic/reaches.csv",
+        metrics=f"{CH6_PERT_DIR}/analytic/metrics.json",
+    params:
+        perturbation=CH6_PERT,
+        robot=config["robot"],
+        sim=config["sim"],
+        control=config["control"],
+    log:
+        f"{RESULTS}/logs/ch6/perturbation/analytic.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch6/perturbation/analytic.tsv"
+    script:
+        "../scripts/ch6_perturb_analytic.py"
+
+
+rule ch6_perturb_compare:
+    """§6.2.2, one seed: XCSF's adaptation and recovery times over LWPR's."""
+    input:
+        lwpr=f"{CH6_PERT_DIR}/lwpr/seed{{seed}}/metrics.json",
+        xcsf=f"{CH6_PERT_DIR}/xcsf/seed{{seed}}/metrics.json",
+    output:
+        metrics=f"{CH6_PERT_DIR}/compare/seed{{seed}}/metrics.json",
+    params:
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch6/perturbation/compare_seed{{seed}}.log",
+    script:
+        "../scripts/ch6_perturb_compare.py"
+
+
+rule ch6_perturb_figures:
+    """Fig 6.7 and 6.8 for one learner over its seeds (mean ± std), and the reach table."""
+    input:
+        on=[f"{CH6_PERT_DIR}/{{learner}}/seed{s}/on.parquet" for s in CH6_PERT_SEEDS],
+        off=[f"{CH6_PERT_DIR}/{{learner}}/seed{s}/off.parquet" for s in CH6_PERT_SEEDS],
+        reaches=[f"{CH6_PERT_DIR}/{{learner}}/seed{s}/reaches.csv" for s in CH6_PERT_SEEDS],
+    output:
+        reaches=f"{CH6_PERT_DIR}/{{learner}}/reaches.csv",
+        fig67=report(
+            f"{CH6_PERT_DIR}/{{learner}}/fig6_7.png",
+            caption="../report/fig6_7.rst",
+            category="Chapter 6",
+            subcategory="6.2 Dealing with perturbations",
+            labels={"figure": "Fig 6.7", "model": "{learner}"},
+        ),
+        fig68=report(
+            f"{CH6_PERT_DIR}/{{learner}}/fig6_8.png",
+            caption="../report/fig6_8.rst",
+            category="Chapter 6",
+            subcategory="6.2 Dealing with perturbations",
+            labels={"figure": "Fig 6.8", "model": "{learner}"},
+        ),
+    wildcard_constraints:
+        learner="lwpr|lwpr_task|xcsf",
+    params:
+        perturbation=CH6_PERT,
+        learner=lambda wc: wc.learner,
+    log:
+        f"{RESULTS}/logs/ch6/perturbation/{{learner}}_figures.log",
+    script:
+        "../scripts/ch6_perturb_figures.py"
+
+
+CH6_JOINT = CH6["joint"]
+CH6_JOINT_DIR = f"{RESULTS}/ch6/joint"
+CH6_JOINT_SEEDS = CH6_JOINT["seeds"] if "lwpr" in CH6["models"] else []
+
+
+rule ch6_joint_seed:
+    """§6.3, one seed: kinematics and inverse dynamics from short random bootstraps, learnt
+    simultaneously or one after the other (both schedules, the same bootstraps)."""
+    output:
+        simultaneous=f"{CH6_JOINT_DIR}/seed{{seed}}/simultaneous.parquet",
+        sequential=f"{CH6_JOINT_DIR}/seed{{seed}}/sequential.parquet",
+        metrics=f"{CH6_JOINT_DIR}/seed{{seed}}/metrics.json",
+    params:
+        joint=CH6_JOINT,
+        tasks=CH6_TASKS,
+        kin_params=lwpr_params(CH6_JOINT["reading"]),
+        id_params=CH6_ID_BOOT["params"],
+        bootstrap=CH6_ID_BOOT,
+        robot=config["robot"],
+        sim=config["sim"],
+        control=config["control"],
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch6/joint/seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch6/joint/seed{{seed}}.tsv"
+    script:
+        "../scripts/ch6_joint_seed.py"
+
+
+rule ch6_joint_figure:
+    """§6.3 over seeds: the end-effector error of both schedules."""
+    input:
+        simultaneous=[f"{CH6_JOINT_DIR}/seed{s}/simultaneous.parquet" for s in CH6_JOINT_SEEDS],
+        sequential=[f"{CH6_JOINT_DIR}/seed{s}/sequential.parquet" for s in CH6_JOINT_SEEDS],
+    output:
+        png=report(
+            f"{CH6_JOINT_DIR}/schedules.png",
+            caption="../report/ch6_joint.rst",
+            category="Chapter 6",
+            subcategory="6.3 Extensions",
+            labels={"figure": "kinematics and dynamics learnt at once"},
+        ),
+    log:
+        f"{RESULTS}/logs/ch6/joint/figure.log",
+    script:
+        "../scripts/ch6_joint_figure.py"
+
+
+rule ch6_sizes:
+    """§6.3: the sizes and accuracies the chapter 6 models reach, from the metrics."""
+    input:
+        f"{RESULTS}/metrics.json",
+    output:
+        csv=f"{RESULTS}/ch6/sizes.csv",
+        md=f"{RESULTS}/ch6/sizes.md",
+    log:
+        f"{RESULTS}/logs/ch6/sizes.log",
+    script:
+        "../scripts/ch6_sizes.py"
+
+
 CH6_RUN_METRICS = [f"{CH6_ID_DIR}/trial{s}/metrics.json" for s in CH6_ID_TRIALS]
 CH6_RUN_METRICS += [f"{CH6_TASKS_DIR}/seed{s}/metrics_{m}.json"
                     for s in CH6_TASK_SEEDS for m in ("analytic", "lwpr")]
+CH6_RUN_METRICS += [f"{CH6_TASKS_DIR}/seed{s}/metrics_kin_{r}.json"
+                    for r in CH6_KIN_READINGS for s in CH6_KIN_SEEDS]
 CH6_RUN_METRICS += [f"{CH6_XID_DIR}/seed{s}/metrics.json" for s in CH6_XID_SEEDS]
 CH6_RUN_METRICS += [f"{CH6_P2P_DIR}/seed{s}/metrics.json" for s in CH6_XID_SEEDS]
+CH6_RUN_METRICS += [f"{CH6_JOINT_DIR}/seed{s}/metrics.json" for s in CH6_JOINT_SEEDS]
+CH6_RUN_METRICS += [f"{CH6_PERT_DIR}/{m}/seed{s}/metrics.json"
+                    for m in CH6_PERT_LEARNERS for s in CH6_PERT_SEEDS]
+CH6_RUN_METRICS += [f"{CH6_PERT_DIR}/analytic/metrics.json"] if "analytic" in CH6["models"] else []
+CH6_RUN_METRICS += ([f"{CH6_PERT_DIR}/compare/seed{s}/metrics.json" for s in CH6_PERT_SEEDS]
+                    if {"lwpr", "xcsf"} <= set(CH6_PERT_LEARNERS) else [])
 RUN_METRICS += CH6_RUN_METRICS
 CHAPTER_TARGETS[6] = CH6_RUN_METRICS + (
     [f"{CH6_ID_DIR}/summary.csv", f"{CH6_ID_DIR}/fig6_1.png"] if CH6_ID_TRIALS else []
 ) + ([f"{CH6_TASKS_DIR}/refinement.csv", f"{CH6_TASKS_DIR}/fig6_2.png"]
-     + [f"{CH6_TASKS_DIR}/seed{s}/fig6_4.png" for s in CH6_TASK_SEEDS] if CH6_TASK_SEEDS else []
+     + [f"{CH6_TASKS_DIR}/seed{s}/fig6_4.png" for s in CH6_TASK_SEEDS]
+     + [f"{CH6_TASKS_DIR}/fig6_3.png", f"{CH6_TASKS_DIR}/fig6_4.png"] if CH6_TASK_SEEDS else []
 ) + ([f"{CH6_XID_DIR}/summary.csv", f"{CH6_XID_DIR}/fig6_5.png"]
-     + [f"{CH6_P2P_DIR}/seed{s}/fig6_6.png" for s in CH6_XID_SEEDS] if CH6_XID_SEEDS else [])
+     + [f"{CH6_P2P_DIR}/seed{s}/fig6_6.png" for s in CH6_XID_SEEDS] if CH6_XID_SEEDS else []
+) + [f"{CH6_PERT_DIR}/{m}/{f}" for m in CH6_PERT_LEARNERS
+     for f in ("reaches.csv", "fig6_7.png", "fig6_8.png")
+] + ([f"{CH6_JOINT_DIR}/schedules.png"] if CH6_JOINT_SEEDS else []
+) + [f"{RESULTS}/ch6/sizes.md"]
 
 
 rule ch6:

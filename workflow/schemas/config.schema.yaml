@@ -711,6 +711,27 @@ properties:
             description: K_v of q̈* = K_v (q̇* − q̇), s⁻¹; null = 1/dt (Algorithms 5-6)
             oneOf: [{type: "null"}, {$ref: "#/definitions/positive"}]
             default: null
+          kinematics_readings:
+            description: >-
+              the learnt-kinematics condition runs with chapter 4's LWPR models of these
+              readings (each must be in ch4.models); empty: no such condition
+            type: array
+            items: {type: string}
+            uniqueItems: true
+            default: [lwpr, lwpr_raw]
+          kinematics_samples:
+            description: bootstrap length of those models (one of chapter 4's)
+            type: integer
+            minimum: 1
+            default: 50000
+          strobe_every:
+            description: s between two drawn postures of Fig 6.3
+            $ref: "#/definitions/positive"
+            default: 0.5
+          strobe_duration:
+            description: s drawn in Fig 6.3
+            $ref: "#/definitions/positive"
+            default: 10.0
       xcsf_id:
         description: Fig 6.5 (§6.1.2, Eq. 6.2), XCSF learns the inverse dynamics while reaching
         type: object
@@ -801,5 +822,155 @@ properties:
             default: true
           velocity_gain:
             description: K_v of q̈* = K_v (q̇* − q̇), s⁻¹; null = 1/dt (Algorithms 5-6)
+            oneOf: [{type: "null"}, {$ref: "#/definitions/positive"}]
+            default: null
+      joint:
+        description: >-
+          §6.3's future work: the two compatible tasks from short random bootstraps of the LWPR
+          kinematics and inverse dynamics, learnt simultaneously or one after the other
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          seeds:
+            $ref: "#/definitions/seed_list"
+            default: [0, 1, 2, 3, 4]
+          reading:
+            description: Table 4.1's reading of the kinematics (a key of ch4.lwpr.readings)
+            type: string
+            default: lwpr_raw
+          kin_samples:
+            type: integer
+            minimum: 1
+            default: 5000
+          id_samples:
+            type: integer
+            minimum: 1
+            default: 5000
+          kin_time:
+            $ref: "#/definitions/positive"
+            default: 20.0
+          id_time:
+            $ref: "#/definitions/positive"
+            default: 20.0
+          duration:
+            $ref: "#/definitions/positive"
+            default: 20.0
+      perturbation:
+        description: >-
+          Fig 6.7-6.8 (§6.2, Algorithm 6), the 2-DOF arm reaching under an unknown constant
+          force with a learnt inverse dynamics, then after the force is removed
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          seeds:
+            description: one job per learner and seed (the seed of the random bootstrap)
+            $ref: "#/definitions/seed_list"
+            default: [0, 1, 2, 3, 4]
+          learners:
+            description: >-
+              learnt inverse dynamics run (each needs its learner in ch6.models): lwpr
+              bootstrapped in Fig 6.1's ranges, lwpr_task on the task's region (task_reading),
+              xcsf
+            type: array
+            items: {type: string, enum: [lwpr, lwpr_task, xcsf]}
+            minItems: 1
+            uniqueItems: true
+            default: [lwpr, lwpr_task, xcsf]
+          task_reading:
+            description: >-
+              the lwpr_task bootstrap: q uniform in the task's joint box (IK at ik_points
+              points between the goals, widened by q_margin rad), q̇ and q̈ uniform in ±qd_max,
+              ±qdd_max; init_D of the fields created during control (null: Table 6.1's)
+            type: object
+            additionalProperties: false
+            default: {q_margin: 0.5, ik_points: 9, qd_max: 2.0, qdd_max: 20.0, init_D: 5.0}
+            properties:
+              q_margin: {$ref: "#/definitions/nonnegative"}
+              ik_points: {type: integer, minimum: 2}
+              qd_max: {$ref: "#/definitions/positive"}
+              qdd_max: {$ref: "#/definitions/positive"}
+              init_D: {oneOf: [{type: "null"}, {$ref: "#/definitions/positive"}]}
+          bootstrap_samples:
+            description: random states of the bootstrap, without the force
+            type: integer
+            minimum: 1
+            default: 30000
+          lwpr:
+            description: LWPR parameters changed from ch6.id_bootstrap.params (§6.2.1)
+            type: object
+            additionalProperties: false
+            default: {w_prune: 0.9}
+            properties:
+              w_prune: {type: number, exclusiveMinimum: 0}
+              init_D: {$ref: "#/definitions/positive"}
+              w_gen: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+              update_D: {type: boolean}
+          goals_x:
+            description: the end-effector's goals along x, m, in turn
+            type: array
+            items: {type: number}
+            minItems: 2
+            maxItems: 2
+            default: [-0.4, 0.4]
+          height:
+            description: the goals' y, m (thesis silent)
+            type: number
+            default: 0.5
+          ik_guess:
+            description: guess of the start posture's IK, rad (2 joints)
+            type: array
+            items: {type: number}
+            minItems: 2
+            maxItems: 2
+            default: [-0.3, 0.8]
+          precision:
+            $ref: "#/definitions/positive"
+            default: 0.05
+          kp:
+            $ref: "#/definitions/positive"
+            default: 2.0
+          force:
+            description: magnitude of the vertical force at the tip, N (§6.2.1, 30)
+            $ref: "#/definitions/positive"
+            default: 30.0
+          force_direction:
+            description: the force's sense along y (thesis silent)
+            type: string
+            enum: [down, up]
+            default: down
+          force_application:
+            description: joint_torque (τ^perturb = Jᵀf, as the thesis) or pybullet (applyExternalForce)
+            type: string
+            enum: [joint_torque, pybullet]
+            default: joint_torque
+          adapt_duration:
+            description: s under the force; it is removed at the next goal switch after it
+            $ref: "#/definitions/positive"
+            default: 60.0
+          switch_timeout:
+            description: s, the longest wait for that goal switch
+            $ref: "#/definitions/positive"
+            default: 20.0
+          after_duration:
+            description: s of after-effects
+            $ref: "#/definitions/positive"
+            default: 60.0
+          reaches_shown:
+            description: forward reaches drawn and scored (Fig 6.7 shows five)
+            type: integer
+            minimum: 1
+            default: 5
+          straight_tol:
+            description: m, a reach is straight when its vertical deviation is within it
+            $ref: "#/definitions/positive"
+            default: 0.01
+          lost_deviation:
+            description: m, a reach deviating more has lost the arm
+            $ref: "#/definitions/positive"
+            default: 0.6
+          velocity_gain:
+            description: K_v of q̈* = K_v (q̇* − q̇), s⁻¹; null = 1/dt (Algorithm 6)
             oneOf: [{type: "null"}, {$ref: "#/definitions/positive"}]
             default: null

@@ -11,8 +11,10 @@ smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     boot = {**dict(smk.params.bootstrap), "n_samples": smk.params.tasks["bootstrap_samples"]}
+    refined = []
     table, series, metrics = ch6_tasks.refine_and_test(
-        setup, dict(smk.params.tasks), boot, smk.params.seed)
+        setup, dict(smk.params.tasks), boot, smk.params.seed, refined=refined)
+    refined[0].save(smk.output.model)  # the learnt-kinematics condition starts from it
     table.to_csv(smk.output.table, index=False)
     series["analytic"].to_parquet(smk.output.analytic, index=False)
     series["lwpr"].to_parquet(smk.output.lwpr, index=False)

@@ -54,21 +54,24 @@ def start_posture(analytic: AnalyticArm, ee_goal: Sequence[float], wrist_x: floa
     return solve_ik(stacked, np.array([*ee_goal, wrist_x], dtype=float), np.asarray(guess))
 
 
-def _tasks(analytic: AnalyticArm, params: dict[str, Any]) -> tuple[list[Task], GoalSequence]:
-    """Task 1 (end-effector, fixed) and task 2 (wrist x, alternating goals), analytic
-    kinematics (the learnt kinematics condition is the next stage of issue 11)."""
+def _tasks(analytic: AnalyticArm, params: dict[str, Any], kinematics: dict | None = None
+           ) -> tuple[list[Task], GoalSequence]:
+    """Task 1 (end-effector, fixed) and task 2 (wrist x, alternating goals), with the
+    analytic kinematics or the task models in ``kinematics`` (frame -> model)."""
+    kin = kinematics or {f: AnalyticTaskModel(analytic, f) for f in ("ee", "wrist")}
     wrist_goals = GoalSequence([[float(x)] for x in params["wrist_goals"]],
                                float(params["precision"]))
-    t1 = Task("ee", AnalyticTaskModel(analytic, "ee"), FixedGoal(params["ee_goal"]),
+    t1 = Task("ee", kin["ee"], FixedGoal(params["ee_goal"]),
               TaskController(2, kp=float(params["kp1"])))
-    t2 = Task("wrist", AnalyticTaskModel(analytic, "wrist"), wrist_goals,
+    t2 = Task("wrist", kin["wrist"], wrist_goals,
               TaskController(1, kp=float(params["kp2"])), components=(0,))
     return [t1, t2], wrist_goals
 
 
 def _loop(setup: Setup, analytic: AnalyticArm, sim: PyBulletArm, params: dict[str, Any],
-          dynamics, observers=()) -> tuple[ControlLoop, GoalSequence]:
-    tasks, goals = _tasks(analytic, params)
+          dynamics, observers=(), kinematics: dict | None = None
+          ) -> tuple[ControlLoop, GoalSequence]:
+    tasks, goals = _tasks(analytic, params, kinematics)
     gain = params.get("velocity_gain")
     loop = ControlLoop(sim, tasks, dynamics, method="projection", record_frames=FRAMES,
                        sv_tol=setup.sv_tol, damping=setup.damping,
@@ -78,12 +81,12 @@ def _loop(setup: Setup, analytic: AnalyticArm, sim: PyBulletArm, params: dict[st
 
 
 def run_test(setup: Setup, analytic: AnalyticArm, q0: np.ndarray, params: dict[str, Any],
-             dynamics) -> tuple[pd.DataFrame, dict[str, float]]:
+             dynamics, kinematics: dict | None = None) -> tuple[pd.DataFrame, dict[str, float]]:
     """The two tasks for ``params["duration"]`` s from q0 with ``dynamics`` giving the
-    torques; its time series and scores (end-effector error after ``settle_time``, wrist
-    goals reached)."""
+    torques (and ``kinematics`` the task models, analytic if None); its time series and
+    scores (end-effector error after ``settle_time``, wrist goals reached)."""
     with PyBulletArm(setup.arm(), setup.dt, q0=q0) as sim:
-        loop, goals = _loop(setup, analytic, sim, params, dynamics)
+        loop, goals = _loop(setup, analytic, sim, params, dynamics, kinematics=kinematics)
         rec = loop.run(float(params["duration"]))
     settle = rec.t >= float(params["settle_time"])
     err1 = rec.errors[0]
@@ -104,13 +107,14 @@ def run_test(setup: Setup, analytic: AnalyticArm, q0: np.ndarray, params: dict[s
 
 def refine_and_test(
     setup: Setup, params: dict[str, Any], boot: dict[str, Any], seed: int,
-    progress: bool = False,
+    progress: bool = False, refined: list | None = None,
 ) -> tuple[pd.DataFrame, dict[str, pd.DataFrame], dict[str, dict[str, dict[str, Any]]]]:
     """Fig 6.2-6.4 with analytic kinematics, one seed: the analytic-ID run, then the LWPR ID
     bootstrapped on ``boot["n_samples"]`` random states, refined along the task for each count
     of ``params["refine_movements"]`` and tested after it. Returns the table (one row per
     count), the time series (``analytic`` and ``lwpr``, the most refined model) and the
-    metrics of each model."""
+    metrics of each model. If ``refined`` is a list, the most refined model (as it was before
+    its test) is appended to it: the learnt-kinematics condition starts from it."""
     analytic = AnalyticArm(setup.arm())
     q0 = start_posture(analytic, params["ee_goal"], float(params["wrist_goals"][-1]),
                        params["start_guess"])
@@ -137,6 +141,8 @@ def refine_and_test(
                 t = k * setup.dt
             reached = len(goals.switches) >= m
             model = copy.deepcopy(learner)
+            if refined is not None and m == counts[-1]:
+                refined.append(copy.deepcopy(model))
             ts, s = run_test(setup, analytic, q0, params, LWPRDynamicsModel(model, learn=True))
             rows.append({"seed": seed, "refine_movements": m, "refine_reached": reached,
                          "refine_time": t, "rfs_max": int(max(model.n_rfs)), **s})
@@ -199,5 +205,114 @@ def fig_refinement(table: pd.DataFrame, analytic_err: float):
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=7)
     ax.set_title("Fig 6.2: refining the LWPR inverse dynamics along the task", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+# ------------------------------------------------------------------ learnt kinematics
+def run_learnt_kinematics(
+    setup: Setup, params: dict[str, Any], id_model, kinematics: dict[str, Any], condition: str,
+    learnt_id_metrics: dict[str, dict[str, Any]] | None = None,
+) -> tuple[pd.DataFrame, dict[str, dict[str, Any]]]:
+    """Fig 6.3-6.4's third condition, one seed: learnt kinematics (``kinematics``: frame ->
+    LWPR forward-kinematics model, chapter 4's bootstrap) and the learnt inverse dynamics
+    ``id_model`` (the seed's most refined LWPR ID), both learning during the run, from the
+    same start as the other conditions. Metrics under ``ch6.tasks.<condition>.``; with the
+    same seed's learnt-ID metrics, also the gap between the two learnt conditions' mean
+    end-effector errors (the thesis: "no significant difference")."""
+    from redlearn.learners.kinematic_models import LWPRTaskModel
+
+    analytic = AnalyticArm(setup.arm())
+    q0 = start_posture(analytic, params["ee_goal"], float(params["wrist_goals"][-1]),
+                       params["start_guess"])
+    kin = {f: LWPRTaskModel(m, f, learn=True) for f, m in kinematics.items()}
+    missing = {"ee", "wrist"} - set(kin)
+    if missing:
+        raise ValueError(f"the learnt-kinematics condition needs models of {sorted(missing)}")
+    ts, s = run_test(setup, analytic, q0, params, LWPRDynamicsModel(id_model, learn=True),
+                     kinematics=kin)
+    pre = f"ch6.tasks.{condition}"
+    metrics = {f"{pre}.{k}": {"value": v, "unit": "1" if k == "wrist_movements" else "m"}
+               for k, v in s.items()}
+    if learnt_id_metrics is not None:
+        other = learnt_id_metrics.get("ch6.tasks.lwpr.ee_err_mean", {}).get("value")
+        mine = s["ee_err_mean"]
+        gap = abs(mine - other) if other is not None and np.isfinite(mine) else float("nan")
+        metrics[f"{pre}.ee_err_mean_gap_vs_learnt_id"] = {"value": float(gap), "unit": "m"}
+    return ts, metrics
+
+
+CONDITION_LABELS = {
+    "analytic": "analytic kinematics + analytic ID",
+    "lwpr": "analytic kinematics + LWPR ID",
+}
+
+
+def condition_label(name: str) -> str:
+    """Legend text of a Fig 6.3-6.4 condition (``kin_<reading>``: learnt kinematics)."""
+    if name.startswith("kin_"):
+        return f"LWPR kinematics ({name[4:]}) + LWPR ID"
+    return CONDITION_LABELS.get(name, name)
+
+
+def fig_stroboscope(series: dict[str, pd.DataFrame], analytic: AnalyticArm, every: float,
+                    t_max: float, ee_goal: Sequence[float]):
+    """Fig 6.3: the arm drawn every ``every`` s over the first ``t_max`` s of each condition
+    (one panel each), darker later; the end-effector goal and the wrist's two goal lines."""
+    from redlearn.experiments.ch4_figures import plt
+
+    names = list(series)
+    fig, axes = plt.subplots(1, len(names), figsize=(3.2 * len(names), 3.4), squeeze=False,
+                             sharex=True, sharey=True)
+    reach = float(sum(analytic.arm.lengths))
+    for ax, name in zip(axes[0], names, strict=True):
+        ts = series[name]
+        dt = float(ts.t.iloc[1] - ts.t.iloc[0]) if len(ts) > 1 else 1.0
+        step = max(1, int(round(every / dt)))
+        rows = ts[(ts.t <= t_max + 1e-9)].iloc[::step]
+        qcols = [c for c in ts.columns if c.startswith("q") and c[1:].isdigit()]
+        n = max(1, len(rows) - 1)
+        for i, (_, row) in enumerate(rows.iterrows()):
+            q = row[qcols].to_numpy(dtype=float)
+            if not np.all(np.isfinite(q)):
+                break
+            pts = analytic.chain_points(q)
+            ax.plot(pts[:, 0], pts[:, 1], "-", color=plt.cm.Blues(0.25 + 0.75 * i / n), lw=0.8)
+        ax.plot(*ee_goal, "r+", ms=8)
+        ax.set_title(condition_label(name), fontsize=8)
+        ax.set_aspect("equal")
+        ax.set_xlim(-reach, reach)
+        ax.set_ylim(-reach, reach)
+        ax.grid(alpha=0.3)
+        ax.set_xlabel("x (m)")
+    axes[0][0].set_ylabel("y (m)")
+    fig.suptitle(f"Fig 6.3: the arm every {every:g} s over the first {t_max:g} s", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def fig_errors_over_seeds(series: dict[str, Sequence[pd.DataFrame]], bound: float = 0.015):
+    """Fig 6.4 over seeds: each condition's end-effector error over time, median line and the
+    band between the smallest and largest seed."""
+    from redlearn.experiments.ch4_figures import plt
+
+    fig, ax = plt.subplots(figsize=(6.8, 3.8))
+    for name, runs in series.items():
+        if not runs:
+            continue
+        n = min(len(ts) for ts in runs)
+        E = np.array([ts.err1.to_numpy()[:n] for ts in runs])
+        t = runs[0].t.to_numpy()[:n]
+        line, = ax.plot(t, np.median(E, axis=0), lw=1, label=f"{condition_label(name)} "
+                        f"({len(runs)} seeds)")
+        ax.fill_between(t, E.min(axis=0), E.max(axis=0), color=line.get_color(), alpha=0.2, lw=0)
+    ax.axhline(bound, color="0.4", ls=":", lw=1, label=f"thesis: < {bound} m")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("end-effector error ‖ξ1 − ξ1†‖ (m)")
+    ax.set_yscale("log")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7)
+    ax.set_title("Fig 6.4: two compatible tasks under torque control, three conditions",
+                 fontsize=10)
     fig.tight_layout()
     return fig

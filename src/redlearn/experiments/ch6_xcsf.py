@@ -153,7 +153,7 @@ def fig_learning_curve(summary: pd.DataFrame, max_pop: int):
 
 
 # ------------------------------------------------------------------ Fig 6.6
-class _BoxedPrediction:
+class BoxedPrediction:
     """The XCSF dynamics model with the condition's velocity clipped into its box for the
     prediction only (XCSF conditions live in [0, 1]; learning still skips such states)."""
 
@@ -195,7 +195,7 @@ def run_point_to_point(
     with PyBulletArm(arm, setup.dt, q0=q0) as sim:
         task = Task("ee", AnalyticTaskModel(analytic, "ee"), goals,
                     TaskController(2, kp=float(params["kp"])))
-        loop = ControlLoop(sim, [task], _BoxedPrediction(model), sv_tol=setup.sv_tol,
+        loop = ControlLoop(sim, [task], BoxedPrediction(model), sv_tol=setup.sv_tol,
                            damping=setup.damping,
                            velocity_gain=None if gain is None else float(gain))
         for k in range(n):

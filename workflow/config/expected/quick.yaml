@@ -356,3 +356,33 @@ ch6.xcsf_id.xcsf.skipped_share:
   rtol: 5.0e-02
   atol: 1.0e-06
   source: "quick run of 94778f5, learnt models (n=1, 1)"
+ch6.perturb.analytic.force_check_max_diff:
+  value: 7.088547964785382e-16
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 9b00bdd + the Fig 6.7-6.8 stage, analytic ID, deterministic (n=1, m)"
+ch6.perturb.analytic.force_dev_max:
+  value: 0.4591758651363473
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 9b00bdd + the Fig 6.7-6.8 stage, analytic ID, deterministic (n=1, m)"
+ch6.perturb.analytic.force_reaches:
+  value: 0.0
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 9b00bdd + the Fig 6.7-6.8 stage, analytic ID, deterministic (n=1, 1)"
+ch6.perturb.analytic.free_dev_max:
+  value: 0.0034664467902832397
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 9b00bdd + the Fig 6.7-6.8 stage, analytic ID, deterministic (n=1, m)"
+ch6.perturb.analytic.free_reach_time:
+  value: 1.3542857142857143
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 9b00bdd + the Fig 6.7-6.8 stage, analytic ID, deterministic (n=1, s)"
+ch6.perturb.analytic.free_reaches:
+  value: 7.0
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 9b00bdd + the Fig 6.7-6.8 stage, analytic ID, deterministic (n=1, 1)"

@@ -1,0 +1,13 @@
+"""Snakemake script: §6.3's two schedules over seeds."""
+
+import pandas as pd
+
+from redlearn.experiments import ch6_joint
+from redlearn.experiments.ch4_figures import save_figure
+from redlearn.smk import logged
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    series = {name: [pd.read_parquet(f) for f in getattr(smk.input, name)]
+              for name in ch6_joint.SCHEDULES}
+    save_figure(ch6_joint.fig_schedules(series), smk.output.png[: -len(".png")])

@@ -1,0 +1,24 @@
+"""Snakemake script: §6.3, kinematics and dynamics learnt at once or one after the other."""
+
+import json
+import math
+
+from redlearn.experiments import ch4, ch6_joint
+from redlearn.smk import logged
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    series, metrics = ch6_joint.run_seed(
+        setup, dict(smk.params.tasks), dict(smk.params.joint), dict(smk.params.kin_params),
+        dict(smk.params.id_params), dict(smk.params.bootstrap), int(smk.params.seed))
+    series["simultaneous"].to_parquet(smk.output.simultaneous, index=False)
+    series["sequential"].to_parquet(smk.output.sequential, index=False)
+    for m in metrics.values():
+        if isinstance(m["value"], float) and math.isnan(m["value"]):
+            m["value"] = None
+    with open(smk.output.metrics, "w") as fh:
+        json.dump({"chapter": 6, "case": "joint", "model": "lwpr",
+                   "seed": int(smk.params.seed), "metrics": metrics}, fh, indent=2)
+    for key, m in metrics.items():
+        print(key, m["value"])

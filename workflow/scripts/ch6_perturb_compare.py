@@ -1,0 +1,24 @@
+"""Snakemake script: §6.2.2, XCSF's adaptation and recovery times over LWPR's, one seed."""
+
+import json
+import math
+
+from redlearn.experiments import ch6_perturb
+from redlearn.smk import logged
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    runs = {}
+    for name in ("lwpr", "xcsf"):
+        with open(getattr(smk.input, name)) as fh:
+            runs[name] = {k: {**v, "value": math.nan if v["value"] is None else v["value"]}
+                          for k, v in json.load(fh)["metrics"].items()}
+    metrics = ch6_perturb.compare_metrics(runs["lwpr"], runs["xcsf"])
+    for m in metrics.values():
+        if math.isnan(m["value"]):
+            m["value"] = None
+    with open(smk.output.metrics, "w") as fh:
+        json.dump({"chapter": 6, "case": "perturb_compare", "model": "xcsf",
+                   "seed": int(smk.params.seed), "metrics": metrics}, fh, indent=2)
+    for key, m in metrics.items():
+        print(key, m["value"])
