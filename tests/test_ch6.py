@@ -374,3 +374,21 @@ def test_task_region_bootstrap_covers_the_segment(analytic2):
     dyn = ch6_perturb.make_model("lwpr_task", analytic2, {**PERTURB, "bootstrap_samples": 500},
                                  BOOT, {}, 0)
     assert dyn.learner.params["init_D"] == (5.0 * np.eye(6)).tolist()
+
+
+def test_size_table_and_ratio():
+    from redlearn.experiments import ch6_sizes
+
+    summary = {"ch6.id_bootstrap.lwpr.rfs_per_output_final": {"mean": 300.0, "std": 4.0, "n": 10},
+               "ch6.xcsf_id.xcsf.macro_final": {"mean": 900.0, "std": 7.0, "n": 5},
+               "ch6.perturb.xcsf.on_dev_fifth": {"mean": float("nan"), "std": 0.0, "n": 5}}
+    m = ch6_sizes.size_metrics(summary, n_outputs=3)
+    assert m["ch6.sizes.lwpr.rfs_total"]["value"] == 900.0
+    assert m["ch6.sizes.lwpr.over_xcsf_classifiers"]["value"] == pytest.approx(1.0)
+    assert np.isnan(ch6_sizes.size_metrics({}, 3)["ch6.sizes.lwpr.over_xcsf_classifiers"]["value"])
+    table = ch6_sizes.size_table(summary)
+    assert table.iloc[0]["size"].startswith("300 ± 4") and table.iloc[0]["thesis_size"] == "2300"
+    assert "not measurable" in table.iloc[4]["accuracy"]  # NaN stays visible, never dropped
+    assert "not run" in table.iloc[2]["size"]
+    md = ch6_sizes.size_markdown(table)
+    assert md.count("\n|") == len(table) + 2  # header, separator, one line per row

@@ -258,7 +258,8 @@ def test_shipped_claims_file() -> None:
         "ch6.tasks.ee_err_bound": "ch6.tasks.{model}.ee_err_max",
         "ch6.tasks.learnt_conditions_alike": "ch6.tasks.{model}.ee_err_mean_gap_vs_learnt_id",
         "ch6.perturb_compare.xcsf_slower": "ch6.perturb_compare.{model}.on_adapt_time_ratio",
-        "ch6.joint.simultaneous_possible": "ch6.joint.{model}.simultaneous_ee_err_max"}
+        "ch6.joint.simultaneous_possible": "ch6.joint.{model}.simultaneous_ee_err_max",
+        "ch6.sizes.lwpr_larger": "ch6.sizes.{model}.over_xcsf_classifiers"}
     for k in ch6_perturb:
         assert claims[k].must_hold == () and claims[k].models == ("lwpr", "lwpr_task", "xcsf")
     for k in ch6_baselines:

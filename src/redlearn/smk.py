@@ -23,3 +23,20 @@ def logged(path: str) -> Iterator[TextIO]:
             raise
         # the kernels the job's SVDs ran with (a warning if not the pinned ones, redlearn.blas)
         print(f"OpenBLAS kernels: {check_cores() or 'none loaded'}")
+
+
+def write_run_metrics(path: str, chapter: int, case: str, model: str, seed: int,
+                      metrics: dict) -> None:
+    """Write a per-run metrics file (the format of :mod:`redlearn.aggregate`): a value the run
+    could not measure (NaN) becomes null, kept as NaN by the aggregation, never dropped; then
+    print each metric to the log."""
+    import json
+    import math
+
+    out = {k: {**m, "value": None if isinstance(m["value"], float) and math.isnan(m["value"])
+               else m["value"]} for k, m in metrics.items()}
+    with open(path, "w") as fh:
+        json.dump({"chapter": chapter, "case": case, "model": model, "seed": int(seed),
+                   "metrics": out}, fh, indent=2)
+    for key, m in out.items():
+        print(key, m["value"])

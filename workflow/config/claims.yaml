@@ -909,3 +909,29 @@
     profile (5 seeds): not reproduced; both schedules lose the arm (largest errors 1.59-1.60 m,
     mean errors 0.73-0.75 m, ratio 1.01 ± 0.01): the learnt inverse dynamics fails in the
     Algorithm 5 loop whichever way the kinematics is learnt (ch6.refine.movements_needed).
+
+- id: ch6.sizes.lwpr_larger
+  chapter: 6
+  section: "6.3"
+  figure: null
+  statement: >-
+    While LWPR uses 2300 receptive fields to learn an inverse dynamic model for each of the
+    three dimensions, and thus 6900 receptive fields, XCSF only uses 1000 classifiers
+  thesis_value: 6.9
+  unit: "1"
+  metric: "ch6.sizes.{model}.over_xcsf_classifiers"
+  criterion: {op: ">", value: 1.0}
+  criterion_text: >-
+    receptive fields of the Fig 6.1 LWPR inverse dynamics over its three outputs (mean over
+    trials) over the macro-classifiers of the Fig 6.5 XCSF one (mean over runs): LWPR's model
+    is the larger
+  models: [lwpr]
+  must_hold: []
+  note: >-
+    A single value from the means of two stages (n = 1). The thesis's 1000 is XCSF's maximum
+    population (micro-classifiers); its distinct classifiers (macro) are what the model stores.
+    The full table, with accuracies and the Fig 6.7-6.8 sizes: results/<profile>/ch6/sizes.md.
+    Full profile: not reproduced, 3 × 302 = 907 receptive fields against 966 macro-classifiers
+    (0.94): with Table 6.1 as printed our LWPR, like the reference library (≈ 290 per output),
+    grows an eighth of the thesis's 2300 per output. Under the force with w_prune 0.9 it is
+    the other way (about 5,300 per output against XCSF's 955).

@@ -411,13 +411,21 @@ rule ch6_joint_figure:
         "../scripts/ch6_joint_figure.py"
 
 
+CH6_SIZE_RUNS = ([f"{CH6_ID_DIR}/trial{s}/metrics.json" for s in CH6_ID_TRIALS]
+                 + [f"{CH6_XID_DIR}/seed{s}/metrics.json" for s in CH6_XID_SEEDS]
+                 + [f"{CH6_PERT_DIR}/{m}/seed{s}/metrics.json"
+                    for m in CH6_PERT_LEARNERS for s in CH6_PERT_SEEDS])
+
+
 rule ch6_sizes:
-    """§6.3: the sizes and accuracies the chapter 6 models reach, from the metrics."""
+    """§6.3: the sizes and accuracies the chapter 6 models reach (from their runs' metrics),
+    and the ledger's size ratio of the LWPR and XCSF inverse dynamics."""
     input:
-        f"{RESULTS}/metrics.json",
+        CH6_SIZE_RUNS,
     output:
         csv=f"{RESULTS}/ch6/sizes.csv",
         md=f"{RESULTS}/ch6/sizes.md",
+        metrics=f"{RESULTS}/ch6/sizes_metrics.json",
     log:
         f"{RESULTS}/logs/ch6/sizes.log",
     script:
@@ -432,6 +440,8 @@ CH6_RUN_METRICS += [f"{CH6_TASKS_DIR}/seed{s}/metrics_kin_{r}.json"
 CH6_RUN_METRICS += [f"{CH6_XID_DIR}/seed{s}/metrics.json" for s in CH6_XID_SEEDS]
 CH6_RUN_METRICS += [f"{CH6_P2P_DIR}/seed{s}/metrics.json" for s in CH6_XID_SEEDS]
 CH6_RUN_METRICS += [f"{CH6_JOINT_DIR}/seed{s}/metrics.json" for s in CH6_JOINT_SEEDS]
+CH6_RUN_METRICS += ([f"{RESULTS}/ch6/sizes_metrics.json"]
+                    if CH6_ID_TRIALS and CH6_XID_SEEDS else [])
 CH6_RUN_METRICS += [f"{CH6_PERT_DIR}/{m}/seed{s}/metrics.json"
                     for m in CH6_PERT_LEARNERS for s in CH6_PERT_SEEDS]
 CH6_RUN_METRICS += [f"{CH6_PERT_DIR}/analytic/metrics.json"] if "analytic" in CH6["models"] else []

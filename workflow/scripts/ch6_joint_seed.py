@@ -1,10 +1,7 @@
 """Snakemake script: §6.3, kinematics and dynamics learnt at once or one after the other."""
 
-import json
-import math
-
 from redlearn.experiments import ch4, ch6_joint
-from redlearn.smk import logged
+from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
@@ -14,11 +11,4 @@ with logged(smk.log[0]):
         dict(smk.params.id_params), dict(smk.params.bootstrap), int(smk.params.seed))
     series["simultaneous"].to_parquet(smk.output.simultaneous, index=False)
     series["sequential"].to_parquet(smk.output.sequential, index=False)
-    for m in metrics.values():
-        if isinstance(m["value"], float) and math.isnan(m["value"]):
-            m["value"] = None
-    with open(smk.output.metrics, "w") as fh:
-        json.dump({"chapter": 6, "case": "joint", "model": "lwpr",
-                   "seed": int(smk.params.seed), "metrics": metrics}, fh, indent=2)
-    for key, m in metrics.items():
-        print(key, m["value"])
+    write_run_metrics(smk.output.metrics, 6, "joint", "lwpr", int(smk.params.seed), metrics)

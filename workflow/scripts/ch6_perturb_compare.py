@@ -4,7 +4,7 @@ import json
 import math
 
 from redlearn.experiments import ch6_perturb
-from redlearn.smk import logged
+from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
@@ -14,11 +14,5 @@ with logged(smk.log[0]):
             runs[name] = {k: {**v, "value": math.nan if v["value"] is None else v["value"]}
                           for k, v in json.load(fh)["metrics"].items()}
     metrics = ch6_perturb.compare_metrics(runs["lwpr"], runs["xcsf"])
-    for m in metrics.values():
-        if math.isnan(m["value"]):
-            m["value"] = None
-    with open(smk.output.metrics, "w") as fh:
-        json.dump({"chapter": 6, "case": "perturb_compare", "model": "xcsf",
-                   "seed": int(smk.params.seed), "metrics": metrics}, fh, indent=2)
-    for key, m in metrics.items():
-        print(key, m["value"])
+    write_run_metrics(smk.output.metrics, 6, "perturb_compare", "xcsf", int(smk.params.seed),
+                      metrics)

@@ -1,10 +1,7 @@
 """Snakemake script: Fig 6.7-6.8 (§6.2), one learner and seed under the unknown force."""
 
-import json
-import math
-
 from redlearn.experiments import ch4, ch6_perturb
-from redlearn.smk import logged
+from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
@@ -16,11 +13,5 @@ with logged(smk.log[0]):
     series["off"].to_parquet(smk.output.off, index=False)
     reaches.insert(0, "seed", int(smk.params.seed))
     reaches.to_csv(smk.output.reaches, index=False)
-    for m in metrics.values():  # not measurable (no reach completed): null, kept as NaN
-        if isinstance(m["value"], float) and math.isnan(m["value"]):
-            m["value"] = None
-    with open(smk.output.metrics, "w") as fh:
-        json.dump({"chapter": 6, "case": "perturb", "model": smk.params.learner,
-                   "seed": int(smk.params.seed), "metrics": metrics}, fh, indent=2)
-    for key, m in metrics.items():
-        print(key, m["value"])
+    write_run_metrics(smk.output.metrics, 6, "perturb", smk.params.learner,
+                      int(smk.params.seed), metrics)

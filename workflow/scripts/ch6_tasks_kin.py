@@ -1,11 +1,10 @@
 """Snakemake script: Fig 6.3-6.4's learnt-kinematics condition, one reading and seed."""
 
 import json
-import math
 
 from redlearn.experiments import ch4, ch6_tasks
 from redlearn.learners.lwpr import LWPR
-from redlearn.smk import logged
+from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
@@ -18,11 +17,4 @@ with logged(smk.log[0]):
         {"ee": LWPR.load(smk.input.ee), "wrist": LWPR.load(smk.input.wrist)}, condition,
         learnt_id)
     ts.to_parquet(smk.output.series, index=False)
-    for m in metrics.values():
-        if isinstance(m["value"], float) and math.isnan(m["value"]):
-            m["value"] = None
-    with open(smk.output.metrics, "w") as fh:
-        json.dump({"chapter": 6, "case": "tasks", "model": condition,
-                   "seed": int(smk.params.seed), "metrics": metrics}, fh, indent=2)
-    for key, m in metrics.items():
-        print(key, m["value"])
+    write_run_metrics(smk.output.metrics, 6, "tasks", condition, int(smk.params.seed), metrics)

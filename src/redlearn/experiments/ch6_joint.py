@@ -157,14 +157,7 @@ def fig_schedules(series: dict[str, list], bound: float = 0.015):
 
     fig, ax = plt.subplots(figsize=(6.8, 3.6))
     for name, runs in series.items():
-        runs = [r for r in runs if len(r)]
-        if not runs:
-            continue
-        n = min(len(r) for r in runs)
-        E = np.array([r.err1.to_numpy()[:n] for r in runs])
-        t = runs[0].t.to_numpy()[:n]
-        line, = ax.plot(t, np.median(E, axis=0), lw=1, label=f"{name} ({len(runs)} seeds)")
-        ax.fill_between(t, E.min(axis=0), E.max(axis=0), color=line.get_color(), alpha=0.2, lw=0)
+        ch6_tasks.median_band(ax, runs, name)
     ax.axhline(bound, color="0.4", ls=":", lw=1, label=f"thesis (Fig 6.4): < {bound} m")
     ax.set_yscale("log")
     ax.set_xlabel("t (s)")

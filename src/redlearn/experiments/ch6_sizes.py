@@ -30,6 +30,13 @@ ROWS = (
     ("XCSF ID, 2 DOF", "Fig 6.7-6.8, after the run",
      "ch6.perturb.xcsf.size_final_macro", "macro-classifiers",
      "ch6.perturb.xcsf.on_dev_fifth", "vertical deviation of the 5th reach (m)", "—", "—"),
+    ("LWPR ID on the task's region, 2 DOF", "Fig 6.7, after the bootstrap",
+     "ch6.perturb.lwpr_task.size_bootstrap_rfs_max", "receptive fields per output (largest)",
+     None, "", "—", "—"),
+    ("LWPR ID on the task's region, 2 DOF", "Fig 6.7-6.8, after the run",
+     "ch6.perturb.lwpr_task.size_final_rfs_max", "receptive fields per output (largest)",
+     "ch6.perturb.lwpr_task.on_dev_fifth", "vertical deviation of the 5th reach (m)", "—",
+     "straight"),
 )
 
 
@@ -63,3 +70,18 @@ def size_markdown(table: pd.DataFrame) -> str:
     for _, r in table.iterrows():
         lines.append("| " + " | ".join(str(r[c]) for c in cols) + " |")
     return "\n".join(lines) + "\n"
+
+
+def size_metrics(summary: dict[str, dict[str, Any]], n_outputs: int
+                 ) -> dict[str, dict[str, Any]]:
+    """§6.3's comparison as one number: the LWPR inverse dynamics' receptive fields over all
+    its outputs (``n_outputs`` × the per-output count of Fig 6.1, mean over trials) over the
+    XCSF inverse dynamics' macro-classifiers (Fig 6.5, mean over runs). The thesis: 3 × 2300
+    against 1000, 6.9."""
+    lwpr = summary.get("ch6.id_bootstrap.lwpr.rfs_per_output_final", {}).get("mean", math.nan)
+    xcsf = summary.get("ch6.xcsf_id.xcsf.macro_final", {}).get("mean", math.nan)
+    ratio = n_outputs * lwpr / xcsf if xcsf and math.isfinite(xcsf) else math.nan
+    return {
+        "ch6.sizes.lwpr.rfs_total": {"value": float(n_outputs * lwpr), "unit": "1"},
+        "ch6.sizes.lwpr.over_xcsf_classifiers": {"value": float(ratio), "unit": "1"},
+    }

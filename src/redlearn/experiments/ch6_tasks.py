@@ -291,6 +291,19 @@ def fig_stroboscope(series: dict[str, pd.DataFrame], analytic: AnalyticArm, ever
     return fig
 
 
+def median_band(ax, runs: Sequence[pd.DataFrame], label: str, column: str = "err1") -> None:
+    """One curve over seeds: the median of ``column`` over the runs (cut to the shortest) and
+    the band between the smallest and largest run."""
+    runs = [r for r in runs if len(r)]
+    if not runs:
+        return
+    n = min(len(r) for r in runs)
+    E = np.array([r[column].to_numpy()[:n] for r in runs])
+    t = runs[0].t.to_numpy()[:n]
+    line, = ax.plot(t, np.median(E, axis=0), lw=1, label=f"{label} ({len(runs)} seeds)")
+    ax.fill_between(t, E.min(axis=0), E.max(axis=0), color=line.get_color(), alpha=0.2, lw=0)
+
+
 def fig_errors_over_seeds(series: dict[str, Sequence[pd.DataFrame]], bound: float = 0.015):
     """Fig 6.4 over seeds: each condition's end-effector error over time, median line and the
     band between the smallest and largest seed."""
@@ -298,14 +311,7 @@ def fig_errors_over_seeds(series: dict[str, Sequence[pd.DataFrame]], bound: floa
 
     fig, ax = plt.subplots(figsize=(6.8, 3.8))
     for name, runs in series.items():
-        if not runs:
-            continue
-        n = min(len(ts) for ts in runs)
-        E = np.array([ts.err1.to_numpy()[:n] for ts in runs])
-        t = runs[0].t.to_numpy()[:n]
-        line, = ax.plot(t, np.median(E, axis=0), lw=1, label=f"{condition_label(name)} "
-                        f"({len(runs)} seeds)")
-        ax.fill_between(t, E.min(axis=0), E.max(axis=0), color=line.get_color(), alpha=0.2, lw=0)
+        median_band(ax, runs, condition_label(name))
     ax.axhline(bound, color="0.4", ls=":", lw=1, label=f"thesis: < {bound} m")
     ax.set_xlabel("t (s)")
     ax.set_ylabel("end-effector error ‖ξ1 − ξ1†‖ (m)")

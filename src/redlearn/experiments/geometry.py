@@ -12,7 +12,6 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
-from scipy.optimize import brentq, minimize_scalar
 
 
 def wrist_optimum(
@@ -41,6 +40,8 @@ def wrist_optimum(
     k = int(np.argmin(dist))
     # refine on the neighbouring grid interval (the grid step is 2π/n_grid)
     step = angles[1] - angles[0]
+    from scipy.optimize import minimize_scalar  # imported on use: scipy.optimize costs 0.4 s
+
     res = minimize_scalar(
         lambda a: np.linalg.norm(point(a) - g2) if feasible(point(a)) else np.inf,
         bounds=(angles[k] - step, angles[k] + step), method="bounded",
@@ -65,6 +66,8 @@ def posture_at_distance(
         q = posture.copy()
         q[0] = q1
         return float(np.linalg.norm(position(q) - goal) - distance)
+
+    from scipy.optimize import brentq  # imported on use: scipy.optimize costs 0.4 s
 
     grid = posture[0] + np.linspace(-np.pi, np.pi, 721)
     vals = np.array([f(a) for a in grid])
