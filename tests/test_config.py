@@ -273,7 +273,7 @@ def test_bad_perturbation_values_are_named() -> None:
     assert "config key 'ch6.perturbation.goals_x.0'" in errors_of(cfg)
     cfg = load("quick")
     cfg["ch6"]["models"] = ["analytic", "lwpr"]
-    assert "config key 'ch6.perturbation.learners.1'" in errors_of(cfg)
+    assert "config key 'ch6.perturbation.learners.2'" in errors_of(cfg)  # xcsf
     cfg = load("quick")
     cfg["ch6"]["perturbation"]["lwpr"]["w_prune"] = 0.0
     assert "ch6.perturbation.lwpr.w_prune" in errors_of(cfg)
