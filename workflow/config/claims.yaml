@@ -609,8 +609,9 @@
     condition starts from), learning on, with the seed's most refined LWPR ID. Full profile (5
     seeds): with either reading the arm is lost (largest error 1.04-1.60 m), as with the
     analytic kinematics, so the gap compares two failures: 0.12 ± 0.25 m (lwpr) and 0.011 ±
-    0.009 m (lwpr_raw) between mean errors of about 0.74 m. Not reproduced, for the learnt ID's
-    reason (ch6.refine.movements_needed), not the kinematics'.
+    0.009 m (lwpr_raw) between mean errors of about 0.74 m: partly, 2 of 5 seeds of each
+    within 0.005 m, but what agrees is two lost arms. The learnt ID's failure
+    (ch6.refine.movements_needed) decides both conditions, not the kinematics.
 
 - id: ch6.refine.movements_needed
   chapter: 6

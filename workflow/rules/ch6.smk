@@ -448,6 +448,11 @@ CH6_RUN_METRICS += [f"{CH6_PERT_DIR}/analytic/metrics.json"] if "analytic" in CH
 CH6_RUN_METRICS += ([f"{CH6_PERT_DIR}/compare/seed{s}/metrics.json" for s in CH6_PERT_SEEDS]
                     if {"lwpr", "xcsf"} <= set(CH6_PERT_LEARNERS) else [])
 RUN_METRICS += CH6_RUN_METRICS
+# the ledger's chapter 6 models: ch6.models plus the variants these rules run (the learnt-
+# kinematics conditions of Fig 6.3-6.4, the task-region LWPR of Fig 6.7-6.8)
+CHAPTER_MODELS[6] = [*CHAPTER_MODELS.get(6, []),
+                     *(f"kin_{r}" for r in CH6_KIN_READINGS if CH6_KIN_SEEDS),
+                     *(m for m in CH6_PERT_LEARNERS if m not in CH6["models"])]
 CHAPTER_TARGETS[6] = CH6_RUN_METRICS + (
     [f"{CH6_ID_DIR}/summary.csv", f"{CH6_ID_DIR}/fig6_1.png"] if CH6_ID_TRIALS else []
 ) + ([f"{CH6_TASKS_DIR}/refinement.csv", f"{CH6_TASKS_DIR}/fig6_2.png"]
