@@ -141,6 +141,11 @@ def test_model_not_run_by_profile_is_a_row_not_a_drop() -> None:
     assert list(ledger["verdict"]) == ["reproduced", "not_run"]
     with pytest.raises(MissingMetricError):  # run by the profile but absent: still an error
         evaluate(claims, runs([0.001]), chapter_models={4: ["analytic", "lwpr"]})
+    # measured but left out of the chapter's models (a variant the rules run): an error, not a
+    # silent not_run row
+    both = pd.concat([runs([0.001]), runs([0.002], "ch4.under.lwpr.err")], ignore_index=True)
+    with pytest.raises(MissingMetricError, match="'lwpr' has runs.*not among chapter 4"):
+        evaluate(claims, both, chapter_models={4: ["analytic"]})
 
 
 def test_ledger_columns_and_files(tmp_path: Path) -> None:

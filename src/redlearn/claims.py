@@ -303,7 +303,9 @@ def evaluate(
 
     ``runs`` is the long table of per-run values (``metric_id``, ``seed``, ``value``, ...).
     ``chapter_models`` maps a chapter to the models the profile runs there; a claim's model
-    outside it gets ``not_run``. Without it every listed model must have its metric.
+    outside it gets ``not_run``, and is an error if the runs measured its metric all the same
+    (the model list forgot a model the rules run). Without it every listed model must have
+    its metric.
     """
     by_metric = {str(k): list(map(float, g["value"])) for k, g in runs.groupby("metric_id")}
     run_sets = None
@@ -313,10 +315,16 @@ def evaluate(
     for claim in claims:
         for model in claim.models:
             ran = run_sets is None or model in run_sets.get(claim.chapter, set())
+            metric_id = claim.metric_id(model)
             if not ran:
+                if metric_id in by_metric:  # the runs measured it: the model list is wrong
+                    raise MissingMetricError(
+                        f"claim '{claim.id}': model '{model}' has runs (metric '{metric_id}') "
+                        f"but is not among chapter {claim.chapter}'s models; its rows would "
+                        "read not_run (add it to the chapter's CHAPTER_MODELS)"
+                    )
                 rows.append(_Row(claim, model, run=False))
                 continue
-            metric_id = claim.metric_id(model)
             if metric_id not in by_metric:
                 raise MissingMetricError(
                     f"claim '{claim.id}': metric '{metric_id}' of model '{model}' is in no run "
