@@ -166,7 +166,7 @@ def ch6_loops(args: argparse.Namespace, arm: PlanarArm, analytic: AnalyticArm) -
 
     from redlearn.experiments import ch6_id, ch6_tasks
     from redlearn.experiments.ch4 import Setup
-    from redlearn.experiments.ch6_xcsf import BoxedPrediction, make_xcsf_id
+    from redlearn.experiments.ch6_xcsf import make_xcsf_id
     from redlearn.learners.dynamics_models import LWPRDynamicsModel, XCSFDynamicsModel
     from redlearn.learners.kinematic_models import LWPRTaskModel, wrap_joint
 
@@ -190,7 +190,7 @@ def ch6_loops(args: argparse.Namespace, arm: PlanarArm, analytic: AnalyticArm) -
             return AnalyticDynamics(analytic), None, {}
         if name == "xcsf_id":
             m = copy.deepcopy(xcsf_id)
-            return (BoxedPrediction(XCSFDynamicsModel(m, 10.0)), None,
+            return (XCSFDynamicsModel(m, 10.0, collect_errors=False), None,
                     {"ID predict": (m, "predict"), "ID update": (m, "update")})
         m = copy.deepcopy(lwpr_id)
         timed = {"ID predict": (m, "predict"), "ID update": (m, "update")}

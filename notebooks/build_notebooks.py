@@ -29,6 +29,22 @@ def code(text: str, tags: list[str] | None = None) -> nbformat.NotebookNode:
     return cell
 
 
+#: the cell code that finds the project and results/<PROFILE>/ (the same in every notebook)
+FIND_RESULTS = '''def project_root(start=None):
+    """Nearest folder at or above the current one holding the Snakefile."""
+    here = Path(start or Path.cwd()).resolve()
+    for folder in (here, *here.parents):
+        if (folder / "Snakefile").is_file():
+            return folder
+    raise FileNotFoundError("run this notebook inside the redlearn project")
+
+
+ROOT = project_root()
+RESULTS = ROOT / "results" / PROFILE if RESULTS is None else Path(RESULTS)
+if not RESULTS.is_absolute():
+    RESULTS = ROOT / RESULTS'''
+
+
 CH4_CELLS = [
     md("""
 # Chapter 4 — learning kinematics and combining tasks on a 3-DOF planar arm (Salaün 2010)
@@ -62,19 +78,7 @@ PRECISION = 0.01  # m, the thesis's precision requirement (§4.3)
 SETTLE = 1.0  # s, "After 1s, the required precision is obtained" (§4.3.2)
 
 
-def project_root(start=None):
-    """Nearest folder at or above the current one holding the Snakefile."""
-    here = Path(start or Path.cwd()).resolve()
-    for folder in (here, *here.parents):
-        if (folder / "Snakefile").is_file():
-            return folder
-    raise FileNotFoundError("run this notebook inside the redlearn project")
-
-
-ROOT = project_root()
-RESULTS = ROOT / "results" / PROFILE if RESULTS is None else Path(RESULTS)
-if not RESULTS.is_absolute():
-    RESULTS = ROOT / RESULTS
+''' + FIND_RESULTS + '''
 CH4 = RESULTS / "ch4"
 if MODELS is None:
     MODELS = [m for m in ("analytic", "lwpr", "lwpr_raw", "xcsf") if (CH4 / m / "under").is_dir()]
@@ -402,19 +406,7 @@ import pandas as pd
 from IPython.display import Image, display
 
 
-def project_root(start=None):
-    """Nearest folder at or above the current one holding the Snakefile."""
-    here = Path(start or Path.cwd()).resolve()
-    for folder in (here, *here.parents):
-        if (folder / "Snakefile").is_file():
-            return folder
-    raise FileNotFoundError("run this notebook inside the redlearn project")
-
-
-ROOT = project_root()
-RESULTS = ROOT / "results" / PROFILE if RESULTS is None else Path(RESULTS)
-if not RESULTS.is_absolute():
-    RESULTS = ROOT / RESULTS
+''' + FIND_RESULTS + '''
 CH6 = RESULTS / "ch6"
 if not CH6.is_dir():
     print(f"no chapter 6 results under {RESULTS}: run `make reproduce PROFILE={PROFILE}` "

@@ -342,13 +342,13 @@ def test_perturbation_run_plumbing(learner):
 
 def test_learning_off_leaves_the_model_unchanged(analytic2):
     dyn = ch6_perturb.make_model("lwpr", analytic2, PERTURB, BOOT, {}, 0)
-    ch6_perturb.set_learning(dyn, False)
+    dyn.learns = False
     x = np.array([0.0, 1.57, 0.1, -0.1, 1.0, -1.0])
     before = (list(dyn.learner.n_rfs), np.array(dyn.learner.predict(x)))
     ts, _, _ = ch6_perturb.run_reaching(SETUP, PERTURB, dyn, 0.0, None, 1.0)
     assert len(ts) == 100 and list(dyn.learner.n_rfs) == before[0]
     np.testing.assert_array_equal(dyn.learner.predict(x), before[1])
-    ch6_perturb.set_learning(dyn, True)  # learning on: the same run changes the model
+    dyn.learns = True  # learning on: the same run changes the model
     ch6_perturb.run_reaching(SETUP, PERTURB, dyn, 0.0, None, 1.0)
     assert not np.array_equal(dyn.learner.predict(x), before[1])
     with pytest.raises(ValueError, match="unknown chapter 6 learner"):

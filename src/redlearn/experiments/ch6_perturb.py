@@ -139,44 +139,33 @@ def task_region_states(analytic: AnalyticArm, params: dict[str, Any], reading: d
 def make_model(learner: str, analytic: AnalyticArm, params: dict[str, Any],
                boot: dict[str, Any], xcsf_params: dict[str, Any], seed: int):
     """The bootstrapped inverse dynamics of ``learner`` (learning on)."""
+    if learner not in LEARNERS:
+        raise ValueError(f"unknown chapter 6 learner {learner!r}; expected one of {LEARNERS}")
     dof = analytic.n
-    if learner == "lwpr_task":
-        reading = params["task_reading"]
-        X, T = task_region_states(analytic, params, reading, params["bootstrap_samples"], seed)
-        lp = {**boot["params"], **params["lwpr"]}
-        model = ch6_id.make_lwpr(ch6_id.id_params(lp, dof), n_in=3 * dof, n_out=dof)
-        model.partial_fit(X, T)
-        if reading.get("init_D") is not None:  # the fields created during control
-            model.set_init_D(float(reading["init_D"]))
-        return LWPRDynamicsModel(model, learn=True)
-    X, T = bootstrap_states(analytic, boot, params["bootstrap_samples"], seed)
-    if learner == "lwpr":
-        lp = {**boot["params"], **params["lwpr"]}
-        model = ch6_id.make_lwpr(ch6_id.id_params(lp, dof), n_in=3 * dof, n_out=dof)
-        model.partial_fit(X, T)
-        return LWPRDynamicsModel(model, learn=True)
+    n = params["bootstrap_samples"]
     if learner == "xcsf":
-        from redlearn.experiments.ch6_xcsf import BoxedPrediction, make_xcsf_id
+        from redlearn.experiments.ch6_xcsf import make_xcsf_id
 
+        X, T = bootstrap_states(analytic, boot, n, seed)
         qd_max = float(boot["qd_max"])
         model = make_xcsf_id(xcsf_params, dof, qd_max, seed)
         Z = np.hstack([wrap_joint(X[:, :dof]), X[:, dof:2 * dof]])
         model.partial_fit(Z, np.ascontiguousarray(X[:, 2 * dof:]), T)
-        return BoxedPrediction(XCSFDynamicsModel(model, qd_max, learn=True))
-    raise ValueError(f"unknown chapter 6 learner {learner!r}; expected one of {LEARNERS}")
-
-
-def set_learning(dynamics, learn: bool) -> None:
-    """Switch a model's online learning on or off (through the prediction box of XCSF)."""
-    dynamics.learns = bool(learn)
-    inner = getattr(dynamics, "model", None)
-    if inner is not None:
-        inner.learns = bool(learn)
+        return XCSFDynamicsModel(model, qd_max, learn=True, collect_errors=False)
+    task = learner == "lwpr_task"
+    X, T = (task_region_states(analytic, params, params["task_reading"], n, seed) if task
+            else bootstrap_states(analytic, boot, n, seed))
+    lp = {**boot["params"], **params["lwpr"]}
+    model = ch6_id.make_lwpr(ch6_id.id_params(lp, dof), n_in=3 * dof, n_out=dof)
+    model.partial_fit(X, T)
+    init_D = params["task_reading"].get("init_D") if task else None
+    if init_D is not None:  # the fields created during control
+        model.set_init_D(float(init_D))
+    return LWPRDynamicsModel(model, learn=True)
 
 
 def model_size(dynamics) -> dict[str, float]:
     """Receptive fields (LWPR, per output and total) or classifiers (XCSF)."""
-    dynamics = getattr(dynamics, "model", dynamics)
     if isinstance(dynamics, LWPRDynamicsModel):
         rfs = [int(v) for v in dynamics.learner.n_rfs]
         return {"rfs_max": float(max(rfs)), "rfs_total": float(sum(rfs))}
@@ -289,8 +278,6 @@ def reach_table(ts: pd.DataFrame, gs: GoalSequence, height: float, lost_dev: flo
         else:
             t1, complete = t_last, False
             target = int(ts.goal.to_numpy()[valid][-1]) if valid.any() else 0
-        if t1 - t0 <= 0 and not complete:
-            continue
         if t1 - t0 <= 0:  # the switch at the start (the arm starts on its first goal)
             continue
         sel = (t >= t0 - 1e-9) & (t <= t1 + 1e-9) & valid
@@ -351,7 +338,7 @@ def run_learner(
     base = make_model(learner, analytic, params, boot, xcsf_params, seed)
     size_boot = model_size(base)
     off = copy.deepcopy(base)
-    set_learning(off, False)
+    off.learns = False
     t_a, t_b = float(params["adapt_duration"]), float(params["after_duration"])
     ts_on, gs_on, removed = run_reaching(setup, params, base, 0.0, t_a,
                                          t_a + float(params["switch_timeout"]) + t_b, after=t_b)
@@ -369,11 +356,11 @@ def run_learner(
     pre = f"ch6.perturb.{learner}"
     unit = {"dev_first": "m", "dev_fifth": "m", "dev_last": "m", "dev_tail": "m", "reaches": "1",
             "reach_time": "s", "lost": "1", "settle_time": "s"}
+    settle_name = {"on": "adapt_time", "off": "settle_time", "after": "recovery_time"}
     metrics: dict[str, dict[str, Any]] = {}
     for name, m in (("on", m_force), ("off", m_off), ("after", m_after)):
         for k, v in m.items():
-            key = {"settle_time": "adapt_time" if name == "on" else
-                   "recovery_time" if name == "after" else "settle_time"}.get(k, k)
+            key = settle_name[name] if k == "settle_time" else k
             metrics[f"{pre}.{name}_{key}"] = {"value": v, "unit": unit[k]}
     metrics[f"{pre}.force_removed_at"] = {"value": removed, "unit": "s"}
     for k, v in size_boot.items():

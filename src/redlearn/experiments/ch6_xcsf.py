@@ -153,21 +153,6 @@ def fig_learning_curve(summary: pd.DataFrame, max_pop: int):
 
 
 # ------------------------------------------------------------------ Fig 6.6
-class BoxedPrediction:
-    """The XCSF dynamics model with the condition's velocity clipped into its box for the
-    prediction only (XCSF conditions live in [0, 1]; learning still skips such states)."""
-
-    def __init__(self, model: XCSFDynamicsModel) -> None:
-        self.model = model
-        self.learns = model.learns
-
-    def torques(self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> np.ndarray:
-        return self.model.torques(q, np.clip(qd, -self.model.qd_max, self.model.qd_max), qdd)
-
-    def observe(self, sample) -> None:
-        self.model.observe(sample)
-
-
 def run_point_to_point(
     setup: Setup, params: dict[str, Any], learner, qd_max: float,
 ) -> tuple[pd.DataFrame, dict[str, dict[str, Any]]]:
@@ -195,7 +180,7 @@ def run_point_to_point(
     with PyBulletArm(arm, setup.dt, q0=q0) as sim:
         task = Task("ee", AnalyticTaskModel(analytic, "ee"), goals,
                     TaskController(2, kp=float(params["kp"])))
-        loop = ControlLoop(sim, [task], BoxedPrediction(model), sv_tol=setup.sv_tol,
+        loop = ControlLoop(sim, [task], model, sv_tol=setup.sv_tol,
                            damping=setup.damping,
                            velocity_gain=None if gain is None else float(gain))
         for k in range(n):

@@ -54,11 +54,14 @@ class XCSFDynamicsModel:
     prediction input x = q̈(t+dt), output τ^con, so that with the offset on each classifier's
     linear model is τ ≈ Â(q, q̇) q̈ + b̂(q, q̇) (Eq. 3.10). The learner normalises z with its
     ``z_low``/``z_high`` (q ∈ [0, 2π], q̇ ∈ [−qd_max, qd_max], as LWPR's norm_in, §6.1.2);
-    a sample whose velocity leaves that box is not learnt and is counted in ``skipped``.
-    ``errors`` collects |τ̂ − τ| of the prediction made before each update (the online error
-    of Fig 6.5) until :meth:`take_errors` empties it."""
+    a sample whose velocity leaves that box is not learnt and is counted in ``skipped``; for a
+    prediction the velocity is clipped into the box (XCSF's conditions live in [0, 1]: the
+    state is taken at the nearest one the model covers). With ``collect_errors``, ``errors``
+    collects |τ̂ − τ| of the prediction made before each update (the online error of Fig 6.5)
+    until :meth:`take_errors` empties it."""
 
-    def __init__(self, learner, qd_max: float, learn: bool = True) -> None:
+    def __init__(self, learner, qd_max: float, learn: bool = True,
+                 collect_errors: bool = True) -> None:
         if learner.z_dim != 2 * learner.x_dim or learner.y_dim != learner.x_dim:
             raise ValueError(
                 f"an inverse-dynamics XCSF has z = (q, q̇) of 2·n, x = q̈ of n and y = τ of n, "
@@ -68,20 +71,24 @@ class XCSFDynamicsModel:
         self.n = learner.x_dim
         self.qd_max = float(qd_max)
         self.learns = bool(learn)
+        self.collect_errors = bool(collect_errors)
         self.skipped = 0
         self.errors: list[np.ndarray] = []
         self._z = np.empty(2 * self.n)
 
-    def _cond(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+    def _cond(self, q: np.ndarray, qd: np.ndarray, clip: bool = False) -> np.ndarray:
         z = self._z
         z[:self.n] = wrap_joint(np.asarray(q, dtype=float))
-        z[self.n:] = qd
+        if clip:
+            np.clip(qd, -self.qd_max, self.qd_max, out=z[self.n:])
+        else:
+            z[self.n:] = qd
         return z
 
     def torques(self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> np.ndarray:
-        """τ^con = XCSF_predict(ID_XCSF, [q, q̇], [q̈]) (Eq. 6.3)."""
-        return np.array(self.learner.predict(self._cond(q, qd), np.asarray(qdd, dtype=float)),
-                        dtype=float)
+        """τ^con = XCSF_predict(ID_XCSF, [q, q̇], [q̈]) (Eq. 6.3), q̇ clipped into the box."""
+        return np.array(self.learner.predict(self._cond(q, qd, clip=True),
+                                             np.asarray(qdd, dtype=float)), dtype=float)
 
     def observe(self, sample: StepSample) -> None:
         """Eq. 6.2: learn τ^con(t) against q̈(t+dt) in the condition (q(t), q̇(t))."""
@@ -93,7 +100,8 @@ class XCSFDynamicsModel:
         before = self.learner.update(self._cond(sample.q, sample.qd),
                                      np.ascontiguousarray(sample.qdd, dtype=float),
                                      np.ascontiguousarray(sample.tau, dtype=float))
-        self.errors.append(np.abs(before - sample.tau))
+        if self.collect_errors:
+            self.errors.append(np.abs(before - sample.tau))
 
     def take_errors(self) -> np.ndarray:
         """The online errors collected since the last call, (k, n)."""
