@@ -28,8 +28,10 @@ exact RNEA (baseline), by LWPR (Table 6.1, bootstrapped on ``--id-bootstrap`` ra
 kinematics learnt by LWPR too (Table 4.1 as printed, ``--bootstrap`` samples; 2 more predict_J
 and 2 more updates per step), and by XCSF (§6.1.2's settings, bootstrapped on the same random
 states; one predict and one update per step). The learnt IDs lose the arm in this loop (README,
-"Chapter 6"), as the pipeline's runs do, so each run is the work the pipeline does. Where the
-time goes: the learners' calls timed in the loop. Target, chosen before measuring (issue 11):
+"Chapter 6"), as the pipeline's runs do, so each run is the work the pipeline does: each line
+prints the largest |q̇| of the run (a lost arm spins at PyBullet's velocity cap within ~25
+steps) and the LWPR ID's RFs at its end (a lost arm makes it add one RF per output per step).
+Where the time goes: the learners' calls timed in the loop. Target, chosen before measuring (issue 11):
 >= 3,000 steps/s with both models learnt by LWPR.
 
     .venv/bin/python bench/bench_control.py [--steps 20000] [--learnt-steps 2000]
@@ -209,16 +211,21 @@ def ch6_loops(args: argparse.Namespace, arm: PlanarArm, analytic: AnalyticArm) -
             loop, _ = ch6_tasks._loop(setup, analytic, sim, CH6_TASKS, dyn,
                                       kinematics=kinematics)
             t0 = time.perf_counter()
+            qd_max = 0.0
             for k in range(steps):
-                loop.step(k * setup.dt)
+                qd_max = max(qd_max, float(np.max(np.abs(loop.step(k * setup.dt)[1]))))
             sps = steps / (time.perf_counter() - t0)
-        return sps, {k: t.seconds / steps for k, t in timers.items()}
+        ends = {"qd_max": qd_max}
+        if hasattr(dyn, "learner") and hasattr(dyn.learner, "n_rfs"):
+            ends["id_rfs"] = dyn.learner.n_rfs
+        return sps, {k: t.seconds / steps for k, t in timers.items()}, ends
 
     out = {}
     for name in ("analytic", "lwpr_id", "lwpr_both", "xcsf_id"):
         run(name, 50)  # warm-up
         best = max(run(name, args.learnt_steps)[0] for _ in range(args.repeat))
-        out[name] = {"steps_per_s": best, "stages": run(name, args.learnt_steps, True)[1]}
+        _, stages, ends = run(name, args.learnt_steps, True)
+        out[name] = {"steps_per_s": best, "stages": stages, "ends": ends}
     out["_sizes"] = {"lwpr_id_rfs": lwpr_id.n_rfs, "xcsf_macro": xcsf_id.n_macro,
                      "kin_rfs": {f: v.n_rfs for f, v in kin.items()}}
     return out
@@ -240,7 +247,11 @@ def print_ch6(r: dict, args: argparse.Namespace) -> None:
     for name, label in labels.items():
         sps = r[name]["steps_per_s"]
         st = 1.0 / sps
-        print(f"  {label:40s} {sps:8.0f} steps/s  ({sps / base:.2f} x baseline)")
+        ends = r[name]["ends"]
+        grown = (f"; LWPR ID {'/'.join(map(str, ends['id_rfs']))} RFs at the end"
+                 if "id_rfs" in ends else "")
+        print(f"  {label:40s} {sps:8.0f} steps/s  ({sps / base:.2f} x baseline); "
+              f"max |q̇| {ends['qd_max']:.3g} rad/s{grown}")
         spent = 0.0
         for k, sec in r[name]["stages"].items():
             spent += sec
