@@ -31,8 +31,8 @@ states; one predict and one update per step). The learnt IDs lose the arm in thi
 "Chapter 6"), as the pipeline's runs do, so each run is the work the pipeline does: each line
 prints the largest |q̇| of the run (a lost arm spins at PyBullet's velocity cap within ~25
 steps) and the LWPR ID's RFs at its end (a lost arm makes it add one RF per output per step).
-Where the time goes: the learners' calls timed in the loop. Target, chosen before measuring (issue 11):
->= 3,000 steps/s with both models learnt by LWPR.
+Where the time goes: the learners' calls timed in the loop. Target, chosen before measuring
+(issue 11): >= 3,000 steps/s with both models learnt by LWPR.
 
     .venv/bin/python bench/bench_control.py [--steps 20000] [--learnt-steps 2000]
         [--bootstrap 50000] [--readings as_printed raw] [--repeat 3] [--chapters 4 6]

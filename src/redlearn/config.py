@@ -222,4 +222,32 @@ def _cross_checks(config: dict[str, Any]) -> list[str]:
             f"config key 'ch6.xcsf_id.stability_window': {window} must be less than "
             f"ch6.xcsf_id.iterations ({n})"
         )
+    messages += _ch5_checks(config.get("ch5", {}))
+    return messages
+
+
+def _multiple(a: float, b: float) -> bool:
+    k = round(a / b)
+    return k >= 0 and abs(k * b - a) <= 1e-9 * max(1.0, abs(a))
+
+
+def _ch5_checks(ch5: dict[str, Any]) -> list[str]:
+    """Chapter 5: joint limits ordered, the control period and the robot's latency multiples
+    of the physics step."""
+    messages: list[str] = []
+    for i, (lo, hi) in enumerate(ch5.get("arm", {}).get("limits_deg", [])):
+        if not hi > lo:
+            messages.append(f"config key 'ch5.arm.limits_deg.{i}': the upper bound ({hi}) must "
+                            f"exceed the lower ({lo})")
+    dt = ch5.get("dt")
+    for name, section in ch5.get("backends", {}).items():
+        sim_dt = section.get("sim_dt")
+        if isinstance(dt, (int, float)) and isinstance(sim_dt, (int, float)) and sim_dt > 0:
+            if not _multiple(float(dt), float(sim_dt)) or sim_dt > dt:
+                messages.append(f"config key 'ch5.backends.{name}.sim_dt': {sim_dt} must divide "
+                                f"ch5.dt ({dt})")
+            lat = section.get("latency")
+            if isinstance(lat, (int, float)) and not _multiple(float(lat), float(sim_dt)):
+                messages.append(f"config key 'ch5.backends.{name}.latency': {lat} must be a "
+                                f"multiple of its sim_dt ({sim_dt})")
     return messages

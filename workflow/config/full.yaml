@@ -129,6 +129,37 @@ ch4:
     initial_posture: [0.0, 0.6, 0.6]
     settle_time: 1.0
 
+ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
+  arm:                          # iCub v1 of example-robot-data, 4 joints, the rest locked
+    limits_deg:                 # per joint (shoulder pitch, roll, yaw, elbow): spans = the thesis's norm_in (105.5, 160.8, 117, 111.5)
+      - [-95.0, 10.5]
+      - [0.0, 160.8]
+      - [-37.0, 80.0]
+      - [5.5, 117.0]
+    locked: []                  # posture of the locked joints, [{joint: name, angle: rad}]; unlisted ones at 0
+    points:                     # controlled points: a URDF link and an offset (m) in its frame
+      fingertip: {link: l_hand, offset: [0.0625, 0.0, -0.016]}   # task 1: the hand's DH frame, where the KDL chain ends
+      elbow: {link: l_elbow_1, offset: [0.0, 0.0, 0.0]}          # task 2: the elbow joint
+    tip_radius: 0.005           # m, the fingertip's collision sphere (the contact with the board)
+    gravity: 9.81               # m/s², along -z of root_link
+  dt: 0.01                      # s, control period (one q̇* per period)
+  backends:                     # the joint-level controllers, PyBullet dynamics under gravity for both
+    simulator:                  # the thesis's ODE simulator: torque PID tracking q̇*, stiff, gravity compensated
+      sim_dt: 0.001             # s, physics and PID rate
+      kp: [200.0, 200.0, 100.0, 50.0]   # Nm/rad on q_ref − q (q_ref: the commands integrated)
+      kd: [1.5, 1.5, 0.5, 0.5]  # Nm·s/rad on q̇* − q̇
+      ki: [0.0, 0.0, 0.0, 0.0]  # Nm/(rad·s) on ∫(q_ref − q)
+    robot:                      # the emulated iCub: velocity PID, limited torque, no gravity compensation
+      sim_dt: 0.001
+      kv: [0.5, 0.5, 0.15, 0.15]        # Nm·s/rad on q̇*_d − q̂̇ (proportional term of the velocity PID)
+      ki: [20.0, 20.0, 8.0, 5.0]        # Nm/rad on ∫(q̇*_d − q̂̇) = q_ref − q̂ (its integral term)
+      integral_limit: 0.3       # rad, anti-windup bound of q_ref − q̂
+      torque_limit: [5.0, 5.0, 2.5, 1.5]  # Nm, the motors' (the largest gravity torques: 3.1, 3.1, 1.2, 0.9)
+      latency: 0.005            # s, command delay (multiple of sim_dt)
+      encoder_resolution_deg: 0.088   # 12-bit absolute encoders (360/4096)
+      velocity_window: 10       # substeps of the encoder difference giving q̂̇
+      joint_damping: 0.0        # Nm·s/rad, viscous friction of the joints
+
 ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2), the chapter 4 arm
   models: [analytic, lwpr, xcsf]  # inverse dynamics run in chapter 6: the exact RNEA (baseline), LWPR, XCSF
   id_bootstrap:                 # Fig 6.1 (§6.1.1, Table 6.1): LWPR ID from i.i.d. random states

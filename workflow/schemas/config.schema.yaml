@@ -31,6 +31,31 @@ definitions:
     items: {$ref: "#/definitions/positive"}
     minItems: 1
 
+  gains4:
+    description: one non-negative gain per arm joint
+    type: array
+    items: {$ref: "#/definitions/nonnegative"}
+    minItems: 4
+    maxItems: 4
+  positive4:
+    description: one positive value per arm joint
+    type: array
+    items: {$ref: "#/definitions/positive"}
+    minItems: 4
+    maxItems: 4
+  icub_point:
+    description: a controlled point of the iCub arm
+    type: object
+    additionalProperties: false
+    required: [link, offset]
+    properties:
+      link: {type: string, minLength: 1}
+      offset:
+        description: m, in the link's frame
+        type: array
+        items: {type: number}
+        minItems: 3
+        maxItems: 3
   seed_list:
     type: array
     items:
@@ -574,6 +599,95 @@ properties:
           settle_time:
             $ref: "#/definitions/nonnegative"
             default: 1.0
+
+  ch5:
+    description: chapter 5, the left arm of iCub (§5.1-5.4)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      arm:
+        description: iCub v1 of example-robot-data, 4 joints (shoulder pitch, roll, yaw, elbow)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          limits_deg:
+            description: (lower, upper) of each arm joint, degrees; spans = the thesis's norm_in
+            type: array
+            items:
+              type: array
+              items: {type: number}
+              minItems: 2
+              maxItems: 2
+            minItems: 4
+            maxItems: 4
+            default: [[-95.0, 10.5], [0.0, 160.8], [-37.0, 80.0], [5.5, 117.0]]
+          locked:
+            description: posture of the locked joints (unlisted ones at 0)
+            type: array
+            items:
+              type: object
+              additionalProperties: false
+              required: [joint, angle]
+              properties:
+                joint: {description: a joint of the URDF, type: string, minLength: 1}
+                angle: {description: rad, type: number}
+            default: []
+          points:
+            description: the controlled points, each a URDF link and an offset in its frame
+            type: object
+            additionalProperties: false
+            required: [fingertip, elbow]
+            default:
+              fingertip: {link: l_hand, offset: [0.0625, 0.0, -0.016]}
+              elbow: {link: l_elbow_1, offset: [0.0, 0.0, 0.0]}
+            properties:
+              fingertip: {$ref: "#/definitions/icub_point"}
+              elbow: {$ref: "#/definitions/icub_point"}
+          tip_radius:
+            description: radius of the fingertip's collision sphere, m
+            $ref: "#/definitions/positive"
+            default: 0.005
+          gravity:
+            description: m/s², along -z of root_link
+            $ref: "#/definitions/nonnegative"
+            default: 9.81
+      dt:
+        description: control period, s
+        $ref: "#/definitions/positive"
+        default: 0.01
+      backends:
+        description: the joint-level controllers (PyBullet dynamics under gravity for both)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          simulator:
+            description: the thesis's ODE simulator, torque PID tracking q̇*, gravity compensated
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              sim_dt: {description: physics and PID step, s, $ref: "#/definitions/positive", default: 0.001}
+              kp: {description: Nm/rad on q_ref − q, $ref: "#/definitions/gains4", default: [200.0, 200.0, 100.0, 50.0]}
+              kd: {description: Nm·s/rad on q̇* − q̇, $ref: "#/definitions/gains4", default: [1.5, 1.5, 0.5, 0.5]}
+              ki: {description: Nm/(rad·s) on ∫(q_ref − q), $ref: "#/definitions/gains4", default: [0.0, 0.0, 0.0, 0.0]}
+          robot:
+            description: the emulated iCub, velocity PID with limited torque, no gravity compensation
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              sim_dt: {description: physics and PID step, s, $ref: "#/definitions/positive", default: 0.001}
+              kv: {description: Nm·s/rad on q̇*_d − q̂̇, $ref: "#/definitions/gains4", default: [0.5, 0.5, 0.15, 0.15]}
+              ki: {description: Nm/rad on q_ref − q̂ (integral of the velocity error), $ref: "#/definitions/gains4", default: [20.0, 20.0, 8.0, 5.0]}
+              integral_limit: {description: anti-windup bound of q_ref − q̂, rad, $ref: "#/definitions/positive", default: 0.3}
+              torque_limit: {description: the motors' torque limits, Nm, $ref: "#/definitions/positive4", default: [5.0, 5.0, 2.5, 1.5]}
+              latency: {description: command delay, s (a multiple of sim_dt), $ref: "#/definitions/nonnegative", default: 0.005}
+              encoder_resolution_deg: {description: encoder quantum, degrees, $ref: "#/definitions/positive", default: 0.088}
+              velocity_window: {description: substeps of the encoder difference giving q̂̇, type: integer, minimum: 1, default: 10}
+              joint_damping: {description: viscous joint friction, Nm·s/rad, $ref: "#/definitions/nonnegative", default: 0.0}
 
   ch6:
     description: chapter 6, learnt inverse dynamics (§6.1-6.2) on the chapter 4 arm
