@@ -377,6 +377,109 @@ whose parameters changed, and this notebook is executed again on the new results
 """),
 ]
 
+CH5_CELLS = [
+    md("""
+# Chapter 5 — the left arm of iCub (Salaün 2010)
+
+This notebook reads what the pipeline produced for chapter 5 of *Learning models to control
+redundancy in robotics*: the 4-joint left arm of iCub (shoulder pitch, roll, yaw, elbow) in
+3-D, simulated in PyBullet with Pinocchio as the analytic model (KDL's part in the thesis),
+driven by two joint-level backends (`simulator`: stiff torque PIDs with gravity compensation,
+as the thesis's ODE simulator; `robot`: an emulated iCub with velocity PIDs, torque limits,
+encoders and latency). This version holds §5.2: the LWPR models of the fingertip and the elbow,
+the tuning of init_D and the two readings of the unit of q. A stage not run in this profile is
+reported as missing.
+
+Run the pipeline first (`make reproduce PROFILE=quick`), or execute this notebook with
+`papermill notebooks/ch5_icub.ipynb out.ipynb -p PROFILE quick`.
+"""),
+    code('''
+PROFILE = "quick"  # which results/<PROFILE>/ to read
+RESULTS = None  # folder of the results; None -> results/<PROFILE> under the project root
+''', tags=["parameters"]),
+    code('''
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import pandas as pd
+from IPython.display import Image, display
+
+
+''' + FIND_RESULTS + '''
+CH5 = RESULTS / "ch5"
+if not CH5.is_dir():
+    print(f"no chapter 5 results under {RESULTS}: run `make reproduce PROFILE={PROFILE}` first")
+
+
+def show(path):
+    """Display a figure the pipeline made, or say that its stage has not run."""
+    path = Path(path)
+    if path.is_file():
+        print(path.relative_to(ROOT) if path.is_relative_to(ROOT) else path)
+        display(Image(filename=str(path)))
+    else:
+        print(f"missing: {path} (its stage has not run in this profile)")
+
+
+def table(path, **kw):
+    """A stored table, or None (and a note) if its stage has not run."""
+    path = Path(path)
+    if not path.is_file():
+        print(f"missing: {path}")
+        return None
+    return pd.read_csv(path, **kw)
+
+
+print("results:", RESULTS)
+'''),
+    md("""
+## §5.2 — initialising the LWPR models
+
+> the $norm_{in}$ parameter is set to the range of motion of each joint (measured in
+> degrees): $norm_{in} = [105.5, 160.8, 117, 111.5]$. $init_D$ is tuned experimentally [...]
+> which corresponds to $init_D = 150$. While evaluating different $init_D$ values, the
+> $update_D$ parameter [...] must be null [...] We consider being precise enough in the
+> prediction with 5.10^4 training samples for the hand kinematic model and 3.10^4 training
+> samples for the elbow kinematic model.
+
+The thesis gives the ranges in degrees but not the unit of q: `degrees` (q / norm_in spans the
+unit cube) and `radians` (q in radians over ranges in degrees) are both swept. The bootstraps
+run the thesis's setting (`lwpr`: update_D on after the sweep) and, not in the thesis, the
+sweep's update_D off kept (`lwpr_fixed_D`).
+"""),
+    code('''
+show(CH5 / "init/fig5_init.png")
+sweep = table(CH5 / "init/sweep_summary.csv")
+if sweep is not None:
+    display(sweep.pivot_table(index="init_D", columns=["point", "reading"],
+                              values="vel_nmse_mean"))
+    # re-plot from the stored table: receptive fields against init_D (update_D off)
+    fig, ax = plt.subplots(figsize=(5.5, 3.2))
+    for (point, reading), g in sweep.groupby(["point", "reading"]):
+        ax.plot(g.init_D, g.n_rfs_mean, marker="o", ls="-" if reading == "degrees" else ":",
+                label=f"{point}, {reading}")
+    ax.set(xscale="log", yscale="log", xlabel="init_D", ylabel="receptive fields per output")
+    ax.legend(fontsize=7)
+    plt.show()
+boot = table(CH5 / "init/bootstrap_summary.csv")
+if boot is not None:
+    display(boot.groupby(["model", "point"]).tail(1))  # the end of each bootstrap
+'''),
+    md("""
+## The claims ledger, chapter 5
+
+Every quantitative statement of chapter 5 run so far is a row of `claims.csv`, with the
+criterion our reading of the thesis's words gives and the verdict; the notes are in
+`workflow/config/claims.yaml`.
+"""),
+    code('''
+ledger = table(RESULTS / "claims.csv")
+if ledger is not None:
+    display(ledger[ledger.chapter == 5][["claim_id", "model", "thesis_value", "reproduced_mean",
+                                         "reproduced_std", "n_runs", "verdict"]])
+'''),
+]
+
 CH6_CELLS = [
     md("""
 # Chapter 6 — learnt inverse dynamics under torque control (Salaün 2010)
@@ -564,7 +667,8 @@ if ledger is not None:
 '''),
 ]
 
-NOTEBOOKS = {"ch4_task_combination.ipynb": CH4_CELLS, "ch6_dynamics.ipynb": CH6_CELLS}
+NOTEBOOKS = {"ch4_task_combination.ipynb": CH4_CELLS, "ch5_icub.ipynb": CH5_CELLS,
+             "ch6_dynamics.ipynb": CH6_CELLS}
 
 
 def build(cells: list[nbformat.NotebookNode]) -> nbformat.NotebookNode:

@@ -214,7 +214,7 @@ def test_shipped_claims_file() -> None:
         "ch4.tuning.table_4_1": "ch4.tuning.{model}.table_4_1_nmse_ratio",
     }
     assert {k: c.metric for k, c in claims.items()
-            if not k.startswith(("ch4.xcsf.", "ch4.compare.", "ch6."))} == {
+            if not k.startswith(("ch4.xcsf.", "ch4.compare.", "ch5.", "ch6."))} == {
         **expected, **lwpr_only}
     for k in expected:  # the analytic baseline must hold in CI; learnt models are reported
         assert claims[k].must_hold == ("analytic",) and claims[k].statement
@@ -234,6 +234,16 @@ def test_shipped_claims_file() -> None:
                                     else ("lwpr", "lwpr_raw"))
     for k, metric in xcsf_only.items():
         assert claims[k].metric == metric and claims[k].models == ("xcsf",)
+    ch5 = {  # §5.2: LWPR only, reported (no exact-model baseline in this stage)
+        "ch5.init.init_D": "ch5.init_sweep.{model}.log_ratio_to_thesis_degrees",
+        "ch5.init.init_D_radians": "ch5.init_sweep.{model}.log_ratio_to_thesis_radians",
+        "ch5.init.fingertip_precise": "ch5.init_fingertip.{model}.vel_nmse",
+        "ch5.init.elbow_precise": "ch5.init_elbow.{model}.vel_nmse",
+    }
+    assert {k: c.metric for k, c in claims.items() if k.startswith("ch5.")} == ch5
+    for k in ch5:
+        assert claims[k].must_hold == () and claims[k].models == (
+            ("lwpr", "lwpr_fixed_D") if k.endswith("_precise") else ("lwpr",))
     ch6 = {
         "ch6.id_bootstrap.nmae_tau1": "ch6.id_bootstrap.{model}.nmae_tau1_final",
         "ch6.id_bootstrap.rfs_bound": "ch6.id_bootstrap.{model}.rfs_per_output_final",

@@ -70,3 +70,26 @@ def test_ch6_notebook_is_parameterised_and_says_what_is_missing(tmp_path: Path) 
     text = "".join(o.get("text", "") for c in nbformat.read(out, as_version=4).cells
                    if c.cell_type == "code" for o in c.outputs)
     assert "missing:" in text and "fig6_1.png" in text
+
+
+CH5_NOTEBOOK = ROOT / "notebooks" / "ch5_icub.ipynb"
+
+
+def test_ch5_notebook_is_parameterised_and_says_what_is_missing(tmp_path: Path) -> None:
+    """As the chapter 6 one: without chapter 5 results it runs and names what is missing."""
+    nb = nbformat.read(CH5_NOTEBOOK, as_version=4)
+    first = next(c for c in nb.cells if c.cell_type == "code")
+    assert first.metadata.get("tags") == ["parameters"] and 'PROFILE = "quick"' in first.source
+    (tmp_path / "project").mkdir()
+    project = make_project(tmp_path / "project", ALL_PASS, {})
+    (project / "notebooks").mkdir()
+    out = tmp_path / "out.ipynb"
+    proc = subprocess.run(
+        [sys.executable, "-m", "papermill", str(CH5_NOTEBOOK), str(out), "-k", "python3",
+         "-p", "PROFILE", "quick"],
+        cwd=project / "notebooks", capture_output=True, text=True, timeout=600,
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    text = "".join(o.get("text", "") for c in nbformat.read(out, as_version=4).cells
+                   if c.cell_type == "code" for o in c.outputs)
+    assert "missing:" in text and "fig5_init.png" in text

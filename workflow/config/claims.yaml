@@ -451,6 +451,90 @@
 # i.i.d. random states, Table 6.1's parameters (norm_in 2π / 10 / 200 per joint kind, init_D
 # 0.1, init_alpha 1e4, w_gen 0.5, penalty 1e-6). Learnt-model claims: none must hold in CI.
 
+- id: ch5.init.init_D
+  chapter: 5
+  section: "5.2"
+  figure: null
+  statement: >-
+    init_D is tuned experimentally from comparing the performance over a set of bootstrap
+    phases to find the best value corresponding to the minimal prediction error which
+    corresponds to init_D = 150 (update_D null while evaluating)
+  thesis_value: 150
+  unit: "1"
+  metric: "ch5.init_sweep.{model}.log_ratio_to_thesis_degrees"
+  criterion: {op: "<=", value: 0.406}
+  criterion_text: >-
+    |ln(best / 150)| where best is the init_D of the smallest velocity NMSE of the fingertip
+    model among bootstraps with update_D off (q in degrees against norm_in in degrees): best
+    within a factor 1.5 of 150
+  models: [lwpr]
+  must_hold: []
+  note: >-
+    The thesis does not say how long its bootstrap phases were, nor which error it minimised;
+    the sweep uses ch5.init.sweep.n_samples random configurations and the velocity NMSE (the
+    error the controller feels). Narrower fields need more samples, so the best init_D grows
+    with the bootstrap's length. The log also gives the best by position NMSE.
+
+- id: ch5.init.init_D_radians
+  chapter: 5
+  section: "5.2"
+  figure: null
+  statement: >-
+    the norm_in parameter is set to the range of motion of each joint (measured in degrees)
+    ... init_D = 150
+  thesis_value: 150
+  unit: "1"
+  metric: "ch5.init_sweep.{model}.log_ratio_to_thesis_radians"
+  criterion: {op: "<=", value: 0.406}
+  criterion_text: >-
+    as ch5.init.init_D, with q in radians against norm_in in degrees (the other reading of the
+    unit of q)
+  models: [lwpr]
+  must_hold: []
+  note: >-
+    Under this reading the normalised inputs span about 0.03 of a unit: one receptive field
+    covers the whole joint space for every init_D of the grid, so the sweep cannot single out
+    150 and the model stays coarse; the degrees reading is the one the thesis's numbers fit.
+
+- id: ch5.init.fingertip_precise
+  chapter: 5
+  section: "5.2"
+  figure: null
+  statement: >-
+    We consider being precise enough in the prediction with 5.10^4 training samples for the
+    hand kinematic model
+  thesis_value: precise enough
+  unit: "1"
+  metric: "ch5.init_fingertip.{model}.vel_nmse"
+  criterion: {op: "<=", value: 0.05}
+  criterion_text: >-
+    velocity NMSE (Ĵ(q) q̇ against J(q) q̇ on held-out random states) of the fingertip model
+    after its bootstrap (ch5.init.samples.fingertip), at most 0.05
+  models: [lwpr, lwpr_fixed_D]
+  must_hold: []
+  note: >-
+    "Precise enough" read as a velocity NMSE of at most 5 % (chapter 4's as-printed models
+    controlled the planar arm at about 0.13); chosen before the full runs. lwpr is the thesis's
+    setting (update_D on after the sweep, init_alpha 10⁴ of Table 4.1); lwpr_fixed_D keeps the
+    sweep's update_D off (not in the thesis). With update_D on the error is smallest near 5,000
+    samples and grows again (the metric vel_nmse_final_over_best of the same runs).
+
+- id: ch5.init.elbow_precise
+  chapter: 5
+  section: "5.2"
+  figure: null
+  statement: >-
+    We consider being precise enough in the prediction with ... 3.10^4 training samples for
+    the elbow kinematic model
+  thesis_value: precise enough
+  unit: "1"
+  metric: "ch5.init_elbow.{model}.vel_nmse"
+  criterion: {op: "<=", value: 0.05}
+  criterion_text: as ch5.init.fingertip_precise, for the elbow model (ch5.init.samples.elbow)
+  models: [lwpr, lwpr_fixed_D]
+  must_hold: []
+  note: As ch5.init.fingertip_precise.
+
 - id: ch6.id_bootstrap.nmae_tau1
   chapter: 6
   section: "6.1.1"

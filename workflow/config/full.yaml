@@ -130,6 +130,29 @@ ch4:
     settle_time: 1.0
 
 ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
+  models: [lwpr]                # learners of the fingertip and elbow kinematics in chapter 5
+  lwpr:                         # §5.2; the parameters it does not give keep Table 4.1's
+    params:
+      norm_in: [105.5, 160.8, 117.0, 111.5]   # the joint ranges, degrees (§5.2)
+      init_D: 150.0             # §5.2's tuned value (ch5.init.sweep checks it)
+      update_D: true
+      init_alpha: 10000.0
+      w_gen: 0.2
+      penalty: 1.0e-6
+      meta: false
+  init:                         # §5.2: the init_D sweep and the bootstraps of both models
+    seeds: [0, 1, 2]
+    readings: [degrees, radians]   # unit of q against norm_in in degrees (the module ch5_init)
+    reading: degrees            # the reading of the models the later stages use
+    variants:                   # bootstraps run, each a model of the ledger: what it changes in ch5.lwpr.params
+      lwpr: {}                  # as the thesis: update_D on after the sweep
+      lwpr_fixed_D: {update_D: false}   # the sweep's setting kept (not in the thesis)
+    sweep:                      # update_D off, one bootstrap per init_D
+      init_D: [25.0, 50.0, 100.0, 150.0, 200.0, 300.0, 400.0]
+      n_samples: 20000
+    samples: {fingertip: 50000, elbow: 30000}   # the thesis: 5.10^4 and 3.10^4
+    checkpoints: [1000, 2000, 5000, 10000, 20000, 30000, 40000, 50000]
+    n_test: 2000             # held-out random (q, q̇)
   arm:                          # iCub v1 of example-robot-data, 4 joints, the rest locked
     limits_deg:                 # per joint (shoulder pitch, roll, yaw, elbow): spans = the thesis's norm_in (105.5, 160.8, 117, 111.5)
       - [-95.0, 10.5]

@@ -7,6 +7,7 @@ localrules: all, aggregate_metrics, claims
 
 # chapter number -> executed notebook
 NOTEBOOKS = {4: f"{RESULTS}/notebooks/ch4_task_combination.ipynb",
+             5: f"{RESULTS}/notebooks/ch5_icub.ipynb",
              6: f"{RESULTS}/notebooks/ch6_dynamics.ipynb"}
 
 
@@ -64,6 +65,27 @@ rule notebook_ch4:
         f"{RESULTS}/logs/notebook_ch4.log",
     benchmark:
         f"{RESULTS}/benchmarks/notebook_ch4.tsv"
+    shell:
+        "{params.python:q} -m papermill {input.notebook:q} {output:q} -k python3"
+        " -p PROFILE {params.profile:q} -p RESULTS {params.results:q} > {log:q} 2>&1"
+
+
+rule notebook_ch5:
+    """Execute the chapter 5 reader notebook on this profile's results."""
+    input:
+        notebook="notebooks/ch5_icub.ipynb",
+        chapter=lambda wc: CHAPTER_TARGETS[5],
+        claims=rules.claims.output.csv,
+    output:
+        NOTEBOOKS[5],
+    params:
+        profile=PROFILE,
+        results=RESULTS,
+        python=PYTHON,
+    log:
+        f"{RESULTS}/logs/notebook_ch5.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/notebook_ch5.tsv"
     shell:
         "{params.python:q} -m papermill {input.notebook:q} {output:q} -k python3"
         " -p PROFILE {params.profile:q} -p RESULTS {params.results:q} > {log:q} 2>&1"

@@ -606,6 +606,79 @@ properties:
     additionalProperties: false
     default: {}
     properties:
+      models:
+        description: learners of the fingertip and elbow kinematics in chapter 5
+        type: array
+        items: {type: string, enum: [lwpr]}
+        minItems: 1
+        uniqueItems: true
+        default: [lwpr]
+      lwpr:
+        description: §5.2's LWPR models (the parameters it does not give keep Table 4.1's)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          params:
+            allOf:
+              - {$ref: "#/definitions/lwpr_params"}
+              - required: [norm_in]
+                properties:
+                  norm_in: {$ref: "#/definitions/positive4"}
+            default: {norm_in: [105.5, 160.8, 117.0, 111.5], init_D: 150.0, update_D: true,
+                      init_alpha: 10000.0, w_gen: 0.2, penalty: 1.0e-6, meta: false}
+      init:
+        description: §5.2, the init_D sweep and the bootstraps of the fingertip and elbow models
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          seeds: {description: one job per seed, $ref: "#/definitions/seed_list", default: [0, 1, 2]}
+          readings:
+            description: unit of q against norm_in in degrees (degrees, radians)
+            type: array
+            items: {type: string, enum: [degrees, radians]}
+            minItems: 1
+            uniqueItems: true
+            default: [degrees, radians]
+          reading:
+            description: the reading of the models the later stages use
+            type: string
+            enum: [degrees, radians]
+            default: degrees
+          variants:
+            description: >-
+              the bootstraps run, each a model of the ledger (lwpr, or lwpr_<name>): the LWPR
+              parameters it changes in ch5.lwpr.params
+            type: object
+            additionalProperties: false
+            patternProperties:
+              "^lwpr(_[A-Za-z0-9_]+)?$": {$ref: "#/definitions/lwpr_params"}
+            minProperties: 1
+            default: {lwpr: {}, lwpr_fixed_D: {update_D: false}}
+          sweep:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              init_D: {$ref: "#/definitions/positive_list", default: [25.0, 50.0, 100.0, 150.0, 200.0, 300.0, 400.0]}
+              n_samples: {description: random samples per bootstrap, type: integer, minimum: 10, default: 20000}
+          samples:
+            description: bootstrap samples of each model (the thesis - 5.10^4 and 3.10^4)
+            type: object
+            additionalProperties: false
+            required: [fingertip, elbow]
+            default: {fingertip: 50000, elbow: 30000}
+            properties:
+              fingertip: {type: integer, minimum: 10}
+              elbow: {type: integer, minimum: 10}
+          checkpoints:
+            description: samples at which the models are evaluated
+            type: array
+            items: {type: integer, minimum: 1}
+            minItems: 1
+            default: [1000, 2000, 5000, 10000, 20000, 30000, 40000, 50000]
+          n_test: {description: held-out random (q, q̇), type: integer, minimum: 10, default: 2000}
       arm:
         description: iCub v1 of example-robot-data, 4 joints (shoulder pitch, roll, yaw, elbow)
         type: object

@@ -1,0 +1,18 @@
+"""Snakemake script: §5.2's init_D sweep (update_D off), one seed."""
+
+from redlearn.experiments import ch5_init
+from redlearn.robots.icub import ICubArm, ICubArmSpec
+from redlearn.smk import logged, write_run_metrics
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    p = smk.params
+    arm = ICubArm(ICubArmSpec.from_config(p.arm))
+    sweep = ch5_init.init_D_sweep(arm, dict(p.lwpr), list(p.init["sweep"]["init_D"]),
+                                  list(p.init["readings"]), p.init["sweep"]["n_samples"],
+                                  p.init["n_test"], p.seed)
+    sweep.insert(0, "seed", p.seed)
+    sweep.to_csv(smk.output.sweep, index=False)
+    print(sweep.to_string())
+    write_run_metrics(smk.output.metrics, 5, "init_sweep", "lwpr", p.seed,
+                      ch5_init.sweep_metrics(sweep, float(p.lwpr["init_D"])))
