@@ -34,9 +34,19 @@ steps) and the LWPR ID's RFs at its end (a lost arm makes it add one RF per outp
 Where the time goes: the learners' calls timed in the loop. Target, chosen before measuring
 (issue 11): >= 3,000 steps/s with both models learnt by LWPR.
 
+Chapter 5 (``--chapters 5``, issue 12): the Fig 5.2 loop on iCub's left arm (two incompatible
+tasks, fingertip then elbow, projection method, q̇* to the joint-level controllers) on each
+backend (``simulator``: torque PID with gravity compensation; ``robot``: velocity PID, torque
+limits, encoders, latency; 10 physics substeps per control step), with the exact kinematics
+and with §5.2's LWPR models of both points (q in degrees, init_D 150, w_gen 0.2, bootstrapped
+on ``--icub-samples`` random configurations, each variant of ``ch5.init.variants``: the
+thesis's update_D on, and update_D off), learning on (2 predict_J and 2 updates per step).
+Where the time goes: the backend's step and the learners' calls timed in the loop. Target,
+chosen before measuring (issue 12): the robot backend with LWPR models >= 2,000 steps/s.
+
     .venv/bin/python bench/bench_control.py [--steps 20000] [--learnt-steps 2000]
         [--bootstrap 50000] [--readings as_printed raw] [--repeat 3] [--chapters 4 6]
-        [--id-bootstrap 30000]
+        [--id-bootstrap 30000] [--icub-samples 50000 30000]
 """
 
 from __future__ import annotations
@@ -264,6 +274,102 @@ def print_ch6(r: dict, args: argparse.Namespace) -> None:
           f"{'met' if both >= CH6_TARGET_BOTH_LWPR else 'NOT met'}")
 
 
+CH5_TARGET_ROBOT_LWPR = 2_000.0  # steps/s, issue 12
+CH5_VARIANTS = {"lwpr": {}, "lwpr_fixed_D": {"update_D": False}}  # ch5.init.variants
+
+
+def ch5_loops(args: argparse.Namespace) -> dict:
+    """Steps/s of the Fig 5.2 loop on each backend with each task model, and where the time
+    goes (the pipeline's config: workflow/config/full.yaml, ch5)."""
+    import copy
+    from pathlib import Path
+
+    import yaml
+
+    from redlearn.config import validate_config
+    from redlearn.experiments import ch5_init, ch5_tasks
+    from redlearn.robots.icub import ICubArm, ICubArmSpec
+    from redlearn.sim.icub_backend import ICubPyBullet
+
+    root = Path(__file__).resolve().parents[1]
+    cfg = validate_config(yaml.safe_load((root / "workflow/config/full.yaml").read_text()),
+                          root / "workflow/schemas/config.schema.yaml")["ch5"]
+    arm = ICubArm(ICubArmSpec.from_config(cfg["arm"]))
+    tasks = {**cfg["tasks"], "duration": args.learnt_steps * cfg["dt"]}
+    learners = {}
+    for variant, change in CH5_VARIANTS.items():
+        params = {**cfg["lwpr"]["params"], **change}
+        learners[variant] = {
+            point: ch5_init.learn_model(arm, params, point, "degrees", n, [n], 10, args.seed)[1]
+            for point, n in zip(ch5_tasks.POINTS, args.icub_samples, strict=True)}
+
+    def run(backend: str, model: str, timing: bool = False):
+        L = None if model == "analytic" else {p: copy.deepcopy(m)
+                                              for p, m in learners[model].items()}
+        models = ch5_tasks.task_models(arm, model, L, "degrees")
+        timers = {}
+        if timing:
+            orig = ICubPyBullet.step
+            box = {"s": 0.0}
+
+            def step(self, qd):
+                t0 = time.perf_counter()
+                orig(self, qd)
+                box["s"] += time.perf_counter() - t0
+            ICubPyBullet.step = step
+            if L is not None:
+                for p, m in L.items():
+                    timers[f"{p} predict_J"] = Timed(m, "predict_J")
+                    timers[f"{p} update"] = Timed(m, "update")
+        try:
+            t0 = time.perf_counter()
+            ch5_tasks.run(arm, backend, cfg["backends"][backend], cfg["dt"], tasks, models)
+            sps = args.learnt_steps / (time.perf_counter() - t0)
+        finally:
+            if timing:
+                ICubPyBullet.step = orig
+        stages = {k: t.seconds / args.learnt_steps for k, t in timers.items()}
+        if timing:
+            stages = {"backend step (10 substeps)": box["s"] / args.learnt_steps, **stages}
+        return sps, stages
+
+    out = {"_rfs": {v: {p: m.n_rfs for p, m in ls.items()} for v, ls in learners.items()}}
+    for backend in ("simulator", "robot"):
+        for model in ("analytic", *CH5_VARIANTS):
+            run(backend, model)  # warm-up
+            best = max(run(backend, model)[0] for _ in range(args.repeat))
+            timed_sps, stages = run(backend, model, True)
+            out[backend, model] = {"steps_per_s": best, "stages": stages,
+                                   "timed_steps_per_s": timed_sps}
+    return out
+
+
+def print_ch5(r: dict, args: argparse.Namespace) -> None:
+    rfs = "; ".join(f"{v}: " + ", ".join(f"{p} {'/'.join(map(str, n))}" for p, n in d.items())
+                    for v, d in r["_rfs"].items())
+    print(f"\nchapter 5: Fig 5.2 loop on iCub's left arm (2 incompatible tasks, projection "
+          f"method), {args.learnt_steps} control steps of 10 ms, learning on")
+    print(f"  LWPR models after {'/'.join(map(str, args.icub_samples))} samples "
+          f"(fingertip/elbow), RFs per output: {rfs}")
+    for backend in ("simulator", "robot"):
+        base = r[backend, "analytic"]["steps_per_s"]
+        for model in ("analytic", *CH5_VARIANTS):
+            sps = r[backend, model]["steps_per_s"]
+            st = 1.0 / r[backend, model]["timed_steps_per_s"]  # the timed run's own step
+            print(f"  {backend:9s} {model:13s} {sps:8.0f} steps/s  ({sps / base:.2f} x the "
+                  f"analytic loop); the timed run: {st * 1e6:.0f} µs a step")
+            spent = 0.0
+            for k, sec in r[backend, model]["stages"].items():
+                spent += sec
+                print(f"      {k:28s} {sec * 1e6:8.1f} µs  {100 * sec / st:5.1f} %")
+            print(f"      {'rest of the step':28s} {(st - spent) * 1e6:8.1f} µs  "
+                  f"{100 * (st - spent) / st:5.1f} %")
+    for model in CH5_VARIANTS:
+        sps = r["robot", model]["steps_per_s"]
+        print(f"  target: robot backend with {model} >= {CH5_TARGET_ROBOT_LWPR:.0f} steps/s: "
+              f"{'met' if sps >= CH5_TARGET_ROBOT_LWPR else 'NOT met'}")
+
+
 def per_call(fn, n: int) -> float:
     """Seconds per call of fn over n calls."""
     t0 = time.perf_counter()
@@ -284,10 +390,14 @@ def main() -> None:
                     default=list(READINGS), help="LWPR normalisations to run (none: analytic only)")
     ap.add_argument("--seed", type=int, default=0, help="bootstrap seed")
     ap.add_argument("--repeat", type=int, default=3, help="runs; the best figure of each is shown")
-    ap.add_argument("--chapters", nargs="+", type=int, choices=(4, 6), default=[4, 6],
-                    help="loops to time: 4 (Algorithm 3, velocity tasks) and/or 6 (torques)")
+    ap.add_argument("--chapters", nargs="+", type=int, choices=(4, 5, 6), default=[4, 5, 6],
+                    help="loops to time: 4 (Algorithm 3, velocity tasks), 5 (iCub, Fig 5.2), "
+                         "6 (torques)")
     ap.add_argument("--id-bootstrap", type=int, default=30_000,
                     help="random states the chapter 6 inverse dynamics are bootstrapped on")
+    ap.add_argument("--icub-samples", type=int, nargs=2, default=[50_000, 30_000],
+                    metavar=("FINGERTIP", "ELBOW"),
+                    help="random configurations of the chapter 5 LWPR bootstraps")
     args = ap.parse_args()
     if min(args.steps, args.learnt_steps, args.bootstrap, args.repeat) < 1:
         ap.error("--steps, --learnt-steps, --bootstrap and --repeat must be >= 1")
@@ -296,11 +406,15 @@ def main() -> None:
     q0 = np.array([-0.3, 0.6, 0.6])
     load0 = os.getloadavg()
     if 4 not in args.chapters:
-        r6 = ch6_loops(args, arm, analytic)
+        r5 = ch5_loops(args) if 5 in args.chapters else None
+        r6 = ch6_loops(args, arm, analytic) if 6 in args.chapters else None
         print(f"best of {args.repeat} runs; load average (1, 5, 15 min) before: "
               f"{load0[0]:.2f} {load0[1]:.2f} {load0[2]:.2f}, after: "
               f"{' '.join(f'{v:.2f}' for v in os.getloadavg())} (2 cores)")
-        print_ch6(r6, args)
+        if r5 is not None:
+            print_ch5(r5, args)
+        if r6 is not None:
+            print_ch6(r6, args)
         return
 
     # warm-up (numba compilation, caches)
@@ -394,6 +508,8 @@ def main() -> None:
                   f"({r['calls'][f, name] / args.learnt_steps:.0f} call/step)")
         print(f"    {'rest of the step':32s} {(st - spent) * 1e6:7.1f} µs  "
               f"{100 * (st - spent) / st:5.1f} %  (analytic loop step: {step_time * 1e6:.1f} µs)")
+    if 5 in args.chapters:
+        print_ch5(ch5_loops(args), args)
     if 6 in args.chapters:
         print_ch6(ch6_loops(args, arm, analytic), args)
 

@@ -386,9 +386,9 @@ redundancy in robotics*: the 4-joint left arm of iCub (shoulder pitch, roll, yaw
 3-D, simulated in PyBullet with Pinocchio as the analytic model (KDL's part in the thesis),
 driven by two joint-level backends (`simulator`: stiff torque PIDs with gravity compensation,
 as the thesis's ODE simulator; `robot`: an emulated iCub with velocity PIDs, torque limits,
-encoders and latency). This version holds §5.2: the LWPR models of the fingertip and the elbow,
-the tuning of init_D and the two readings of the unit of q. A stage not run in this profile is
-reported as missing.
+encoders and latency). This version holds §5.2 (the LWPR models of the fingertip and the elbow,
+the tuning of init_D and the two readings of the unit of q) and §5.3's Fig 5.2 (two
+incompatible tasks on both backends). A stage not run in this profile is reported as missing.
 
 Run the pipeline first (`make reproduce PROFILE=quick`), or execute this notebook with
 `papermill notebooks/ch5_icub.ipynb out.ipynb -p PROFILE quick`.
@@ -464,6 +464,44 @@ if sweep is not None:
 boot = table(CH5 / "init/bootstrap_summary.csv")
 if boot is not None:
     display(boot.groupby(["model", "point"]).tail(1))  # the end of each bootstrap
+'''),
+    md("""
+## §5.3, Fig 5.2 — two incompatible tasks, simulator and robot
+
+> The first task in the hierarchy converges sooner than the second one. In simulation, the
+> achievement of the second task induces a transient error in the first task. [...] the
+> operational controller gains have to be lowered for the real robot. [...] high gains
+> amplify the coupling more than low gains.
+
+The fingertip (task 1) and the elbow (task 2) are sent to the same point; the `simulator`
+backend is stiff and gravity compensated, the `robot` one a velocity PID with limited torque,
+encoders and latency. The table gives each run's scores (mean over seeds).
+"""),
+    code('''
+import json
+
+show(CH5 / "tasks/fig5_2.png")
+rows = []
+for path in sorted(CH5.glob("tasks/*/*/seed*/metrics.json")):
+    run = json.loads(path.read_text())
+    backend = run["case"].removeprefix("tasks_")
+    for metric_id, m in run["metrics"].items():
+        rows.append({"backend": backend, "model": run["model"], "seed": run["seed"],
+                     "metric": metric_id.split(".")[-1], "value": m["value"]})
+if rows:
+    scores = pd.DataFrame(rows).pivot_table(index=["backend", "model"], columns="metric",
+                                            values="value", aggfunc="mean")
+    display(scores)
+    # re-plot from the stored time series: task 1's error, first seed, both backends
+    fig, ax = plt.subplots(figsize=(5.5, 3.2))
+    for path in sorted(CH5.glob("tasks/*/*/seed0/timeseries.parquet")):
+        ts = pd.read_parquet(path)
+        ax.plot(ts.t, ts.err1, label=f"{path.parts[-4]}, {path.parts[-3]}")
+    ax.set(xlabel="t (s)", ylabel="fingertip error (m)", yscale="log")
+    ax.legend(fontsize=7)
+    plt.show()
+else:
+    print(f"missing: {CH5 / 'tasks'} (its stage has not run in this profile)")
 '''),
     md("""
 ## The claims ledger, chapter 5

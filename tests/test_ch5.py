@@ -98,3 +98,71 @@ def test_model_metrics_are_named_by_variant_and_flag_a_model_getting_worse() -> 
     pre = "ch5.init_fingertip.lwpr_fixed_D"
     assert m[f"{pre}.vel_nmse"]["value"] == 0.08 and m[f"{pre}.samples"]["value"] == 50000
     assert m[f"{pre}.vel_nmse_final_over_best"]["value"] == pytest.approx(2.0)
+
+
+# ----------------------------------------------------------------------------- §5.3, Fig 5.2
+from redlearn.control import ControlLoop, FixedGoal, Task, TaskController  # noqa: E402
+from redlearn.experiments import ch5_tasks  # noqa: E402
+from redlearn.learners.kinematic_models import ScaledLWPRTaskModel  # noqa: E402
+from redlearn.sim.icub_backend import ICubPyBullet  # noqa: E402
+
+TASKS = {"goal": [0.0, -0.05, 0.03], "goal_frame": "start_fingertip", "gains": [3.0, 0.2],
+         "robot_gains": [1.5, 0.1], "initial_posture_deg": [-30.0, 30.0, 0.0, 45.0],
+         "settle": 1.0, "duration": 4.0, "conv_tol": 0.005}
+
+
+def test_settling_time_and_transient_on_known_curves() -> None:
+    t = np.arange(0.0, 10.0, 0.01)
+    err = 0.1 * np.exp(-t)  # 10 % of the drop: 0.01 m, reached at t = ln 10
+    assert ch5_tasks.settling_time(t, err) == pytest.approx(np.log(10.0), abs=0.011)
+    bump = err + 0.008 * np.exp(-((t - 6.0) ** 2))  # within 5 mm at ~3 s, 8.25 mm at 6 s
+    assert ch5_tasks.transient(bump, 0.005) == pytest.approx(
+        0.008 + 0.1 * np.exp(-6.0) - 0.005, abs=1e-4)
+    assert ch5_tasks.transient(err, 0.005) == 0.0
+    assert np.isnan(ch5_tasks.transient(err + 1.0, 0.005))
+
+
+def test_scaled_task_model_gives_the_jacobian_per_radian(arm) -> None:
+    """An exact 'learner' in degrees behind the degrees-to-radians wrapper: the analytic ξ, J."""
+
+    class Exact:
+        def predict_J(self, q_deg):
+            x, J = arm.position_jacobian(np.deg2rad(q_deg), "elbow")
+            return x, J * np.pi / 180.0  # per degree
+
+    q = np.deg2rad([-20.0, 50.0, 10.0, 60.0])
+    x, J = ScaledLWPRTaskModel(Exact(), "elbow", np.degrees(1.0)).predict(q)
+    x0, J0 = arm.position_jacobian(q, "elbow")
+    np.testing.assert_allclose(x, x0)
+    np.testing.assert_allclose(J, J0, atol=1e-15)
+
+
+def test_incompatible_tasks_respect_the_hierarchy(arm, cfg) -> None:
+    """With the exact models on the simulator backend, the fingertip reaches its goal whether
+    or not the elbow is also sent there; the elbow stays a forearm-and-hand length away."""
+    from redlearn.config import validate_config
+
+    root = __import__("pathlib").Path(__file__).resolve().parents[1]
+    ch5 = validate_config(dict(cfg), root / "workflow/schemas/config.schema.yaml")["ch5"]
+    models = ch5_tasks.task_models(arm, "analytic", None, "degrees")
+    both = ch5_tasks.run(arm, "simulator", ch5["backends"]["simulator"], ch5["dt"], TASKS, models)
+    assert both.err1.iloc[-1] < 1e-3 and both.err1.iloc[0] > 0.05
+    forearm_hand = np.linalg.norm(arm.position(np.zeros(4)) - arm.position(np.zeros(4), "elbow"))
+    assert both.err2.min() > 0.9 * forearm_hand
+    q0 = np.deg2rad(TASKS["initial_posture_deg"])
+    goal = ch5_tasks.goal_position(arm, q0, TASKS)
+    with ICubPyBullet(arm, "simulator", ch5["backends"]["simulator"], ch5["dt"], q0) as sim:
+        alone = ControlLoop(sim, [Task("fingertip", models[0], FixedGoal(goal),
+                                       TaskController(3, kp=3.0), components=(0, 1, 2))],
+                            None, record_frames=("fingertip",)).run(TASKS["duration"])
+    assert alone.errors[0][-1] < 1e-3
+    assert abs(alone.errors[0][-1] - both.err1.iloc[-1]) < 1e-3
+
+
+def test_waist_frame_goal_is_out_of_reach(arm) -> None:
+    """The printed coordinates read in root_link: no configuration within the limits puts the
+    fingertip within 5 cm of them (why ch5.tasks.goal_frame defaults to start_fingertip)."""
+    q0 = np.deg2rad(TASKS["initial_posture_deg"])
+    goal = ch5_tasks.goal_position(arm, q0, {**TASKS, "goal_frame": "root_link"})
+    Q = arm.random_configurations(np.random.default_rng(0), 20000)
+    assert np.linalg.norm(arm.positions_batch(Q) - goal, axis=1).min() > 0.05

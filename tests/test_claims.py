@@ -240,7 +240,18 @@ def test_shipped_claims_file() -> None:
         "ch5.init.fingertip_precise": "ch5.init_fingertip.{model}.vel_nmse",
         "ch5.init.elbow_precise": "ch5.init_elbow.{model}.vel_nmse",
     }
-    assert {k: c.metric for k, c in claims.items() if k.startswith("ch5.")} == ch5
+    ch5_tasks = {  # §5.3, Fig 5.2
+        "ch5.tasks.simulator.task1_sooner":
+            "ch5.tasks_simulator.{model}.settle_time_ratio_1_over_2",
+        "ch5.tasks.robot.task1_sooner": "ch5.tasks_robot.{model}.settle_time_ratio_1_over_2",
+        "ch5.tasks.simulator.transient": "ch5.tasks_simulator.{model}.task1_transient",
+        "ch5.tasks.robot_smaller_coupling": "ch5.tasks_compare.{model}.transient_robot_over_sim",
+        "ch5.robot.velocity_discrepancy": "ch5.tasks_robot.{model}.qd_tracking_rel_rms",
+    }
+    assert {k: c.metric for k, c in claims.items() if k.startswith("ch5.")} == {**ch5,
+                                                                                 **ch5_tasks}
+    for k in ch5_tasks:
+        assert claims[k].must_hold == () and "lwpr" in claims[k].models
     for k in ch5:
         assert claims[k].must_hold == () and claims[k].models == (
             ("lwpr", "lwpr_fixed_D") if k.endswith("_precise") else ("lwpr",))

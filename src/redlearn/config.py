@@ -239,6 +239,19 @@ def _ch5_checks(ch5: dict[str, Any]) -> list[str]:
         if not hi > lo:
             messages.append(f"config key 'ch5.arm.limits_deg.{i}': the upper bound ({hi}) must "
                             f"exceed the lower ({lo})")
+    tasks = ch5.get("tasks", {})
+    variants = ch5.get("init", {}).get("variants", {})
+    for i, m in enumerate(tasks.get("models", [])):
+        if m != "analytic" and variants and m not in variants:
+            messages.append(f"config key 'ch5.tasks.models.{i}': {m!r} is not a variant of "
+                            f"ch5.init.variants ({', '.join(sorted(variants))})")
+    lims = ch5.get("arm", {}).get("limits_deg", [])
+    q0 = tasks.get("initial_posture_deg", [])
+    if len(lims) == len(q0):
+        for i, (v, (lo, hi)) in enumerate(zip(q0, lims, strict=True)):
+            if not lo <= v <= hi:
+                messages.append(f"config key 'ch5.tasks.initial_posture_deg.{i}': {v} is "
+                                f"outside ch5.arm.limits_deg.{i} [{lo}, {hi}]")
     dt = ch5.get("dt")
     for name, section in ch5.get("backends", {}).items():
         sim_dt = section.get("sim_dt")

@@ -535,6 +535,100 @@
   must_hold: []
   note: As ch5.init.fingertip_precise.
 
+- id: ch5.tasks.simulator.task1_sooner
+  chapter: 5
+  section: "5.3"
+  figure: "Fig 5.2"
+  statement: The first task in the hierarchy converges sooner than the second one (simulation)
+  thesis_value: converges sooner
+  unit: "1"
+  metric: "ch5.tasks_simulator.{model}.settle_time_ratio_1_over_2"
+  criterion: {op: "<", value: 1.0}
+  criterion_text: >-
+    settling time of the fingertip's error over the elbow's (each: the first time after which
+    the error stays within max(10 % of its drop, 1 mm) of its final value), below 1
+  models: [analytic, lwpr, lwpr_fixed_D]
+  must_hold: []
+  note: >-
+    With ξ2† = ξ1† and the fingertip on its goal, the elbow's error cannot fall below the
+    forearm-and-hand length (0.20 m): ε2 barely moves, so its settling time is that of a
+    few-millimetre change. The goal is read in root_link's axes from the fingertip's start
+    position (ch5.tasks.goal_frame): in the waist frame itself it is out of reach (README).
+
+- id: ch5.tasks.robot.task1_sooner
+  chapter: 5
+  section: "5.3"
+  figure: "Fig 5.2"
+  statement: >-
+    The evolution of the operational error for both tasks using the real robot are
+    approximately equivalent in the simulated case (task 1 converging sooner)
+  thesis_value: converges sooner
+  unit: "1"
+  metric: "ch5.tasks_robot.{model}.settle_time_ratio_1_over_2"
+  criterion: {op: "<", value: 1.0}
+  criterion_text: as ch5.tasks.simulator.task1_sooner, on the robot backend with its lowered gains
+  models: [analytic, lwpr, lwpr_fixed_D]
+  must_hold: []
+  note: As ch5.tasks.simulator.task1_sooner.
+
+- id: ch5.tasks.simulator.transient
+  chapter: 5
+  section: "5.3"
+  figure: "Fig 5.2"
+  statement: >-
+    In simulation, the achievement of the second task induces a transient error in the first
+    task [...] the learnt model of the tasks being imperfect
+  thesis_value: transient error
+  unit: m
+  metric: "ch5.tasks_simulator.{model}.task1_transient"
+  criterion: {op: ">", value: 0.001}
+  criterion_text: >-
+    after the fingertip's error first comes within 5 mm (ch5.tasks.conv_tol), it rises again by
+    more than 1 mm
+  models: [lwpr, lwpr_fixed_D]
+  must_hold: []
+  note: >-
+    The learnt models only (the thesis blames their imperfect projector); the analytic runs'
+    transient is in the same metrics, for comparison.
+
+- id: ch5.tasks.robot_smaller_coupling
+  chapter: 5
+  section: "5.3"
+  figure: "Fig 5.2"
+  statement: >-
+    the much smaller perturbations induced by the second task on the first task in the case of
+    the real robot experiments: high gains amplify the coupling more than low gains
+  thesis_value: much smaller
+  unit: "1"
+  metric: "ch5.tasks_compare.{model}.transient_robot_over_sim"
+  criterion: {op: "<", value: 1.0}
+  criterion_text: task 1's transient on the robot over the simulator's, same seed and model, below 1
+  models: [lwpr, lwpr_fixed_D]
+  must_hold: []
+  note: Not measurable (NaN, failing) where the simulator run shows no transient.
+
+- id: ch5.robot.velocity_discrepancy
+  chapter: 5
+  section: "5.3.2"
+  figure: null
+  statement: >-
+    there is some discrepancy between the desired velocity that is transmitted to the actuators
+    and the observed velocity actually measured on the robot
+  thesis_value: some discrepancy
+  unit: "1"
+  metric: "ch5.tasks_robot.{model}.qd_tracking_rel_rms"
+  criterion: {op: ">", value: 0.5}
+  criterion_text: >-
+    rms of the observed joint velocities minus the previous step's commanded ones, over the
+    commands' rms, during the Fig 5.2 run on the robot backend: above 0.5
+  models: [analytic, lwpr, lwpr_fixed_D]
+  must_hold: []
+  note: >-
+    The 0.5 was set after the quick runs had shown about 0.1 on the simulator and 1.6-2.0 on
+    the robot; the simulator's values are in the tasks_simulator metrics. The discrepancy comes
+    from the backend's mechanics (soft velocity PID, torque limits, latency, encoders), the
+    same for every task model.
+
 - id: ch6.id_bootstrap.nmae_tau1
   chapter: 6
   section: "6.1.1"

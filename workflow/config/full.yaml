@@ -166,6 +166,18 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
     tip_radius: 0.005           # m, the fingertip's collision sphere (the contact with the board)
     gravity: 9.81               # m/s², along -z of root_link
   dt: 0.01                      # s, control period (one q̇* per period)
+  tasks:                        # §5.3, Fig 5.2: two incompatible tasks, fingertip then elbow
+    models: [analytic, lwpr, lwpr_fixed_D]   # task models: exact, or the seed's §5.2 LWPR models (a ch5.init variant), refined online
+    backends: [simulator, robot]
+    seeds: [0, 1, 2]
+    goal: [0.0, -0.05, 0.03]    # m, ξ1† = ξ2† (§5.3)
+    goal_frame: start_fingertip # root_link axes, origin at the fingertip's start position; root_link: the waist frame (out of reach)
+    gains: [3.0, 0.2]           # s⁻¹, K_p11 and K_p22 on the simulator (§5.3)
+    robot_gains: [1.5, 0.1]     # s⁻¹, lowered on the robot (the thesis: "have to be lowered"; by how much is not given)
+    initial_posture_deg: [-30.0, 30.0, 0.0, 45.0]   # shoulder pitch, roll, yaw, elbow
+    settle: 2.0                 # s held still (q̇* = 0) before t = 0: the arm rests in its controllers
+    duration: 30.0
+    conv_tol: 0.005             # m, task 1 "converged" (the transient is measured after it)
   backends:                     # the joint-level controllers, PyBullet dynamics under gravity for both
     simulator:                  # the thesis's ODE simulator: torque PID tracking q̇*, stiff, gravity compensated
       sim_dt: 0.001             # s, physics and PID rate

@@ -3,6 +3,8 @@
 # the bootstrap of each point's model, one job per seed, point and variant of the parameters
 # (its curve there, the model in models/<profile>/ch5/<variant>/); the summary figure over
 # the seeds.
+# §5.3, Fig 5.2: the two incompatible tasks, one job per backend, task model and seed
+# (results/<profile>/ch5/tasks/<backend>/<model>/seed<k>/), the figure over the seeds.
 # Needs from the Snakefile: config, RESULTS, MODELS, RUN_METRICS, CHAPTER_TARGETS.
 
 CH5 = config["ch5"]
@@ -88,16 +90,91 @@ rule ch5_init_summary:
         "../scripts/ch5_init_summary.py"
 
 
+CH5_TASKS = CH5["tasks"]
+CH5_TASKS_DIR = f"{RESULTS}/ch5/tasks"
+CH5_TASK_MODELS = [m for m in CH5_TASKS["models"] if m == "analytic" or CH5_INIT_SEEDS]
+CH5_TASK_RUNS = [(b, m, s) for b in CH5_TASKS["backends"] for m in CH5_TASK_MODELS
+                 for s in CH5_TASKS["seeds"]]
+CH5_COMPARE = ([(s, m) for s in CH5_TASKS["seeds"] for m in CH5_TASK_MODELS]
+               if {"simulator", "robot"} <= set(CH5_TASKS["backends"]) else [])
+
+
+def ch5_task_models(wc):
+    """The seed's §5.2 LWPR models of a learnt task model (none for analytic)."""
+    if wc.model == "analytic":
+        return {}
+    return {p: f"{MODELS}/ch5/{wc.model}/{p}_seed{wc.seed}.npz" for p in CH5_POINTS}
+
+
+rule ch5_tasks_run:
+    """Fig 5.2 (§5.3), one backend, task model and seed: the fingertip and the elbow to the
+    same goal, projection method, the models refined online."""
+    input:
+        unpack(ch5_task_models),
+    output:
+        ts=f"{CH5_TASKS_DIR}/{{backend}}/{{model}}/seed{{seed}}/timeseries.parquet",
+        metrics=f"{CH5_TASKS_DIR}/{{backend}}/{{model}}/seed{{seed}}/metrics.json",
+    wildcard_constraints:
+        backend="simulator|robot",
+        model="analytic|lwpr(_[A-Za-z0-9_]+)?",
+    params:
+        arm=CH5["arm"],
+        tasks=CH5_TASKS,
+        backend=lambda wc: wc.backend,
+        backend_params=lambda wc: CH5["backends"][wc.backend],
+        dt=CH5["dt"],
+        model=lambda wc: wc.model,
+        reading=CH5_INIT["reading"],
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch5/tasks_{{backend}}_{{model}}_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch5/tasks_{{backend}}_{{model}}_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch5_tasks_run.py"
+
+
+rule ch5_tasks_figure:
+    """Fig 5.2 over the seeds (simulator and robot), and the robot's task-1 transient over the
+    simulator's, per seed and task model."""
+    input:
+        ts=[f"{CH5_TASKS_DIR}/{b}/{m}/seed{s}/timeseries.parquet" for b, m, s in CH5_TASK_RUNS],
+    output:
+        png=report(
+            f"{CH5_TASKS_DIR}/fig5_2.png",
+            caption="../report/fig5_2.rst",
+            category="Chapter 5",
+            subcategory="5.3 Two incompatible tasks",
+            labels={"figure": "Fig 5.2"},
+        ),
+        pdf=f"{CH5_TASKS_DIR}/fig5_2.pdf",
+        compare=[f"{CH5_TASKS_DIR}/compare/{m}/seed{s}/metrics.json" for s, m in CH5_COMPARE],
+    params:
+        runs=CH5_TASK_RUNS,
+        seeds=CH5_TASKS["seeds"],
+        compare_keys=CH5_COMPARE,
+        conv_tol=CH5_TASKS["conv_tol"],
+    log:
+        f"{RESULTS}/logs/ch5/tasks_figure.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch5/tasks_figure.tsv"
+    script:
+        "../scripts/ch5_tasks_figure.py"
+
+
 CH5_RUN_METRICS = [f"{CH5_INIT_DIR}/seed{s}/metrics_sweep.json" for s in CH5_INIT_SEEDS]
 CH5_RUN_METRICS += [f"{CH5_INIT_DIR}/seed{s}/metrics_{v}_{p}.json" for s in CH5_INIT_SEEDS
                     for v in CH5_VARIANTS for p in CH5_POINTS]
+CH5_RUN_METRICS += [f"{CH5_TASKS_DIR}/{b}/{m}/seed{s}/metrics.json" for b, m, s in CH5_TASK_RUNS]
+CH5_RUN_METRICS += [f"{CH5_TASKS_DIR}/compare/{m}/seed{s}/metrics.json" for s, m in CH5_COMPARE]
 RUN_METRICS += CH5_RUN_METRICS
 # the ledger's chapter 5 models: ch5.models plus the bootstrap variants these rules run
-CHAPTER_MODELS[5] = [*CHAPTER_MODELS.get(5, []),
-                     *(v for v in CH5_VARIANTS if CH5_INIT_SEEDS and v not in CH5["models"])]
+CHAPTER_MODELS[5] = list(dict.fromkeys([
+    *CHAPTER_MODELS.get(5, []), *(v for v in CH5_VARIANTS if CH5_INIT_SEEDS),
+    *CH5_TASK_MODELS]))
 CHAPTER_TARGETS[5] = CH5_RUN_METRICS + (
     [f"{CH5_INIT_DIR}/sweep_summary.csv", f"{CH5_INIT_DIR}/fig5_init.png"]
-    if CH5_INIT_SEEDS else [])
+    if CH5_INIT_SEEDS else []) + ([f"{CH5_TASKS_DIR}/fig5_2.png"] if CH5_TASK_RUNS else [])
 
 
 rule ch5:

@@ -730,6 +730,51 @@ properties:
         description: control period, s
         $ref: "#/definitions/positive"
         default: 0.01
+      tasks:
+        description: §5.3, Fig 5.2, two incompatible tasks (fingertip, then elbow)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          models:
+            description: task models (analytic, or a ch5.init variant, refined online)
+            type: array
+            items: {type: string, pattern: "^(analytic|lwpr(_[A-Za-z0-9_]+)?)$"}
+            minItems: 1
+            uniqueItems: true
+            default: [analytic, lwpr, lwpr_fixed_D]
+          backends:
+            description: the joint-level backends run
+            type: array
+            items: {type: string, enum: [simulator, robot]}
+            minItems: 1
+            uniqueItems: true
+            default: [simulator, robot]
+          seeds: {description: one job per seed (the seed's §5.2 models), $ref: "#/definitions/seed_list", default: [0, 1, 2]}
+          goal:
+            description: ξ1† = ξ2†, m
+            type: array
+            items: {type: number}
+            minItems: 3
+            maxItems: 3
+            default: [0.0, -0.05, 0.03]
+          goal_frame:
+            description: where the goal's coordinates are read
+            type: string
+            enum: [start_fingertip, root_link]
+            default: start_fingertip
+          gains: {description: K_p11 and K_p22 on the simulator, s⁻¹, type: array, items: {$ref: "#/definitions/positive"}, minItems: 2, maxItems: 2, default: [3.0, 0.2]}
+          robot_gains: {description: K_p11 and K_p22 on the robot, s⁻¹, type: array, items: {$ref: "#/definitions/positive"}, minItems: 2, maxItems: 2, default: [1.5, 0.1]}
+          initial_posture_deg:
+            description: start posture, degrees (within ch5.arm.limits_deg)
+            type: array
+            items: {type: number}
+            minItems: 4
+            maxItems: 4
+            default: [-30.0, 30.0, 0.0, 45.0]
+          settle: {description: s held still before t = 0 (the arm resting in its controllers), $ref: "#/definitions/nonnegative", default: 2.0}
+          duration: {description: s, $ref: "#/definitions/positive", default: 30.0}
+          conv_tol: {description: task 1 converged within this, m, $ref: "#/definitions/positive", default: 0.005}
       backends:
         description: the joint-level controllers (PyBullet dynamics under gravity for both)
         type: object

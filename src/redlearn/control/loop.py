@@ -287,7 +287,7 @@ class ControlLoop:
         rec_qd = np.empty((n_steps, n))
         rec_tau = np.full((n_steps, n), np.nan)
         rec_qdd = np.empty((n_steps, n))
-        rec_frames = np.empty((n_steps, len(self.frames), 2))
+        rec_frames = np.empty((n_steps, len(self.frames), getattr(self.backend, "space_dim", 2)))
         rec_goals = [np.empty((n_steps, t.dim)) for t in self.tasks]
         rec_xi = [np.empty((n_steps, t.dim)) for t in self.tasks]
         for k in tqdm(range(n_steps), desc=desc, disable=not progress, mininterval=1.0):

@@ -61,3 +61,24 @@ class XCSFTaskModel:
     def observe(self, sample: StepSample) -> None:
         if self.learns:
             self.learner.update(wrap_joint(sample.q), sample.qd, sample.xi_dot[self.frame])
+
+
+class ScaledLWPRTaskModel:
+    """A task model backed by an LWPR forward-kinematics model whose input is q in another unit
+    (chapter 5: degrees, ``scale`` = 180/π): ξ̂, Ĵ_unit = LWPR_predict(scale · q), and the
+    Jacobian per radian Ĵ = scale · Ĵ_unit (Eq. 2.13 and the chain rule). No wrapping: iCub's
+    joints stay within their limits."""
+
+    def __init__(self, learner, frame: str, scale: float, learn: bool = True) -> None:
+        self.learner = learner
+        self.frame = frame
+        self.scale = float(scale)
+        self.learns = bool(learn)
+
+    def predict(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        y, J = self.learner.predict_J(self.scale * np.asarray(q, dtype=float))
+        return np.asarray(y, dtype=float), np.ascontiguousarray(self.scale * J, dtype=float)
+
+    def observe(self, sample: StepSample) -> None:
+        if self.learns:
+            self.learner.update(self.scale * sample.q, sample.xi[self.frame])

@@ -74,6 +74,8 @@ class ICubPyBullet:
         body: ``"reduced"`` or ``"pruned"`` (:data:`BODIES`).
     """
 
+    space_dim = 3  # positions of the controlled points are 3-D
+
     def __init__(self, arm: ICubArm, backend: str, params: dict, dt: float,
                  q0: np.ndarray, board: Board | None = None, body: str = "reduced") -> None:
         if backend not in BACKENDS:
@@ -270,6 +272,14 @@ class ICubPyBullet:
             states = p.getJointStates(body, joints, physicsClientId=cid)
             self._true = (np.array([s[0] for s in states]), np.array([s[1] for s in states]))
         self.t += self.dt
+
+    def settle(self, duration: float) -> None:
+        """Hold still (q̇* = 0) for ``duration`` s, then restart the clock: the arm rests where
+        its controllers hold it (on ``robot``, sagged under gravity with the integral term
+        loaded), as a robot standing in its controllers before an experiment."""
+        for _ in range(int(round(float(duration) / self.dt))):
+            self.step(np.zeros(self.n))
+        self.t = 0.0
 
     def close(self) -> None:
         if self.cid >= 0 and p.isConnected(self.cid):

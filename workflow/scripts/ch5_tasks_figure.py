@@ -1,0 +1,21 @@
+"""Snakemake script: Fig 5.2 over the seeds, and the robot-against-simulator coupling per seed."""
+
+import pandas as pd
+
+from redlearn.experiments import ch5_tasks
+from redlearn.smk import logged, write_run_metrics
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    p = smk.params
+    runs: dict = {}
+    for (backend, model, _seed), path in zip(p.runs, smk.input.ts, strict=True):
+        runs.setdefault((backend, model), []).append(pd.read_parquet(path))
+    fig = ch5_tasks.figure(runs)
+    fig.savefig(smk.output.png, dpi=150)
+    fig.savefig(smk.output.pdf)
+    for (seed, model), path in zip(p.compare_keys, smk.output.compare, strict=True):
+        i = p.seeds.index(seed)
+        sim, rob = runs[("simulator", model)][i], runs[("robot", model)][i]
+        write_run_metrics(path, 5, "tasks_compare", model, seed,
+                          ch5_tasks.coupling_metrics(sim, rob, float(p.conv_tol), model))

@@ -1,0 +1,22 @@
+"""Snakemake script: Fig 5.2 (§5.3), one backend, task model and seed."""
+
+from redlearn.experiments import ch5_tasks
+from redlearn.learners.lwpr import LWPR
+from redlearn.robots.icub import ICubArm, ICubArmSpec
+from redlearn.smk import logged, write_run_metrics
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    p = smk.params
+    arm = ICubArm(ICubArmSpec.from_config(p.arm))
+    learners = None
+    if p.model != "analytic":
+        learners = {pt: LWPR.load(path) for pt, path in
+                    zip(ch5_tasks.POINTS, (smk.input.fingertip, smk.input.elbow), strict=True)}
+    models = ch5_tasks.task_models(arm, p.model, learners, p.reading)
+    ts = ch5_tasks.run(arm, p.backend, p.backend_params, p.dt, p.tasks, models)
+    ts.to_parquet(smk.output.ts, index=False)
+    print(ts.iloc[:: max(1, len(ts) // 20)][["t", "err1", "err2"]].to_string())
+    write_run_metrics(smk.output.metrics, 5, f"tasks_{p.backend}", p.model, p.seed,
+                      ch5_tasks.run_metrics(ts, float(p.tasks["conv_tol"]), f"tasks_{p.backend}",
+                                            p.model))
