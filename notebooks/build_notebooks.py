@@ -387,8 +387,9 @@ redundancy in robotics*: the 4-joint left arm of iCub (shoulder pitch, roll, yaw
 driven by two joint-level backends (`simulator`: stiff torque PIDs with gravity compensation,
 as the thesis's ODE simulator; `robot`: an emulated iCub with velocity PIDs, torque limits,
 encoders and latency). This version holds §5.2 (the LWPR models of the fingertip and the elbow,
-the tuning of init_D and the two readings of the unit of q) and §5.3's Fig 5.2 (two
-incompatible tasks on both backends). A stage not run in this profile is reported as missing.
+the tuning of init_D and the two readings of the unit of q) and §5.3 (Fig 5.2, two
+incompatible tasks; Fig 5.4, the numpad; Fig 5.6-5.7, the circle; on both backends). A stage
+not run in this profile is reported as missing.
 
 Run the pipeline first (`make reproduce PROFILE=quick`), or execute this notebook with
 `papermill notebooks/ch5_icub.ipynb out.ipynb -p PROFILE quick`.
@@ -502,6 +503,51 @@ if rows:
     plt.show()
 else:
     print(f"missing: {CH5 / 'tasks'} (its stage has not run in this profile)")
+'''),
+    md("""
+## §5.3.1-5.3.2 — the numpad and the circle on the board
+
+> on the real platform, the sequence is well performed with the model learnt in simulation but
+> the obtained trajectories are still far from the straight lines [...] as we get in
+> simulation. [...] in simulation we get a nearly perfect circle whereas the circle obtained
+> with the robot is noisy. [...] the scale of the error is in centimetres in the (x_0, z_0)
+> plane whereas it is in millimetres in [depth].
+
+The board is a contact surface in front of the robot; the table gives each run's scores (mean
+over seeds): keys pressed, the movements' largest deviation from a straight line, and for the
+circle its roundness, in-plane error and depth.
+"""),
+    code('''
+show(CH5 / "numpad/fig5_4.png")
+show(CH5 / "circle/fig5_6.png")
+show(CH5 / "circle/fig5_7.png")
+for exp in ("numpad", "circle"):
+    rows = []
+    for path in sorted(CH5.glob(f"{exp}/*/*/seed*/metrics.json")):
+        run = json.loads(path.read_text())
+        for metric_id, m in run["metrics"].items():
+            rows.append({"backend": run["case"].removeprefix(exp + "_"), "model": run["model"],
+                         "metric": metric_id.split(".")[-1], "value": m["value"]})
+    if rows:
+        display(pd.DataFrame(rows).pivot_table(index=["backend", "model"], columns="metric",
+                                               values="value", aggfunc="mean"))
+    else:
+        print(f"missing: {CH5 / exp} (its stage has not run in this profile)")
+# re-plot from the stored time series: the circle's drawn radius over time, first seed,
+# about the board's centre of this profile's config
+import yaml
+
+cfg_path = ROOT / "workflow/config" / f"{PROFILE}.yaml"
+board = yaml.safe_load(cfg_path.read_text()).get("ch5", {}).get("board", {}) if cfg_path.is_file() else {}
+cy, cz = board.get("centre_yz", [-0.15, 0.05])
+fig, ax = plt.subplots(figsize=(5.5, 3.2))
+for path in sorted(CH5.glob("circle/*/*/seed0/timeseries.parquet")):
+    ts = pd.read_parquet(path)
+    r = ((ts.y - cy) ** 2 + (ts.z - cz) ** 2) ** 0.5
+    ax.plot(ts.t, r, lw=0.8, label=f"{path.parts[-4]}, {path.parts[-3]}")
+ax.set(xlabel="t (s)", ylabel="drawn radius (m)")
+ax.legend(fontsize=7)
+plt.show()
 '''),
     md("""
 ## The claims ledger, chapter 5

@@ -166,3 +166,59 @@ def test_waist_frame_goal_is_out_of_reach(arm) -> None:
     goal = ch5_tasks.goal_position(arm, q0, {**TASKS, "goal_frame": "root_link"})
     Q = arm.random_configurations(np.random.default_rng(0), 20000)
     assert np.linalg.norm(arm.positions_batch(Q) - goal, axis=1).min() > 0.05
+
+
+# ----------------------------------------------------------------------------- §5.3.1-5.3.2
+from redlearn.experiments import ch5_board  # noqa: E402
+
+BOARD = {"plane_x": -0.28, "centre_yz": [-0.15, 0.05], "size_yz": [0.3, 0.3], "spacing": 0.05,
+         "friction": 0.3}
+NUMPAD = {"board": BOARD, "sequence": [1, 5, 9, 3], "press_tol": [0.01, 0.001, 0.01],
+          "kp": 3.0, "robot_kp": 3.0, "initial_posture_deg": [-20.0, 68.0, 54.0, 92.0],
+          "settle": 0.5, "duration": 6.0}
+
+
+def test_keypad_layout_as_the_robot_sees_it() -> None:
+    keys = ch5_board.key_positions(BOARD)
+    b = {k: ch5_board.to_board(v, BOARD) for k, v in keys.items()}
+    assert np.allclose(b[5], [-0.15, 0.0, 0.05])  # the centre, on the board (depth 0)
+    assert b[7][2] > b[4][2] > b[1][2] and b[1][0] < b[2][0] < b[3][0]  # 7 on top, 1 left
+    assert np.allclose(np.linalg.norm(b[9] - b[8]), 0.05)
+
+
+def test_a_key_is_pressed_only_within_the_depth_tolerance() -> None:
+    keys = ch5_board.key_positions(BOARD)
+    seq = ch5_board.KeySequence(keys, [1, 5], [0.01, 0.001, 0.01], BOARD)
+    near = keys[1] + np.array([0.002, 0.008, -0.008])  # 2 mm off the board: not pressed
+    assert np.allclose(seq.reference(near, 0.0).position, keys[1]) and not seq.pressed
+    touching = keys[1] + np.array([0.0005, 0.008, -0.008])
+    assert np.allclose(seq.reference(touching, 0.1).position, keys[5])
+    assert seq.pressed == [(0.1, 1)]
+
+
+def test_segment_deviation_of_a_straight_and_a_bent_path() -> None:
+    keys = ch5_board.key_positions(BOARD)
+    t = np.linspace(0.0, 1.0, 101)
+    a, b = keys[1], keys[9]
+    path = a + t[:, None] * (b - a)
+    bent = path + np.sin(np.pi * t)[:, None] * np.array([0.0, 0.01, -0.01]) / np.sqrt(2)
+    for P, expected in ((path, 0.0), (bent, 0.01)):
+        ts = pd.DataFrame({"t": t, "x": P[:, 0], "y": P[:, 1], "z": P[:, 2]})
+        dev = ch5_board.segment_deviation(ts, [(0.0, 1), (1.0, 9)], BOARD)
+        assert dev == [pytest.approx(expected, abs=2e-4)]
+
+
+def test_numpad_with_exact_kinematics_presses_the_sequence_on_the_board(arm, cfg) -> None:
+    """On the simulator backend with the analytic model: 1-5-9-3 pressed in order, straight
+    movements, and the fingertip never goes through the board (the contact stops it)."""
+    from redlearn.config import validate_config
+
+    root = __import__("pathlib").Path(__file__).resolve().parents[1]
+    ch5 = validate_config(dict(cfg), root / "workflow/schemas/config.schema.yaml")["ch5"]
+    model = ch5_tasks.task_models(arm, "analytic", None, "degrees")[0]
+    ts, pressed = ch5_board.run_numpad(arm, "simulator", ch5["backends"]["simulator"],
+                                       ch5["dt"], NUMPAD, model)
+    assert [k for _, k in pressed] == [1, 5, 9, 3]
+    assert max(ch5_board.segment_deviation(ts, pressed, BOARD)) < 0.002
+    depth = ch5_board.to_board(ts[["true_x", "true_y", "true_z"]].to_numpy(), BOARD)[:, 1]
+    assert depth.min() > -0.002  # the sphere's centre stays in front of the board's face

@@ -247,6 +247,15 @@ def test_shipped_claims_file() -> None:
         "ch5.tasks.simulator.transient": "ch5.tasks_simulator.{model}.task1_transient",
         "ch5.tasks.robot_smaller_coupling": "ch5.tasks_compare.{model}.transient_robot_over_sim",
         "ch5.robot.velocity_discrepancy": "ch5.tasks_robot.{model}.qd_tracking_rel_rms",
+        "ch5.numpad.simulator.sequence_done": "ch5.numpad_simulator.{model}.keys_pressed",
+        "ch5.numpad.robot.sequence_done": "ch5.numpad_robot.{model}.keys_pressed",
+        "ch5.numpad.simulator.straight": "ch5.numpad_simulator.{model}.segment_deviation_max",
+        "ch5.numpad.robot.not_straight": "ch5.numpad_robot.{model}.segment_deviation_max",
+        "ch5.circle.simulator.round": "ch5.circle_simulator.{model}.roundness",
+        "ch5.circle.robot.noisy": "ch5.circle_robot.{model}.roundness",
+        "ch5.circle.simulator.depth": "ch5.circle_simulator.{model}.depth_err_max",
+        "ch5.circle.robot.depth_mm": "ch5.circle_robot.{model}.depth_err_max",
+        "ch5.circle.robot.plane_cm": "ch5.circle_robot.{model}.plane_err_rms",
     }
     assert {k: c.metric for k, c in claims.items() if k.startswith("ch5.")} == {**ch5,
                                                                                  **ch5_tasks}

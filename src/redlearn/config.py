@@ -246,12 +246,18 @@ def _ch5_checks(ch5: dict[str, Any]) -> list[str]:
             messages.append(f"config key 'ch5.tasks.models.{i}': {m!r} is not a variant of "
                             f"ch5.init.variants ({', '.join(sorted(variants))})")
     lims = ch5.get("arm", {}).get("limits_deg", [])
-    q0 = tasks.get("initial_posture_deg", [])
-    if len(lims) == len(q0):
-        for i, (v, (lo, hi)) in enumerate(zip(q0, lims, strict=True)):
-            if not lo <= v <= hi:
-                messages.append(f"config key 'ch5.tasks.initial_posture_deg.{i}': {v} is "
-                                f"outside ch5.arm.limits_deg.{i} [{lo}, {hi}]")
+    for stage in ("tasks", "numpad", "circle"):
+        section = ch5.get(stage, {})
+        for i, m in enumerate(section.get("models", []) if stage != "tasks" else []):
+            if m != "analytic" and variants and m not in variants:
+                messages.append(f"config key 'ch5.{stage}.models.{i}': {m!r} is not a variant "
+                                f"of ch5.init.variants ({', '.join(sorted(variants))})")
+        q0 = section.get("initial_posture_deg", [])
+        if len(lims) == len(q0):
+            for i, (v, (lo, hi)) in enumerate(zip(q0, lims, strict=True)):
+                if not lo <= v <= hi:
+                    messages.append(f"config key 'ch5.{stage}.initial_posture_deg.{i}': {v} "
+                                    f"is outside ch5.arm.limits_deg.{i} [{lo}, {hi}]")
     dt = ch5.get("dt")
     for name, section in ch5.get("backends", {}).items():
         sim_dt = section.get("sim_dt")

@@ -629,6 +629,144 @@
     from the backend's mechanics (soft velocity PID, torque limits, latency, encoders), the
     same for every task model.
 
+- id: ch5.numpad.simulator.sequence_done
+  chapter: 5
+  section: "5.3.1"
+  figure: "Fig 5.4"
+  statement: the sequence is well performed with the model learnt in simulation (simulation)
+  thesis_value: the sequence is done
+  unit: keys
+  metric: "ch5.numpad_simulator.{model}.keys_pressed"
+  criterion: {op: ">=", value: 4}
+  criterion_text: all four keys of 1-5-9-3 pressed (within ±1 cm along the board, ±1 mm in depth) in 20 s
+  models: [analytic, lwpr, lwpr_fixed_D]
+  must_hold: []
+  note: >-
+    Board and keys are our choice (README): the board's face 0.285 m in front of the waist,
+    keys 5 cm apart around (y, z) = (−0.15, 0.05) m, the fingertip 4 cm off the board at start.
+
+- id: ch5.numpad.robot.sequence_done
+  chapter: 5
+  section: "5.3.1"
+  figure: "Fig 5.4"
+  statement: on the real platform, the sequence is well performed with the model learnt in simulation
+  thesis_value: the sequence is done
+  unit: keys
+  metric: "ch5.numpad_robot.{model}.keys_pressed"
+  criterion: {op: ">=", value: 4}
+  criterion_text: as ch5.numpad.simulator.sequence_done, on the robot backend (positions from the encoders)
+  models: [analytic, lwpr, lwpr_fixed_D]
+  must_hold: []
+  note: As ch5.numpad.simulator.sequence_done.
+
+- id: ch5.numpad.simulator.straight
+  chapter: 5
+  section: "5.3.1"
+  figure: "Fig 5.4"
+  statement: the straight lines that one would expect from an optimal control as we get in simulation
+  thesis_value: straight lines
+  unit: m
+  metric: "ch5.numpad_simulator.{model}.segment_deviation_max"
+  criterion: {op: "<=", value: 0.005}
+  criterion_text: >-
+    largest distance, in the board plane, of the fingertip from the straight line from where
+    the previous key was pressed to the next key, over the three movements: at most 5 mm (a
+    tenth of the keys' spacing)
+  models: [analytic, lwpr, lwpr_fixed_D]
+  must_hold: []
+  note: Chosen before the full runs.
+
+- id: ch5.numpad.robot.not_straight
+  chapter: 5
+  section: "5.3.1"
+  figure: "Fig 5.4"
+  statement: the obtained trajectories are still far from the straight lines (the robot)
+  thesis_value: far from straight
+  unit: m
+  metric: "ch5.numpad_robot.{model}.segment_deviation_max"
+  criterion: {op: ">", value: 0.005}
+  criterion_text: as ch5.numpad.simulator.straight on the robot backend, above 5 mm
+  models: [analytic, lwpr, lwpr_fixed_D]
+  must_hold: []
+  note: Chosen before the full runs.
+
+- id: ch5.circle.simulator.round
+  chapter: 5
+  section: "5.3.2"
+  figure: "Fig 5.6"
+  statement: in simulation we get a nearly perfect circle
+  thesis_value: nearly perfect circle
+  unit: "1"
+  metric: "ch5.circle_simulator.{model}.roundness"
+  criterion: {op: "<=", value: 0.01}
+  criterion_text: >-
+    standard deviation of the drawn radius about the board's centre over its mean, from the
+    second turn: at most 1 %
+  models: [analytic, lwpr, lwpr_fixed_D]
+  must_hold: []
+  note: >-
+    The shape, not the tracking: a P controller (K_p 3 s⁻¹) following a point at 2 rad/s lags
+    it by about 3 cm and draws a circle of about 4.2 cm for the 5 cm reference, in simulation
+    and on the robot alike (plane_err_rms, radius_mean in the same metrics).
+
+- id: ch5.circle.robot.noisy
+  chapter: 5
+  section: "5.3.2"
+  figure: "Fig 5.6"
+  statement: the circle obtained with the robot is noisy
+  thesis_value: noisy
+  unit: "1"
+  metric: "ch5.circle_robot.{model}.roundness"
+  criterion: {op: ">", value: 0.01}
+  criterion_text: as ch5.circle.simulator.round on the robot backend, above 1 %
+  models: [analytic, lwpr, lwpr_fixed_D]
+  must_hold: []
+  note: Chosen before the full runs.
+
+- id: ch5.circle.simulator.depth
+  chapter: 5
+  section: "5.3.2"
+  figure: "Fig 5.7"
+  statement: While in simulation the depth is still perfectly controlled
+  thesis_value: perfectly controlled
+  unit: m
+  metric: "ch5.circle_simulator.{model}.depth_err_max"
+  criterion: {op: "<=", value: 0.0005}
+  criterion_text: largest distance of the fingertip off the board (as the loop sees it) from the second turn, at most 0.5 mm
+  models: [analytic, lwpr, lwpr_fixed_D]
+  must_hold: []
+  note: Chosen before the full runs.
+
+- id: ch5.circle.robot.depth_mm
+  chapter: 5
+  section: "5.3.2"
+  figure: "Fig 5.7"
+  statement: >-
+    in the case of the robot the contact between the pen and the board is also noisy [...] the
+    scale of the error is [...] in millimetres
+  thesis_value: millimetres
+  unit: m
+  metric: "ch5.circle_robot.{model}.depth_err_max"
+  criterion: {op: between, low: 0.0005, high: 0.005}
+  criterion_text: as ch5.circle.simulator.depth on the robot backend, between 0.5 and 5 mm
+  models: [analytic, lwpr, lwpr_fixed_D]
+  must_hold: []
+  note: The band was set after the quick runs (0.2-7 mm on the robot); the thesis's figure is in millimetres.
+
+- id: ch5.circle.robot.plane_cm
+  chapter: 5
+  section: "5.3.2"
+  figure: "Fig 5.7"
+  statement: the scale of the error is in centimetres in the (x_0, z_0) plane
+  thesis_value: centimetres
+  unit: m
+  metric: "ch5.circle_robot.{model}.plane_err_rms"
+  criterion: {op: between, low: 0.005, high: 0.05}
+  criterion_text: rms distance in the board plane between the fingertip and the moving reference, from the second turn, between 0.5 and 5 cm
+  models: [analytic, lwpr, lwpr_fixed_D]
+  must_hold: []
+  note: Mostly the P controller's lag (about 3 cm in simulation too).
+
 - id: ch6.id_bootstrap.nmae_tau1
   chapter: 6
   section: "6.1.1"

@@ -178,6 +178,35 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
     settle: 2.0                 # s held still (q̇* = 0) before t = 0: the arm rests in its controllers
     duration: 30.0
     conv_tol: 0.005             # m, task 1 "converged" (the transient is measured after it)
+  board:                        # §5.3.1-5.3.2: the board in front of the robot (a contact surface)
+    plane_x: -0.28              # m, root_link x where the fingertip's centre touches it (the face is tip_radius further)
+    centre_yz: [-0.15, 0.05]    # m, the numpad's 5 and the circle's centre
+    size_yz: [0.3, 0.3]         # m
+    spacing: 0.05               # m between keys
+    friction: 0.3
+  numpad:                       # §5.3.1, Fig 5.3-5.4
+    models: [analytic, lwpr, lwpr_fixed_D]
+    backends: [simulator, robot]
+    seeds: [0, 1, 2]
+    sequence: [1, 5, 9, 3]
+    press_tol: [0.01, 0.001, 0.01]   # m along (x0, y0 = depth, z0) (§5.3.1)
+    kp: 3.0                     # s⁻¹ on the simulator (§5.3's K_p11)
+    robot_kp: 3.0               # s⁻¹ on the robot (the thesis lowers gains only for Fig 5.2)
+    initial_posture_deg: [-20.0, 68.0, 54.0, 92.0]   # the fingertip 4 cm off the board, in front of the 5
+    settle: 2.0
+    duration: 20.0
+  circle:                       # §5.3.2, Fig 5.5-5.7
+    models: [analytic, lwpr, lwpr_fixed_D]
+    backends: [simulator, robot]
+    seeds: [0, 1, 2]
+    radius: 0.05                # m, about the board's centre
+    omega: 2.0                  # rad/s (§5.3.2)
+    kp: 3.0                     # s⁻¹ (§5.3.2, both backends)
+    robot_kp: 3.0
+    initial_posture_deg: [-20.0, 68.0, 54.0, 92.0]
+    settle: 2.0
+    duration: 12.6              # s: the approach and three turns
+    score_after: 3.2            # s, scored from the second turn
   backends:                     # the joint-level controllers, PyBullet dynamics under gravity for both
     simulator:                  # the thesis's ODE simulator: torque PID tracking q̇*, stiff, gravity compensated
       sim_dt: 0.001             # s, physics and PID rate

@@ -5,6 +5,7 @@
 # the seeds.
 # §5.3, Fig 5.2: the two incompatible tasks, one job per backend, task model and seed
 # (results/<profile>/ch5/tasks/<backend>/<model>/seed<k>/), the figure over the seeds.
+# §5.3.1-5.3.2: the numpad and the circle on the board, the same way (ch5/<exp>/...).
 # Needs from the Snakefile: config, RESULTS, MODELS, RUN_METRICS, CHAPTER_TARGETS.
 
 CH5 = config["ch5"]
@@ -162,19 +163,127 @@ rule ch5_tasks_figure:
         "../scripts/ch5_tasks_figure.py"
 
 
+CH5_BOARD_EXPS = ("numpad", "circle")
+
+
+def ch5_board_runs(exp):
+    """(backend, model, seed) of a board experiment (learnt models need §5.2's)."""
+    sec = CH5[exp]
+    models = [m for m in sec["models"] if m == "analytic" or CH5_INIT_SEEDS]
+    return [(b, m, s) for b in sec["backends"] for m in models for s in sec["seeds"]]
+
+
+CH5_BOARD_RUNS = {exp: ch5_board_runs(exp) for exp in CH5_BOARD_EXPS}
+
+
+rule ch5_board_run:
+    """§5.3.1 numpad (Fig 5.4) or §5.3.2 circle (Fig 5.6-5.7), one backend, task model and
+    seed: the fingertip on the board, a real contact surface."""
+    input:
+        unpack(ch5_task_models),
+    output:
+        ts=f"{RESULTS}/ch5/{{exp}}/{{backend}}/{{model}}/seed{{seed}}/timeseries.parquet",
+        events=f"{RESULTS}/ch5/{{exp}}/{{backend}}/{{model}}/seed{{seed}}/events.json",
+        metrics=f"{RESULTS}/ch5/{{exp}}/{{backend}}/{{model}}/seed{{seed}}/metrics.json",
+    wildcard_constraints:
+        exp="numpad|circle",
+        backend="simulator|robot",
+        model="analytic|lwpr(_[A-Za-z0-9_]+)?",
+    params:
+        arm=CH5["arm"],
+        exp=lambda wc: wc.exp,
+        exp_params=lambda wc: CH5[wc.exp],
+        board=CH5["board"],
+        backend=lambda wc: wc.backend,
+        backend_params=lambda wc: CH5["backends"][wc.backend],
+        dt=CH5["dt"],
+        model=lambda wc: wc.model,
+        reading=CH5_INIT["reading"],
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch5/{{exp}}_{{backend}}_{{model}}_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch5/{{exp}}_{{backend}}_{{model}}_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch5_board_run.py"
+
+
+rule ch5_numpad_figure:
+    """Fig 5.4: the numpad sequence in the board plane, simulator and robot."""
+    input:
+        ts=[f"{RESULTS}/ch5/numpad/{b}/{m}/seed{s}/timeseries.parquet"
+            for b, m, s in CH5_BOARD_RUNS["numpad"]],
+    output:
+        png=report(
+            f"{RESULTS}/ch5/numpad/fig5_4.png",
+            caption="../report/fig5_4.rst",
+            category="Chapter 5",
+            subcategory="5.3.1 The numpad",
+            labels={"figure": "Fig 5.4"},
+        ),
+        pdf=f"{RESULTS}/ch5/numpad/fig5_4.pdf",
+    params:
+        exp="numpad",
+        exp_params=CH5["numpad"],
+        board=CH5["board"],
+        runs=CH5_BOARD_RUNS["numpad"],
+    log:
+        f"{RESULTS}/logs/ch5/numpad_figure.log",
+    script:
+        "../scripts/ch5_board_figures.py"
+
+
+rule ch5_circle_figures:
+    """Fig 5.6 (the circle in the board plane) and Fig 5.7 (the depth), simulator and robot."""
+    input:
+        ts=[f"{RESULTS}/ch5/circle/{b}/{m}/seed{s}/timeseries.parquet"
+            for b, m, s in CH5_BOARD_RUNS["circle"]],
+    output:
+        png=report(
+            f"{RESULTS}/ch5/circle/fig5_6.png",
+            caption="../report/fig5_6.rst",
+            category="Chapter 5",
+            subcategory="5.3.2 Drawing a circle",
+            labels={"figure": "Fig 5.6"},
+        ),
+        pdf=f"{RESULTS}/ch5/circle/fig5_6.pdf",
+        png7=report(
+            f"{RESULTS}/ch5/circle/fig5_7.png",
+            caption="../report/fig5_7.rst",
+            category="Chapter 5",
+            subcategory="5.3.2 Drawing a circle",
+            labels={"figure": "Fig 5.7"},
+        ),
+        pdf7=f"{RESULTS}/ch5/circle/fig5_7.pdf",
+    params:
+        exp="circle",
+        exp_params=CH5["circle"],
+        board=CH5["board"],
+        runs=CH5_BOARD_RUNS["circle"],
+    log:
+        f"{RESULTS}/logs/ch5/circle_figures.log",
+    script:
+        "../scripts/ch5_board_figures.py"
+
+
 CH5_RUN_METRICS = [f"{CH5_INIT_DIR}/seed{s}/metrics_sweep.json" for s in CH5_INIT_SEEDS]
 CH5_RUN_METRICS += [f"{CH5_INIT_DIR}/seed{s}/metrics_{v}_{p}.json" for s in CH5_INIT_SEEDS
                     for v in CH5_VARIANTS for p in CH5_POINTS]
 CH5_RUN_METRICS += [f"{CH5_TASKS_DIR}/{b}/{m}/seed{s}/metrics.json" for b, m, s in CH5_TASK_RUNS]
 CH5_RUN_METRICS += [f"{CH5_TASKS_DIR}/compare/{m}/seed{s}/metrics.json" for s, m in CH5_COMPARE]
+CH5_RUN_METRICS += [f"{RESULTS}/ch5/{e}/{b}/{m}/seed{s}/metrics.json" for e in CH5_BOARD_EXPS
+                    for b, m, s in CH5_BOARD_RUNS[e]]
 RUN_METRICS += CH5_RUN_METRICS
 # the ledger's chapter 5 models: ch5.models plus the bootstrap variants these rules run
 CHAPTER_MODELS[5] = list(dict.fromkeys([
     *CHAPTER_MODELS.get(5, []), *(v for v in CH5_VARIANTS if CH5_INIT_SEEDS),
-    *CH5_TASK_MODELS]))
+    *CH5_TASK_MODELS, *(m for e in CH5_BOARD_EXPS for _, m, _ in CH5_BOARD_RUNS[e])]))
 CHAPTER_TARGETS[5] = CH5_RUN_METRICS + (
     [f"{CH5_INIT_DIR}/sweep_summary.csv", f"{CH5_INIT_DIR}/fig5_init.png"]
-    if CH5_INIT_SEEDS else []) + ([f"{CH5_TASKS_DIR}/fig5_2.png"] if CH5_TASK_RUNS else [])
+    if CH5_INIT_SEEDS else []) + ([f"{CH5_TASKS_DIR}/fig5_2.png"] if CH5_TASK_RUNS else []) + (
+    [f"{RESULTS}/ch5/numpad/fig5_4.png"] if CH5_BOARD_RUNS["numpad"] else []) + (
+    [f"{RESULTS}/ch5/circle/fig5_6.png", f"{RESULTS}/ch5/circle/fig5_7.png"]
+    if CH5_BOARD_RUNS["circle"] else [])
 
 
 rule ch5:

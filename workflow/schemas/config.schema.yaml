@@ -775,6 +775,96 @@ properties:
           settle: {description: s held still before t = 0 (the arm resting in its controllers), $ref: "#/definitions/nonnegative", default: 2.0}
           duration: {description: s, $ref: "#/definitions/positive", default: 30.0}
           conv_tol: {description: task 1 converged within this, m, $ref: "#/definitions/positive", default: 0.005}
+      board:
+        description: the board in front of the robot, a contact surface (§5.3.1-5.3.2)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          plane_x: {description: root_link x where the fingertip's centre touches the board, m, type: number, default: -0.28}
+          centre_yz: {description: the numpad's 5 and the circle's centre (y, z), m, type: array, items: {type: number}, minItems: 2, maxItems: 2, default: [-0.15, 0.05]}
+          size_yz: {description: m, type: array, items: {$ref: "#/definitions/positive"}, minItems: 2, maxItems: 2, default: [0.3, 0.3]}
+          spacing: {description: between keys, m, $ref: "#/definitions/positive", default: 0.05}
+          friction: {$ref: "#/definitions/nonnegative", default: 0.3}
+      numpad:
+        description: §5.3.1, Fig 5.3-5.4, the sequence of keys
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          models:
+            description: task models (analytic, or a ch5.init variant, refined online)
+            type: array
+            items: {type: string, pattern: "^(analytic|lwpr(_[A-Za-z0-9_]+)?)$"}
+            minItems: 1
+            uniqueItems: true
+            default: [analytic, lwpr, lwpr_fixed_D]
+          backends:
+            description: the joint-level backends run
+            type: array
+            items: {type: string, enum: [simulator, robot]}
+            minItems: 1
+            uniqueItems: true
+            default: [simulator, robot]
+          seeds: {description: one job per seed (the seed's §5.2 models), $ref: "#/definitions/seed_list", default: [0, 1, 2]}
+          kp: {description: K_p on the simulator, s⁻¹, $ref: "#/definitions/positive", default: 3.0}
+          robot_kp: {description: K_p on the robot, s⁻¹, $ref: "#/definitions/positive", default: 3.0}
+          initial_posture_deg:
+            description: start posture, degrees (within ch5.arm.limits_deg)
+            type: array
+            items: {type: number}
+            minItems: 4
+            maxItems: 4
+            default: [-20.0, 68.0, 54.0, 92.0]
+          settle: {description: s held still before t = 0, $ref: "#/definitions/nonnegative", default: 2.0}
+          sequence:
+            type: array
+            items: {type: integer, minimum: 1, maximum: 9}
+            minItems: 2
+            default: [1, 5, 9, 3]
+          press_tol:
+            description: a key is pressed within these of its centre along (x0, depth, z0), m
+            type: array
+            items: {$ref: "#/definitions/positive"}
+            minItems: 3
+            maxItems: 3
+            default: [0.01, 0.001, 0.01]
+          duration: {description: s, $ref: "#/definitions/positive", default: 20.0}
+      circle:
+        description: §5.3.2, Fig 5.5-5.7, tracking a point moving on a circle of the board
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          models:
+            description: task models (analytic, or a ch5.init variant, refined online)
+            type: array
+            items: {type: string, pattern: "^(analytic|lwpr(_[A-Za-z0-9_]+)?)$"}
+            minItems: 1
+            uniqueItems: true
+            default: [analytic, lwpr, lwpr_fixed_D]
+          backends:
+            description: the joint-level backends run
+            type: array
+            items: {type: string, enum: [simulator, robot]}
+            minItems: 1
+            uniqueItems: true
+            default: [simulator, robot]
+          seeds: {description: one job per seed (the seed's §5.2 models), $ref: "#/definitions/seed_list", default: [0, 1, 2]}
+          kp: {description: K_p on the simulator, s⁻¹, $ref: "#/definitions/positive", default: 3.0}
+          robot_kp: {description: K_p on the robot, s⁻¹, $ref: "#/definitions/positive", default: 3.0}
+          initial_posture_deg:
+            description: start posture, degrees (within ch5.arm.limits_deg)
+            type: array
+            items: {type: number}
+            minItems: 4
+            maxItems: 4
+            default: [-20.0, 68.0, 54.0, 92.0]
+          settle: {description: s held still before t = 0, $ref: "#/definitions/nonnegative", default: 2.0}
+          radius: {description: m, $ref: "#/definitions/positive", default: 0.05}
+          omega: {description: rad/s, $ref: "#/definitions/positive", default: 2.0}
+          duration: {description: s, $ref: "#/definitions/positive", default: 12.6}
+          score_after: {description: scored from this time, s, $ref: "#/definitions/nonnegative", default: 3.2}
       backends:
         description: the joint-level controllers (PyBullet dynamics under gravity for both)
         type: object

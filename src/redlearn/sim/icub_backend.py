@@ -48,14 +48,13 @@ BODIES = ("reduced", "pruned")
 
 @dataclass(frozen=True)
 class Board:
-    """A static box: the board's surface is the plane y = ``surface_y`` (root_link), facing
-    +y (toward the arm, which is on the -y side of... the robot's left: the board is further
-    out at more negative y), its centre at (x, z) = ``centre_xz``, ``size_xz`` wide, 0.02 m
-    thick behind the surface."""
+    """A static box in front of the robot: its surface is the plane x = ``surface_x``
+    (root_link; the robot looks along −x, so the surface faces +x, toward it), centred at
+    (y, z) = ``centre_yz``, ``size_yz`` wide, ``thickness`` deep behind the surface."""
 
-    surface_y: float
-    centre_xz: tuple[float, float]
-    size_xz: tuple[float, float] = (0.4, 0.4)
+    surface_x: float
+    centre_yz: tuple[float, float]
+    size_yz: tuple[float, float] = (0.4, 0.4)
     thickness: float = 0.02
     friction: float = 0.3
 
@@ -145,9 +144,9 @@ class ICubPyBullet:
 
     # ---------------------------------------------------------------- setup
     def _add_board(self, board: Board) -> None:
-        half = [board.size_xz[0] / 2, board.thickness / 2, board.size_xz[1] / 2]
+        half = [board.thickness / 2, board.size_yz[0] / 2, board.size_yz[1] / 2]
         shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=self.cid)
-        centre = [board.centre_xz[0], board.surface_y - board.thickness / 2, board.centre_xz[1]]
+        centre = [board.surface_x - board.thickness / 2, board.centre_yz[0], board.centre_yz[1]]
         self.board_id = p.createMultiBody(0.0, shape, -1, centre, physicsClientId=self.cid)
         p.changeDynamics(self.board_id, -1, lateralFriction=board.friction,
                          physicsClientId=self.cid)

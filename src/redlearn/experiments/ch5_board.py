@@ -1,0 +1,270 @@
+"""§5.3.1-5.3.2: the numpad (Fig 5.3-5.4) and the circle (Fig 5.5-5.7) on a board in front of iCub,
+on the simulator and the robot.
+
+The board is a real contact surface in PyBullet (:class:`~redlearn.sim.icub_backend.Board`): its
+face is the plane x = ``plane_x`` − r of root_link, r the fingertip sphere's radius, so the
+controlled point (the sphere's centre) touches it at x = ``plane_x``. Board axes, as the thesis
+draws them: x₀ along the board (root_link's y, to the robot's right), z₀ up, and the depth y₀ =
+x − ``plane_x`` (positive off the board, toward the robot).
+
+* Numpad: keys 1-9 laid out as on a keypad seen by the robot (7 8 9 on top, 1 2 3 at the
+  bottom), ``spacing`` apart, the 5 at ``centre_yz``; a key is pressed when the fingertip, as
+  the loop sees it (on the robot: the analytic model at the encoders, KDL's part), is within
+  ``press_tol`` = (0.01, 0.001, 0.01) m of its centre along (x₀, y₀, z₀) (§5.3.1); then the next
+  key of ``sequence`` (1-5-9-3) is the goal. ν* = K_p (ξ† − ξ), one task.
+* Circle: ξ†(t) moves on a circle of ``radius`` about ``centre_yz`` in the board plane at
+  ``omega`` rad/s (2.0, §5.3.2), depth 0 (touching), ν* = K_p (ξ† − ξ) with K_p = 3.0 s⁻¹.
+
+Scores: keys pressed and when, and each movement's largest deviation, in the board plane, from
+the straight line from where the previous key was pressed to the next key (the thesis: straight
+in simulation, "far from the straight lines" on the robot); the circle's roundness (spread of
+the drawn radius about its mean), its in-plane tracking error and its depth error, after
+``score_after`` s.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from redlearn.control import ControlLoop, Task, TaskController
+from redlearn.control.task_controllers import Reference, circle_reference
+from redlearn.robots.icub import ICubArm
+from redlearn.sim.icub_backend import Board, ICubPyBullet
+
+#: numpad layout as the robot sees it: key -> (row from the top, column from the left)
+KEYPAD = {7: (0, 0), 8: (0, 1), 9: (0, 2), 4: (1, 0), 5: (1, 1), 6: (1, 2),
+          1: (2, 0), 2: (2, 1), 3: (2, 2)}
+
+
+def key_positions(board: dict[str, Any]) -> dict[int, np.ndarray]:
+    """Centre of each key where the fingertip's centre touches it (root_link)."""
+    x = float(board["plane_x"])
+    cy, cz = (float(v) for v in board["centre_yz"])
+    sp = float(board["spacing"])
+    return {k: np.array([x, cy + (c - 1) * sp, cz + (1 - r) * sp]) for k, (r, c) in KEYPAD.items()}
+
+
+def to_board(xi: np.ndarray, board: dict[str, Any]) -> np.ndarray:
+    """root_link positions (..., 3) -> board coordinates (x₀, y₀, z₀) (..., 3)."""
+    xi = np.asarray(xi, dtype=float)
+    return np.stack([xi[..., 1], xi[..., 0] - float(board["plane_x"]), xi[..., 2]], axis=-1)
+
+
+def make_board(board: dict[str, Any], tip_radius: float) -> Board:
+    return Board(surface_x=float(board["plane_x"]) - tip_radius,
+                 centre_yz=tuple(float(v) for v in board["centre_yz"]),
+                 size_yz=tuple(float(v) for v in board["size_yz"]),
+                 friction=float(board["friction"]))
+
+
+class KeySequence:
+    """Goal source of the numpad: the keys of ``sequence`` in turn; a key is pressed when
+    |ξ − key| ≤ ``tol`` along each board axis; after the last key the goal stays on it."""
+
+    def __init__(self, keys: dict[int, np.ndarray], sequence: list[int], tol, board) -> None:
+        self.keys = keys
+        self.sequence = [int(k) for k in sequence]
+        unknown = [k for k in self.sequence if k not in keys]
+        if unknown:
+            raise ValueError(f"unknown keys {unknown}")
+        self.tol = np.asarray(tol, dtype=float)
+        self.board = board
+        self.index = 0
+        self.pressed: list[tuple[float, int]] = []
+        self._zero = np.zeros(3)
+
+    def reference(self, xi: np.ndarray, t: float) -> Reference:
+        if self.index < len(self.sequence):
+            goal = self.keys[self.sequence[self.index]]
+            d = np.abs(to_board(xi, self.board) - to_board(goal, self.board))
+            if np.all(d <= self.tol):
+                self.pressed.append((float(t), self.sequence[self.index]))
+                self.index += 1
+        k = self.sequence[min(self.index, len(self.sequence) - 1)]
+        return Reference(self.keys[k], self._zero, self._zero)
+
+
+def _run(arm: ICubArm, backend: str, backend_params: dict, dt: float, params: dict[str, Any],
+         model, goal, kp: float, duration: float) -> pd.DataFrame:
+    q0 = np.deg2rad(np.asarray(params["initial_posture_deg"], dtype=float))
+    board = make_board(params["board"], arm.spec.tip_radius)
+    task = Task("fingertip", model, goal, TaskController(3, kp=kp), components=(0, 1, 2))
+    with ICubPyBullet(arm, backend, backend_params, dt, q0, board=board) as sim:
+        sim.settle(float(params["settle"]))
+        loop = ControlLoop(sim, [task], None, record_frames=("fingertip",))
+        n = int(round(duration / dt))
+        rows = []
+        for k in range(n):
+            t = k * dt
+            q, qd, _, qd_des, xi_meas, goals, _ = loop.step(t)
+            true = sim.point_positions(["fingertip"])[0]
+            rows.append((t, *q, *qd_des, *xi_meas[0], *true, *goals[0], sim.contact_force()))
+    cols = (["t"] + [f"q{i + 1}" for i in range(4)] + [f"qd_cmd{i + 1}" for i in range(4)]
+            + ["x", "y", "z", "true_x", "true_y", "true_z", "goal_x", "goal_y", "goal_z",
+               "contact_force"])
+    return pd.DataFrame(rows, columns=cols)
+
+
+def _kp(params: dict[str, Any], backend: str) -> float:
+    return float(params["kp"] if backend == "simulator" else params["robot_kp"])
+
+
+def run_numpad(arm: ICubArm, backend: str, backend_params: dict, dt: float,
+               params: dict[str, Any], model) -> tuple[pd.DataFrame, list[tuple[float, int]]]:
+    """One numpad run: the time series (what the loop saw: x, y, z; the simulator's true
+    fingertip; the goal; the contact force) and the keys pressed (t, key)."""
+    keys = key_positions(params["board"])
+    seq = KeySequence(keys, list(params["sequence"]), params["press_tol"], params["board"])
+    ts = _run(arm, backend, backend_params, dt, params, model, seq, _kp(params, backend),
+              float(params["duration"]))
+    return ts, seq.pressed
+
+
+def segment_deviation(ts: pd.DataFrame, pressed: list[tuple[float, int]],
+                      board: dict[str, Any]) -> list[float]:
+    """For each movement to the next key, the largest distance (board plane) of the fingertip
+    the loop saw from the straight line joining where it was when the previous key was pressed
+    to the next key's centre (the path an exact P controller follows)."""
+    keys = key_positions(board)
+    out = []
+    t = ts.t.to_numpy()
+    P = to_board(ts[["x", "y", "z"]].to_numpy(), board)[:, [0, 2]]
+    for (t0, _), (t1, k1) in zip(pressed[:-1], pressed[1:], strict=True):
+        sel = (t >= t0) & (t <= t1)
+        seg = P[sel]
+        if len(seg) < 2:
+            out.append(float("nan"))
+            continue
+        a = seg[0]
+        b = to_board(keys[k1], board)[[0, 2]]
+        u = (b - a) / np.linalg.norm(b - a)
+        d = seg - a
+        out.append(float(np.max(np.abs(d[:, 0] * u[1] - d[:, 1] * u[0]))))
+    return out
+
+
+def numpad_metrics(ts: pd.DataFrame, pressed: list[tuple[float, int]], params: dict[str, Any],
+                   case: str, model: str) -> dict[str, dict[str, Any]]:
+    pre = f"ch5.{case}.{model}"
+    dev = segment_deviation(ts, pressed, params["board"])
+    n_seq = len(params["sequence"])
+    done = len(pressed) == n_seq
+    return {
+        f"{pre}.keys_pressed": {"value": float(len(pressed)), "unit": "keys"},
+        f"{pre}.sequence_time": {"value": pressed[-1][0] if done else float("nan"), "unit": "s"},
+        f"{pre}.segment_deviation_max": {"value": max(dev) if dev else float("nan"),
+                                         "unit": "m"},
+        f"{pre}.segment_deviation_mean": {"value": float(np.mean(dev)) if dev else float("nan"),
+                                          "unit": "m"},
+        f"{pre}.contact_force_max": {"value": float(ts.contact_force.max()), "unit": "N"},
+    }
+
+
+def run_circle(arm: ICubArm, backend: str, backend_params: dict, dt: float,
+               params: dict[str, Any], model) -> pd.DataFrame:
+    """One circle run: the time series (as :func:`run_numpad`)."""
+    b = params["board"]
+    centre = np.array([float(b["plane_x"]), *(float(v) for v in b["centre_yz"])])
+    ref = circle_reference(centre, float(params["radius"]),
+                           2.0 * np.pi / float(params["omega"]), plane=(1, 2))
+    return _run(arm, backend, backend_params, dt, params, model, ref, _kp(params, backend),
+                float(params["duration"]))
+
+
+def circle_metrics(ts: pd.DataFrame, params: dict[str, Any], case: str, model: str
+                   ) -> dict[str, dict[str, Any]]:
+    """After ``score_after`` s: roundness (std of the drawn radius about the board centre over
+    its mean), the in-plane distance to the moving reference (rms), the depth error (rms and
+    largest |y₀|), for what the loop saw; the true depth's rms beside."""
+    b = params["board"]
+    keep = ts.t.to_numpy() >= float(params["score_after"])
+    P = to_board(ts[["x", "y", "z"]].to_numpy()[keep], b)
+    G = to_board(ts[["goal_x", "goal_y", "goal_z"]].to_numpy()[keep], b)
+    T = to_board(ts[["true_x", "true_y", "true_z"]].to_numpy()[keep], b)
+    c = np.array([float(b["centre_yz"][0]), float(b["centre_yz"][1])])
+    r = np.linalg.norm(P[:, [0, 2]] - c, axis=1)
+    pre = f"ch5.{case}.{model}"
+    return {
+        f"{pre}.radius_mean": {"value": float(r.mean()), "unit": "m"},
+        f"{pre}.roundness": {"value": float(r.std() / r.mean()), "unit": "1"},
+        f"{pre}.radius_rms_dev": {"value": float(r.std()), "unit": "m"},
+        f"{pre}.plane_err_rms": {
+            "value": float(np.sqrt(np.mean(np.sum((P[:, [0, 2]] - G[:, [0, 2]]) ** 2, 1)))),
+            "unit": "m"},
+        f"{pre}.depth_err_rms": {"value": float(np.sqrt(np.mean(P[:, 1] ** 2))), "unit": "m"},
+        f"{pre}.depth_err_max": {"value": float(np.max(np.abs(P[:, 1]))), "unit": "m"},
+        f"{pre}.true_depth_rms": {"value": float(np.sqrt(np.mean(T[:, 1] ** 2))), "unit": "m"},
+        f"{pre}.contact_force_max": {"value": float(ts.contact_force.max()), "unit": "N"},
+    }
+
+
+def _series(runs: dict, backend: str, model: str, board: dict) -> list[np.ndarray]:
+    return [to_board(ts[["x", "y", "z"]].to_numpy(), board) for ts in runs.get((backend, model),
+                                                                                 [])]
+
+
+def numpad_figure(runs: dict, params: dict[str, Any]):
+    """Fig 5.4: the fingertip in the board plane, simulator and robot, each model's first seed,
+    the keys drawn with their press tolerance."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    b = params["board"]
+    keys = key_positions(b)
+    fig, ax = plt.subplots(figsize=(5.5, 5.0))
+    tol = params["press_tol"]
+    for k, pos in keys.items():
+        x0, _, z0 = to_board(pos, b)
+        ax.add_patch(plt.Rectangle((x0 - tol[0], z0 - tol[2]), 2 * tol[0], 2 * tol[2],
+                                   fill=False, color="0.6"))
+        ax.text(x0, z0, str(k), ha="center", va="center", color="0.4")
+    styles = {"simulator": "-", "robot": "--"}
+    colours = {"analytic": "0.3", "lwpr": "C0", "lwpr_fixed_D": "C2"}
+    for backend, model in sorted(runs):
+        P = _series(runs, backend, model, b)[0]
+        ax.plot(P[:, 0], P[:, 2], styles[backend], color=colours.get(model, "C1"), lw=1.2,
+                label=f"{backend}, {model}")
+    ax.set(xlabel="x₀ (m, along the board)", ylabel="z₀ (m)", aspect="equal",
+           title="Fig 5.4: numpad 1-5-9-3")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def circle_figures(runs: dict, params: dict[str, Any]):
+    """Fig 5.6 (the board plane, simulator against robot) and Fig 5.7 (the depth over x₀,
+    simulator and robot), each model's first seed."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    b = params["board"]
+    colours = {"analytic": "0.3", "lwpr": "C0", "lwpr_fixed_D": "C2"}
+    styles = {"simulator": "-", "robot": "--"}
+    fig6, ax = plt.subplots(figsize=(5.2, 5.0))
+    fig7, axes = plt.subplots(1, 2, figsize=(10, 3.5), squeeze=False)
+    t_score = float(params["score_after"])
+    for (backend, model), series in sorted(runs.items()):
+        ts = series[0]
+        keep = ts.t.to_numpy() >= t_score
+        P = to_board(ts[["x", "y", "z"]].to_numpy()[keep], b)
+        ax.plot(P[:, 0], P[:, 2], styles[backend], color=colours.get(model, "C1"), lw=1.0,
+                label=f"{backend}, {model}")
+        a = axes[0][0 if backend == "simulator" else 1]
+        a.plot(P[:, 0], 1000 * P[:, 1], color=colours.get(model, "C1"), lw=0.8, label=model)
+    ax.set(xlabel="x₀ (m)", ylabel="z₀ (m)", aspect="equal",
+           title="Fig 5.6: the circle in the board plane")
+    ax.legend(fontsize=7)
+    for a, name in zip(axes[0], ("(a) simulator", "(b) robot"), strict=True):
+        a.axhline(0.0, color="0.6", lw=0.8)
+        a.set(xlabel="x₀ (m)", ylabel="depth y₀ (mm)", title=f"Fig 5.7 {name}")
+        a.legend(fontsize=7)
+    fig6.tight_layout()
+    fig7.tight_layout()
+    return fig6, fig7

@@ -1,0 +1,33 @@
+"""Snakemake script: the numpad (Fig 5.4) or the circle (Fig 5.6-5.7), one backend, task model
+and seed (§5.3.1-5.3.2)."""
+
+import json
+
+from redlearn.experiments import ch5_board, ch5_tasks
+from redlearn.learners.lwpr import LWPR
+from redlearn.robots.icub import ICubArm, ICubArmSpec
+from redlearn.smk import logged, write_run_metrics
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    p = smk.params
+    arm = ICubArm(ICubArmSpec.from_config(p.arm))
+    learners = None
+    if p.model != "analytic":
+        learners = {pt: LWPR.load(path) for pt, path in
+                    zip(ch5_tasks.POINTS, (smk.input.fingertip, smk.input.elbow), strict=True)}
+    model = ch5_tasks.task_models(arm, p.model, learners, p.reading)[0]  # the fingertip's
+    params = {**p.exp_params, "board": p.board}
+    case = f"{p.exp}_{p.backend}"
+    if p.exp == "numpad":
+        ts, pressed = ch5_board.run_numpad(arm, p.backend, p.backend_params, p.dt, params, model)
+        metrics = ch5_board.numpad_metrics(ts, pressed, params, case, p.model)
+        print("pressed (t, key):", pressed)
+    else:
+        ts = ch5_board.run_circle(arm, p.backend, p.backend_params, p.dt, params, model)
+        pressed = []
+        metrics = ch5_board.circle_metrics(ts, params, case, p.model)
+    ts.to_parquet(smk.output.ts, index=False)
+    with open(smk.output.events, "w") as fh:
+        json.dump({"pressed": pressed}, fh)
+    write_run_metrics(smk.output.metrics, 5, case, p.model, p.seed, metrics)
