@@ -176,7 +176,7 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
     robot_gains: [1.5, 0.1]     # s⁻¹, lowered on the robot (the thesis: "have to be lowered"; by how much is not given)
     initial_posture_deg: [-30.0, 30.0, 0.0, 45.0]   # shoulder pitch, roll, yaw, elbow
     settle: 2.0                 # s held still (q̇* = 0) before t = 0: the arm rests in its controllers
-    duration: 10.0
+    duration: 6.0                # s (full: 30)
     conv_tol: 0.005             # m, task 1 "converged" (the transient is measured after it)
   board:                        # §5.3.1-5.3.2: the board in front of the robot (a contact surface)
     plane_x: -0.28              # m, root_link x where the fingertip's centre touches it (the face is tip_radius further)
@@ -194,7 +194,7 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
     robot_kp: 3.0               # s⁻¹ on the robot (the thesis lowers gains only for Fig 5.2)
     initial_posture_deg: [-20.0, 68.0, 54.0, 92.0]   # the fingertip 4 cm off the board, in front of the 5
     settle: 2.0
-    duration: 20.0
+    duration: 8.0                # s (full: 20; the sequence takes ~3 s)
   circle:                       # §5.3.2, Fig 5.5-5.7
     models: [analytic, lwpr, lwpr_fixed_D]
     backends: [simulator, robot]
@@ -205,7 +205,7 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
     robot_kp: 3.0
     initial_posture_deg: [-20.0, 68.0, 54.0, 92.0]
     settle: 2.0
-    duration: 12.6              # s: the approach and three turns
+    duration: 9.5               # s: the approach and two turns scored (full: three)
     score_after: 3.2            # s, scored from the second turn
   backends:                     # the joint-level controllers, PyBullet dynamics under gravity for both
     simulator:                  # the thesis's ODE simulator: torque PID tracking q̇*, stiff, gravity compensated
