@@ -222,3 +222,29 @@ def test_numpad_with_exact_kinematics_presses_the_sequence_on_the_board(arm, cfg
     assert max(ch5_board.segment_deviation(ts, pressed, BOARD)) < 0.002
     depth = ch5_board.to_board(ts[["true_x", "true_y", "true_z"]].to_numpy(), BOARD)[:, 1]
     assert depth.min() > -0.002  # the sphere's centre stays in front of the board's face
+
+
+def test_stiffness_scaling_and_its_metrics() -> None:
+    robot = {"kv": [0.5, 0.5, 0.15, 0.15], "ki": [20.0, 20.0, 8.0, 5.0],
+             "torque_limit": [5.0, 5.0, 2.5, 1.5], "latency": 0.005}
+    s = ch5_board.scaled_robot(robot, 2.0, 4.0)
+    assert s["kv"] == [1.0, 1.0, 0.3, 0.3] and s["ki"] == [40.0, 40.0, 16.0, 10.0]
+    assert s["torque_limit"] == [20.0, 20.0, 10.0, 6.0] and s["latency"] == 0.005
+    assert robot["kv"] == [0.5, 0.5, 0.15, 0.15]  # the config is not changed
+    table = ch5_board.stiffness_table([
+        {"gain_scale": g, "torque_scale": t, "roundness": r, "plane_err_rms": 0.03,
+         "depth_err_max": 0.001}
+        for g, t, r in ((1.0, 1.0, 0.02), (4.0, 1.0, 0.01), (4.0, 4.0, 0.005), (1.0, 4.0, 0.02))])
+    m = ch5_board.stiffness_metrics(table, "analytic")
+    assert m["ch5.stiffness.analytic.roundness_stiffest_over_default"]["value"] == 0.25
+    assert m["ch5.stiffness.analytic.depth_err_max_stiffest_over_default"]["value"] == 1.0
+
+
+def test_refine_metrics_compare_after_with_before() -> None:
+    res = {"before": {"roundness": 0.1, "plane_err_rms": 0.03, "depth_err_max": 0.002},
+           "after": {"roundness": 0.12, "plane_err_rms": 0.03, "depth_err_max": 0.001},
+           "vel_nmse_before": 0.01, "vel_nmse_after": 0.2}
+    m = ch5_board.refine_metrics(res, "lwpr")
+    assert m["ch5.refine.lwpr.roundness_after_over_before"]["value"] == pytest.approx(1.2)
+    assert m["ch5.refine.lwpr.depth_err_max_after_over_before"]["value"] == pytest.approx(0.5)
+    assert m["ch5.refine.lwpr.vel_nmse_after"]["value"] == 0.2

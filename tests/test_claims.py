@@ -257,8 +257,11 @@ def test_shipped_claims_file() -> None:
         "ch5.circle.robot.depth_mm": "ch5.circle_robot.{model}.depth_err_max",
         "ch5.circle.robot.plane_cm": "ch5.circle_robot.{model}.plane_err_rms",
     }
-    assert {k: c.metric for k, c in claims.items() if k.startswith("ch5.")} == {**ch5,
-                                                                                 **ch5_tasks}
+    ch5_beyond = {"ch5.stiffness.stiffer_better":
+                  "ch5.stiffness.{model}.roundness_stiffest_over_default",
+                  "ch5.refine.no_gain": "ch5.refine.{model}.roundness_after_over_before"}
+    assert {k: c.metric for k, c in claims.items() if k.startswith("ch5.")} == {
+        **ch5, **ch5_tasks, **ch5_beyond}
     for k in ch5_tasks:
         assert claims[k].must_hold == () and "lwpr" in claims[k].models
     for k in ch5:

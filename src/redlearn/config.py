@@ -246,7 +246,7 @@ def _ch5_checks(ch5: dict[str, Any]) -> list[str]:
             messages.append(f"config key 'ch5.tasks.models.{i}': {m!r} is not a variant of "
                             f"ch5.init.variants ({', '.join(sorted(variants))})")
     lims = ch5.get("arm", {}).get("limits_deg", [])
-    for stage in ("tasks", "numpad", "circle"):
+    for stage in ("tasks", "numpad", "circle", "refine"):
         section = ch5.get(stage, {})
         for i, m in enumerate(section.get("models", []) if stage != "tasks" else []):
             if m != "analytic" and variants and m not in variants:
@@ -258,6 +258,11 @@ def _ch5_checks(ch5: dict[str, Any]) -> list[str]:
                 if not lo <= v <= hi:
                     messages.append(f"config key 'ch5.{stage}.initial_posture_deg.{i}': {v} "
                                     f"is outside ch5.arm.limits_deg.{i} [{lo}, {hi}]")
+    for key in ("gain_scales", "torque_scales"):
+        scales = ch5.get("stiffness", {}).get(key)
+        if isinstance(scales, list) and scales and 1.0 not in [float(v) for v in scales]:
+            messages.append(f"config key 'ch5.stiffness.{key}': must include 1 (the backend's "
+                            "own setting, the reference of the sweep)")
     dt = ch5.get("dt")
     for name, section in ch5.get("backends", {}).items():
         sim_dt = section.get("sim_dt")

@@ -767,6 +767,49 @@
   must_hold: []
   note: Mostly the P controller's lag (about 3 cm in simulation too).
 
+- id: ch5.refine.no_gain
+  chapter: 5
+  section: "5.3.1"
+  figure: null
+  statement: >-
+    In our case, learning with joint positions coming from the real robot have not increased
+    the precision of the learnt model
+  thesis_value: not more precise
+  unit: "1"
+  metric: "ch5.refine.{model}.roundness_after_over_before"
+  criterion: {op: ">=", value: 0.9}
+  criterion_text: >-
+    the circle's roundness on the robot after refining the simulator-learnt models with
+    ch5.refine.trials numpad runs on the robot, over before: at least 0.9 (not more than 10 %
+    better)
+  models: [lwpr, lwpr_fixed_D]
+  must_hold: []
+  note: >-
+    The models' own accuracy (velocity NMSE against the analytic model) before and after is in
+    the same metrics; the robot's data come from the analytic model at the encoders, so the
+    refined model cannot beat that model (the thesis's KDL argument).
+
+- id: ch5.stiffness.stiffer_better
+  chapter: 5
+  section: "5.4"
+  figure: null
+  statement: >-
+    a good model of the velocity kinematics used for model-based velocity control is not
+    enough to accurately control a robot unless the low-level actuation layer is extremely stiff
+  thesis_value: stiffer is more accurate
+  unit: "1"
+  metric: "ch5.stiffness.{model}.roundness_stiffest_over_default"
+  criterion: {op: "<", value: 1.0}
+  criterion_text: >-
+    the circle's roundness on the robot backend with the stiffest setting of the sweep (the
+    largest gain and torque-limit scales) over the backend's own setting, exact kinematics:
+    below 1
+  models: [analytic]
+  must_hold: []
+  note: >-
+    Not a thesis measurement: §5.4's argument made measurable (issue 12). The in-plane error
+    and the largest depth of the same runs are in the metrics (…_stiffest_over_default).
+
 - id: ch6.id_bootstrap.nmae_tau1
   chapter: 6
   section: "6.1.1"

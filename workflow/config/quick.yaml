@@ -207,6 +207,13 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
     settle: 2.0
     duration: 9.5               # s: the approach and two turns scored (full: three)
     score_after: 3.2            # s, scored from the second turn
+  refine:                       # §5.3.1: the simulator-learnt models refined on the robot (numpad runs), tested on the circle
+    models: [lwpr, lwpr_fixed_D]
+    seeds: [0]
+    trials: 1                   # numpad runs on the robot, learning on
+  stiffness:                    # not in the thesis (§5.4's argument): the circle on the robot backend, exact kinematics
+    gain_scales: [1.0, 4.0]   # × the velocity PID's K_v and K_i (1 = ch5.backends.robot)
+    torque_scales: [1.0, 4.0]           # × its torque limits
   backends:                     # the joint-level controllers, PyBullet dynamics under gravity for both
     simulator:                  # the thesis's ODE simulator: torque PID tracking q̇*, stiff, gravity compensated
       sim_dt: 0.001             # s, physics and PID rate

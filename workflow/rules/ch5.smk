@@ -266,6 +266,98 @@ rule ch5_circle_figures:
         "../scripts/ch5_board_figures.py"
 
 
+CH5_REFINE = CH5["refine"]
+CH5_REFINE_RUNS = ([(m, s) for m in CH5_REFINE["models"] for s in CH5_REFINE["seeds"]]
+                   if CH5_INIT_SEEDS else [])
+
+
+rule ch5_refine_run:
+    """§5.3.1, one model and seed: the circle on the robot with the simulator-learnt models,
+    then after refining them on the robot with numpad runs."""
+    input:
+        unpack(ch5_task_models),
+    output:
+        metrics=f"{RESULTS}/ch5/refine/{{model}}/seed{{seed}}/metrics.json",
+        model=f"{MODELS}/ch5/refined_on_robot/{{model}}/fingertip_seed{{seed}}.npz",
+    wildcard_constraints:
+        model="lwpr(_[A-Za-z0-9_]+)?",
+    params:
+        arm=CH5["arm"],
+        robot=CH5["backends"]["robot"],
+        numpad=CH5["numpad"],
+        circle=CH5["circle"],
+        board=CH5["board"],
+        dt=CH5["dt"],
+        reading=CH5_INIT["reading"],
+        trials=CH5_REFINE["trials"],
+        n_test=CH5_INIT["n_test"],
+        model=lambda wc: wc.model,
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch5/refine_{{model}}_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch5/refine_{{model}}_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch5_refine_run.py"
+
+
+CH5_STIFF = CH5["stiffness"]
+CH5_STIFF_DIR = f"{RESULTS}/ch5/stiffness"
+CH5_STIFF_SETTINGS = [(float(g), float(t)) for t in CH5_STIFF["torque_scales"]
+                      for g in CH5_STIFF["gain_scales"]]
+
+
+rule ch5_stiffness_run:
+    """Not in the thesis (§5.4): the circle on the robot backend, exact kinematics, with the
+    velocity PID's gains scaled by {gain} and its torque limits by {torque}."""
+    output:
+        ts=f"{CH5_STIFF_DIR}/g{{gain}}_t{{torque}}/timeseries.parquet",
+        metrics=f"{CH5_STIFF_DIR}/g{{gain}}_t{{torque}}/metrics.json",
+    wildcard_constraints:
+        gain=r"[0-9.]+",
+        torque=r"[0-9.]+",
+    params:
+        arm=CH5["arm"],
+        robot=CH5["backends"]["robot"],
+        circle=CH5["circle"],
+        board=CH5["board"],
+        dt=CH5["dt"],
+        reading=CH5_INIT["reading"],
+        gain_scale=lambda wc: float(wc.gain),
+        torque_scale=lambda wc: float(wc.torque),
+    log:
+        f"{RESULTS}/logs/ch5/stiffness_g{{gain}}_t{{torque}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch5/stiffness_g{{gain}}_t{{torque}}.tsv"
+    script:
+        "../scripts/ch5_stiffness_run.py"
+
+
+rule ch5_stiffness_summary:
+    """The sweep: table, figure (beside the simulator backend's circle) and ledger metrics."""
+    input:
+        metrics=[f"{CH5_STIFF_DIR}/g{g}_t{t}/metrics.json" for g, t in CH5_STIFF_SETTINGS],
+        simulator=(f"{RESULTS}/ch5/circle/simulator/analytic/seed{CH5['circle']['seeds'][0]}/"
+                   "metrics.json"),
+    output:
+        csv=f"{CH5_STIFF_DIR}/sweep.csv",
+        png=report(
+            f"{CH5_STIFF_DIR}/stiffness.png",
+            caption="../report/ch5_stiffness.rst",
+            category="Chapter 5",
+            subcategory="5.4 How stiff must the joints be?",
+            labels={"figure": "stiffness sweep"},
+        ),
+        pdf=f"{CH5_STIFF_DIR}/stiffness.pdf",
+        metrics=f"{CH5_STIFF_DIR}/metrics.json",
+    params:
+        settings=CH5_STIFF_SETTINGS,
+    log:
+        f"{RESULTS}/logs/ch5/stiffness_summary.log",
+    script:
+        "../scripts/ch5_stiffness_summary.py"
+
+
 CH5_RUN_METRICS = [f"{CH5_INIT_DIR}/seed{s}/metrics_sweep.json" for s in CH5_INIT_SEEDS]
 CH5_RUN_METRICS += [f"{CH5_INIT_DIR}/seed{s}/metrics_{v}_{p}.json" for s in CH5_INIT_SEEDS
                     for v in CH5_VARIANTS for p in CH5_POINTS]
@@ -273,17 +365,21 @@ CH5_RUN_METRICS += [f"{CH5_TASKS_DIR}/{b}/{m}/seed{s}/metrics.json" for b, m, s 
 CH5_RUN_METRICS += [f"{CH5_TASKS_DIR}/compare/{m}/seed{s}/metrics.json" for s, m in CH5_COMPARE]
 CH5_RUN_METRICS += [f"{RESULTS}/ch5/{e}/{b}/{m}/seed{s}/metrics.json" for e in CH5_BOARD_EXPS
                     for b, m, s in CH5_BOARD_RUNS[e]]
+CH5_RUN_METRICS += [f"{CH5_STIFF_DIR}/g{g}_t{t}/metrics.json" for g, t in CH5_STIFF_SETTINGS]
+CH5_RUN_METRICS += [f"{CH5_STIFF_DIR}/metrics.json"]
+CH5_RUN_METRICS += [f"{RESULTS}/ch5/refine/{m}/seed{s}/metrics.json" for m, s in CH5_REFINE_RUNS]
 RUN_METRICS += CH5_RUN_METRICS
 # the ledger's chapter 5 models: ch5.models plus the bootstrap variants these rules run
 CHAPTER_MODELS[5] = list(dict.fromkeys([
     *CHAPTER_MODELS.get(5, []), *(v for v in CH5_VARIANTS if CH5_INIT_SEEDS),
-    *CH5_TASK_MODELS, *(m for e in CH5_BOARD_EXPS for _, m, _ in CH5_BOARD_RUNS[e])]))
+    *CH5_TASK_MODELS, *(m for e in CH5_BOARD_EXPS for _, m, _ in CH5_BOARD_RUNS[e]),
+    "analytic"]))
 CHAPTER_TARGETS[5] = CH5_RUN_METRICS + (
     [f"{CH5_INIT_DIR}/sweep_summary.csv", f"{CH5_INIT_DIR}/fig5_init.png"]
     if CH5_INIT_SEEDS else []) + ([f"{CH5_TASKS_DIR}/fig5_2.png"] if CH5_TASK_RUNS else []) + (
     [f"{RESULTS}/ch5/numpad/fig5_4.png"] if CH5_BOARD_RUNS["numpad"] else []) + (
     [f"{RESULTS}/ch5/circle/fig5_6.png", f"{RESULTS}/ch5/circle/fig5_7.png"]
-    if CH5_BOARD_RUNS["circle"] else [])
+    if CH5_BOARD_RUNS["circle"] else []) + [f"{CH5_STIFF_DIR}/stiffness.png"]
 
 
 rule ch5:

@@ -865,6 +865,28 @@ properties:
           omega: {description: rad/s, $ref: "#/definitions/positive", default: 2.0}
           duration: {description: s, $ref: "#/definitions/positive", default: 12.6}
           score_after: {description: scored from this time, s, $ref: "#/definitions/nonnegative", default: 3.2}
+      refine:
+        description: §5.3.1, the simulator-learnt models refined on the robot by numpad runs, tested on the circle
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          models:
+            type: array
+            items: {type: string, pattern: "^lwpr(_[A-Za-z0-9_]+)?$"}
+            minItems: 1
+            uniqueItems: true
+            default: [lwpr, lwpr_fixed_D]
+          seeds: {$ref: "#/definitions/seed_list", default: [0, 1, 2]}
+          trials: {description: numpad runs on the robot, learning on, type: integer, minimum: 1, default: 5}
+      stiffness:
+        description: not in the thesis (§5.4), the circle on the robot backend with scaled velocity-PID gains and torque limits
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          gain_scales: {description: factors of K_v and K_i (1 must be one of them), $ref: "#/definitions/positive_list", default: [0.25, 0.5, 1.0, 2.0, 4.0]}
+          torque_scales: {description: factors of the torque limits (1 must be one of them), $ref: "#/definitions/positive_list", default: [1.0, 4.0]}
       backends:
         description: the joint-level controllers (PyBullet dynamics under gravity for both)
         type: object

@@ -268,3 +268,108 @@ def circle_figures(runs: dict, params: dict[str, Any]):
     fig6.tight_layout()
     fig7.tight_layout()
     return fig6, fig7
+
+
+# ----------------------------------------------------------------------------- stiffness sweep
+def scaled_robot(params: dict[str, Any], gain_scale: float, torque_scale: float) -> dict:
+    """The robot backend's section with its velocity PID's gains (K_v, K_i) multiplied by
+    ``gain_scale`` and its torque limits by ``torque_scale`` (the rest unchanged)."""
+    out = dict(params)
+    out["kv"] = [float(v) * gain_scale for v in params["kv"]]
+    out["ki"] = [float(v) * gain_scale for v in params["ki"]]
+    out["torque_limit"] = [float(v) * torque_scale for v in params["torque_limit"]]
+    return out
+
+
+def stiffness_table(rows: list[dict[str, Any]]) -> pd.DataFrame:
+    """One row per (gain scale, torque scale): the circle's scores."""
+    return pd.DataFrame(rows).sort_values(["torque_scale", "gain_scale"]).reset_index(drop=True)
+
+
+def stiffness_metrics(table: pd.DataFrame, model: str) -> dict[str, dict[str, Any]]:
+    """The stiffest setting against the default (scales 1, 1): roundness, in-plane error and
+    largest depth, as ratios (< 1: stiffer joints draw better, §5.4)."""
+    default = table[(table.gain_scale == 1.0) & (table.torque_scale == 1.0)]
+    stiff = table[(table.gain_scale == table.gain_scale.max())
+                  & (table.torque_scale == table.torque_scale.max())]
+    pre = f"ch5.stiffness.{model}"
+    out = {}
+    for col in ("roundness", "plane_err_rms", "depth_err_max"):
+        ok = len(default) == 1 and len(stiff) == 1 and float(default[col].iloc[0]) > 0
+        out[f"{pre}.{col}_stiffest_over_default"] = {
+            "value": float(stiff[col].iloc[0] / default[col].iloc[0]) if ok else float("nan"),
+            "unit": "1"}
+    return out
+
+
+def stiffness_figure(table: pd.DataFrame, simulator: dict[str, float] | None = None):
+    """The circle's roundness, in-plane error and largest depth against the velocity PID's gain
+    scale, one line per torque-limit scale; the simulator backend's values dotted."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    cols = (("roundness", "roundness (std r / mean r)", 1.0),
+            ("plane_err_rms", "in-plane error rms (cm)", 100.0),
+            ("depth_err_max", "largest depth (mm)", 1000.0))
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.6))
+    for ax, (col, label, k) in zip(axes, cols, strict=True):
+        for ts, g in table.groupby("torque_scale"):
+            ax.plot(g.gain_scale, k * g[col], marker="o", label=f"torque limits × {ts:g}")
+        if simulator is not None and col in simulator:
+            ax.axhline(k * simulator[col], color="0.4", ls=":", label="simulator backend")
+        ax.set(xscale="log", xlabel="velocity-PID gains × (K_v, K_i)", ylabel=label)
+        ax.legend(fontsize=7)
+    fig.suptitle("How stiff must the joints be? The circle on the robot backend (§5.4)")
+    fig.tight_layout()
+    return fig
+
+
+# ----------------------------------------------------------------------------- §5.3.1 refinement
+def refine_on_robot(arm: ICubArm, robot: dict, dt: float, numpad: dict[str, Any],
+                    circle: dict[str, Any], learners: dict, reading: str, trials: int,
+                    test: tuple) -> dict[str, Any]:
+    """§5.3.1: "learning with joint positions coming from the real robot have not increased
+    the precision". The circle on the robot with the simulator-learnt models (learning on, a
+    copy), then ``trials`` numpad runs on the robot refining the models (joint positions from
+    the encoders, positions from the analytic model: KDL's part), then the circle again with
+    the refined models. Returns both circles' scores and the models' velocity NMSE (held-out
+    ``test`` of :func:`redlearn.experiments.ch5_init.test_set` for the fingertip) before and
+    after the refinement."""
+    import copy
+
+    from redlearn.experiments import ch5_init, ch5_tasks
+
+    def circle_with(models: dict) -> dict[str, float]:
+        m = ch5_tasks.task_models(arm, "lwpr", copy.deepcopy(models), reading)[0]
+        ts = run_circle(arm, "robot", robot, dt, circle, m)
+        return {k.split(".")[-1]: v["value"]
+                for k, v in circle_metrics(ts, circle, "x", "y").items()}
+
+    before = circle_with(learners)
+    nmse_before = ch5_init.accuracy(learners["fingertip"], reading, test)[1]
+    refined = copy.deepcopy(learners)
+    for _ in range(int(trials)):
+        m = ch5_tasks.task_models(arm, "lwpr", refined, reading)[0]  # learns in place
+        run_numpad(arm, "robot", robot, dt, numpad, m)
+    after = circle_with(refined)
+    nmse_after = ch5_init.accuracy(refined["fingertip"], reading, test)[1]
+    return {"before": before, "after": after, "vel_nmse_before": nmse_before,
+            "vel_nmse_after": nmse_after, "refined": refined}
+
+
+def refine_metrics(result: dict[str, Any], model: str) -> dict[str, dict[str, Any]]:
+    pre = f"ch5.refine.{model}"
+    b, a = result["before"], result["after"]
+    out = {}
+    for col in ("roundness", "plane_err_rms", "depth_err_max"):
+        out[f"{pre}.{col}_before"] = {"value": float(b[col]), "unit": "1" if col == "roundness"
+                                      else "m"}
+        out[f"{pre}.{col}_after"] = {"value": float(a[col]), "unit": "1" if col == "roundness"
+                                     else "m"}
+        out[f"{pre}.{col}_after_over_before"] = {
+            "value": float(a[col] / b[col]) if b[col] > 0 else float("nan"), "unit": "1"}
+    out[f"{pre}.vel_nmse_before"] = {"value": float(result["vel_nmse_before"]), "unit": "1"}
+    out[f"{pre}.vel_nmse_after"] = {"value": float(result["vel_nmse_after"]), "unit": "1"}
+    return out
