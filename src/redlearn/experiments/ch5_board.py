@@ -320,6 +320,9 @@ def stiffness_figure(table: pd.DataFrame, simulator: dict[str, float] | None = N
         if simulator is not None and col in simulator:
             ax.axhline(k * simulator[col], color="0.4", ls=":", label="simulator backend")
         ax.set(xscale="log", xlabel="velocity-PID gains × (K_v, K_i)", ylabel=label)
+        scales = sorted(table.gain_scale.unique())
+        ax.set_xticks(scales, [f"{v:g}" for v in scales])
+        ax.minorticks_off()
         ax.legend(fontsize=7)
     fig.suptitle("How stiff must the joints be? The circle on the robot backend (§5.4)")
     fig.tight_layout()
