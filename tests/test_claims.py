@@ -266,7 +266,7 @@ def test_shipped_claims_file() -> None:
         assert claims[k].must_hold == () and "lwpr" in claims[k].models
     for k in ch5:
         assert claims[k].must_hold == () and claims[k].models == (
-            ("lwpr", "lwpr_fixed_D") if k.endswith("_precise") else ("lwpr",))
+            ("lwpr", "lwpr_fixed_D", "xcsf") if k.endswith("_precise") else ("lwpr",))
     ch6 = {
         "ch6.id_bootstrap.nmae_tau1": "ch6.id_bootstrap.{model}.nmae_tau1_final",
         "ch6.id_bootstrap.rfs_bound": "ch6.id_bootstrap.{model}.rfs_per_output_final",

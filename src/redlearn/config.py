@@ -242,16 +242,21 @@ def _ch5_checks(ch5: dict[str, Any]) -> list[str]:
     tasks = ch5.get("tasks", {})
     variants = ch5.get("init", {}).get("variants", {})
     for i, m in enumerate(tasks.get("models", [])):
-        if m != "analytic" and variants and m not in variants:
+        if m not in ("analytic", "xcsf") and variants and m not in variants:
             messages.append(f"config key 'ch5.tasks.models.{i}': {m!r} is not a variant of "
                             f"ch5.init.variants ({', '.join(sorted(variants))})")
+        if m == "xcsf" and "xcsf" not in ch5.get("models", ["xcsf"]):
+            messages.append(f"config key 'ch5.tasks.models.{i}': xcsf is not in ch5.models")
     lims = ch5.get("arm", {}).get("limits_deg", [])
     for stage in ("tasks", "numpad", "circle", "refine"):
         section = ch5.get(stage, {})
         for i, m in enumerate(section.get("models", []) if stage != "tasks" else []):
-            if m != "analytic" and variants and m not in variants:
+            if m not in ("analytic", "xcsf") and variants and m not in variants:
                 messages.append(f"config key 'ch5.{stage}.models.{i}': {m!r} is not a variant "
                                 f"of ch5.init.variants ({', '.join(sorted(variants))})")
+            if m == "xcsf" and "xcsf" not in ch5.get("models", ["xcsf"]):
+                messages.append(f"config key 'ch5.{stage}.models.{i}': xcsf is not in "
+                                "ch5.models")
         q0 = section.get("initial_posture_deg", [])
         if len(lims) == len(q0):
             for i, (v, (lo, hi)) in enumerate(zip(q0, lims, strict=True)):

@@ -510,14 +510,15 @@
   criterion_text: >-
     velocity NMSE (Ĵ(q) q̇ against J(q) q̇ on held-out random states) of the fingertip model
     after its bootstrap (ch5.init.samples.fingertip), at most 0.05
-  models: [lwpr, lwpr_fixed_D]
+  models: [lwpr, lwpr_fixed_D, xcsf]
   must_hold: []
   note: >-
     "Precise enough" read as a velocity NMSE of at most 5 % (chapter 4's as-printed models
     controlled the planar arm at about 0.13); chosen before the full runs. lwpr is the thesis's
     setting (update_D on after the sweep, init_alpha 10⁴ of Table 4.1); lwpr_fixed_D keeps the
     sweep's update_D off (not in the thesis). With update_D on the error is smallest near 5,000
-    samples and grows again (the metric vel_nmse_final_over_best of the same runs).
+    samples and grows again (the metric vel_nmse_final_over_best of the same runs). xcsf (not
+    in the thesis): XCSF's velocity kinematics from as many i.i.d. random samples.
 
 - id: ch5.init.elbow_precise
   chapter: 5
@@ -531,7 +532,7 @@
   metric: "ch5.init_elbow.{model}.vel_nmse"
   criterion: {op: "<=", value: 0.05}
   criterion_text: as ch5.init.fingertip_precise, for the elbow model (ch5.init.samples.elbow)
-  models: [lwpr, lwpr_fixed_D]
+  models: [lwpr, lwpr_fixed_D, xcsf]
   must_hold: []
   note: As ch5.init.fingertip_precise.
 
@@ -547,7 +548,7 @@
   criterion_text: >-
     settling time of the fingertip's error over the elbow's (each: the first time after which
     the error stays within max(10 % of its drop, 1 mm) of its final value), below 1
-  models: [analytic, lwpr, lwpr_fixed_D]
+  models: [analytic, lwpr, lwpr_fixed_D, xcsf]
   must_hold: []
   note: >-
     With ξ2† = ξ1† and the fingertip on its goal, the elbow's error cannot fall below the
@@ -585,7 +586,7 @@
   criterion_text: >-
     after the fingertip's error first comes within 5 mm (ch5.tasks.conv_tol), it rises again by
     more than 1 mm
-  models: [lwpr, lwpr_fixed_D]
+  models: [lwpr, lwpr_fixed_D, xcsf]
   must_hold: []
   note: >-
     The learnt models only (the thesis blames their imperfect projector); the analytic runs'
@@ -639,7 +640,7 @@
   metric: "ch5.numpad_simulator.{model}.keys_pressed"
   criterion: {op: ">=", value: 4}
   criterion_text: all four keys of 1-5-9-3 pressed (within ±1 cm along the board, ±1 mm in depth) in 20 s
-  models: [analytic, lwpr, lwpr_fixed_D]
+  models: [analytic, lwpr, lwpr_fixed_D, xcsf]
   must_hold: []
   note: >-
     Board and keys are our choice (README): the board's face 0.285 m in front of the waist,
@@ -672,7 +673,7 @@
     largest distance, in the board plane, of the fingertip from the straight line from where
     the previous key was pressed to the next key, over the three movements: at most 5 mm (a
     tenth of the keys' spacing)
-  models: [analytic, lwpr, lwpr_fixed_D]
+  models: [analytic, lwpr, lwpr_fixed_D, xcsf]
   must_hold: []
   note: Chosen before the full runs.
 
@@ -702,7 +703,7 @@
   criterion_text: >-
     standard deviation of the drawn radius about the board's centre over its mean, from the
     second turn: at most 1 %
-  models: [analytic, lwpr, lwpr_fixed_D]
+  models: [analytic, lwpr, lwpr_fixed_D, xcsf]
   must_hold: []
   note: >-
     The shape, not the tracking: a P controller (K_p 3 s⁻¹) following a point at 2 rad/s lags
@@ -733,7 +734,7 @@
   metric: "ch5.circle_simulator.{model}.depth_err_max"
   criterion: {op: "<=", value: 0.0005}
   criterion_text: largest distance of the fingertip off the board (as the loop sees it) from the second turn, at most 0.5 mm
-  models: [analytic, lwpr, lwpr_fixed_D]
+  models: [analytic, lwpr, lwpr_fixed_D, xcsf]
   must_hold: []
   note: Chosen before the full runs.
 

@@ -130,7 +130,7 @@ ch4:
     settle_time: 1.0
 
 ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
-  models: [lwpr]                # learners of the fingertip and elbow kinematics in chapter 5
+  models: [lwpr, xcsf]          # learners of the fingertip and elbow kinematics in chapter 5 (xcsf: not in the thesis)
   lwpr:                         # §5.2; the parameters it does not give keep Table 4.1's
     params:
       norm_in: [105.5, 160.8, 117.0, 111.5]   # the joint ranges, degrees (§5.2)
@@ -167,7 +167,7 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
     gravity: 9.81               # m/s², along -z of root_link
   dt: 0.01                      # s, control period (one q̇* per period)
   tasks:                        # §5.3, Fig 5.2: two incompatible tasks, fingertip then elbow
-    models: [analytic, lwpr, lwpr_fixed_D]   # task models: exact, or the seed's §5.2 LWPR models (a ch5.init variant), refined online
+    models: [analytic, lwpr, lwpr_fixed_D, xcsf]   # task models: exact, or the seed's §5.2 LWPR models (a ch5.init variant), refined online
     backends: [simulator, robot]
     seeds: [0, 1, 2]
     goal: [0.0, -0.05, 0.03]    # m, ξ1† = ξ2† (§5.3)
@@ -185,7 +185,7 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
     spacing: 0.05               # m between keys
     friction: 0.3
   numpad:                       # §5.3.1, Fig 5.3-5.4
-    models: [analytic, lwpr, lwpr_fixed_D]
+    models: [analytic, lwpr, lwpr_fixed_D, xcsf]
     backends: [simulator, robot]
     seeds: [0, 1, 2]
     sequence: [1, 5, 9, 3]
@@ -196,7 +196,7 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
     settle: 2.0
     duration: 20.0
   circle:                       # §5.3.2, Fig 5.5-5.7
-    models: [analytic, lwpr, lwpr_fixed_D]
+    models: [analytic, lwpr, lwpr_fixed_D, xcsf]
     backends: [simulator, robot]
     seeds: [0, 1, 2]
     radius: 0.05                # m, about the board's centre
@@ -207,6 +207,12 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
     settle: 2.0
     duration: 12.6              # s: the approach and three turns
     score_after: 3.2            # s, scored from the second turn
+  xcsf:                         # not in the thesis: XCSF's velocity kinematics of both points (condition q, input q̇, output ν)
+    params:                     # §6.1.2's population size for the 4-D condition; the rest as §4.4 (Java defaults)
+      max_pop: 1000
+      eps0: 0.1
+      offset: 0.0
+    backends: [simulator]       # the issue: "on items 2-4 in simulation"
   refine:                       # §5.3.1: the simulator-learnt models refined on the robot (numpad runs), tested on the circle
     models: [lwpr, lwpr_fixed_D]
     seeds: [0, 1, 2]

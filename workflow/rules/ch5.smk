@@ -91,13 +91,46 @@ rule ch5_init_summary:
         "../scripts/ch5_init_summary.py"
 
 
+CH5_XCSF = CH5["xcsf"]
+CH5_XCSF_SEEDS = CH5_INIT["seeds"] if "xcsf" in CH5["models"] else []
+
+
+rule ch5_xcsf_model:
+    """Not in the thesis: XCSF's model of one point (condition q, input q̇, output ν) from as
+    many i.i.d. random samples as §5.2's LWPR model, one seed."""
+    output:
+        curve=f"{CH5_INIT_DIR}/seed{{seed}}/curve_xcsf_{{point}}.csv",
+        metrics=f"{CH5_INIT_DIR}/seed{{seed}}/metrics_xcsf_{{point}}.json",
+        model=f"{MODELS}/ch5/xcsf/{{point}}_seed{{seed}}.npz",
+    params:
+        arm=CH5["arm"],
+        xcsf=CH5_XCSF["params"],
+        init=CH5_INIT,
+        point=lambda wc: wc.point,
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch5/init_xcsf_{{point}}_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch5/init_xcsf_{{point}}_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch5_xcsf_model.py"
+
+
+def ch5_runs_on(model, backend):
+    """Whether a task model runs on a backend: XCSF's only on ch5.xcsf.backends, and the
+    learnt models only when their stage runs."""
+    if model == "xcsf":
+        return bool(CH5_XCSF_SEEDS) and backend in CH5_XCSF["backends"]
+    return model == "analytic" or bool(CH5_INIT_SEEDS)
+
+
 CH5_TASKS = CH5["tasks"]
 CH5_TASKS_DIR = f"{RESULTS}/ch5/tasks"
-CH5_TASK_MODELS = [m for m in CH5_TASKS["models"] if m == "analytic" or CH5_INIT_SEEDS]
-CH5_TASK_RUNS = [(b, m, s) for b in CH5_TASKS["backends"] for m in CH5_TASK_MODELS
-                 for s in CH5_TASKS["seeds"]]
-CH5_COMPARE = ([(s, m) for s in CH5_TASKS["seeds"] for m in CH5_TASK_MODELS]
-               if {"simulator", "robot"} <= set(CH5_TASKS["backends"]) else [])
+CH5_TASK_RUNS = [(b, m, s) for b in CH5_TASKS["backends"] for m in CH5_TASKS["models"]
+                 for s in CH5_TASKS["seeds"] if ch5_runs_on(m, b)]
+CH5_TASK_MODELS = list(dict.fromkeys(m for _, m, _ in CH5_TASK_RUNS))
+CH5_COMPARE = [(s, m) for s in CH5_TASKS["seeds"] for m in CH5_TASK_MODELS
+               if ("simulator", m, s) in CH5_TASK_RUNS and ("robot", m, s) in CH5_TASK_RUNS]
 
 
 def ch5_task_models(wc):
@@ -117,7 +150,7 @@ rule ch5_tasks_run:
         metrics=f"{CH5_TASKS_DIR}/{{backend}}/{{model}}/seed{{seed}}/metrics.json",
     wildcard_constraints:
         backend="simulator|robot",
-        model="analytic|lwpr(_[A-Za-z0-9_]+)?",
+        model="analytic|xcsf|lwpr(_[A-Za-z0-9_]+)?",
     params:
         arm=CH5["arm"],
         tasks=CH5_TASKS,
@@ -169,8 +202,8 @@ CH5_BOARD_EXPS = ("numpad", "circle")
 def ch5_board_runs(exp):
     """(backend, model, seed) of a board experiment (learnt models need §5.2's)."""
     sec = CH5[exp]
-    models = [m for m in sec["models"] if m == "analytic" or CH5_INIT_SEEDS]
-    return [(b, m, s) for b in sec["backends"] for m in models for s in sec["seeds"]]
+    return [(b, m, s) for b in sec["backends"] for m in sec["models"] for s in sec["seeds"]
+            if ch5_runs_on(m, b)]
 
 
 CH5_BOARD_RUNS = {exp: ch5_board_runs(exp) for exp in CH5_BOARD_EXPS}
@@ -188,7 +221,7 @@ rule ch5_board_run:
     wildcard_constraints:
         exp="numpad|circle",
         backend="simulator|robot",
-        model="analytic|lwpr(_[A-Za-z0-9_]+)?",
+        model="analytic|xcsf|lwpr(_[A-Za-z0-9_]+)?",
     params:
         arm=CH5["arm"],
         exp=lambda wc: wc.exp,
@@ -358,6 +391,30 @@ rule ch5_stiffness_summary:
         "../scripts/ch5_stiffness_summary.py"
 
 
+CH5_XCSF_TABLE_INPUTS = (
+    [f"{CH5_INIT_DIR}/seed{s}/metrics_{v}_{p}.json" for s in CH5_INIT_SEEDS for v in CH5_VARIANTS
+     for p in CH5_POINTS]
+    + [f"{CH5_INIT_DIR}/seed{s}/metrics_xcsf_{p}.json" for s in CH5_XCSF_SEEDS for p in CH5_POINTS]
+    + [f"{CH5_TASKS_DIR}/simulator/{m}/seed{s}/metrics.json" for b, m, s in CH5_TASK_RUNS
+       if b == "simulator"]
+    + [f"{RESULTS}/ch5/{e}/simulator/{m}/seed{s}/metrics.json" for e in CH5_BOARD_EXPS
+       for b, m, s in CH5_BOARD_RUNS[e] if b == "simulator"])
+
+
+rule ch5_xcsf_table:
+    """Not in the thesis: LWPR against XCSF on iCub in simulation, accuracy, size, time and the
+    experiments' scores."""
+    input:
+        CH5_XCSF_TABLE_INPUTS,
+    output:
+        csv=f"{RESULTS}/ch5/xcsf_comparison.csv",
+        md=f"{RESULTS}/ch5/xcsf_comparison.md",
+    log:
+        f"{RESULTS}/logs/ch5/xcsf_table.log",
+    script:
+        "../scripts/ch5_xcsf_table.py"
+
+
 CH5_RUN_METRICS = [f"{CH5_INIT_DIR}/seed{s}/metrics_sweep.json" for s in CH5_INIT_SEEDS]
 CH5_RUN_METRICS += [f"{CH5_INIT_DIR}/seed{s}/metrics_{v}_{p}.json" for s in CH5_INIT_SEEDS
                     for v in CH5_VARIANTS for p in CH5_POINTS]
@@ -365,6 +422,8 @@ CH5_RUN_METRICS += [f"{CH5_TASKS_DIR}/{b}/{m}/seed{s}/metrics.json" for b, m, s 
 CH5_RUN_METRICS += [f"{CH5_TASKS_DIR}/compare/{m}/seed{s}/metrics.json" for s, m in CH5_COMPARE]
 CH5_RUN_METRICS += [f"{RESULTS}/ch5/{e}/{b}/{m}/seed{s}/metrics.json" for e in CH5_BOARD_EXPS
                     for b, m, s in CH5_BOARD_RUNS[e]]
+CH5_RUN_METRICS += [f"{CH5_INIT_DIR}/seed{s}/metrics_xcsf_{p}.json" for s in CH5_XCSF_SEEDS
+                    for p in CH5_POINTS]
 CH5_RUN_METRICS += [f"{CH5_STIFF_DIR}/g{g}_t{t}/metrics.json" for g, t in CH5_STIFF_SETTINGS]
 CH5_RUN_METRICS += [f"{CH5_STIFF_DIR}/metrics.json"]
 CH5_RUN_METRICS += [f"{RESULTS}/ch5/refine/{m}/seed{s}/metrics.json" for m, s in CH5_REFINE_RUNS]
@@ -379,7 +438,8 @@ CHAPTER_TARGETS[5] = CH5_RUN_METRICS + (
     if CH5_INIT_SEEDS else []) + ([f"{CH5_TASKS_DIR}/fig5_2.png"] if CH5_TASK_RUNS else []) + (
     [f"{RESULTS}/ch5/numpad/fig5_4.png"] if CH5_BOARD_RUNS["numpad"] else []) + (
     [f"{RESULTS}/ch5/circle/fig5_6.png", f"{RESULTS}/ch5/circle/fig5_7.png"]
-    if CH5_BOARD_RUNS["circle"] else []) + [f"{CH5_STIFF_DIR}/stiffness.png"]
+    if CH5_BOARD_RUNS["circle"] else []) + [f"{CH5_STIFF_DIR}/stiffness.png"] + (
+    [f"{RESULTS}/ch5/xcsf_comparison.md"] if CH5_XCSF_SEEDS else [])
 
 
 rule ch5:

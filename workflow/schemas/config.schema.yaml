@@ -609,10 +609,10 @@ properties:
       models:
         description: learners of the fingertip and elbow kinematics in chapter 5
         type: array
-        items: {type: string, enum: [lwpr]}
+        items: {type: string, enum: [lwpr, xcsf]}
         minItems: 1
         uniqueItems: true
-        default: [lwpr]
+        default: [lwpr, xcsf]
       lwpr:
         description: §5.2's LWPR models (the parameters it does not give keep Table 4.1's)
         type: object
@@ -739,10 +739,10 @@ properties:
           models:
             description: task models (analytic, or a ch5.init variant, refined online)
             type: array
-            items: {type: string, pattern: "^(analytic|lwpr(_[A-Za-z0-9_]+)?)$"}
+            items: {type: string, pattern: "^(analytic|xcsf|lwpr(_[A-Za-z0-9_]+)?)$"}
             minItems: 1
             uniqueItems: true
-            default: [analytic, lwpr, lwpr_fixed_D]
+            default: [analytic, lwpr, lwpr_fixed_D, xcsf]
           backends:
             description: the joint-level backends run
             type: array
@@ -795,10 +795,10 @@ properties:
           models:
             description: task models (analytic, or a ch5.init variant, refined online)
             type: array
-            items: {type: string, pattern: "^(analytic|lwpr(_[A-Za-z0-9_]+)?)$"}
+            items: {type: string, pattern: "^(analytic|xcsf|lwpr(_[A-Za-z0-9_]+)?)$"}
             minItems: 1
             uniqueItems: true
-            default: [analytic, lwpr, lwpr_fixed_D]
+            default: [analytic, lwpr, lwpr_fixed_D, xcsf]
           backends:
             description: the joint-level backends run
             type: array
@@ -839,10 +839,10 @@ properties:
           models:
             description: task models (analytic, or a ch5.init variant, refined online)
             type: array
-            items: {type: string, pattern: "^(analytic|lwpr(_[A-Za-z0-9_]+)?)$"}
+            items: {type: string, pattern: "^(analytic|xcsf|lwpr(_[A-Za-z0-9_]+)?)$"}
             minItems: 1
             uniqueItems: true
-            default: [analytic, lwpr, lwpr_fixed_D]
+            default: [analytic, lwpr, lwpr_fixed_D, xcsf]
           backends:
             description: the joint-level backends run
             type: array
@@ -865,6 +865,31 @@ properties:
           omega: {description: rad/s, $ref: "#/definitions/positive", default: 2.0}
           duration: {description: s, $ref: "#/definitions/positive", default: 12.6}
           score_after: {description: scored from this time, s, $ref: "#/definitions/nonnegative", default: 3.2}
+      xcsf:
+        description: not in the thesis, XCSF's velocity kinematics of both points (condition q, input q̇, output ν)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          params:
+            description: XCSF parameters (redlearn.learners.xcsf), the others at the Java defaults
+            type: object
+            default: {max_pop: 1000, eps0: 0.1, offset: 0.0}
+            additionalProperties: false
+            properties:
+              max_pop: {type: integer, minimum: 1}
+              eps0: {$ref: "#/definitions/positive"}
+              offset: {$ref: "#/definitions/nonnegative"}
+              beta: {$ref: "#/definitions/positive"}
+              theta_ga: {$ref: "#/definitions/nonnegative"}
+              min_stretch: {$ref: "#/definitions/positive"}
+          backends:
+            description: the backends XCSF's models are run on
+            type: array
+            items: {type: string, enum: [simulator, robot]}
+            minItems: 1
+            uniqueItems: true
+            default: [simulator]
       refine:
         description: §5.3.1, the simulator-learnt models refined on the robot by numpad runs, tested on the circle
         type: object

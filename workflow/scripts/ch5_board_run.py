@@ -4,7 +4,6 @@ and seed (§5.3.1-5.3.2)."""
 import json
 
 from redlearn.experiments import ch5_board, ch5_tasks
-from redlearn.learners.lwpr import LWPR
 from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged, write_run_metrics
 
@@ -14,8 +13,8 @@ with logged(smk.log[0]):
     arm = ICubArm(ICubArmSpec.from_config(p.arm))
     learners = None
     if p.model != "analytic":
-        learners = {pt: LWPR.load(path) for pt, path in
-                    zip(ch5_tasks.POINTS, (smk.input.fingertip, smk.input.elbow), strict=True)}
+        learners = ch5_tasks.load_learners(
+            p.model, {"fingertip": smk.input.fingertip, "elbow": smk.input.elbow})
     model = ch5_tasks.task_models(arm, p.model, learners, p.reading)[0]  # the fingertip's
     params = {**p.exp_params, "board": p.board}
     case = f"{p.exp}_{p.backend}"

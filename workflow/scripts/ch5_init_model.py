@@ -8,14 +8,16 @@ smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     p = smk.params
     arm = ICubArm(ICubArmSpec.from_config(p.arm))
+    timing: list = []
     curve, model = ch5_init.learn_model(arm, dict(p.lwpr), p.point, p.init["reading"],
                                         p.init["samples"][p.point], list(p.init["checkpoints"]),
-                                        p.init["n_test"], p.seed)
+                                        p.init["n_test"], p.seed, timing=timing)
     curve.insert(0, "point", p.point)
     curve.insert(0, "model", p.variant)
     curve.insert(0, "seed", p.seed)
     curve.to_csv(smk.output.curve, index=False)
     model.save(smk.output.model)
     print(curve.to_string())
-    write_run_metrics(smk.output.metrics, 5, f"init_{p.point}", p.variant, p.seed,
-                      ch5_init.model_metrics(curve, p.point, p.variant))
+    metrics = ch5_init.model_metrics(curve, p.point, p.variant)
+    metrics[f"ch5.init_{p.point}.{p.variant}.train_s"] = {"value": timing[0], "unit": "s"}
+    write_run_metrics(smk.output.metrics, 5, f"init_{p.point}", p.variant, p.seed, metrics)

@@ -1,7 +1,6 @@
 """Snakemake script: Fig 5.2 (§5.3), one backend, task model and seed."""
 
 from redlearn.experiments import ch5_tasks
-from redlearn.learners.lwpr import LWPR
 from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged, write_run_metrics
 
@@ -11,8 +10,8 @@ with logged(smk.log[0]):
     arm = ICubArm(ICubArmSpec.from_config(p.arm))
     learners = None
     if p.model != "analytic":
-        learners = {pt: LWPR.load(path) for pt, path in
-                    zip(ch5_tasks.POINTS, (smk.input.fingertip, smk.input.elbow), strict=True)}
+        learners = ch5_tasks.load_learners(
+            p.model, {"fingertip": smk.input.fingertip, "elbow": smk.input.elbow})
     models = ch5_tasks.task_models(arm, p.model, learners, p.reading)
     ts = ch5_tasks.run(arm, p.backend, p.backend_params, p.dt, p.tasks, models)
     ts.to_parquet(smk.output.ts, index=False)

@@ -109,23 +109,29 @@ def best_init_D(sweep: pd.DataFrame, reading: str, point: str = "fingertip",
 
 
 def learn_model(arm: ICubArm, params: dict[str, Any], point: str, reading: str,
-                n_samples: int, checkpoints: list[int], n_test: int, seed: int
-                ) -> tuple[pd.DataFrame, Any]:
+                n_samples: int, checkpoints: list[int], n_test: int, seed: int,
+                timing: list | None = None) -> tuple[pd.DataFrame, Any]:
     """The §5.2 bootstrap of one point's model: accuracy and receptive fields at each
-    checkpoint (samples), and the model."""
+    checkpoint (samples), and the model; the learning time (s, the evaluations apart) is
+    appended to ``timing`` if given (kept out of the curve, which is deterministic)."""
+    import time
     s = input_scale(reading)
     Q = arm.random_configurations(train_rng(seed, point), int(n_samples))
     Y = arm.positions_batch(Q, point)
     test = test_set(arm, point, int(n_test), seed)
     m = make_lwpr(model_params(params), n_in=4, n_out=3)
     marks = sorted({int(c) for c in checkpoints if 0 < int(c) < n_samples} | {int(n_samples)})
-    rows, done = [], 0
+    rows, done, spent = [], 0, 0.0
     for c in marks:
+        t0 = time.perf_counter()
         m.partial_fit(Q[done:c] * s, Y[done:c])
+        spent += time.perf_counter() - t0
         done = c
         pos, vel = accuracy(m, reading, test)
         rows.append({"samples": c, "n_rfs": float(np.mean(m.n_rfs)), "pos_nmse": pos,
                      "vel_nmse": vel})
+    if timing is not None:
+        timing.append(spent)
     return pd.DataFrame(rows), m
 
 

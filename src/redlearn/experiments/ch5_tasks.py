@@ -27,7 +27,7 @@ import pandas as pd
 from redlearn.control import ControlLoop, FixedGoal, Task, TaskController
 from redlearn.control.models import AnalyticTaskModel
 from redlearn.experiments.ch5_init import input_scale
-from redlearn.learners.kinematic_models import ScaledLWPRTaskModel
+from redlearn.learners.kinematic_models import ScaledLWPRTaskModel, XCSFTaskModel
 from redlearn.robots.icub import ICubArm
 from redlearn.sim.icub_backend import ICubPyBullet
 
@@ -35,12 +35,25 @@ POINTS = ("fingertip", "elbow")
 
 
 def task_models(arm: ICubArm, model: str, learners: dict | None, reading: str) -> list:
-    """The two task models: analytic, or the LWPR ones (learning on) of each point."""
+    """The two task models: analytic, the XCSF ones (``xcsf``: condition q, learning the
+    measured ν) or the LWPR ones (learning on) of each point."""
     if model == "analytic":
         return [AnalyticTaskModel(arm, p) for p in POINTS]
     if learners is None:
-        raise ValueError(f"model {model!r} needs its LWPR models")
+        raise ValueError(f"model {model!r} needs its learnt models")
+    if model == "xcsf":
+        limits = (arm.spec.lower, arm.spec.upper)
+        return [XCSFTaskModel(learners[p], p, limits=limits) for p in POINTS]
     return [ScaledLWPRTaskModel(learners[p], p, input_scale(reading)) for p in POINTS]
+
+
+def load_learners(model: str, paths: dict[str, str]) -> dict:
+    """The saved models of both points (LWPR or XCSF files)."""
+    if model == "xcsf":
+        from redlearn.learners.xcsf import XCSF as cls
+    else:
+        from redlearn.learners.lwpr import LWPR as cls
+    return {p: cls.load(paths[p]) for p in POINTS}
 
 
 GOAL_FRAMES = ("start_fingertip", "root_link")

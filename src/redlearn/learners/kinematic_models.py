@@ -47,20 +47,29 @@ class XCSFTaskModel:
 
     wants_task_velocity = True
 
-    def __init__(self, learner, frame: str, learn: bool = True) -> None:
+    def __init__(self, learner, frame: str, learn: bool = True,
+                 limits: tuple[np.ndarray, np.ndarray] | None = None) -> None:
         self.learner = learner
         self.frame = frame
         self.learns = bool(learn)
+        #: condition z = q mod 2π (chapter 4's revolute joints), or, given joint ``limits``
+        #: (iCub), q clipped into them: the XCSF's condition range (a joint may pass its limit
+        #: by a fraction of a degree in the simulator)
+        if limits is None:
+            self._z = wrap_joint
+        else:
+            lo, hi = (np.asarray(v, dtype=float) for v in limits)
+            self._z = lambda q: np.clip(q, lo, hi)
         self._no_position = np.full(learner.y_dim, np.nan)
 
     def predict(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(NaN position — XCSF learns velocities only —, Ĵ(q))."""
-        J = self.learner.predict_J(wrap_joint(np.asarray(q, dtype=float)))
+        J = self.learner.predict_J(self._z(np.asarray(q, dtype=float)))
         return self._no_position, np.ascontiguousarray(J, dtype=float)
 
     def observe(self, sample: StepSample) -> None:
         if self.learns:
-            self.learner.update(wrap_joint(sample.q), sample.qd, sample.xi_dot[self.frame])
+            self.learner.update(self._z(sample.q), sample.qd, sample.xi_dot[self.frame])
 
 
 class ScaledLWPRTaskModel:

@@ -237,6 +237,12 @@ class ICubPyBullet:
         q, _ = self.state()
         return np.array([self.arm.position(q, f) for f in frames])
 
+    def frame_velocities(self, frames: Sequence[str]) -> np.ndarray:
+        """(k, 3) velocities ν = J(q) q̇ of the controlled points at the state the loop sees
+        (the analytic model, as the positions on ``robot``): what an XCSF task model learns."""
+        q, qd = self.state()
+        return np.array([self.arm.jacobian(q, f) @ qd for f in frames])
+
     def contact_force(self) -> float:
         """Normal force (N) between the fingertip and the board, 0 without contact."""
         if self.board_id is None:

@@ -1,0 +1,94 @@
+"""Not in the thesis (§7.2.1 asks for the comparison on more experiments): XCSF learning
+iCub's fingertip and elbow velocity kinematics, condition z = q (within the joint limits, mapped
+to [0, 1]), prediction input x = q̇, output ν (Eq. 3.1-3.5), bootstrapped on the same number of
+i.i.d. random configurations as §5.2's LWPR models (q uniform within the limits, q̇ ~ U[−1, 1]
+rad/s, ν = J(q) q̇ from the analytic model), then run in Fig 5.2, the numpad and the circle on
+the simulator backend beside LWPR, learning on.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from redlearn.experiments.ch5_init import POINTS, test_set, train_rng
+from redlearn.robots.icub import ICubArm
+
+
+def make_xcsf(arm: ICubArm, params: dict[str, Any], seed: int, point: str):
+    from redlearn.learners.xcsf import XCSF
+
+    return XCSF(arm.n, arm.n, 3, seed=int(seed) * 10 + POINTS.index(point),
+                z_low=arm.spec.lower, z_high=arm.spec.upper, **params)
+
+
+def bootstrap(arm: ICubArm, params: dict[str, Any], point: str, n_samples: int,
+              checkpoints: list[int], n_test: int, seed: int
+              ) -> tuple[pd.DataFrame, Any, float]:
+    """The XCSF model of one point learnt from ``n_samples`` i.i.d. random (q, q̇, ν): its
+    velocity NMSE (on §5.2's held-out set) and classifiers at each checkpoint, the model, and
+    the learning time (s; kept out of the curve, which is deterministic)."""
+    rng = train_rng(seed, point)
+    Q = arm.random_configurations(rng, int(n_samples))
+    Qd = np.random.default_rng([int(seed), 52, POINTS.index(point)]).uniform(
+        -1.0, 1.0, size=Q.shape)
+    V = np.empty((len(Q), 3))
+    for i in range(len(Q)):
+        V[i] = arm.jacobian(Q[i], point) @ Qd[i]
+    Qt, Qdt, _, Vt = test_set(arm, point, int(n_test), seed)
+    m = make_xcsf(arm, params, seed, point)
+    marks = sorted({int(c) for c in checkpoints if 0 < int(c) < n_samples} | {int(n_samples)})
+    rows, done, spent = [], 0, 0.0
+    for c in marks:
+        t0 = time.perf_counter()
+        m.partial_fit(Q[done:c], Qd[done:c], V[done:c])
+        spent += time.perf_counter() - t0
+        done = c
+        V_hat = m.predict(Qt, Qdt)
+        nmse = float(np.mean(np.mean((Vt - V_hat) ** 2, axis=0) / np.var(Vt, axis=0)))
+        rows.append({"samples": c, "n_macro": float(m.n_macro), "n_micro": float(m.n_micro),
+                     "vel_nmse": nmse})
+    return pd.DataFrame(rows), m, spent
+
+
+def bootstrap_metrics(curve: pd.DataFrame, point: str, seconds: float
+                      ) -> dict[str, dict[str, Any]]:
+    end = curve.iloc[-1]
+    pre = f"ch5.init_{point}.xcsf"
+    return {f"{pre}.vel_nmse": {"value": float(end.vel_nmse), "unit": "1"},
+            f"{pre}.n_macro": {"value": float(end.n_macro), "unit": "classifiers"},
+            f"{pre}.samples": {"value": float(end.samples), "unit": "samples"},
+            f"{pre}.train_s": {"value": float(seconds), "unit": "s"}}
+
+
+def comparison_table(runs: pd.DataFrame) -> pd.DataFrame:
+    """LWPR against XCSF on iCub (simulator): per model, the bootstrap's velocity NMSE, size and
+    learning time of both points, and the experiments' scores (mean ± std over seeds). ``runs``
+    is the long table of :func:`redlearn.aggregate.runs_table`."""
+    keys = {
+        "fingertip velocity NMSE": ("init_fingertip", "vel_nmse"),
+        "elbow velocity NMSE": ("init_elbow", "vel_nmse"),
+        "fingertip size (RFs per output / macro-classifiers)": ("init_fingertip", None),
+        "elbow size": ("init_elbow", None),
+        "fingertip learning time (s)": ("init_fingertip", "train_s"),
+        "Fig 5.2 task-1 error at the end (m)": ("tasks_simulator", "task1_err_final"),
+        "numpad keys pressed": ("numpad_simulator", "keys_pressed"),
+        "numpad largest deviation (m)": ("numpad_simulator", "segment_deviation_max"),
+        "circle roundness": ("circle_simulator", "roundness"),
+        "circle largest depth (m)": ("circle_simulator", "depth_err_max"),
+    }
+    rows = []
+    for model in sorted(set(runs.model)):
+        row = {"model": model}
+        for label, (case, metric) in keys.items():
+            if metric is None:
+                metric = "n_macro" if model == "xcsf" else "n_rfs"
+            sel = runs[(runs.case == case) & (runs.model == model)
+                       & runs.metric_id.str.endswith("." + metric)].value
+            row[label] = (f"{sel.mean():.4g} ± {sel.std(ddof=1) if len(sel) > 1 else 0:.2g}"
+                          if len(sel) else "")
+        rows.append(row)
+    return pd.DataFrame(rows).set_index("model").T
