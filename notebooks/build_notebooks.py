@@ -388,7 +388,8 @@ driven by two joint-level backends (`simulator`: stiff torque PIDs with gravity 
 as the thesis's ODE simulator; `robot`: an emulated iCub with velocity PIDs, torque limits,
 encoders and latency). This version holds §5.2 (the LWPR models of the fingertip and the elbow,
 the tuning of init_D and the two readings of the unit of q) and §5.3 (Fig 5.2, two
-incompatible tasks; Fig 5.4, the numpad; Fig 5.6-5.7, the circle; on both backends). A stage
+incompatible tasks; Fig 5.4, the numpad; Fig 5.6-5.7, the circle; on both backends), then, not
+in the thesis, XCSF beside LWPR, the refinement on the robot and a stiffness sweep. A stage
 not run in this profile is reported as missing.
 
 Run the pipeline first (`make reproduce PROFILE=quick`), or execute this notebook with
@@ -548,6 +549,30 @@ for path in sorted(CH5.glob("circle/*/*/seed0/timeseries.parquet")):
 ax.set(xlabel="t (s)", ylabel="drawn radius (m)")
 ax.legend(fontsize=7)
 plt.show()
+'''),
+    md("""
+## Beyond the thesis — XCSF on iCub, refinement on the robot, stiffness
+
+XCSF's velocity kinematics beside LWPR's (simulator backend), the simulator-learnt models
+refined on the robot (§5.3.1's finding), and the circle on the robot with stiffer or softer
+joint-level controllers (§5.4's argument).
+"""),
+    code('''
+xcsf = RESULTS / "ch5/xcsf_comparison.md"
+print(xcsf.read_text() if xcsf.is_file() else f"missing: {xcsf}")
+show(CH5 / "stiffness/stiffness.png")
+sweep = table(CH5 / "stiffness/sweep.csv")
+if sweep is not None:
+    display(sweep[["gain_scale", "torque_scale", "roundness", "plane_err_rms", "depth_err_max",
+                   "contact_force_max"]])
+rows = []
+for path in sorted(CH5.glob("refine/*/seed*/metrics.json")):
+    run = json.loads(path.read_text())
+    for metric_id, m in run["metrics"].items():
+        rows.append({"model": run["model"], "metric": metric_id.split(".")[-1],
+                     "value": m["value"]})
+if rows:
+    display(pd.DataFrame(rows).pivot_table(index="metric", columns="model", values="value"))
 '''),
     md("""
 ## The claims ledger, chapter 5

@@ -171,7 +171,7 @@ def figure(runs: dict[tuple[str, str], list[pd.DataFrame]]):
     backends = sorted({b for b, _ in runs}, key=lambda b: ("simulator", "robot").index(b))
     fig, axes = plt.subplots(1, len(backends), figsize=(5.5 * len(backends), 3.8), sharey=True,
                              squeeze=False)
-    styles = {"analytic": ":", "lwpr": "-"}
+    styles = {"analytic": ":", "lwpr": "-", "lwpr_fixed_D": "--", "xcsf": "-."}
     for ax, backend in zip(axes[0], backends, strict=True):
         for (b, model), series in sorted(runs.items()):
             if b != backend:
