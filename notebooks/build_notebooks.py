@@ -483,6 +483,7 @@ encoders and latency. The table gives each run's scores (mean over seeds).
 import json
 
 show(CH5 / "tasks/fig5_2.png")
+show(CH5 / "tasks/fig5_2_arm.png")  # the arm in 3-D at the start and the end
 rows = []
 for path in sorted(CH5.glob("tasks/*/*/seed*/metrics.json")):
     run = json.loads(path.read_text())

@@ -182,12 +182,21 @@ rule ch5_tasks_figure:
             labels={"figure": "Fig 5.2"},
         ),
         pdf=f"{CH5_TASKS_DIR}/fig5_2.pdf",
+        arm=report(
+            f"{CH5_TASKS_DIR}/fig5_2_arm.png",
+            caption="../report/fig5_2_arm.rst",
+            category="Chapter 5",
+            subcategory="5.3 Two incompatible tasks",
+            labels={"figure": "Fig 5.2, the arm in 3-D"},
+        ),
         compare=[f"{CH5_TASKS_DIR}/compare/{m}/seed{s}/metrics.json" for s, m in CH5_COMPARE],
     params:
         runs=CH5_TASK_RUNS,
         seeds=CH5_TASKS["seeds"],
         compare_keys=CH5_COMPARE,
         conv_tol=CH5_TASKS["conv_tol"],
+        arm=CH5["arm"],
+        tasks=CH5_TASKS,
     log:
         f"{RESULTS}/logs/ch5/tasks_figure.log",
     benchmark:

@@ -14,6 +14,14 @@ with logged(smk.log[0]):
     fig = ch5_tasks.figure(runs)
     fig.savefig(smk.output.png, dpi=150)
     fig.savefig(smk.output.pdf)
+    import numpy as np
+
+    from redlearn.robots.icub import ICubArm, ICubArmSpec
+
+    arm = ICubArm(ICubArmSpec.from_config(p.arm))
+    q0 = np.deg2rad(np.asarray(p.tasks["initial_posture_deg"], dtype=float))
+    fig3 = ch5_tasks.arm_figure(arm, runs, ch5_tasks.goal_position(arm, q0, p.tasks))
+    fig3.savefig(smk.output.arm, dpi=150)
     for (seed, model), path in zip(p.compare_keys, smk.output.compare, strict=True):
         i = p.seeds.index(seed)
         sim, rob = runs[("simulator", model)][i], runs[("robot", model)][i]

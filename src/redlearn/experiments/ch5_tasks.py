@@ -188,3 +188,36 @@ def figure(runs: dict[tuple[str, str], list[pd.DataFrame]]):
     axes[0][0].set_ylabel("operational error (m)")
     fig.tight_layout()
     return fig
+
+
+def arm_figure(arm: ICubArm, runs: dict[tuple[str, str], list[pd.DataFrame]], goal: np.ndarray):
+    """The arm in 3-D (root_link) at the start and at the end of Fig 5.2's run, one panel per
+    backend (the first seed of each model: the fingertip's path, the arm drawn for the exact
+    model), the common goal marked."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    backends = sorted({b for b, _ in runs}, key=lambda b: ("simulator", "robot").index(b))
+    fig = plt.figure(figsize=(5.5 * len(backends), 5.0))
+    colours = {"analytic": "0.2", "lwpr": "C0", "lwpr_fixed_D": "C2", "xcsf": "C1"}
+    for j, backend in enumerate(backends):
+        ax = fig.add_subplot(1, len(backends), j + 1, projection="3d")
+        for (b, model), series in sorted(runs.items()):
+            if b != backend:
+                continue
+            ts = series[0]
+            ax.plot(ts.fingertip_x, ts.fingertip_y, ts.fingertip_z, color=colours.get(model, "C3"),
+                    lw=1.0, label=f"fingertip, {model}")
+            if model == "analytic":
+                Q = ts[[f"q{i + 1}" for i in range(arm.n)]].to_numpy()
+                for q, style, when in ((Q[0], ":", "start"), (Q[-1], "-", "end")):
+                    P = arm.chain_points(q)
+                    ax.plot(P[:, 0], P[:, 1], P[:, 2], style, marker="o", color="0.5", lw=2.0,
+                            label=f"arm at the {when} (exact model)")
+        ax.scatter(*goal, marker="*", s=120, color="C3", label="ξ1† = ξ2†")
+        ax.set(xlabel="x (m)", ylabel="y (m)", zlabel="z (m)", title=backend)
+        ax.legend(fontsize=6, loc="upper left")
+    fig.tight_layout()
+    return fig
