@@ -145,7 +145,8 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
     readings: [degrees, radians]   # unit of q against norm_in in degrees (the module ch5_init)
     reading: degrees            # the reading of the models the later stages use
     variants:                   # bootstraps run, each a model of the ledger: what it changes in ch5.lwpr.params
-      lwpr: {}                  # as the thesis: update_D on after the sweep (quick: this one only; full: also lwpr_fixed_D)
+      lwpr: {}                  # as the thesis: update_D on after the sweep
+      lwpr_fixed_D: {update_D: false}   # the sweep's setting kept (not in the thesis)
     sweep:                      # update_D off, one bootstrap per init_D
       init_D: [50.0, 150.0, 400.0]
       n_samples: 3000
@@ -166,7 +167,7 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
     gravity: 9.81               # m/s², along -z of root_link
   dt: 0.01                      # s, control period (one q̇* per period)
   tasks:                        # §5.3, Fig 5.2: two incompatible tasks, fingertip then elbow
-    models: [analytic, lwpr, xcsf]   # task models: exact, or the seed's §5.2 LWPR models (a ch5.init variant), refined online
+    models: [analytic, lwpr, lwpr_fixed_D, xcsf]   # task models: exact, or the seed's §5.2 LWPR models (a ch5.init variant), refined online
     backends: [simulator, robot]
     seeds: [0]
     goal: [0.0, -0.05, 0.03]    # m, ξ1† = ξ2† (§5.3)
@@ -184,7 +185,7 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
     spacing: 0.05               # m between keys
     friction: 0.3
   numpad:                       # §5.3.1, Fig 5.3-5.4
-    models: [analytic, lwpr, xcsf]
+    models: [analytic, lwpr, lwpr_fixed_D, xcsf]
     backends: [simulator, robot]
     seeds: [0]
     sequence: [1, 5, 9, 3]
@@ -195,7 +196,7 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
     settle: 2.0
     duration: 8.0                # s (full: 20; the sequence takes ~3 s)
   circle:                       # §5.3.2, Fig 5.5-5.7
-    models: [analytic, lwpr, xcsf]
+    models: [analytic, lwpr, lwpr_fixed_D, xcsf]
     backends: [simulator, robot]
     seeds: [0]
     radius: 0.05                # m, about the board's centre
@@ -213,7 +214,7 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
       offset: 0.0
     backends: [simulator]       # the issue: "on items 2-4 in simulation"
   refine:                       # §5.3.1: the simulator-learnt models refined on the robot (numpad runs), tested on the circle
-    models: [lwpr]
+    models: [lwpr, lwpr_fixed_D]
     seeds: [0]
     trials: 1                   # numpad runs on the robot, learning on
   stiffness:                    # not in the thesis (§5.4's argument): the circle on the robot backend, exact kinematics
