@@ -45,6 +45,28 @@ if not RESULTS.is_absolute():
     RESULTS = ROOT / RESULTS'''
 
 
+#: the cell code of the chapter 5 and 6 notebooks that shows a figure or reads a table, or
+#: says that its stage has not run
+SHOW_TABLE = '''def show(path):
+    """Display a figure the pipeline made, or say that its stage has not run."""
+    path = Path(path)
+    if path.is_file():
+        print(path.relative_to(ROOT) if path.is_relative_to(ROOT) else path)
+        display(Image(filename=str(path)))
+    else:
+        print(f"missing: {path} (its stage has not run in this profile)")
+
+
+def table(path, **kw):
+    """A stored table, or None (and a note) if its stage has not run."""
+    path = Path(path)
+    if not path.is_file():
+        print(f"missing: {path}")
+        return None
+    return pd.read_csv(path, **kw)
+'''
+
+
 CH4_CELLS = [
     md("""
 # Chapter 4 — learning kinematics and combining tasks on a 3-DOF planar arm (Salaün 2010)
@@ -413,24 +435,7 @@ if not CH5.is_dir():
     print(f"no chapter 5 results under {RESULTS}: run `make reproduce PROFILE={PROFILE}` first")
 
 
-def show(path):
-    """Display a figure the pipeline made, or say that its stage has not run."""
-    path = Path(path)
-    if path.is_file():
-        print(path.relative_to(ROOT) if path.is_relative_to(ROOT) else path)
-        display(Image(filename=str(path)))
-    else:
-        print(f"missing: {path} (its stage has not run in this profile)")
-
-
-def table(path, **kw):
-    """A stored table, or None (and a note) if its stage has not run."""
-    path = Path(path)
-    if not path.is_file():
-        print(f"missing: {path}")
-        return None
-    return pd.read_csv(path, **kw)
-
+''' + SHOW_TABLE + '''
 
 print("results:", RESULTS)
 '''),
@@ -626,24 +631,7 @@ if not CH6.is_dir():
           "(or `redlearn run --profile " + PROFILE + " --chapter 6`) first")
 
 
-def show(path):
-    """Display a figure the pipeline made, or say that its stage has not run."""
-    path = Path(path)
-    if path.is_file():
-        print(path.relative_to(ROOT) if path.is_relative_to(ROOT) else path)
-        display(Image(filename=str(path)))
-    else:
-        print(f"missing: {path} (its stage has not run in this profile)")
-
-
-def table(path, **kw):
-    """A stored table, or None (and a note) if its stage has not run."""
-    path = Path(path)
-    if not path.is_file():
-        print(f"missing: {path}")
-        return None
-    return pd.read_csv(path, **kw)
-
+''' + SHOW_TABLE + '''
 
 print("results:", RESULTS)
 '''),

@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 import nbformat
+import pytest
 from pipeline_fakes import ALL_PASS, make_project
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -48,13 +49,14 @@ def test_notebook_runs_on_results_in_the_documented_format(tmp_path: Path) -> No
     assert str(project / "results" / "quick") in text
 
 
-CH6_NOTEBOOK = ROOT / "notebooks" / "ch6_dynamics.ipynb"
-
-
-def test_ch6_notebook_is_parameterised_and_says_what_is_missing(tmp_path: Path) -> None:
-    """On a project whose chapter 6 stages have not run, the notebook still runs and names
-    each missing output instead of failing."""
-    nb = nbformat.read(CH6_NOTEBOOK, as_version=4)
+@pytest.mark.parametrize("name, figure", [("ch5_icub.ipynb", "fig5_init.png"),
+                                          ("ch6_dynamics.ipynb", "fig6_1.png")])
+def test_chapter_notebook_is_parameterised_and_says_what_is_missing(tmp_path: Path, name: str,
+                                                                    figure: str) -> None:
+    """On a project whose chapter 5 or 6 stages have not run, the notebook still runs and
+    names each missing output instead of failing."""
+    notebook = ROOT / "notebooks" / name
+    nb = nbformat.read(notebook, as_version=4)
     first = next(c for c in nb.cells if c.cell_type == "code")
     assert first.metadata.get("tags") == ["parameters"] and 'PROFILE = "quick"' in first.source
     (tmp_path / "project").mkdir()
@@ -62,34 +64,11 @@ def test_ch6_notebook_is_parameterised_and_says_what_is_missing(tmp_path: Path) 
     (project / "notebooks").mkdir()
     out = tmp_path / "out.ipynb"
     proc = subprocess.run(
-        [sys.executable, "-m", "papermill", str(CH6_NOTEBOOK), str(out), "-k", "python3",
+        [sys.executable, "-m", "papermill", str(notebook), str(out), "-k", "python3",
          "-p", "PROFILE", "quick"],
         cwd=project / "notebooks", capture_output=True, text=True, timeout=600,
     )
     assert proc.returncode == 0, proc.stderr[-3000:]
     text = "".join(o.get("text", "") for c in nbformat.read(out, as_version=4).cells
                    if c.cell_type == "code" for o in c.outputs)
-    assert "missing:" in text and "fig6_1.png" in text
-
-
-CH5_NOTEBOOK = ROOT / "notebooks" / "ch5_icub.ipynb"
-
-
-def test_ch5_notebook_is_parameterised_and_says_what_is_missing(tmp_path: Path) -> None:
-    """As the chapter 6 one: without chapter 5 results it runs and names what is missing."""
-    nb = nbformat.read(CH5_NOTEBOOK, as_version=4)
-    first = next(c for c in nb.cells if c.cell_type == "code")
-    assert first.metadata.get("tags") == ["parameters"] and 'PROFILE = "quick"' in first.source
-    (tmp_path / "project").mkdir()
-    project = make_project(tmp_path / "project", ALL_PASS, {})
-    (project / "notebooks").mkdir()
-    out = tmp_path / "out.ipynb"
-    proc = subprocess.run(
-        [sys.executable, "-m", "papermill", str(CH5_NOTEBOOK), str(out), "-k", "python3",
-         "-p", "PROFILE", "quick"],
-        cwd=project / "notebooks", capture_output=True, text=True, timeout=600,
-    )
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    text = "".join(o.get("text", "") for c in nbformat.read(out, as_version=4).cells
-                   if c.cell_type == "code" for o in c.outputs)
-    assert "missing:" in text and "fig5_init.png" in text
+    assert "missing:" in text and figure in text

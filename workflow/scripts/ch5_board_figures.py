@@ -1,16 +1,12 @@
 """Snakemake script: Fig 5.4 (numpad) or Fig 5.6-5.7 (circle), the first seed of each model."""
 
-import pandas as pd
-
-from redlearn.experiments import ch5_board
+from redlearn.experiments import ch5_board, ch5_tasks
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     p = smk.params
-    runs: dict = {}
-    for (backend, model, _seed), path in zip(p.runs, smk.input.ts, strict=True):
-        runs.setdefault((backend, model), []).append(pd.read_parquet(path))
+    runs = ch5_tasks.read_runs(p.runs, smk.input.ts)
     params = {**p.exp_params, "board": p.board}
     if p.exp == "numpad":
         fig = ch5_board.numpad_figure(runs, params)

@@ -4,18 +4,13 @@ and seed (§5.3.1-5.3.2)."""
 import json
 
 from redlearn.experiments import ch5_board, ch5_tasks
-from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     p = smk.params
-    arm = ICubArm(ICubArmSpec.from_config(p.arm))
-    learners = None
-    if p.model != "analytic":
-        learners = ch5_tasks.load_learners(
-            p.model, {"fingertip": smk.input.fingertip, "elbow": smk.input.elbow})
-    model = ch5_tasks.task_models(arm, p.model, learners, p.reading)[0]  # the fingertip's
+    arm, models = ch5_tasks.script_models(p.arm, p.model, p.reading, smk.input)
+    model = models[0]  # the fingertip's
     params = {**p.exp_params, "board": p.board}
     case = f"{p.exp}_{p.backend}"
     if p.exp == "numpad":

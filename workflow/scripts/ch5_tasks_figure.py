@@ -1,23 +1,18 @@
 """Snakemake script: Fig 5.2 over the seeds, and the robot-against-simulator coupling per seed."""
 
-import pandas as pd
+import numpy as np
 
 from redlearn.experiments import ch5_tasks
+from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     p = smk.params
-    runs: dict = {}
-    for (backend, model, _seed), path in zip(p.runs, smk.input.ts, strict=True):
-        runs.setdefault((backend, model), []).append(pd.read_parquet(path))
+    runs = ch5_tasks.read_runs(p.runs, smk.input.ts)
     fig = ch5_tasks.figure(runs)
     fig.savefig(smk.output.png, dpi=150)
     fig.savefig(smk.output.pdf)
-    import numpy as np
-
-    from redlearn.robots.icub import ICubArm, ICubArmSpec
-
     arm = ICubArm(ICubArmSpec.from_config(p.arm))
     q0 = np.deg2rad(np.asarray(p.tasks["initial_posture_deg"], dtype=float))
     fig3 = ch5_tasks.arm_figure(arm, runs, ch5_tasks.goal_position(arm, q0, p.tasks))

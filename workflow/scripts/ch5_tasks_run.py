@@ -1,18 +1,12 @@
 """Snakemake script: Fig 5.2 (§5.3), one backend, task model and seed."""
 
 from redlearn.experiments import ch5_tasks
-from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     p = smk.params
-    arm = ICubArm(ICubArmSpec.from_config(p.arm))
-    learners = None
-    if p.model != "analytic":
-        learners = ch5_tasks.load_learners(
-            p.model, {"fingertip": smk.input.fingertip, "elbow": smk.input.elbow})
-    models = ch5_tasks.task_models(arm, p.model, learners, p.reading)
+    arm, models = ch5_tasks.script_models(p.arm, p.model, p.reading, smk.input)
     ts = ch5_tasks.run(arm, p.backend, p.backend_params, p.dt, p.tasks, models)
     ts.to_parquet(smk.output.ts, index=False)
     print(ts.iloc[:: max(1, len(ts) // 20)][["t", "err1", "err2"]].to_string())

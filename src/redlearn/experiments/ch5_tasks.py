@@ -47,6 +47,27 @@ def task_models(arm: ICubArm, model: str, learners: dict | None, reading: str) -
     return [ScaledLWPRTaskModel(learners[p], p, input_scale(reading)) for p in POINTS]
 
 
+def script_models(arm_params: dict, model: str, reading: str, inputs) -> tuple[ICubArm, list]:
+    """What a chapter 5 job starts with: the arm of ``ch5.arm`` and the two task models of
+    ``model``, the learnt ones loaded from the job's ``inputs`` (``fingertip``, ``elbow``)."""
+    from redlearn.robots.icub import ICubArmSpec
+
+    arm = ICubArm(ICubArmSpec.from_config(arm_params))
+    learners = None
+    if model != "analytic":
+        learners = load_learners(model, {p: getattr(inputs, p) for p in POINTS})
+    return arm, task_models(arm, model, learners, reading)
+
+
+def read_runs(keys, paths) -> dict[tuple[str, str], list[pd.DataFrame]]:
+    """The time series of a stage's runs, by (backend, model), in seed order: ``keys`` are
+    their (backend, model, seed), ``paths`` their parquet files."""
+    runs: dict[tuple[str, str], list[pd.DataFrame]] = {}
+    for (backend, model, _seed), path in zip(keys, paths, strict=True):
+        runs.setdefault((backend, model), []).append(pd.read_parquet(path))
+    return runs
+
+
 def load_learners(model: str, paths: dict[str, str]) -> dict:
     """The saved models of both points (LWPR or XCSF files)."""
     if model == "xcsf":

@@ -36,6 +36,7 @@ import pybullet as p
 
 from redlearn.robots.icub import ARM_JOINTS, ICubArm, reduced_urdf
 from redlearn.sim.icub_controllers import torque_pid, velocity_pid
+from redlearn.sim.pybullet_client import PyBulletClient
 
 BACKENDS = ("simulator", "robot")
 #: the body PyBullet simulates: ``reduced`` (4 links holding the merged inertias, from the
@@ -59,7 +60,7 @@ class Board:
     friction: float = 0.3
 
 
-class ICubPyBullet:
+class ICubPyBullet(PyBulletClient):
     """The left arm of iCub in PyBullet (fixed base, gravity along -z of root_link).
 
     Args:
@@ -285,21 +286,4 @@ class ICubPyBullet:
         for _ in range(int(round(float(duration) / self.dt))):
             self.step(np.zeros(self.n))
         self.t = 0.0
-
-    def close(self) -> None:
-        if self.cid >= 0 and p.isConnected(self.cid):
-            p.disconnect(self.cid)
-        self.cid = -1
-
-    def __enter__(self) -> ICubPyBullet:
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()
-
-    def __del__(self) -> None:  # pragma: no cover - best effort
-        try:
-            self.close()
-        except Exception:
-            pass
 

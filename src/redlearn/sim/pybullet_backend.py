@@ -17,9 +17,10 @@ import numpy as np
 import pybullet as p
 
 from redlearn.robots.planar_arm import PlanarArm
+from redlearn.sim.pybullet_client import PyBulletClient
 
 
-class PyBulletArm:
+class PyBulletArm(PyBulletClient):
     """A planar arm simulated in PyBullet, driven by joint torques.
 
     Args:
@@ -172,20 +173,3 @@ class PyBulletArm:
         p.stepSimulation(physicsClientId=self.cid)
         self._state = None
         self.t += self.dt
-
-    def close(self) -> None:
-        if self.cid >= 0 and p.isConnected(self.cid):
-            p.disconnect(self.cid)
-        self.cid = -1
-
-    def __enter__(self) -> PyBulletArm:
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()
-
-    def __del__(self) -> None:  # pragma: no cover - best effort
-        try:
-            self.close()
-        except Exception:
-            pass
