@@ -67,6 +67,36 @@ def table(path, **kw):
 '''
 
 
+def reader_setup(chapter: int) -> list[nbformat.NotebookNode]:
+    """The first cells of a chapter 5-6 reader notebook: the papermill parameters, then the
+    imports, the results folder ``CH<chapter>`` (or a note that it has not run) and
+    :data:`SHOW_TABLE`."""
+    ch = f"CH{chapter}"
+    parameters = code('''
+PROFILE = "quick"  # which results/<PROFILE>/ to read
+RESULTS = None  # folder of the results; None -> results/<PROFILE> under the project root
+''', tags=["parameters"])
+    return [parameters, code('''
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import pandas as pd
+from IPython.display import Image, display
+
+
+''' + FIND_RESULTS + f'''
+{ch} = RESULTS / "ch{chapter}"
+if not {ch}.is_dir():
+    print(f"no chapter {chapter} results under {{RESULTS}}: run `make reproduce PROFILE={{PROFILE}}` "
+          "(or `redlearn run --profile " + PROFILE + " --chapter {chapter}`) first")
+
+
+''' + SHOW_TABLE + '''
+
+print("results:", RESULTS)
+''')]
+
+
 CH4_CELLS = [
     md("""
 # Chapter 4 — learning kinematics and combining tasks on a 3-DOF planar arm (Salaün 2010)
@@ -417,28 +447,7 @@ not run in this profile is reported as missing.
 Run the pipeline first (`make reproduce PROFILE=quick`), or execute this notebook with
 `papermill notebooks/ch5_icub.ipynb out.ipynb -p PROFILE quick`.
 """),
-    code('''
-PROFILE = "quick"  # which results/<PROFILE>/ to read
-RESULTS = None  # folder of the results; None -> results/<PROFILE> under the project root
-''', tags=["parameters"]),
-    code('''
-from pathlib import Path
-
-import matplotlib.pyplot as plt
-import pandas as pd
-from IPython.display import Image, display
-
-
-''' + FIND_RESULTS + '''
-CH5 = RESULTS / "ch5"
-if not CH5.is_dir():
-    print(f"no chapter 5 results under {RESULTS}: run `make reproduce PROFILE={PROFILE}` first")
-
-
-''' + SHOW_TABLE + '''
-
-print("results:", RESULTS)
-'''),
+    *reader_setup(5),
     md("""
 ## §5.2 — initialising the LWPR models
 
@@ -612,29 +621,7 @@ numbers; the ledger rows close. A stage not run in this profile is reported as m
 Run the pipeline first (`make reproduce PROFILE=quick`), or execute this notebook with
 `papermill notebooks/ch6_dynamics.ipynb out.ipynb -p PROFILE quick`.
 """),
-    code('''
-PROFILE = "quick"  # which results/<PROFILE>/ to read
-RESULTS = None  # folder of the results; None -> results/<PROFILE> under the project root
-''', tags=["parameters"]),
-    code('''
-from pathlib import Path
-
-import matplotlib.pyplot as plt
-import pandas as pd
-from IPython.display import Image, display
-
-
-''' + FIND_RESULTS + '''
-CH6 = RESULTS / "ch6"
-if not CH6.is_dir():
-    print(f"no chapter 6 results under {RESULTS}: run `make reproduce PROFILE={PROFILE}` "
-          "(or `redlearn run --profile " + PROFILE + " --chapter 6`) first")
-
-
-''' + SHOW_TABLE + '''
-
-print("results:", RESULTS)
-'''),
+    *reader_setup(6),
     md("""
 ## Fig 6.1 — LWPR inverse dynamics from random states (§6.1.1)
 

@@ -232,25 +232,20 @@ def _multiple(a: float, b: float) -> bool:
 
 
 def _ch5_checks(ch5: dict[str, Any]) -> list[str]:
-    """Chapter 5: joint limits ordered, the control period and the robot's latency multiples
-    of the physics step."""
+    """Chapter 5: joint limits ordered, every stage's models run (LWPR variants of
+    ch5.init.variants, xcsf in ch5.models) and start postures within the limits, the stiffness
+    sweep's reference setting, the control period and the robot's latency multiples of the
+    physics step."""
     messages: list[str] = []
     for i, (lo, hi) in enumerate(ch5.get("arm", {}).get("limits_deg", [])):
         if not hi > lo:
             messages.append(f"config key 'ch5.arm.limits_deg.{i}': the upper bound ({hi}) must "
                             f"exceed the lower ({lo})")
-    tasks = ch5.get("tasks", {})
     variants = ch5.get("init", {}).get("variants", {})
-    for i, m in enumerate(tasks.get("models", [])):
-        if m not in ("analytic", "xcsf") and variants and m not in variants:
-            messages.append(f"config key 'ch5.tasks.models.{i}': {m!r} is not a variant of "
-                            f"ch5.init.variants ({', '.join(sorted(variants))})")
-        if m == "xcsf" and "xcsf" not in ch5.get("models", ["xcsf"]):
-            messages.append(f"config key 'ch5.tasks.models.{i}': xcsf is not in ch5.models")
     lims = ch5.get("arm", {}).get("limits_deg", [])
     for stage in ("tasks", "numpad", "circle", "refine"):
         section = ch5.get(stage, {})
-        for i, m in enumerate(section.get("models", []) if stage != "tasks" else []):
+        for i, m in enumerate(section.get("models", [])):
             if m not in ("analytic", "xcsf") and variants and m not in variants:
                 messages.append(f"config key 'ch5.{stage}.models.{i}': {m!r} is not a variant "
                                 f"of ch5.init.variants ({', '.join(sorted(variants))})")

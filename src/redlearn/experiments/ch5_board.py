@@ -174,11 +174,16 @@ def run_circle(arm: ICubArm, backend: str, backend_params: dict, dt: float,
                 float(params["duration"]))
 
 
-def circle_metrics(ts: pd.DataFrame, params: dict[str, Any], case: str, model: str
-                   ) -> dict[str, dict[str, Any]]:
+#: units of the circle's scores
+CIRCLE_UNITS = {"radius_mean": "m", "roundness": "1", "radius_rms_dev": "m", "plane_err_rms": "m",
+                "depth_err_rms": "m", "depth_err_max": "m", "true_depth_rms": "m",
+                "contact_force_max": "N"}
+
+
+def circle_scores(ts: pd.DataFrame, params: dict[str, Any]) -> dict[str, float]:
     """After ``score_after`` s: roundness (std of the drawn radius about the board centre over
     its mean), the in-plane distance to the moving reference (rms), the depth error (rms and
-    largest |y₀|), for what the loop saw; the true depth's rms beside."""
+    largest |y₀|), for what the loop saw; the true depth's rms beside (units: CIRCLE_UNITS)."""
     b = params["board"]
     keep = ts.t.to_numpy() >= float(params["score_after"])
     P = to_board(ts[["x", "y", "z"]].to_numpy()[keep], b)
@@ -186,19 +191,23 @@ def circle_metrics(ts: pd.DataFrame, params: dict[str, Any], case: str, model: s
     T = to_board(ts[["true_x", "true_y", "true_z"]].to_numpy()[keep], b)
     c = np.array([float(b["centre_yz"][0]), float(b["centre_yz"][1])])
     r = np.linalg.norm(P[:, [0, 2]] - c, axis=1)
-    pre = f"ch5.{case}.{model}"
     return {
-        f"{pre}.radius_mean": {"value": float(r.mean()), "unit": "m"},
-        f"{pre}.roundness": {"value": float(r.std() / r.mean()), "unit": "1"},
-        f"{pre}.radius_rms_dev": {"value": float(r.std()), "unit": "m"},
-        f"{pre}.plane_err_rms": {
-            "value": float(np.sqrt(np.mean(np.sum((P[:, [0, 2]] - G[:, [0, 2]]) ** 2, 1)))),
-            "unit": "m"},
-        f"{pre}.depth_err_rms": {"value": float(np.sqrt(np.mean(P[:, 1] ** 2))), "unit": "m"},
-        f"{pre}.depth_err_max": {"value": float(np.max(np.abs(P[:, 1]))), "unit": "m"},
-        f"{pre}.true_depth_rms": {"value": float(np.sqrt(np.mean(T[:, 1] ** 2))), "unit": "m"},
-        f"{pre}.contact_force_max": {"value": float(ts.contact_force.max()), "unit": "N"},
+        "radius_mean": float(r.mean()),
+        "roundness": float(r.std() / r.mean()),
+        "radius_rms_dev": float(r.std()),
+        "plane_err_rms": float(np.sqrt(np.mean(np.sum((P[:, [0, 2]] - G[:, [0, 2]]) ** 2, 1)))),
+        "depth_err_rms": float(np.sqrt(np.mean(P[:, 1] ** 2))),
+        "depth_err_max": float(np.max(np.abs(P[:, 1]))),
+        "true_depth_rms": float(np.sqrt(np.mean(T[:, 1] ** 2))),
+        "contact_force_max": float(ts.contact_force.max()),
     }
+
+
+def circle_metrics(ts: pd.DataFrame, params: dict[str, Any], case: str, model: str
+                   ) -> dict[str, dict[str, Any]]:
+    """:func:`circle_scores` as per-run metrics ``ch5.<case>.<model>.<score>``."""
+    return {f"ch5.{case}.{model}.{k}": {"value": v, "unit": CIRCLE_UNITS[k]}
+            for k, v in circle_scores(ts, params).items()}
 
 
 def _series(runs: dict, backend: str, model: str, board: dict) -> list[np.ndarray]:
@@ -346,9 +355,7 @@ def refine_on_robot(arm: ICubArm, robot: dict, dt: float, numpad: dict[str, Any]
 
     def circle_with(models: dict) -> dict[str, float]:
         m = ch5_tasks.task_models(arm, "lwpr", copy.deepcopy(models), reading)[0]
-        ts = run_circle(arm, "robot", robot, dt, circle, m)
-        return {k.split(".")[-1]: v["value"]
-                for k, v in circle_metrics(ts, circle, "x", "y").items()}
+        return circle_scores(run_circle(arm, "robot", robot, dt, circle, m), circle)
 
     before = circle_with(learners)
     nmse_before = ch5_init.accuracy(learners["fingertip"], reading, test)[1]

@@ -17,6 +17,7 @@ the 3 coordinates (Eq. 4.1).
 
 from __future__ import annotations
 
+import time
 from typing import Any
 
 import numpy as np
@@ -49,12 +50,7 @@ def test_set(arm: ICubArm, point: str, n: int, seed: int
     rng = np.random.default_rng([int(seed), 51, POINTS.index(point)])
     Q = arm.random_configurations(rng, n)
     Qd = rng.uniform(-QD_TEST, QD_TEST, size=Q.shape)
-    X = np.empty((n, 3))
-    V = np.empty((n, 3))
-    for i in range(n):
-        x, J = arm.position_jacobian(Q[i], point)
-        X[i] = x
-        V[i] = J @ Qd[i]
+    X, V = arm.positions_velocities(Q, Qd, point)
     return Q, Qd, X, V
 
 
@@ -114,7 +110,6 @@ def learn_model(arm: ICubArm, params: dict[str, Any], point: str, reading: str,
     """The §5.2 bootstrap of one point's model: accuracy and receptive fields at each
     checkpoint (samples), and the model; the learning time (s, the evaluations apart) is
     appended to ``timing`` if given (kept out of the curve, which is deterministic)."""
-    import time
     s = input_scale(reading)
     Q = arm.random_configurations(train_rng(seed, point), int(n_samples))
     Y = arm.positions_batch(Q, point)

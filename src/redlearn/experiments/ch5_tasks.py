@@ -28,7 +28,7 @@ from redlearn.control import ControlLoop, FixedGoal, Task, TaskController
 from redlearn.control.models import AnalyticTaskModel
 from redlearn.experiments.ch5_init import input_scale
 from redlearn.learners.kinematic_models import ScaledLWPRTaskModel, XCSFTaskModel
-from redlearn.robots.icub import ICubArm
+from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.sim.icub_backend import ICubPyBullet
 
 POINTS = ("fingertip", "elbow")
@@ -50,8 +50,6 @@ def task_models(arm: ICubArm, model: str, learners: dict | None, reading: str) -
 def script_models(arm_params: dict, model: str, reading: str, inputs) -> tuple[ICubArm, list]:
     """What a chapter 5 job starts with: the arm of ``ch5.arm`` and the two task models of
     ``model``, the learnt ones loaded from the job's ``inputs`` (``fingertip``, ``elbow``)."""
-    from redlearn.robots.icub import ICubArmSpec
-
     arm = ICubArm(ICubArmSpec.from_config(arm_params))
     learners = None
     if model != "analytic":

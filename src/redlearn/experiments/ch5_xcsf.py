@@ -35,9 +35,7 @@ def bootstrap(arm: ICubArm, params: dict[str, Any], point: str, n_samples: int,
     Q = arm.random_configurations(rng, int(n_samples))
     Qd = np.random.default_rng([int(seed), 52, POINTS.index(point)]).uniform(
         -1.0, 1.0, size=Q.shape)
-    V = np.empty((len(Q), 3))
-    for i in range(len(Q)):
-        V[i] = arm.jacobian(Q[i], point) @ Qd[i]
+    _, V = arm.positions_velocities(Q, Qd, point)
     Qt, Qdt, _, Vt = test_set(arm, point, int(n_test), seed)
     m = make_xcsf(arm, params, seed, point)
     marks = sorted({int(c) for c in checkpoints if 0 < int(c) < n_samples} | {int(n_samples)})

@@ -29,6 +29,8 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
+from redlearn.robots.analytic import AnalyticArm
+
 #: the 4 controlled joints, in order (Fig 5.1)
 ARM_JOINTS: tuple[str, ...] = ("l_shoulder_pitch", "l_shoulder_roll", "l_shoulder_yaw", "l_elbow")
 #: joint limits (degrees) with the thesis's spans (§5.2 norm_in): each URDF lower bound kept,
@@ -251,11 +253,9 @@ class ICubArm:
         self.points = tuple(self.spec.points)
         self._q_kin: bytes | None = None
 
-    def _check_q(self, q: np.ndarray) -> np.ndarray:
-        q = np.asarray(q, dtype=float)
-        if q.shape != (self.n,):
-            raise ValueError(f"q must have shape ({self.n},), got {q.shape}")
-        return q
+    # the planar arm's: they read only model, data, n and the kinematics cache, as here
+    _check_q = AnalyticArm._check_q
+    inverse_dynamics = AnalyticArm.inverse_dynamics
 
     def _fid(self, point: str) -> int:
         try:
@@ -304,6 +304,25 @@ class ICubArm:
         self._q_kin = None
         return out
 
+    def positions_velocities(self, Q: np.ndarray, Qd: np.ndarray, point: str = "fingertip"
+                             ) -> tuple[np.ndarray, np.ndarray]:
+        """(t, 3) positions and (t, 3) velocities ν = J(q) q̇ of ``point`` for the rows of
+        ``Q``, ``Qd`` (t, 4): :meth:`position_jacobian`'s calls on each row, so its numbers."""
+        Q = np.ascontiguousarray(Q, dtype=float)
+        Qd = np.asarray(Qd, dtype=float)
+        if Q.ndim != 2 or Q.shape[1] != self.n or Qd.shape != Q.shape:
+            raise ValueError(f"Q and Qd must have shape (t, {self.n}), got {Q.shape}, {Qd.shape}")
+        fid = self._fid(point)
+        model, data = self.model, self.data
+        X = np.empty((Q.shape[0], 3))
+        V = np.empty((Q.shape[0], 3))
+        for i in range(Q.shape[0]):
+            pin.computeJointJacobians(model, data, Q[i])
+            X[i] = pin.updateFramePlacement(model, data, fid).translation
+            V[i] = pin.getFrameJacobian(model, data, fid, _LWA)[:3, :] @ Qd[i]
+        self._q_kin = None
+        return X, V
+
     def chain_points(self, q: np.ndarray) -> np.ndarray:
         """Shoulder, elbow, wrist and fingertip positions (4, 3), for drawing the arm."""
         q = self._check_q(q)
@@ -315,13 +334,6 @@ class ICubArm:
         pts.append(pin.updateFramePlacement(self.model, self.data,
                                             self._fid("fingertip")).translation.copy())
         return np.array(pts)
-
-    def inverse_dynamics(self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> np.ndarray:
-        """τ = A(q) q̈ + b(q, q̇) by RNEA (Eq. 1.15-1.17)."""
-        tau = pin.rnea(self.model, self.data, self._check_q(q), np.asarray(qd, float),
-                       np.asarray(qdd, float)).copy()
-        self._q_kin = None
-        return tau
 
     def gravity_torques(self, q: np.ndarray) -> np.ndarray:
         """g(q): the torques holding the arm still against gravity."""

@@ -275,8 +275,7 @@ class ICubPyBullet(PyBulletClient):
             p.setJointMotorControlArray(body, joints, p.TORQUE_CONTROL, forces=tau.tolist(),
                                         physicsClientId=cid)
             p.stepSimulation(physicsClientId=cid)
-            states = p.getJointStates(body, joints, physicsClientId=cid)
-            self._true = (np.array([s[0] for s in states]), np.array([s[1] for s in states]))
+            self._read()
         self.t += self.dt
 
     def settle(self, duration: float) -> None:
