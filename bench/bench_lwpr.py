@@ -1,6 +1,6 @@
 """Benchmark: LWPR updates/s and predict_J calls/s on the fk3_thesis and fk3_raw tasks.
 
-Workload ``thesis``: the ``fk3_thesis`` case of ``shared/reference/lwpr`` (thesis Table 4.1
+Workload ``thesis``: the ``fk3_thesis`` case of ``tests/reference/lwpr`` (thesis Table 4.1
 parameters) extended to 50,000 random samples: q ~ U[0, 2π]^3, output the x coordinate of the
 end effector of the 3-link arm (0.5, 0.4, 0.2 m, links along +y at q = 0), one output.
 One core; numba is warmed up first.
@@ -12,7 +12,7 @@ Baselines, in the same process:
   first step of every update; a full numpy update would be slower still);
 * labelled *external*: the reference library (Edinburgh LWPR 1.2.6 C core through its Python
   binding) measured on this machine class, ≈ 50,000 updates/s and ≈ 40,000 predict_J/s at
-  ≈ 450 RFs (shared/reference/lwpr/SPEC.md; noisy, ±25 %).
+  ≈ 450 RFs (tests/reference/lwpr/SPEC.md; noisy, ±25 %).
 
 Workload ``raw`` (issue 10, second reading of Table 4.1's normalisation): the ``fk3_raw`` case,
 the same parameters with norm_in = 1 (init_D = 20 acting on raw radians), on the same 50,000
@@ -86,7 +86,7 @@ import numpy as np  # noqa: E402
 
 from redlearn.learners.lwpr import LWPR  # noqa: E402
 
-REFERENCE = Path(__file__).resolve().parents[1].parent / "shared" / "reference" / "lwpr"
+REFERENCE = Path(__file__).resolve().parents[1] / "tests" / "reference" / "lwpr"
 EXTERNAL_UPDATES_PER_S = 50_000.0
 EXTERNAL_PREDICT_J_PER_S = 40_000.0
 TARGET_UPDATES_PER_S = 100_000.0

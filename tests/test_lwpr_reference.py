@@ -1,6 +1,6 @@
 """Faithfulness of :class:`redlearn.learners.lwpr.LWPR` to the reference LWPR library.
 
-Every ``*.npz`` of ``shared/reference/lwpr/`` (see its README.md) is a stream fed in order to the
+Every ``*.npz`` of ``tests/reference/lwpr/`` (see its README.md) is a stream fed in order to the
 Edinburgh LWPR library (C core 1.2.6) with the answers at checkpoints. We feed the same stream
 and compare at each checkpoint:
 
@@ -14,6 +14,7 @@ and compare at each checkpoint:
 
 from __future__ import annotations
 
+import hashlib
 import json
 from pathlib import Path
 
@@ -22,8 +23,7 @@ import pytest
 
 from redlearn.learners.lwpr import LWPR
 
-REFERENCE_DIR = Path(__file__).resolve().parents[1].parent / "shared" / "reference" / "lwpr"
-FILES = sorted(REFERENCE_DIR.glob("*.npz")) if REFERENCE_DIR.is_dir() else []
+REFERENCE_DIR = Path(__file__).resolve().parent / "reference" / "lwpr"
 
 EXACT_UNTIL = 1000
 TOL_EXACT = 1e-8
@@ -34,11 +34,24 @@ TOL_NMSE = 0.05
 #: the cases the suite must run: Table 4.1 as printed (norm_in 2π) and read with norm_in 1
 #: (``fk3_raw``, issue 10), meta learning with a full metric, and chapter 6's inverse dynamics
 CASES = ("fk3_thesis", "fk3_raw", "fk3_meta_fullM", "id3_table61", "id2_traj_prune")
+#: sha256 of each file as received from the reference library (its README lists them too): a
+#: missing, truncated or edited vector fails the run, it is never skipped
+SHA256 = {
+    "fk3_meta_fullM": "33215ed3955ac80edea11d0b2878ad70fb2e57cc6b874eb2fae9bb6fd9a059aa",
+    "fk3_raw": "4053b44f5776543e0e69451e4fd3f68e83c6ac023cd1ae83a07a9fcad746191e",
+    "fk3_thesis": "a952dcd62e038b3e2d00d0ff884c9f8dedb3dd5d7645ebd6a63f5cf8adf659c5",
+    "id2_traj_prune": "7a03b6f4b6f5e2e0c277324687fa59df2487378323aa20613b5d0c2b4efd9eeb",
+    "id3_table61": "e928b2ea6cfda16ac525b07c910aa0a0d774eae98c7ec932b52d46da42cd15e6",
+}
 
 
-@pytest.mark.skipif(not REFERENCE_DIR.is_dir(), reason=f"{REFERENCE_DIR} not found")
 def test_every_reference_case_is_there() -> None:
-    assert set(CASES) <= {f.stem for f in FILES}
+    """The set of vectors is exactly the cases, byte for byte the library's files."""
+    found = {f.stem: f for f in REFERENCE_DIR.glob("*.npz")}
+    assert set(found) == set(CASES), f"{REFERENCE_DIR}: {sorted(found)}, expected {sorted(CASES)}"
+    for case, path in found.items():
+        digest = hashlib.sha256(path.read_bytes()).hexdigest()
+        assert digest == SHA256[case], f"{path}: sha256 {digest}, expected {SHA256[case]}"
 
 
 def model_from_meta(meta: dict, n_in: int, n_out: int) -> LWPR:
@@ -56,9 +69,10 @@ def nmse(pred: np.ndarray, y: np.ndarray) -> np.ndarray:
     return np.mean((pred - y) ** 2, axis=0) / np.var(y, axis=0)
 
 
-@pytest.mark.skipif(not FILES, reason=f"reference vectors not found in {REFERENCE_DIR}")
-@pytest.mark.parametrize("path", FILES, ids=[f.stem for f in FILES])
-def test_reference_stream(path: Path) -> None:
+@pytest.mark.parametrize("case", CASES)
+def test_reference_stream(case: str) -> None:
+    path = REFERENCE_DIR / f"{case}.npz"
+    assert path.is_file(), f"reference vector {path} is missing (see {REFERENCE_DIR}/README.md)"
     ref = np.load(path, allow_pickle=False)
     meta = json.loads(str(ref["meta_json"]))
     assert meta.get("one_model_per_output", True)

@@ -195,7 +195,7 @@
   must_hold: []
   note: >-
     Two readings of Table 4.1. As printed (lwpr, norm_in 2π) the reference LWPR library itself
-    grows about 480 receptive fields per output at 50,000 samples (../shared/reference/lwpr/
+    grows about 480 receptive fields per output at 50,000 samples (tests/reference/lwpr/
     SPEC.md, "Behaviour worth knowing"), so the thesis's 2000-8000 cannot come from these
     parameters on this bootstrap. With norm_in 1 (lwpr_raw: init_D 20 acting on raw radians)
     the reference library grows 2,926 / 4,148 / 5,451 / 7,306 per output at 5k / 10k / 20k /
@@ -284,7 +284,7 @@
   note: >-
     "Very low" is read as at least halved by compaction. The Java XCSF itself, run on the
     random-sample version of this setting, goes from 0.190 to 0.186 m/s (a ratio of 0.98) with
-    350 classifiers (../shared/reference/xcsf/SPEC.md); the absolute MAE is in metrics.json
+    350 classifiers (tests/reference/xcsf/SPEC.md); the absolute MAE is in metrics.json
     (ch4.xcsf_reaching.xcsf.mae_x_final).
 
 - id: ch4.xcsf.mae_after_compaction_iid
@@ -305,7 +305,7 @@
   must_hold: []
   note: >-
     Separates the stream from the learner: the Java XCSF on i.i.d. samples gives 0.98
-    (../shared/reference/xcsf/SPEC.md); ours on i.i.d. samples is this row, ours on the
+    (tests/reference/xcsf/SPEC.md); ours on i.i.d. samples is this row, ours on the
     reaching stream is ch4.xcsf.mae_after_compaction. Full profile, 20 seeds: MAE 0.194 ->
     0.184 m/s (ratio 0.956 ± 0.077) and 327 -> 17.7 macro-classifiers, as the Java's 0.190 ->
     0.186 and 327 -> 16.8; on the reaching stream the ratio is 0.88 ± 0.06 (0.278 -> 0.243 m/s). Neither

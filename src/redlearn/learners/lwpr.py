@@ -1,6 +1,6 @@
 """Locally Weighted Projection Regression (LWPR), thesis §2.1.4, as used in §3.1.1 and §4.2.
 
-A re-implementation, from ``shared/reference/lwpr/SPEC.md``, of the incremental algorithm of
+A re-implementation, from ``tests/reference/lwpr/SPEC.md``, of the incremental algorithm of
 the Edinburgh LWPR library (C core 1.2.6; Vijayakumar, D'Souza & Schaal 2005; Klanke,
 Vijayakumar & Schaal 2008), the library the thesis used:
 

@@ -1,7 +1,7 @@
 """Compiled (numba) kernels of LWPR: the incremental update and the predictions.
 
 Each function names the SPEC.md section it implements ("SPEC §Update 1.b" = step 1.b of the
-section "Update" of ``shared/reference/lwpr/SPEC.md``) and the thesis equation (Salaün 2010,
+section "Update" of ``tests/reference/lwpr/SPEC.md``) and the thesis equation (Salaün 2010,
 §2.1.4). State layout (records ``G`` and ``F`` of each RF, scan table ``S``):
 :mod:`redlearn.learners.lwpr_layout`.
 

@@ -1,6 +1,6 @@
 """XCSF, the learning classifier system for function approximation of the thesis (§2.1.5), as
 the Java XCSF of Stalph & Butz that the thesis used (§4.4) is designed
-(``shared/reference/xcsf/SPEC.md``): rotating or axis-aligned hyperellipsoid conditions on a
+(``tests/reference/xcsf/SPEC.md``): rotating or axis-aligned hyperellipsoid conditions on a
 condition input z ∈ [0, 1]^dz, linear RLS predictions on a separate prediction input x (with or
 without offset), a steady-state GA in the match set, deletion by vote, and compaction.
 

@@ -1,5 +1,5 @@
 """The faithfulness protocol of the XCSF port: the thesis' kinematics setting (§3.1.2, §4.4)
-run as the Java XCSF was run for ``shared/reference/xcsf/SPEC.md`` ("The Java XCSF itself"), so
+run as the Java XCSF was run for ``tests/reference/xcsf/SPEC.md`` ("The Java XCSF itself"), so
 that our figures can be set beside the Java ones (the CI test runs a few seeds, the benchmark
 ``bench/bench_xcsf_faithfulness.py`` all 20).
 
