@@ -34,6 +34,7 @@ except ConfigError as exc:
 PROFILE = config["profile"]
 RESULTS = f'{config["results_dir"]}/{PROFILE}'
 MODELS = f"models/{PROFILE}"  # learnt models (bootstraps), regenerated per profile
+DATA = f"data/{PROFILE}"  # generated data sets every learner of a stage reads (data/README.md)
 RUN_METRICS = []  # per-run metrics.json files; every chapter rule file extends it
 CHAPTER_TARGETS = {}  # chapter number -> its output files; every chapter rule file fills it
 # chapter number -> models the profile runs there (claims of other models are `not_run`)

@@ -63,8 +63,8 @@ os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
-from redlearn.learners import xcsf_protocol as proto  # noqa: E402
 from redlearn.learners.xcsf import XCSF  # noqa: E402
+from redlearn.learners.xcsf import protocol as proto  # noqa: E402
 
 RANGES = {"half": (-np.pi / 2, np.pi / 2), "full": (0.0, 2 * np.pi)}
 

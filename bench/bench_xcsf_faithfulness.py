@@ -1,6 +1,6 @@
 """Benchmark: the XCSF port against the Java XCSF on the thesis' kinematics setting.
 
-Runs the protocol of :mod:`redlearn.learners.xcsf_protocol` (the one the Java XCSF was run on
+Runs the protocol of :mod:`redlearn.learners.xcsf.protocol` (the one the Java XCSF was run on
 for SPEC.md: 3-link arm, z = q/2π, x = q̇, y = ν, ε₀ 0.1, 350 micro-classifiers, compaction
 type 1 from 100,000 of 150,000 iterations) for 20 seeds and prints our table beside the Java
 one, with ratios, and the learning speed.
@@ -20,7 +20,7 @@ os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
 from concurrent.futures import ProcessPoolExecutor  # noqa: E402
 
-from redlearn.learners import xcsf_protocol as proto  # noqa: E402
+from redlearn.learners.xcsf import protocol as proto  # noqa: E402
 
 
 def _run(seed: int) -> proto.RunResult:

@@ -40,9 +40,15 @@ FIND_RESULTS = '''def project_root(start=None):
 
 
 ROOT = project_root()
+if PROFILE is None:  # the full profile's results if they exist, else the quick one's
+    ran = [p for p in ("full", "quick") if (ROOT / "results" / p / "claims.csv").is_file()]
+    PROFILE = ran[0] if ran else "quick"
 RESULTS = ROOT / "results" / PROFILE if RESULTS is None else Path(RESULTS)
 if not RESULTS.is_absolute():
-    RESULTS = ROOT / RESULTS'''
+    RESULTS = ROOT / RESULTS
+if not (RESULTS / "claims.csv").is_file():
+    print(f"no finished {PROFILE} run under {RESULTS}: in {ROOT}, run `make reproduce "
+          f"PROFILE={PROFILE}` (quick, ~10 min) or `make reproduce` (full), then rerun this cell")'''
 
 
 #: the cell code of the chapter 5 and 6 notebooks that shows a figure or reads a table, or
@@ -73,7 +79,7 @@ def reader_setup(chapter: int) -> list[nbformat.NotebookNode]:
     :data:`SHOW_TABLE`."""
     ch = f"CH{chapter}"
     parameters = code('''
-PROFILE = "quick"  # which results/<PROFILE>/ to read
+PROFILE = None  # which results/<PROFILE>/ to read; None: full if it has run, else quick
 RESULTS = None  # folder of the results; None -> results/<PROFILE> under the project root
 ''', tags=["parameters"])
     return [parameters, code('''
@@ -114,7 +120,7 @@ Run the pipeline first (`make reproduce PROFILE=quick`), or execute this noteboo
 `papermill notebooks/ch4_task_combination.ipynb out.ipynb -p PROFILE quick`.
 """),
     code('''
-PROFILE = "quick"  # which results/<PROFILE>/ to read
+PROFILE = None  # which results/<PROFILE>/ to read; None: full if it has run, else quick
 RESULTS = None  # folder of the results; None -> results/<PROFILE> under the project root
 MODELS = None  # kinematic models to show; None -> every model the pipeline ran
 ''', tags=["parameters"]),

@@ -72,3 +72,32 @@ def test_dry_run_through_snakemake(monkeypatch, capfd) -> None:
     assert cli.main(args) == 0  # --forceall: list the jobs even when results exist
     out = capfd.readouterr().out
     assert "ch4_under" in out and "results/quick/ch4/analytic" in out
+
+
+def test_run_targets_come_before_configfile(calls, monkeypatch) -> None:
+    monkeypatch.chdir(ROOT)
+    target = "results/quick/ch6/lwpr/id_bootstrap/trial1/metrics.json"
+    assert cli.main(["run", "--profile", "quick", "--chapter", "5", "--target", target]) == 0
+    cmd, _ = calls[0]
+    assert cmd[3:] == ["ch5", target, "--configfile", "workflow/config/quick.yaml"]
+
+
+def test_timings_sum_the_jobs_of_each_stage(tmp_path, capsys) -> None:
+    (tmp_path / "Snakefile").write_text("")
+    (tmp_path / "workflow" / "config").mkdir(parents=True)
+    (tmp_path / "workflow" / "config" / "quick.yaml").write_text("profile: quick\n")
+    bench = results_path(tmp_path, "quick") / "benchmarks"
+    header = "s\th:m:s\tmax_rss\n"
+    for rel, s in (("ch4/lwpr/bootstrap_trial0.tsv", 2.5), ("ch4/lwpr/bootstrap_trial12.tsv", 4.0),
+                   ("ch5/stiffness_g1.0_t4.0.tsv", 1.0), ("claims.tsv", 0.5)):
+        (bench / rel).parent.mkdir(parents=True, exist_ok=True)
+        (bench / rel).write_text(f"{header}{s}\t0:00:0{int(s)}\t10\n")
+    assert cli.main(["timings", "--profile", "quick", "--root", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    lines = [ln.split() for ln in out.splitlines()]
+    assert ["ch4/lwpr/bootstrap_trialN", "2", "6", "81.2", "4.0"] in lines
+    assert ["ch5/stiffness_gN_tN", "1", "1", "12.5", "1.0"] in lines
+    assert "4 jobs, 8 job-seconds" in out
+    (bench / "bad.tsv").write_text("not a benchmark\n")
+    with pytest.raises(ValueError, match="bad.tsv"):
+        cli.main(["timings", "--profile", "quick", "--root", str(tmp_path)])

@@ -368,7 +368,7 @@ def test_partial_fit_in_chunks_equals_one_stream(stream) -> None:
 
 
 def test_scan_table_mirrors_records(tmp_path: Path, stream) -> None:
-    from redlearn.learners.lwpr_layout import scan_table
+    from redlearn.learners.lwpr.layout import scan_table
 
     q, y = stream
     for kwargs in (dict(w_prune=0.8), dict(diag_only=False, meta=True, init_alpha=250.0)):
@@ -402,7 +402,7 @@ def test_fast_paths_reject_non_finite_input_and_leave_model_unchanged(trained: L
 def test_update_kernel_refuses_other_options_or_input_size(stream) -> None:
     """The update kernel is compiled per n_in and structural options; one compiled for other
     options (or given X of another width) learns nothing and says so."""
-    from redlearn.learners.lwpr_kernels import update_stream_kernel
+    from redlearn.learners.lwpr.kernels import update_stream_kernel
 
     q, y = stream
     m = LWPR(3, 2, **THESIS, meta=True, diag_only=False).partial_fit(q[:50], y[:50])
@@ -425,8 +425,8 @@ def test_update_kernel_refuses_other_options_or_input_size(stream) -> None:
 def test_skipped_receptive_fields_are_below_every_threshold(kernel, w_gen, w_prune) -> None:
     """An update skips the RFs with q > q_skip; their activation must be below every threshold
     an activation is compared with (0.001, w_gen/10, w_gen, w_prune), rounding included."""
-    from redlearn.learners.lwpr_kernels import W_UPDATE_MIN, _weight
-    from redlearn.learners.lwpr_layout import P_KERNEL, P_Q_SKIP
+    from redlearn.learners.lwpr.kernels import W_UPDATE_MIN, _weight
+    from redlearn.learners.lwpr.layout import P_KERNEL, P_Q_SKIP
 
     m = LWPR(3, 1, norm_in=2 * np.pi, w_gen=w_gen, w_prune=w_prune, kernel=kernel)
     q_skip = float(m._par[P_Q_SKIP])
@@ -440,7 +440,7 @@ def test_skipped_receptive_fields_are_below_every_threshold(kernel, w_gen, w_pru
 
 def test_skipping_far_receptive_fields_changes_nothing(stream) -> None:
     """The update kernel gives the same numbers, bit for bit, when no RF is skipped."""
-    from redlearn.learners.lwpr_layout import P_Q_SKIP
+    from redlearn.learners.lwpr.layout import P_Q_SKIP
 
     q, y = stream
     kw = dict(THESIS, w_prune=0.7)  # prunes, so that the prune decisions are exercised too
@@ -492,8 +492,8 @@ def _predict_J_in_order(m: LWPR, x: np.ndarray) -> tuple[np.ndarray, np.ndarray,
     whichever of its two paths it takes. Also returns the share of contributing RFs per output."""
     import math
 
-    from redlearn.learners.lwpr_kernels import Q_NEGLIGIBLE
-    from redlearn.learners.lwpr_layout import C_N_RFS, P_NORM_IN
+    from redlearn.learners.lwpr.kernels import Q_NEGLIGIBLE
+    from redlearn.learners.lwpr.layout import C_N_RFS, P_NORM_IN
 
     o, n, S, par = m._layout, m.n_in, m._S, m._par
     xn = [float(x[i]) / par[P_NORM_IN + i] for i in range(n)]
@@ -543,7 +543,7 @@ def test_prediction_paths_equal_the_sums_in_order(stream) -> None:
     over all RFs with zeros for the others -- give the sums over the contributing RFs in index
     order, bit for bit: the printed reading of Table 4.1 takes the second path, the raw reading
     (norm_in 1: ~10 % of the RFs contributing) the first."""
-    from redlearn.learners.lwpr_kernels import SPARSE_SHARE
+    from redlearn.learners.lwpr.kernels import SPARSE_SHARE
 
     q, y = stream
     dense = LWPR(3, 2, **THESIS).partial_fit(q, y)

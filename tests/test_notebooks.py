@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -24,7 +25,7 @@ def test_first_code_cell_is_parameters() -> None:
     nb = nbformat.read(NOTEBOOK, as_version=4)
     first = next(c for c in nb.cells if c.cell_type == "code")
     assert first.metadata.get("tags") == ["parameters"]
-    assert 'PROFILE = "quick"' in first.source and "RESULTS = None" in first.source
+    assert 'PROFILE = None' in first.source and "RESULTS = None" in first.source
     assert all(not c.get("outputs") for c in nb.cells if c.cell_type == "code")
 
 
@@ -58,7 +59,7 @@ def test_chapter_notebook_is_parameterised_and_says_what_is_missing(tmp_path: Pa
     notebook = ROOT / "notebooks" / name
     nb = nbformat.read(notebook, as_version=4)
     first = next(c for c in nb.cells if c.cell_type == "code")
-    assert first.metadata.get("tags") == ["parameters"] and 'PROFILE = "quick"' in first.source
+    assert first.metadata.get("tags") == ["parameters"] and 'PROFILE = None' in first.source
     (tmp_path / "project").mkdir()
     project = make_project(tmp_path / "project", ALL_PASS, {})
     (project / "notebooks").mkdir()
@@ -72,3 +73,36 @@ def test_chapter_notebook_is_parameterised_and_says_what_is_missing(tmp_path: Pa
     text = "".join(o.get("text", "") for c in nbformat.read(out, as_version=4).cells
                    if c.cell_type == "code" for o in c.outputs)
     assert "missing:" in text and figure in text
+
+
+@pytest.mark.parametrize("finished, expected", [([], "quick"), (["quick"], "quick"),
+                                                (["quick", "full"], "full")])
+def test_first_cells_find_the_results_or_say_what_to_run(tmp_path: Path, capsys,
+                                                          finished: list[str],
+                                                          expected: str) -> None:
+    """PROFILE = None takes the full run if it has finished, else the quick one; with no
+    finished run the cell says which command makes one."""
+    sys.path.insert(0, str(ROOT / "notebooks"))
+    try:
+        from build_notebooks import FIND_RESULTS
+    finally:
+        sys.path.pop(0)
+    (tmp_path / "Snakefile").write_text("")
+    for profile in finished:
+        (tmp_path / "results" / profile).mkdir(parents=True)
+        (tmp_path / "results" / profile / "claims.csv").write_text("claim_id\n")
+    (tmp_path / "notebooks").mkdir()
+    scope = {"Path": Path, "PROFILE": None, "RESULTS": None}
+    here = os.getcwd()
+    os.chdir(tmp_path / "notebooks")
+    try:
+        exec(FIND_RESULTS, scope)
+    finally:
+        os.chdir(here)
+    assert scope["PROFILE"] == expected
+    assert scope["RESULTS"] == tmp_path / "results" / expected
+    said = capsys.readouterr().out
+    if finished:
+        assert said == ""
+    else:
+        assert "make reproduce PROFILE=quick" in said and str(tmp_path) in said

@@ -15,21 +15,21 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from redlearn.learners import xcsf_protocol as proto
-from redlearn.learners import xcsf_single
 from redlearn.learners.kinematic_models import XCSFTaskModel, wrap_joint
 from redlearn.learners.xcsf import XCSF
-from redlearn.learners.xcsf_compaction import greedy_compaction, reset_all_gains
-from redlearn.learners.xcsf_conditions import (
+from redlearn.learners.xcsf import protocol as proto
+from redlearn.learners.xcsf import single as xcsf_single
+from redlearn.learners.xcsf.compaction import greedy_compaction, reset_all_gains
+from redlearn.learners.xcsf.conditions import (
     all_dist2,
     closest_match,
     dist2,
     more_general,
     set_transforms,
 )
-from redlearn.learners.xcsf_deletion import delete_down_to
-from redlearn.learners.xcsf_params import to_vector
-from redlearn.learners.xcsf_population import (
+from redlearn.learners.xcsf.deletion import delete_down_to
+from redlearn.learners.xcsf.params import to_vector
+from redlearn.learners.xcsf.population import (
     D2,
     N_MACRO,
     N_MICRO,
@@ -37,14 +37,14 @@ from redlearn.learners.xcsf_population import (
     alloc,
     alloc_work,
 )
-from redlearn.learners.xcsf_rls import (
+from redlearn.learners.xcsf.rls import (
     extend_input,
     init_gain,
     linear_predict,
     rls_update,
     rls_update3,
 )
-from redlearn.learners.xcsf_rng import make_state
+from redlearn.learners.xcsf.rng import make_state
 
 A1 = np.array([[1.0, -2.0], [0.5, 3.0]])
 A2 = np.array([[-1.5, 0.5], [2.0, -1.0]])
@@ -512,7 +512,7 @@ def test_dynamics_setting_learns_an_affine_map() -> None:
 
 # ---------------------------------------------------------------- one-sample fast paths
 # update / predict / predict_J on 1-D float64 arrays take compiled one-sample kernels
-# (redlearn.learners.xcsf_single); they must give exactly what the batch paths give.
+# (redlearn.learners.xcsf.single); they must give exactly what the batch paths give.
 FAST_CASES = {
     "bounds, no offset, CCM from 1,500": dict(
         z_low=0.0, z_high=2 * np.pi, compaction_start=1_500, compaction_type=3

@@ -1,7 +1,7 @@
 """Faithfulness of the XCSF port to the Java XCSF the thesis used (SPEC.md, "The Java XCSF
 itself, run here on the thesis's kinematics setting"), test-sized.
 
-The protocol (redlearn.learners.xcsf_protocol: 3-link arm, z = q/2π, x = q̇, y = ν, ε₀ 0.1, 350
+The protocol (redlearn.learners.xcsf.protocol: 3-link arm, z = q/2π, x = q̇, y = ν, ε₀ 0.1, 350
 micro-classifiers, compaction type 1 from iteration 100,000 of 150,000) runs for RUNS seeds,
 the first of the 20 that bench/bench_xcsf_faithfulness.py runs. A faithful port's mean over
 RUNS runs falls, at each checkpoint, within three standard errors of the Java mean, the standard
@@ -18,7 +18,7 @@ import math
 import numpy as np
 import pytest
 
-from redlearn.learners import xcsf_protocol as proto
+from redlearn.learners.xcsf import protocol as proto
 
 RUNS = 4
 

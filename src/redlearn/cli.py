@@ -1,12 +1,15 @@
 """``redlearn``: run the pipeline, read the claims ledger, build the report, check a run.
 
-    redlearn run [--profile full] [--chapter 4] [--cores N] [--dry-run] [-- SNAKEMAKE ARGS]
+    redlearn run [--profile full] [--chapter 4] [--target FILE] [--cores N] [--dry-run]
+                 [-- SNAKEMAKE ARGS]
     redlearn claims [--profile full] [--all-columns]
     redlearn report [--profile full]
     redlearn check [--profile full] [--root DIR]
+    redlearn timings [--profile full] [--top N]
 
 Every command works from anywhere inside the project: the root is the nearest folder above the
-current one that holds the ``Snakefile``.
+current one that holds the ``Snakefile``. ``run`` first removes a stale Snakemake lock (a killed
+run's; :mod:`redlearn.locks`), and stops when a live run holds the directory.
 """
 
 from __future__ import annotations
@@ -20,6 +23,7 @@ from pathlib import Path
 
 from redlearn.check import CheckError, run_check
 from redlearn.claims import ClaimsError, read_ledger
+from redlearn.locks import clear_stale_lock
 from redlearn.paths import (
     claims_path,
     expected_path,
@@ -28,6 +32,7 @@ from redlearn.paths import (
     results_path,
 )
 from redlearn.texttable import format_table
+from redlearn.timings import stage_times
 
 __all__ = ["main", "snakemake_command"]
 
@@ -59,7 +64,9 @@ def _run(args: argparse.Namespace, extra: list[str]) -> int:
         opts += ["--cores", str(args.cores)]
     if args.dry_run:
         opts.append("--dry-run")
-    targets = [f"ch{n}" for n in args.chapter or []]
+    targets = [f"ch{n}" for n in args.chapter or []] + list(args.target or [])
+    if not args.dry_run and clear_stale_lock(root) == "live":
+        return 3
     cmd = snakemake_command(args.profile, *opts, *extra, targets=targets)
     print("+", " ".join(cmd[1:]), flush=True)
     return subprocess.call(cmd, cwd=root)
@@ -121,6 +128,20 @@ def _check(args: argparse.Namespace, extra: list[str]) -> int:
     return 1 if failures else 0
 
 
+def _timings(args: argparse.Namespace, extra: list[str]) -> int:
+    results = results_path(_root(args.root), args.profile)
+    times = stage_times(results)
+    total = sum(t.seconds for t in times)
+    rows = [[t.stage, t.jobs, f"{t.seconds:.0f}", f"{100 * t.seconds / total:.1f}",
+             f"{t.max_seconds:.1f}"] for t in times[: args.top or None]]
+    print(format_table(["stage (N: a seed, trial or value)", "jobs", "job-s", "%", "max s"],
+                       rows, max_width=80))
+    jobs = sum(t.jobs for t in times)
+    print(f"\n{jobs} jobs, {total:.0f} job-seconds ({total / 60:.1f} min of one core, at least "
+          f"{total / 120:.1f} min of wall time on 2 cores), from {results / 'benchmarks'}")
+    return 0
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="redlearn", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -136,6 +157,8 @@ def _parser() -> argparse.ArgumentParser:
     run = add("run", "run the pipeline (extra Snakemake arguments after --)")
     run.add_argument("--chapter", type=int, action="append",
                      help="only this chapter (rule ch<N>); repeatable")
+    run.add_argument("--target", action="append",
+                     help="an output file or rule to make; repeatable")
     run.add_argument("--cores", type=int, default=None,
                      help="cores (default: from profiles/default)")
     run.add_argument("--dry-run", "-n", action="store_true", help="only show the jobs")
@@ -150,6 +173,10 @@ def _parser() -> argparse.ArgumentParser:
 
     check = add("check", "gate a finished run: must-hold claims and expected metrics")
     check.set_defaults(func=_check)
+
+    timings = add("timings", "job-seconds per stage of a finished run (its benchmark files)")
+    timings.add_argument("--top", type=int, default=0, help="only the N costliest stages")
+    timings.set_defaults(func=_timings)
     return parser
 
 

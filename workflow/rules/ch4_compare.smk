@@ -7,8 +7,30 @@ CH4_COMPARE_DIR = f"{RESULTS}/ch4/compare"
 CH4_COMPARE = CH4["compare"]
 
 
+rule ch4_compare_data:
+    """The seed's random and online reaching streams (recorded with the exact models) and a
+    held-out set of each: every learner of the comparison reads this one file."""
+    output:
+        f"{CH4_DATA_DIR}/compare/seed{{seed}}.npz",
+    params:
+        compare={k: CH4_COMPARE[k] for k in ("n_samples", "n_test", "kp", "precision",
+                                             "goal_timeout")},
+        robot=config["robot"],
+        sim=config["sim"],
+        control=config["control"],
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch4/data/compare_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch4/data/compare_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch4_compare_data.py"
+
+
 rule ch4_compare_run:
     """Every learner on the same random and reaching streams, scored in velocity space."""
+    input:
+        data=f"{CH4_DATA_DIR}/compare/seed{{seed}}.npz",
     output:
         curves=f"{CH4_COMPARE_DIR}/seed{{seed}}/curves.csv",
         # one metrics file per LWPR reading m: the ledger's model m_vs_xcsf

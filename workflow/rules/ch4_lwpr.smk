@@ -22,9 +22,56 @@ def lwpr_budgets():
                    *CH4["ablation"]["bootstraps"]})
 
 
+CH4_DATA_DIR = f"{DATA}/ch4"
+
+
+def ch4_model_seeds():
+    """Seeds whose bootstrapped models some stage uses (§4.3, the ablation, chapter 6)."""
+    return set(CH4["lwpr"]["seeds"]) | set(CH4["ablation"]["seeds"])
+
+
+def ch4_random_sizes(seed):
+    """(training, test) samples the stages reading seed k's random data need of it: the Fig 4.2
+    trial k, the §4.2.1 tuning, the models of seed k; the file holds the largest."""
+    seed = int(seed)
+    n_train, n_test = 0, 0
+    if any(seed in lwpr_trials(m) for m in CH4_LWPR_MODELS):
+        n_train = max(n_train, max(CH4["bootstrap"]["checkpoints"]))
+        n_test = max(n_test, CH4["bootstrap"]["n_test"])
+    if seed in CH4_TUNING["seeds"]:
+        n_train = max(n_train, CH4_TUNING["n_samples"])
+        n_test = max(n_test, CH4_TUNING["n_test"])
+    if seed in ch4_model_seeds():
+        n_train = max(n_train, max(lwpr_budgets()))
+    return n_train, n_test
+
+
+def ch4_random_data(seed):
+    return f"{CH4_DATA_DIR}/random/seed{seed}.npz"
+
+
+rule ch4_random_data:
+    """Seed k's random bootstrap (q ~ U[0, 2π]³, positions of the end effector and the wrist)
+    and its held-out test set (positions and Jacobians), as long as its longest reader needs."""
+    output:
+        ch4_random_data("{seed}"),
+    params:
+        robot=config["robot"],
+        seed=lambda wc: int(wc.seed),
+        sizes=lambda wc: ch4_random_sizes(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch4/data/random_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch4/data/random_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch4_random_data.py"
+
+
 rule ch4_lwpr_model:
     """The LWPR forward-kinematics models of one point after each bootstrap length, all from
     one random stream (the model after n samples does not depend on the longer lengths)."""
+    input:
+        data=lambda wc: ch4_random_data(wc.seed),
     output:
         [f"{MODELS}/ch4/{{model}}/seed{{seed}}/{{frame}}_n{n}.npz" for n in lwpr_budgets()],
     wildcard_constraints:
@@ -45,6 +92,8 @@ rule ch4_lwpr_model:
 
 rule ch4_lwpr_bootstrap_trial:
     """Fig 4.2, one trial: velocity NMSE and receptive fields along the random bootstrap."""
+    input:
+        data=lambda wc: ch4_random_data(wc.seed),
     output:
         curve=f"{RESULTS}/ch4/{{model}}/bootstrap/trial{{seed}}/curve.csv",
         metrics=f"{RESULTS}/ch4/{{model}}/bootstrap/trial{{seed}}/metrics.json",
@@ -131,6 +180,7 @@ rule ch4_lwpr_tuning_stage:
     """§4.2.1: sweep one LWPR parameter from the values selected by the previous stages."""
     input:
         previous=_tuning_previous,
+        data=[ch4_random_data(s) for s in CH4_TUNING["seeds"]],
     output:
         scores=f"{RESULTS}/ch4/{{model}}/tuning/{{stage}}.csv",
         selected=f"{RESULTS}/ch4/{{model}}/tuning/{{stage}}.json",
@@ -155,6 +205,7 @@ rule ch4_lwpr_tuning_stage:
 rule ch4_lwpr_tuning_table:
     """Table 4.1: the swept choice next to the thesis's values, and both scored."""
     input:
+        data=[ch4_random_data(s) for s in CH4_TUNING["seeds"]],
         selected=f"{RESULTS}/ch4/{{model}}/tuning/{CH4_TUNING['order'][-1]}.json",
         stages=expand(
             f"{RESULTS}/ch4/{{{{model}}}}/tuning/{{stage}}.csv", stage=CH4_TUNING["order"]

@@ -46,6 +46,7 @@ rule ch5_init_model:
     output:
         curve=f"{CH5_INIT_DIR}/seed{{seed}}/curve_{{variant}}_{{point}}.csv",
         metrics=f"{CH5_INIT_DIR}/seed{{seed}}/metrics_{{variant}}_{{point}}.json",
+        timing=f"{CH5_INIT_DIR}/seed{{seed}}/timing_{{variant}}_{{point}}.json",
         model=f"{MODELS}/ch5/{{variant}}/{{point}}_seed{{seed}}.npz",
     wildcard_constraints:
         variant="lwpr(_[A-Za-z0-9_]+)?",
@@ -101,6 +102,7 @@ rule ch5_xcsf_model:
     output:
         curve=f"{CH5_INIT_DIR}/seed{{seed}}/curve_xcsf_{{point}}.csv",
         metrics=f"{CH5_INIT_DIR}/seed{{seed}}/metrics_xcsf_{{point}}.json",
+        timing=f"{CH5_INIT_DIR}/seed{{seed}}/timing_xcsf_{{point}}.json",
         model=f"{MODELS}/ch5/xcsf/{{point}}_seed{{seed}}.npz",
     params:
         arm=CH5["arm"],
@@ -401,9 +403,10 @@ rule ch5_stiffness_summary:
 
 
 CH5_XCSF_TABLE_INPUTS = (
-    [f"{CH5_INIT_DIR}/seed{s}/metrics_{v}_{p}.json" for s in CH5_INIT_SEEDS for v in CH5_VARIANTS
-     for p in CH5_POINTS]
-    + [f"{CH5_INIT_DIR}/seed{s}/metrics_xcsf_{p}.json" for s in CH5_XCSF_SEEDS for p in CH5_POINTS]
+    [f"{CH5_INIT_DIR}/seed{s}/{k}_{v}_{p}.json" for s in CH5_INIT_SEEDS for v in CH5_VARIANTS
+     for p in CH5_POINTS for k in ("metrics", "timing")]
+    + [f"{CH5_INIT_DIR}/seed{s}/{k}_xcsf_{p}.json" for s in CH5_XCSF_SEEDS for p in CH5_POINTS
+       for k in ("metrics", "timing")]
     + [f"{CH5_TASKS_DIR}/simulator/{m}/seed{s}/metrics.json" for b, m, s in CH5_TASK_RUNS
        if b == "simulator"]
     + [f"{RESULTS}/ch5/{e}/simulator/{m}/seed{s}/metrics.json" for e in CH5_BOARD_EXPS

@@ -12,6 +12,16 @@ definitions:
   positive:
     type: number
     exclusiveMinimum: 0
+  control_period:
+    description: a control period, s (the thesis's is 0.01; over 0.1 s is not a control loop)
+    type: number
+    exclusiveMinimum: 0
+    maximum: 0.1
+  physics_step:
+    description: a physics and joint-controller step, s (at most the 10 ms control period)
+    type: number
+    exclusiveMinimum: 0
+    maximum: 0.01
   nonnegative:
     type: number
     minimum: 0
@@ -165,7 +175,7 @@ properties:
     properties:
       dt:
         description: integration step, s (§4.1)
-        $ref: "#/definitions/positive"
+        $ref: "#/definitions/control_period"
         default: 0.01
 
   control:
@@ -728,7 +738,7 @@ properties:
             default: 9.81
       dt:
         description: control period, s
-        $ref: "#/definitions/positive"
+        $ref: "#/definitions/control_period"
         default: 0.01
       tasks:
         description: §5.3, Fig 5.2, two incompatible tasks (fingertip, then elbow)
@@ -924,7 +934,7 @@ properties:
             additionalProperties: false
             default: {}
             properties:
-              sim_dt: {description: physics and PID step, s, $ref: "#/definitions/positive", default: 0.001}
+              sim_dt: {description: physics and PID step, s, $ref: "#/definitions/physics_step", default: 0.001}
               kp: {description: Nm/rad on q_ref − q, $ref: "#/definitions/gains4", default: [200.0, 200.0, 100.0, 50.0]}
               kd: {description: Nm·s/rad on q̇* − q̇, $ref: "#/definitions/gains4", default: [1.5, 1.5, 0.5, 0.5]}
               ki: {description: Nm/(rad·s) on ∫(q_ref − q), $ref: "#/definitions/gains4", default: [0.0, 0.0, 0.0, 0.0]}
@@ -934,7 +944,7 @@ properties:
             additionalProperties: false
             default: {}
             properties:
-              sim_dt: {description: physics and PID step, s, $ref: "#/definitions/positive", default: 0.001}
+              sim_dt: {description: physics and PID step, s, $ref: "#/definitions/physics_step", default: 0.001}
               kv: {description: Nm·s/rad on q̇*_d − q̂̇, $ref: "#/definitions/gains4", default: [0.5, 0.5, 0.15, 0.15]}
               ki: {description: Nm/rad on q_ref − q̂ (integral of the velocity error), $ref: "#/definitions/gains4", default: [20.0, 20.0, 8.0, 5.0]}
               integral_limit: {description: anti-windup bound of q_ref − q̂, rad, $ref: "#/definitions/positive", default: 0.3}

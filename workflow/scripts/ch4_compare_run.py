@@ -2,7 +2,7 @@
 
 import json
 
-from redlearn.experiments import ch4, ch4_compare
+from redlearn.experiments import ch4, ch4_compare, ch4_data
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
@@ -10,7 +10,7 @@ with logged(smk.log[0]):
     setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     curves, metrics = ch4_compare.run_comparison(
         setup, dict(smk.params.compare), {m: dict(p) for m, p in smk.params.lwpr.items()},
-        dict(smk.params.xcsf), smk.params.seed,
+        dict(smk.params.xcsf), smk.params.seed, ch4_data.load_compare_data(smk.input.data),
     )
     curves.to_csv(smk.output.curves, index=False)
     for path, (model, model_metrics) in zip(smk.output.metrics, metrics.items(), strict=True):

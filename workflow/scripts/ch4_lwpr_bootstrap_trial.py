@@ -2,7 +2,7 @@
 
 import json
 
-from redlearn.experiments import ch4_lwpr
+from redlearn.experiments import ch4_data, ch4_lwpr
 from redlearn.robots import analytic_arm
 from redlearn.smk import logged
 
@@ -12,7 +12,7 @@ with logged(smk.log[0]):
     analytic = analytic_arm(smk.params.robot)
     curve = ch4_lwpr.bootstrap_curve(
         analytic, "ee", dict(smk.params.lwpr), b["checkpoints"], smk.params.seed, b["n_test"],
-        b["qdot"],
+        b["qdot"], ch4_data.load_random_data(smk.input.data),
     )
     curve.to_csv(smk.output.curve, index=False)
     payload = {

@@ -2,7 +2,7 @@
 bootstrap length of the profile, from one random stream, each saved."""
 
 
-from redlearn.experiments import ch4_lwpr
+from redlearn.experiments import ch4_data, ch4_lwpr
 from redlearn.robots import analytic_arm
 from redlearn.smk import logged
 
@@ -12,7 +12,7 @@ with logged(smk.log[0]):
     paths = dict(zip(smk.params.budgets, smk.output, strict=True))
     for n, model in ch4_lwpr.bootstrap_models(
         analytic, smk.wildcards.frame, dict(smk.params.lwpr), smk.params.budgets,
-        smk.params.seed,
+        smk.params.seed, ch4_data.load_random_data(smk.input.data),
     ):
         model.save(paths[n])
         print(f"{smk.wildcards.frame}: {n} samples, receptive fields {model.n_rfs}")

@@ -2,13 +2,14 @@
 
 import json
 
-from redlearn.experiments import ch4_lwpr
+from redlearn.experiments import ch4_data, ch4_lwpr
 from redlearn.robots import analytic_arm
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     analytic = analytic_arm(smk.params.robot)
+    data = {d.seed: d for d in map(ch4_data.load_random_data, smk.input.data)}
     if smk.input.previous:
         with open(smk.input.previous[0]) as fh:
             selected = json.load(fh)
@@ -16,7 +17,7 @@ with logged(smk.log[0]):
         selected = dict(smk.params.start)
     scores, selected = ch4_lwpr.run_tuning_stage(
         analytic, "ee", selected, smk.wildcards.stage, list(smk.params.values),
-        smk.params.n_samples, list(smk.params.seeds), smk.params.n_test,
+        smk.params.n_samples, list(smk.params.seeds), smk.params.n_test, data,
     )
     scores.to_csv(smk.output.scores, index=False)
     with open(smk.output.selected, "w") as fh:

@@ -2,19 +2,20 @@
 
 import json
 
-from redlearn.experiments import ch4_lwpr
+from redlearn.experiments import ch4_data, ch4_lwpr
 from redlearn.robots import analytic_arm
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     analytic = analytic_arm(smk.params.robot)
+    data = {d.seed: d for d in map(ch4_data.load_random_data, smk.input.data)}
     with open(smk.input.selected) as fh:
         selected = json.load(fh)
     table, metrics = ch4_lwpr.tuning_table(
         analytic, "ee", dict(smk.params.thesis), selected, list(smk.params.order),
         dict(smk.params.values), smk.params.n_samples, list(smk.params.seeds),
-        smk.params.n_test, smk.wildcards.model,
+        smk.params.n_test, smk.wildcards.model, data,
     )
     table.to_csv(smk.output.csv, index=False)
     with open(smk.output.md, "w") as fh:

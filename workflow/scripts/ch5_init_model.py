@@ -18,6 +18,9 @@ with logged(smk.log[0]):
     curve.to_csv(smk.output.curve, index=False)
     model.save(smk.output.model)
     print(curve.to_string())
-    metrics = ch5_init.model_metrics(curve, p.point, p.variant)
-    metrics[f"ch5.init_{p.point}.{p.variant}.train_s"] = {"value": timing[0], "unit": "s"}
-    write_run_metrics(smk.output.metrics, 5, f"init_{p.point}", p.variant, p.seed, metrics)
+    write_run_metrics(smk.output.metrics, 5, f"init_{p.point}", p.variant, p.seed,
+                      ch5_init.model_metrics(curve, p.point, p.variant))
+    # wall-clock time: its own file, out of the ledger's metrics (same seed, same bytes)
+    write_run_metrics(smk.output.timing, 5, f"init_{p.point}", p.variant, p.seed,
+                      {f"ch5.init_{p.point}.{p.variant}.train_s": {"value": timing[0],
+                                                                   "unit": "s"}})

@@ -19,4 +19,7 @@ with logged(smk.log[0]):
     model.save(smk.output.model)
     print(curve.to_string())
     write_run_metrics(smk.output.metrics, 5, f"init_{p.point}", "xcsf", p.seed,
-                      ch5_xcsf.bootstrap_metrics(curve, p.point, seconds))
+                      ch5_xcsf.bootstrap_metrics(curve, p.point))
+    # wall-clock time: its own file, out of the ledger's metrics (same seed, same bytes)
+    write_run_metrics(smk.output.timing, 5, f"init_{p.point}", "xcsf", p.seed,
+                      ch5_xcsf.timing_metrics(p.point, seconds))

@@ -124,27 +124,39 @@ def velocity_nmse(J_hat: np.ndarray, J: np.ndarray, Qd: np.ndarray) -> float:
     return nmse(np.einsum("tij,tj->ti", J, Qd), np.einsum("tij,tj->ti", J_hat, Qd))
 
 
-def run_comparison(
-    setup, params: dict[str, Any], lwpr_readings: dict[str, dict[str, Any]],
-    xcsf_params: dict[str, Any], seed: int,
-) -> tuple[pd.DataFrame, dict[str, dict[str, dict[str, Any]]]]:
-    """Learning curves of every learner on both streams, and the final metrics of each reading
-    (see :func:`comparison_metrics`)."""
+def comparison_data(setup, params: dict[str, Any], seed: int) -> dict[str, dict[str, Any]]:
+    """The four streams of one seed (the file of :mod:`.ch4_data`): ``random`` and
+    ``reaching`` (n_samples each) that the learners learn, ``test_random`` and
+    ``test_reaching`` (n_test each) they are scored on."""
     analytic = AnalyticArm(setup.arm())
-    n = int(params["n_samples"])
-    checkpoints = sorted({int(c) for c in params["checkpoints"] if int(c) <= n} | {n})
-    rng = np.random.default_rng([int(seed), 4])
+    n, n_test = int(params["n_samples"]), int(params["n_test"])
     reach_kw = {"kp": float(params["kp"]), "precision": float(params["precision"]),
                 "goal_timeout": float(params["goal_timeout"])}
-    streams = {
-        "random": random_stream(analytic, n, rng),
+    return {
+        "random": random_stream(analytic, n, np.random.default_rng([int(seed), 4])),
         "reaching": reaching_stream(setup, analytic, n, seed, **reach_kw),
+        "test_random": random_stream(analytic, n_test, np.random.default_rng([int(seed), 6])),
+        "test_reaching": reaching_stream(setup, analytic, n_test, seed + 100_000, **reach_kw),
     }
-    n_test = int(params["n_test"])
-    tests = {
-        "random": random_stream(analytic, n_test, np.random.default_rng([int(seed), 6])),
-        "reaching": reaching_stream(setup, analytic, n_test, seed + 100_000, **reach_kw),
-    }
+
+
+def run_comparison(
+    setup, params: dict[str, Any], lwpr_readings: dict[str, dict[str, Any]],
+    xcsf_params: dict[str, Any], seed: int, data: dict[str, dict[str, Any]] | None = None,
+) -> tuple[pd.DataFrame, dict[str, dict[str, dict[str, Any]]]]:
+    """Learning curves of every learner on both streams, and the final metrics of each reading
+    (see :func:`comparison_metrics`); ``data``: the seed's :func:`comparison_data` (read from
+    its file; None: made here, the same numbers)."""
+    n = int(params["n_samples"])
+    checkpoints = sorted({int(c) for c in params["checkpoints"] if int(c) <= n} | {n})
+    if data is None:
+        data = comparison_data(setup, params, seed)
+    for name in ("random", "reaching", "test_random", "test_reaching"):
+        size = n if name in ("random", "reaching") else int(params["n_test"])
+        if name not in data or data[name]["q"].shape[0] != size:
+            raise ValueError(f"comparison data: stream {name!r} must hold {size} samples")
+    streams = {"random": data["random"], "reaching": data["reaching"]}
+    tests = {"random": data["test_random"], "reaching": data["test_reaching"]}
     rows = []
     for data, stream in streams.items():
         for learner in make_learners(lwpr_readings, xcsf_params, params["xcsf_sizes"], n,

@@ -11,13 +11,19 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
 import pandas as pd
 
-from redlearn.learners.kinematic_models import TWO_PI
+from redlearn.experiments.ch4_data import (  # noqa: F401  (train_rng, test_rng: re-exported)
+    RandomData,
+    make_random_data,
+    random_configurations,
+    test_rng,
+    train_rng,
+)
 from redlearn.metrics import mean_std_by, nmse
 from redlearn.robots import AnalyticArm
 
@@ -37,19 +43,6 @@ def make_lwpr(params: dict[str, Any], n_in: int = 3, n_out: int = 2):
     if unknown:
         raise ValueError(f"unknown LWPR parameters: {sorted(unknown)}")
     return LWPR(n_in, n_out, **params)
-
-
-def train_rng(seed: int) -> np.random.Generator:
-    return np.random.default_rng([int(seed), 0])
-
-
-def test_rng(seed: int) -> np.random.Generator:
-    return np.random.default_rng([int(seed), 1])
-
-
-def random_configurations(rng: np.random.Generator, n: int, dof: int = 3) -> np.ndarray:
-    """q ~ U[0, 2π]^dof (§3.1.1: "chosen randomly between joint limits ... [0, 2π]")."""
-    return rng.uniform(0.0, TWO_PI, size=(n, dof))
 
 
 def kinematics_dataset(
@@ -79,14 +72,16 @@ def coverage(model, Q: np.ndarray) -> float:
 
 def bootstrap_curve(
     analytic: AnalyticArm, frame: str, params: dict[str, Any], checkpoints: Sequence[int],
-    seed: int, n_test: int, qdot: float = 1.0,
+    seed: int, n_test: int, qdot: float = 1.0, data: RandomData | None = None,
 ) -> pd.DataFrame:
-    """Fig 4.2 for one trial: metrics after each checkpoint number of random samples."""
+    """Fig 4.2 for one trial: metrics after each checkpoint number of random samples, on the
+    seed's random bootstrap and test set (``data``, the file of :mod:`.ch4_data`; None: made
+    here, the same numbers)."""
     checkpoints = sorted(int(c) for c in checkpoints)
-    Q = random_configurations(train_rng(seed), checkpoints[-1])
-    X, _ = kinematics_dataset(analytic, frame, Q)
-    Qt = random_configurations(test_rng(seed), n_test)
-    Xt, Jt = kinematics_dataset(analytic, frame, Qt)
+    if data is None:
+        data = make_random_data(analytic, seed, checkpoints[-1], n_test, (frame,))
+    Q, X = data.train(frame, checkpoints[-1])
+    Qt, Xt, Jt = data.test(frame, n_test)
     model = make_lwpr(params)
     rows, done = [], 0
     for c in checkpoints:
@@ -109,17 +104,17 @@ def bootstrap_curve(
 def tuning_stage(
     analytic: AnalyticArm, frame: str, base: dict[str, Any], name: str,
     values: Sequence[Any], n_samples: int, seeds: Sequence[int], n_test: int,
-    overrides: dict[str, Any] | None = None,
+    overrides: dict[str, Any] | None = None, data: Mapping[int, RandomData] | None = None,
 ) -> pd.DataFrame:
     """Score each candidate value of one parameter (the others fixed to ``base``), mean over
     seeds; ``overrides`` are forced during this stage only (update_D off while init_D is
     swept, §5.2)."""
     rows = []
     for seed in seeds:
-        Q = random_configurations(train_rng(seed), n_samples)
-        X, _ = kinematics_dataset(analytic, frame, Q)
-        Qt = random_configurations(test_rng(seed), n_test)
-        _, Jt = kinematics_dataset(analytic, frame, Qt)
+        d = (data or {}).get(seed) or make_random_data(analytic, seed, n_samples, n_test,
+                                                       (frame,))
+        Q, X = d.train(frame, n_samples)
+        Qt, _, Jt = d.test(frame, n_test)
         for v in values:
             params = {**base, **(overrides or {}), name: v}
             model = make_lwpr(params)
@@ -137,22 +132,28 @@ def select_value(stage: pd.DataFrame) -> Any:
 
 
 def bootstrap_model(
-    analytic: AnalyticArm, frame: str, params: dict[str, Any], n_samples: int, seed: int
+    analytic: AnalyticArm, frame: str, params: dict[str, Any], n_samples: int, seed: int,
+    data: RandomData | None = None,
 ):
     """An LWPR model of ``frame``'s forward kinematics trained on n random samples."""
-    ((_, model),) = bootstrap_models(analytic, frame, params, [n_samples], seed)
+    ((_, model),) = bootstrap_models(analytic, frame, params, [n_samples], seed, data)
     return model
 
 
 def bootstrap_models(
-    analytic: AnalyticArm, frame: str, params: dict[str, Any], budgets: Sequence[int], seed: int
+    analytic: AnalyticArm, frame: str, params: dict[str, Any], budgets: Sequence[int], seed: int,
+    data: RandomData | None = None,
 ):
     """Models of ``frame`` after each of ``budgets`` random samples, from one stream: the model
     after n samples is :func:`bootstrap_model` (n, seed) bit for bit, since the first n samples
-    of the seed's stream do not depend on its length. Yields (n, model) in increasing n."""
+    of the seed's stream do not depend on its length. Yields (n, model) in increasing n.
+    ``data``: the seed's file of :mod:`.ch4_data` (None: made here, the same numbers)."""
     budgets = sorted({int(b) for b in budgets})
-    Q = random_configurations(train_rng(seed), budgets[-1])
-    X, _ = kinematics_dataset(analytic, frame, Q)
+    if data is None:
+        Q = random_configurations(train_rng(seed), budgets[-1])
+        X, _ = kinematics_dataset(analytic, frame, Q)
+    else:
+        Q, X = data.train(frame, budgets[-1])
     model = make_lwpr(params)
     done = 0
     for n in budgets:
@@ -290,12 +291,14 @@ def fig_bootstrap_readings(summaries: dict[str, pd.DataFrame]):
 def run_tuning_stage(
     analytic: AnalyticArm, frame: str, selected: dict[str, Any], name: str,
     values: Sequence[Any], n_samples: int, seeds: Sequence[int], n_test: int,
+    data: Mapping[int, RandomData] | None = None,
 ) -> tuple[pd.DataFrame, dict[str, Any]]:
     """One stage of §4.2.1: sweep ``name`` from the parameters selected so far; init_D is swept
-    with update_D off (§5.2). Returns the scores and the parameters with the new choice."""
+    with update_D off (§5.2). Returns the scores and the parameters with the new choice.
+    ``data``: seed -> its file of :mod:`.ch4_data` (missing seeds: made here)."""
     overrides = {"update_D": False} if name == "init_D" else None
     stage = tuning_stage(analytic, frame, selected, name, values, n_samples, seeds, n_test,
-                         overrides)
+                         overrides, data)
     best = select_value(stage)
     return stage, {**selected, name: float(best)}
 
@@ -310,6 +313,7 @@ def tuning_table(
     analytic: AnalyticArm, frame: str, thesis: dict[str, Any], selected: dict[str, Any],
     swept: Sequence[str], values: dict[str, Sequence[Any]], n_samples: int,
     seeds: Sequence[int], n_test: int, reading: str = "lwpr",
+    data: Mapping[int, RandomData] | None = None,
 ) -> tuple[pd.DataFrame, dict[str, dict[str, Any]]]:
     """Table 4.1 next to the swept choice, and the velocity NMSE of both parameter sets on the
     same data (metrics for the ledger; ``reading``: the reading's model name). Each swept parameter
@@ -319,9 +323,10 @@ def tuning_table(
     for label, params in (("thesis", thesis), ("selected", selected)):
         nm = []
         for seed in seeds:
-            model = bootstrap_model(analytic, frame, params, n_samples, seed)
-            Qt = random_configurations(test_rng(seed), n_test)
-            _, Jt = kinematics_dataset(analytic, frame, Qt)
+            d = (data or {}).get(seed) or make_random_data(analytic, seed, n_samples, n_test,
+                                                           (frame,))
+            model = bootstrap_model(analytic, frame, params, n_samples, seed, d)
+            Qt, _, Jt = d.test(frame, n_test)
             nm.append(velocity_nmse(model, Qt, Jt))
         scores[label] = float(np.mean(nm))
     rows = [

@@ -52,14 +52,18 @@ def bootstrap(arm: ICubArm, params: dict[str, Any], point: str, n_samples: int,
     return pd.DataFrame(rows), m, spent
 
 
-def bootstrap_metrics(curve: pd.DataFrame, point: str, seconds: float
-                      ) -> dict[str, dict[str, Any]]:
+def bootstrap_metrics(curve: pd.DataFrame, point: str) -> dict[str, dict[str, Any]]:
     end = curve.iloc[-1]
     pre = f"ch5.init_{point}.xcsf"
     return {f"{pre}.vel_nmse": {"value": float(end.vel_nmse), "unit": "1"},
             f"{pre}.n_macro": {"value": float(end.n_macro), "unit": "classifiers"},
-            f"{pre}.samples": {"value": float(end.samples), "unit": "samples"},
-            f"{pre}.train_s": {"value": float(seconds), "unit": "s"}}
+            f"{pre}.samples": {"value": float(end.samples), "unit": "samples"}}
+
+
+def timing_metrics(point: str, seconds: float) -> dict[str, dict[str, Any]]:
+    """The bootstrap's wall-clock learning time, kept out of the ledger's metrics (a timing
+    differs run to run; the metrics of a seed are the same bytes every time)."""
+    return {f"ch5.init_{point}.xcsf.train_s": {"value": float(seconds), "unit": "s"}}
 
 
 def comparison_table(runs: pd.DataFrame) -> pd.DataFrame:

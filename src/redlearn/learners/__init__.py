@@ -1,13 +1,24 @@
-"""Learners of the thesis: LWPR (§2.1.4) and XCSF (§2.1.5), behind one estimator API.
+"""Learners of the thesis: LWPR (§2.1.4) and XCSF (§2.1.5), behind one estimator API, and the
+wrappers that make them the task models (§3.1) and dynamics models (§3.2) of the control loop.
 
-Both learn incrementally (``update`` one sample, ``partial_fit`` a stream in order), predict
-(``predict``) and give Jacobians (``predict_J``), and save/load without pickle. They are
-imported lazily: their modules compile numba kernels on first use.
+Both learners learn incrementally (``update`` one sample, ``partial_fit`` a stream in order),
+predict (``predict``) and give Jacobians (``predict_J``), and save/load without pickle. Each is
+a package (:mod:`redlearn.learners.lwpr`, :mod:`redlearn.learners.xcsf`) whose numba kernels
+share one on-disk cache stamp mechanism (:mod:`redlearn.learners.numba_cache`). The names below
+are imported lazily: importing a learner loads its compiled kernels.
 """
 
 from importlib import import_module
 
-_LAZY = {"LWPR": "redlearn.learners.lwpr", "XCSF": "redlearn.learners.xcsf"}
+_LAZY = {
+    "LWPR": "redlearn.learners.lwpr",
+    "XCSF": "redlearn.learners.xcsf",
+    "LWPRTaskModel": "redlearn.learners.kinematic_models",
+    "ScaledLWPRTaskModel": "redlearn.learners.kinematic_models",
+    "XCSFTaskModel": "redlearn.learners.kinematic_models",
+    "LWPRDynamicsModel": "redlearn.learners.dynamics_models",
+    "XCSFDynamicsModel": "redlearn.learners.dynamics_models",
+}
 
 __all__ = sorted(_LAZY)
 
@@ -16,3 +27,7 @@ def __getattr__(name: str):
     if name in _LAZY:
         return getattr(import_module(_LAZY[name]), name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))

@@ -11,7 +11,7 @@ Iteration t on (z, x, y):
    error ε += max(1/exp, β)·(Σ_j |ŷ_j − y_j| − ε) from the *post-update* prediction summed over
    outputs, the accuracy κ = 1 if ε ≤ ε₀ else α(ε₀/ε)^ν, the set-size estimate
    as += max(1/exp, β)·(Σ_[M] n − as), and last the fitness F += β(κn / Σ_[M] κn − F);
-5. the GA in the match set if due (:mod:`redlearn.learners.xcsf_ga`).
+5. the GA in the match set if due (:mod:`redlearn.learners.xcsf.ga`).
 """
 
 from __future__ import annotations
@@ -19,17 +19,17 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from redlearn.learners import xcsf_numba_cache  # noqa: F401  (grouped cache stamp, first)
-from redlearn.learners.xcsf_compaction import reset_all_gains, start_compaction
-from redlearn.learners.xcsf_conditions import (
+from redlearn.learners import numba_cache  # noqa: F401  (grouped cache stamp, first)
+from redlearn.learners.xcsf.compaction import reset_all_gains, start_compaction
+from redlearn.learners.xcsf.conditions import (
     all_dist2,
     closest_match,
     cover_condition,
     hard_match,
 )
-from redlearn.learners.xcsf_deletion import delete_down_to
-from redlearn.learners.xcsf_ga import run_ga
-from redlearn.learners.xcsf_params import (
+from redlearn.learners.xcsf.deletion import delete_down_to
+from redlearn.learners.xcsf.ga import run_ga
+from redlearn.learners.xcsf.params import (
     ALPHA,
     BETA,
     CLOSEST,
@@ -47,7 +47,7 @@ from redlearn.learners.xcsf_params import (
     RLS_RESET,
     RLS_SCALE,
 )
-from redlearn.learners.xcsf_population import (
+from redlearn.learners.xcsf.population import (
     CCM_ON,
     D2,
     ERR,
@@ -69,7 +69,7 @@ from redlearn.learners.xcsf_population import (
     add_to_match_set,
     clear_match_set,
 )
-from redlearn.learners.xcsf_rls import (
+from redlearn.learners.xcsf.rls import (
     extend_input,
     init_gain,
     linear_predict,

@@ -3,7 +3,7 @@
 Each function names the SPEC.md section it implements ("SPEC §Update 1.b" = step 1.b of the
 section "Update" of ``tests/reference/lwpr/SPEC.md``) and the thesis equation (Salaün 2010,
 §2.1.4). State layout (records ``G`` and ``F`` of each RF, scan table ``S``):
-:mod:`redlearn.learners.lwpr_layout`.
+:mod:`redlearn.learners.lwpr.layout`.
 
 Everything is in normalised units (``xn = x / norm_in``, ``yn = y / norm_out``) except the
 inputs and outputs of the entry points. There is no Python-level loop over receptive fields:
@@ -57,7 +57,8 @@ import functools
 import numpy as np
 from numba import carray, njit
 
-from redlearn.learners.lwpr_layout import (
+from redlearn.learners import numba_cache  # noqa: F401  (grouped cache stamp, first)
+from redlearn.learners.lwpr.layout import (
     C_N_PRUNED,
     C_N_RFS,
     KERNEL_GAUSSIAN,

@@ -28,9 +28,9 @@ import numpy as np
 from numba import carray, njit, types
 from numba.extending import intrinsic
 
-from redlearn.learners import xcsf_numba_cache  # noqa: F401  (grouped cache stamp, first)
-from redlearn.learners.xcsf_core import jacobian_sample, learn_step, predict_sample
-from redlearn.learners.xcsf_population import Pop, Work, init_work, pop_spec, work_spec
+from redlearn.learners import numba_cache  # noqa: F401  (grouped cache stamp, first)
+from redlearn.learners.xcsf.core import jacobian_sample, learn_step, predict_sample
+from redlearn.learners.xcsf.population import Pop, Work, init_work, pop_spec, work_spec
 
 # Header (int64, at the start of the block): the dimensions, then the slot table, one row per
 # array.
@@ -209,7 +209,7 @@ def _finite(a: np.ndarray) -> bool:
 @njit(cache=True, inline="always")
 def condition_input(block: np.ndarray, h: np.ndarray, z: np.ndarray) -> tuple[bool, np.ndarray]:
     """(ok, z in [0, 1]^dz): z normalised as the general path does, (z − z_low) / (z_high −
-    z_low), and checked (length, NaN/inf, range) as :func:`xcsf_core.check_inputs` does."""
+    z_low), and checked (length, NaN/inf, range) as :func:`.core.check_inputs` does."""
     zn = _v1(block, h, S_ZN, np.float64)
     if z.shape[0] != h[H_DZ]:
         return False, zn

@@ -25,8 +25,8 @@ learning (recomputed at the end of each ``update``/``partial_fit`` call for the 
 the reference caches it after ``predict_J`` only), which differs only by rounding; RFs whose
 activation is below e^-50 of the largest are left out of predictions (rounding level).
 
-The numerical work is in :mod:`redlearn.learners.lwpr_kernels` (numba), the state layout in
-:mod:`redlearn.learners.lwpr_layout`, the file format in :mod:`redlearn.learners.lwpr_io`.
+The numerical work is in :mod:`redlearn.learners.lwpr.kernels` (numba), the state layout in
+:mod:`redlearn.learners.lwpr.layout`, the file format in :mod:`redlearn.learners.lwpr.io`.
 ``update``, ``predict`` and ``predict_J`` have a fast path for one C-contiguous float64 sample
 of the exact shape (the call of a control loop's step): minimal checks and one compiled call,
 with the same kernels, hence the same numbers, as the general path.
@@ -42,8 +42,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from redlearn.learners import lwpr_io
-from redlearn.learners.lwpr_kernels import (
+from redlearn.learners.lwpr import io as lwpr_io
+from redlearn.learners.lwpr.kernels import (
     W_UPDATE_MIN,
     kernel_options,
     predict_batch,
@@ -52,7 +52,7 @@ from redlearn.learners.lwpr_kernels import (
     update_stream_kernel,
     update_work_sizes,
 )
-from redlearn.learners.lwpr_layout import (
+from redlearn.learners.lwpr.layout import (
     C_N_PRUNED,
     C_N_RFS,
     KERNEL_BISQUARE,
@@ -479,7 +479,7 @@ class LWPR:
 
     # -- persistence ------------------------------------------------------------------------
     def save(self, path: str | Path) -> None:
-        """Save to ``path`` (``.npz``, no pickle; see :mod:`redlearn.learners.lwpr_io`)."""
+        """Save to ``path`` (``.npz``, no pickle; see :mod:`redlearn.learners.lwpr.io`)."""
         lwpr_io.save(self, path)
 
     @classmethod

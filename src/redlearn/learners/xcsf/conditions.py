@@ -12,7 +12,7 @@ which for the axis-aligned variant (no angles, R = I) is Σ((z_i − c_i)/s_i)²
 φ(z) = exp(−d²) of the thesis' Eq. 2.14 only serves to rank classifiers in closest-classifier
 matching; a classifier matches when d² < 1 (φ > e⁻¹).
 
-Kernels take the packed arrays of :mod:`redlearn.learners.xcsf_population` and a row index.
+Kernels take the packed arrays of :mod:`redlearn.learners.xcsf.population` and a row index.
 """
 
 from __future__ import annotations
@@ -22,8 +22,8 @@ import math
 import numpy as np
 from numba import njit
 
-from redlearn.learners import xcsf_numba_cache  # noqa: F401  (grouped cache stamp, first)
-from redlearn.learners.xcsf_population import (
+from redlearn.learners import numba_cache  # noqa: F401  (grouped cache stamp, first)
+from redlearn.learners.xcsf.population import (
     D2,
     N_MACRO,
     NMS,
@@ -33,7 +33,7 @@ from redlearn.learners.xcsf_population import (
     Work,
     clear_match_set,
 )
-from redlearn.learners.xcsf_rng import randint, uniform
+from redlearn.learners.xcsf.rng import randint, uniform
 
 TWO_PI = 2.0 * math.pi
 

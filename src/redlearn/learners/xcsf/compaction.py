@@ -16,10 +16,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from redlearn.learners import xcsf_numba_cache  # noqa: F401  (grouped cache stamp, first)
-from redlearn.learners.xcsf_conditions import dist2
-from redlearn.learners.xcsf_params import COMP_TYPE, RLS_SCALE, THETA_SUB
-from redlearn.learners.xcsf_population import (
+from redlearn.learners import numba_cache  # noqa: F401  (grouped cache stamp, first)
+from redlearn.learners.xcsf.conditions import dist2
+from redlearn.learners.xcsf.params import COMP_TYPE, RLS_SCALE, THETA_SUB
+from redlearn.learners.xcsf.population import (
     CCM_ON,
     CONDENSE,
     ERR,
@@ -30,7 +30,7 @@ from redlearn.learners.xcsf_population import (
     Work,
     copy_row,
 )
-from redlearn.learners.xcsf_rls import reset_gain
+from redlearn.learners.xcsf.rls import reset_gain
 
 #: the error given to inexperienced classifiers when sorting for greedy compaction
 INEXPERIENCED_ERROR = 1000.0

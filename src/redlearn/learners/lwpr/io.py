@@ -6,7 +6,7 @@ File format (``.npz`` read with ``allow_pickle=False``), version :data:`FORMAT_V
 * ``params_json``: the constructor parameters (JSON);
 * ``n_rfs``, ``n_pruned`` (n_out,) int64; ``stats`` (1 + 2 n_in,): n_data, mean and variance of
   the raw inputs;
-* ``rf_<field>`` for every receptive-field field of :mod:`redlearn.learners.lwpr_layout`, the
+* ``rf_<field>`` for every receptive-field field of :mod:`redlearn.learners.lwpr.layout`, the
   RFs of all outputs concatenated in order (output 0's first), shape (total, ...) with
   ``(n_in,)`` per RF for vectors, ``(n_in, n_in)`` for matrices, nothing for scalars.
 
@@ -18,24 +18,46 @@ from __future__ import annotations
 import json
 import zipfile
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol, TypeVar
 
 import numpy as np
 
-from redlearn.learners.lwpr_layout import C_N_PRUNED, C_N_RFS, FIELDS, field_offset
-
-if TYPE_CHECKING:
-    from redlearn.learners.lwpr import LWPR
+from redlearn.atomic import atomic_write
+from redlearn.learners.lwpr.layout import C_N_PRUNED, C_N_RFS, FIELDS, Layout, field_offset
 
 FORMAT = "redlearn.lwpr"
 FORMAT_VERSION = 1
+
+
+class ModelState(Protocol):
+    """What this module reads and writes of an LWPR model (:class:`redlearn.learners.lwpr.LWPR`
+    is one; the protocol keeps this module free of an import of it)."""
+
+    n_in: int
+    n_out: int
+    _layout: Layout
+    _G: np.ndarray
+    _F: np.ndarray
+    _cnt: np.ndarray
+    _stats: np.ndarray
+
+    def __init__(self, n_in: int, n_out: int, **params: Any) -> None: ...
+
+    @property
+    def params(self) -> dict[str, Any]: ...
+
+    def _set_state(self, G: np.ndarray, F: np.ndarray, counts: np.ndarray, pruned: np.ndarray,
+                   stats: np.ndarray) -> None: ...
+
+
+M = TypeVar("M", bound=ModelState)
 
 
 def _field_shape(kind: str, n: int) -> tuple[int, ...]:
     return {"m": (n, n), "v": (n,), "s": ()}[kind]
 
 
-def save(model: LWPR, path: str | Path) -> None:
+def save(model: ModelState, path: str | Path) -> None:
     n = model.n_in
     o = model._layout
     counts = model._cnt[:, C_N_RFS]
@@ -57,11 +79,11 @@ def save(model: LWPR, path: str | Path) -> None:
         size = int(np.prod(shape)) if shape else 1
         off = field_offset(o, name)
         arrays["rf_" + name] = recs[which][:, off:off + size].reshape((total, *shape))
-    with open(Path(path), "wb") as fh:
+    with atomic_write(path) as fh:
         np.savez(fh, **arrays)
 
 
-def load(cls: type[LWPR], path: str | Path) -> LWPR:
+def load(cls: type[M], path: str | Path) -> M:
     path = Path(path)
     try:
         data = np.load(path, allow_pickle=False)
@@ -80,7 +102,7 @@ def load(cls: type[LWPR], path: str | Path) -> LWPR:
             raise ValueError(f"{path}: corrupt LWPR model file ({exc})") from exc
 
 
-def _from_arrays(cls: type[LWPR], a: dict[str, np.ndarray], path: Path) -> LWPR:
+def _from_arrays(cls: type[M], a: dict[str, np.ndarray], path: Path) -> M:
     if "format" not in a or a["format"].shape != () or str(a["format"]) != FORMAT:
         raise ValueError(f"{path}: not a redlearn LWPR model file (no format tag {FORMAT!r})")
     version = int(a.get("format_version", np.array(-1)))

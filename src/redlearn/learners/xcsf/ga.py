@@ -18,16 +18,16 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from redlearn.learners import xcsf_numba_cache  # noqa: F401  (grouped cache stamp, first)
-from redlearn.learners.xcsf_conditions import (
+from redlearn.learners import numba_cache  # noqa: F401  (grouped cache stamp, first)
+from redlearn.learners.xcsf.conditions import (
     crossover_conditions,
     dist2,
     more_general,
     mutate_condition,
     same_condition,
 )
-from redlearn.learners.xcsf_deletion import delete_down_to
-from redlearn.learners.xcsf_params import (
+from redlearn.learners.xcsf.deletion import delete_down_to
+from redlearn.learners.xcsf.params import (
     EPS0,
     ERR_RED,
     FIT_RED,
@@ -40,7 +40,7 @@ from redlearn.learners.xcsf_params import (
     THETA_GA,
     THETA_SUB,
 )
-from redlearn.learners.xcsf_population import (
+from redlearn.learners.xcsf.population import (
     CONDENSE,
     ERR,
     EXP,
@@ -56,8 +56,8 @@ from redlearn.learners.xcsf_population import (
     Work,
     copy_row,
 )
-from redlearn.learners.xcsf_rls import init_gain
-from redlearn.learners.xcsf_rng import randint, uniform
+from redlearn.learners.xcsf.rls import init_gain
+from redlearn.learners.xcsf.rng import randint, uniform
 
 
 @njit(cache=True)

@@ -14,9 +14,9 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from redlearn.learners import xcsf_numba_cache  # noqa: F401  (grouped cache stamp, first)
-from redlearn.learners.xcsf_params import DELTA, THETA_DEL
-from redlearn.learners.xcsf_population import (
+from redlearn.learners import numba_cache  # noqa: F401  (grouped cache stamp, first)
+from redlearn.learners.xcsf.params import DELTA, THETA_DEL
+from redlearn.learners.xcsf.population import (
     EXP,
     FIT,
     N_MACRO,
@@ -27,7 +27,7 @@ from redlearn.learners.xcsf_population import (
     Work,
     remove_row,
 )
-from redlearn.learners.xcsf_rng import uniform
+from redlearn.learners.xcsf.rng import uniform
 
 
 @njit(cache=True)

@@ -17,7 +17,7 @@ All per-sample work (matching, prediction, update, GA, deletion, compaction) run
 kernels over contiguous population arrays, a whole :meth:`XCSF.partial_fit` stream in one
 compiled call. One sample given as 1-D float64 arrays (a control loop's ``update(q, q̇, ν)`` and
 ``predict_J(q)``) takes a one-sample kernel that costs a few microseconds
-(:mod:`redlearn.learners.xcsf_single`) and gives the batch paths' numbers bit for bit. Runs are
+(:mod:`redlearn.learners.xcsf.single`) and gives the batch paths' numbers bit for bit. Runs are
 deterministic per seed; evaluation uses its own random generator (for closest-classifier
 tie-breaks) so that it never changes training.
 
@@ -29,7 +29,7 @@ and prediction must not change the model). Not implemented: the Java ``sameInput
 
 Details that decide faithfulness (measured with ``bench/bench_xcsf_faithfulness.py``): the
 rotation of a condition composes its plane rotations in the Java order (see
-:func:`redlearn.learners.xcsf_conditions.set_transforms`; the lexicographic order learns this
+:func:`redlearn.learners.xcsf.conditions.set_transforms`; the lexicographic order learns this
 arm ~7 % better than the Java does); a mutation right after a crossover steps the centre along
 the pre-crossover shape; the gain reset adds δ_rls to the diagonal; the error sums absolute
 errors over outputs after the RLS step; iterations count from 1 as in the Java main loop.
@@ -43,17 +43,17 @@ import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike
 
-from redlearn.learners import xcsf_params as P
-from redlearn.learners import xcsf_serialisation as S
-from redlearn.learners import xcsf_single as one
-from redlearn.learners.xcsf_conditions import set_transforms
-from redlearn.learners.xcsf_core import (
+from redlearn.learners.xcsf import params as P
+from redlearn.learners.xcsf import serialisation as S
+from redlearn.learners.xcsf import single as one
+from redlearn.learners.xcsf.conditions import set_transforms
+from redlearn.learners.xcsf.core import (
     check_inputs,
     jacobian_batch,
     learn_stream,
     predict_batch,
 )
-from redlearn.learners.xcsf_population import (
+from redlearn.learners.xcsf.population import (
     CCM_ON,
     CONDENSE,
     ERR,
@@ -69,8 +69,8 @@ from redlearn.learners.xcsf_population import (
     Pop,
     n_angles,
 )
-from redlearn.learners.xcsf_rng import EVAL_STREAM, make_state
-from redlearn.learners.xcsf_single import OK, Model, alloc_model, model_views
+from redlearn.learners.xcsf.rng import EVAL_STREAM, make_state
+from redlearn.learners.xcsf.single import OK, Model, alloc_model, model_views
 
 __all__ = ["XCSF"]
 
@@ -109,7 +109,7 @@ class XCSF:
     rls_reset_at
         Iteration (from 1) of the RLS gain reset P_ii += δ_rls (None: ``compaction_start``).
     Others
-        As in SPEC.md "Defaults" (see :data:`redlearn.learners.xcsf_params.DEFAULTS`).
+        As in SPEC.md "Defaults" (see :data:`redlearn.learners.xcsf.params.DEFAULTS`).
     """
 
     def __init__(
@@ -298,7 +298,7 @@ class XCSF:
         return arrays, single
 
     # ------------------------------------------------------------------ learning
-    # The one-sample calls first try a compiled fast path (redlearn.learners.xcsf_single) that
+    # The one-sample calls first try a compiled fast path (redlearn.learners.xcsf.single) that
     # takes 1-D C-contiguous writeable float64 arrays of the right lengths and gives the same
     # numbers as the general path; anything else (lists, batches, other dtypes or layouts,
     # bad values) goes the general path, which converts, checks and raises.

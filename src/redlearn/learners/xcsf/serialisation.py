@@ -11,6 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
+from redlearn.atomic import atomic_write
+
 FORMAT = "redlearn.xcsf"
 FORMAT_VERSION = 1
 
@@ -21,7 +23,7 @@ _DTYPES = {"num": np.int64, "cnt": np.int64, "rng": np.uint64}
 
 def write(path: str | Path, meta: dict, arrays: dict[str, np.ndarray]) -> None:
     header = {"format": FORMAT, "format_version": FORMAT_VERSION, **meta}
-    with open(path, "wb") as fh:
+    with atomic_write(path) as fh:
         np.savez(fh, header=np.array(json.dumps(header, sort_keys=True)), **arrays)
 
 

@@ -1,0 +1,46 @@
+"""Job-seconds per rule of a finished run, from Snakemake's benchmark files
+(``results/<profile>/benchmarks/**.tsv``, one per job): what each stage costs, so whoever adds
+one sees it."""
+
+from __future__ import annotations
+
+import csv
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+__all__ = ["StageTime", "stage_times"]
+
+#: a wildcard value in a benchmark path (a seed, trial, gain), not the chapter of "ch4"
+_NUMBER = re.compile(r"(?<!ch)\d+(\.\d+)?")
+
+
+@dataclass
+class StageTime:
+    stage: str  # the benchmark path with its wildcard values (numbers) replaced by N
+    jobs: int
+    seconds: float  # wall seconds of all its jobs
+    max_seconds: float
+
+
+def _seconds(path: Path) -> float:
+    with open(path, newline="") as fh:
+        rows = list(csv.reader(fh, delimiter="\t"))
+    if len(rows) < 2 or not rows[0] or rows[0][0] != "s":
+        raise ValueError(f"{path}: not a Snakemake benchmark file")
+    return float(rows[1][0])
+
+
+def stage_times(results: str | Path) -> list[StageTime]:
+    """Per stage (benchmark files that differ only in their numbers: seeds, trials, gains),
+    the jobs, their total and largest wall seconds; the costliest stage first. Every file
+    under ``benchmarks/`` counts, also those of jobs an older version of the pipeline ran."""
+    bench = Path(results) / "benchmarks"
+    if not bench.is_dir():
+        raise FileNotFoundError(f"no benchmark files under {bench}: run the pipeline first")
+    groups: dict[str, list[float]] = {}
+    for path in sorted(bench.rglob("*.tsv")):
+        stage = _NUMBER.sub("N", str(path.relative_to(bench).with_suffix("")))
+        groups.setdefault(stage, []).append(_seconds(path))
+    out = [StageTime(k, len(v), sum(v), max(v)) for k, v in groups.items()]
+    return sorted(out, key=lambda s: (-s.seconds, s.stage))
