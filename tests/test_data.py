@@ -1,4 +1,5 @@
-"""The data sets of ``data/<profile>/`` (:mod:`redlearn.experiments.ch4_data`): a learner fed
+"""The data sets of ``data/<profile>/`` (:mod:`redlearn.experiments.ch4_data`,
+:mod:`redlearn.experiments.ch5_data`): a learner fed
 from the file learns exactly what it learnt from samples drawn in its own job, a reader takes a
 prefix of a longer stream, and a bad file fails with an error naming it."""
 
@@ -81,3 +82,45 @@ def test_bad_data_files_fail_naming_the_file(analytic, tmp_path) -> None:
         with pytest.raises(ValueError) as err:
             ch4_data.load_random_data(path)
         assert str(path) in str(err.value) and words in str(err.value)
+
+
+# --- chapter 5 -----------------------------------------------------------------------------
+
+ICUB_LWPR = {"norm_in": [105.5, 160.8, 117.0, 111.5], "init_D": 150.0, "update_D": True,
+             "init_alpha": 1e4, "w_gen": 0.2, "penalty": 1e-6}
+
+
+def test_icub_learners_learn_the_same_from_the_file(tmp_path) -> None:
+    """LWPR's and XCSF's iCub bootstraps read one file per seed; fed from it they learn what
+    they learnt from samples drawn in their own jobs, bit for bit; the sweep reads a prefix."""
+    from redlearn.experiments import ch5_data, ch5_init, ch5_xcsf
+    from redlearn.robots.icub import ICubArm
+
+    arm = ICubArm()
+    path = tmp_path / "seed2.npz"
+    ch5_data.save_icub_data(
+        ch5_data.make_icub_data(arm, 2, {"fingertip": 900, "elbow": 700}, 150), path)
+    data = ch5_data.load_icub_data(path)
+    a, m1 = ch5_init.learn_model(arm, ICUB_LWPR, "elbow", "degrees", 600, [300, 600], 150, 2,
+                                 data=data)
+    b, m2 = ch5_init.learn_model(arm, ICUB_LWPR, "elbow", "degrees", 600, [300, 600], 150, 2)
+    pd.testing.assert_frame_equal(a, b, check_exact=True)
+    xp = {"max_pop": 100}
+    c = ch5_xcsf.bootstrap(arm, xp, "fingertip", 500, [500], 150, 2, data)[0]
+    d = ch5_xcsf.bootstrap(arm, xp, "fingertip", 500, [500], 150, 2)[0]
+    pd.testing.assert_frame_equal(c, d, check_exact=True)
+    s1 = ch5_init.init_D_sweep(arm, ICUB_LWPR, [50.0], ["degrees"], 400, 150, 2, data)
+    s2 = ch5_init.init_D_sweep(arm, ICUB_LWPR, [50.0], ["degrees"], 400, 150, 2)
+    pd.testing.assert_frame_equal(s1, s2, check_exact=True)
+    with pytest.raises(ValueError, match="a test set of 100 asked"):
+        data.test("elbow", 100)
+    with pytest.raises(ValueError, match="1000 samples of elbow"):
+        data.positions("elbow", 1000)
+    with pytest.raises(ValueError, match="not a redlearn.data.ch5_init"):
+        ch5_data.load_icub_data(_foreign(tmp_path))
+
+
+def _foreign(tmp_path):
+    path = tmp_path / "foreign.npz"
+    ch4_data.save_compare_data({"random": {"q": np.zeros((2, 3))}}, 0, path)
+    return path

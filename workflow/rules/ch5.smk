@@ -20,9 +20,34 @@ wildcard_constraints:
     point="fingertip|elbow",
 
 
+CH5_DATA = f"{DATA}/ch5/init/seed{{seed}}.npz"
+
+
+rule ch5_init_data:
+    """§5.2, one seed: the random configurations of both points with their positions (LWPR's
+    bootstraps and the init_D sweep) and the joint and task velocities XCSF learns from the
+    same configurations, and the held-out test sets; every chapter 5 learner reads this file."""
+    output:
+        CH5_DATA,
+    params:
+        arm=CH5["arm"],
+        sizes={p: max(int(CH5_INIT["samples"][p]), int(CH5_INIT["sweep"]["n_samples"]))
+               for p in ("fingertip", "elbow")},
+        n_test=CH5_INIT["n_test"],
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch5/init_data_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch5/init_data_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch5_init_data.py"
+
+
 rule ch5_init_sweep:
     """§5.2, one seed: accuracy and receptive fields of bootstraps with update_D off for each
     init_D and reading of the input unit."""
+    input:
+        data=CH5_DATA,
     output:
         sweep=f"{CH5_INIT_DIR}/seed{{seed}}/sweep.csv",
         metrics=f"{CH5_INIT_DIR}/seed{{seed}}/metrics_sweep.json",
@@ -43,6 +68,8 @@ rule ch5_init_model:
     """§5.2, one seed, point and variant: the bootstrap of its LWPR model (5·10⁴ samples for
     the fingertip, 3·10⁴ for the elbow in the thesis), accuracy and receptive fields against
     samples."""
+    input:
+        data=CH5_DATA,
     output:
         curve=f"{CH5_INIT_DIR}/seed{{seed}}/curve_{{variant}}_{{point}}.csv",
         metrics=f"{CH5_INIT_DIR}/seed{{seed}}/metrics_{{variant}}_{{point}}.json",
@@ -99,6 +126,8 @@ CH5_XCSF_SEEDS = CH5_INIT["seeds"] if "xcsf" in CH5["models"] else []
 rule ch5_xcsf_model:
     """Not in the thesis: XCSF's model of one point (condition q, input q̇, output ν) from as
     many i.i.d. random samples as §5.2's LWPR model, one seed."""
+    input:
+        data=CH5_DATA,
     output:
         curve=f"{CH5_INIT_DIR}/seed{{seed}}/curve_xcsf_{{point}}.csv",
         metrics=f"{CH5_INIT_DIR}/seed{{seed}}/metrics_xcsf_{{point}}.json",

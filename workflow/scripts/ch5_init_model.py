@@ -1,6 +1,6 @@
 """Snakemake script: §5.2's bootstrap of one point's LWPR model, one seed."""
 
-from redlearn.experiments import ch5_init
+from redlearn.experiments import ch5_data, ch5_init
 from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged, write_run_metrics
 
@@ -11,7 +11,8 @@ with logged(smk.log[0]):
     timing: list = []
     curve, model = ch5_init.learn_model(arm, dict(p.lwpr), p.point, p.init["reading"],
                                         p.init["samples"][p.point], list(p.init["checkpoints"]),
-                                        p.init["n_test"], p.seed, timing=timing)
+                                        p.init["n_test"], p.seed, timing=timing,
+                                        data=ch5_data.load_icub_data(smk.input.data))
     curve.insert(0, "point", p.point)
     curve.insert(0, "model", p.variant)
     curve.insert(0, "seed", p.seed)

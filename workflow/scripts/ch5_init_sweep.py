@@ -1,6 +1,6 @@
 """Snakemake script: §5.2's init_D sweep (update_D off), one seed."""
 
-from redlearn.experiments import ch5_init
+from redlearn.experiments import ch5_data, ch5_init
 from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged, write_run_metrics
 
@@ -10,7 +10,8 @@ with logged(smk.log[0]):
     arm = ICubArm(ICubArmSpec.from_config(p.arm))
     sweep = ch5_init.init_D_sweep(arm, dict(p.lwpr), list(p.init["sweep"]["init_D"]),
                                   list(p.init["readings"]), p.init["sweep"]["n_samples"],
-                                  p.init["n_test"], p.seed)
+                                  p.init["n_test"], p.seed,
+                                  ch5_data.load_icub_data(smk.input.data))
     sweep.insert(0, "seed", p.seed)
     sweep.to_csv(smk.output.sweep, index=False)
     print(sweep.to_string())

@@ -1,7 +1,7 @@
 """Snakemake script: XCSF's model of one iCub point from i.i.d. random samples, one seed (not in
 the thesis; beside §5.2's LWPR models)."""
 
-from redlearn.experiments import ch5_xcsf
+from redlearn.experiments import ch5_data, ch5_xcsf
 from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged, write_run_metrics
 
@@ -11,7 +11,7 @@ with logged(smk.log[0]):
     arm = ICubArm(ICubArmSpec.from_config(p.arm))
     curve, model, seconds = ch5_xcsf.bootstrap(
         arm, dict(p.xcsf), p.point, p.init["samples"][p.point], list(p.init["checkpoints"]),
-        p.init["n_test"], p.seed)
+        p.init["n_test"], p.seed, ch5_data.load_icub_data(smk.input.data))
     curve.insert(0, "point", p.point)
     curve.insert(0, "model", "xcsf")
     curve.insert(0, "seed", p.seed)

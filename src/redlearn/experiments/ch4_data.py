@@ -97,14 +97,16 @@ def make_random_data(analytic: AnalyticArm, seed: int, n_train: int, n_test: int
     return RandomData(int(seed), Q, x, Qt, xt, jt)
 
 
-def _write(path: str | Path, fmt: str, meta: Mapping[str, Any],
-           arrays: Mapping[str, np.ndarray]) -> None:
+def write_data(path: str | Path, fmt: str, meta: Mapping[str, Any],
+               arrays: Mapping[str, np.ndarray]) -> None:
+    """An ``.npz`` data file: ``arrays`` and a JSON header (format, version, ``meta``)."""
     header = {"format": fmt, "format_version": FORMAT_VERSION, **meta}
     with atomic_write(path) as fh:
         np.savez(fh, header=np.array(json.dumps(header, sort_keys=True)), **arrays)
 
 
-def _read(path: str | Path, fmt: str) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
+def read_data(path: str | Path, fmt: str) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
+    """(header, arrays) of a data file of format ``fmt``; ValueError naming the file else."""
     try:
         data = np.load(path, allow_pickle=False)
         if not isinstance(data, np.lib.npyio.NpzFile):
@@ -133,13 +135,13 @@ def save_random_data(data: RandomData, path: str | Path) -> None:
         arrays[f"x_{f}"] = data.x[f]
         arrays[f"x_test_{f}"] = data.x_test[f]
         arrays[f"j_test_{f}"] = data.j_test[f]
-    _write(path, RANDOM_FORMAT, {"seed": data.seed, "frames": list(data.x),
+    write_data(path, RANDOM_FORMAT, {"seed": data.seed, "frames": list(data.x),
                                  "rng": {"train": [data.seed, 0], "test": [data.seed, 1]}},
            arrays)
 
 
 def load_random_data(path: str | Path) -> RandomData:
-    header, a = _read(path, RANDOM_FORMAT)
+    header, a = read_data(path, RANDOM_FORMAT)
     frames = header["frames"]
     try:
         return RandomData(int(header["seed"]), a["q"], {f: a[f"x_{f}"] for f in frames},
@@ -153,11 +155,11 @@ def save_compare_data(streams: Mapping[str, Mapping[str, np.ndarray]], seed: int
                       path: str | Path) -> None:
     """The comparison's streams (name -> arrays q, qd, xi, nu, J) in one file."""
     arrays = {f"{name}.{k}": v for name, s in streams.items() for k, v in s.items()}
-    _write(path, COMPARE_FORMAT, {"seed": int(seed), "streams": list(streams)}, arrays)
+    write_data(path, COMPARE_FORMAT, {"seed": int(seed), "streams": list(streams)}, arrays)
 
 
 def load_compare_data(path: str | Path) -> dict[str, dict[str, np.ndarray]]:
-    header, a = _read(path, COMPARE_FORMAT)
+    header, a = read_data(path, COMPARE_FORMAT)
     streams: dict[str, dict[str, np.ndarray]] = {name: {} for name in header["streams"]}
     for key, value in a.items():
         name, _, field = key.partition(".")

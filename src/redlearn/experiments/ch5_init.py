@@ -24,13 +24,17 @@ import numpy as np
 import pandas as pd
 
 from redlearn.experiments.ch4_lwpr import make_lwpr
+from redlearn.experiments.ch5_data import (  # noqa: F401  (POINTS, QD_TEST: re-exported)
+    POINTS,
+    QD_TEST,
+    ICubData,
+    make_icub_data,
+    test_set,
+    train_rng,
+)
 from redlearn.robots.icub import ICubArm
 
 READINGS = ("degrees", "radians")
-POINTS = ("fingertip", "elbow")
-#: test joint velocities, rad/s (only the direction matters for an NMSE; the scale is that of
-#: the reaching motions)
-QD_TEST = 1.0
 
 
 def input_scale(reading: str) -> float:
@@ -38,20 +42,6 @@ def input_scale(reading: str) -> float:
     if reading not in READINGS:
         raise ValueError(f"reading must be one of {READINGS}, got {reading!r}")
     return float(np.degrees(1.0)) if reading == "degrees" else 1.0
-
-
-def train_rng(seed: int, point: str) -> np.random.Generator:
-    return np.random.default_rng([int(seed), 50, POINTS.index(point)])
-
-
-def test_set(arm: ICubArm, point: str, n: int, seed: int
-             ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Held-out (q, q̇, ξ, ν) of ``point``: q uniform within the limits, q̇ ~ U[-1, 1] rad/s."""
-    rng = np.random.default_rng([int(seed), 51, POINTS.index(point)])
-    Q = arm.random_configurations(rng, n)
-    Qd = rng.uniform(-QD_TEST, QD_TEST, size=Q.shape)
-    X, V = arm.positions_velocities(Q, Qd, point)
-    return Q, Qd, X, V
 
 
 def _nmse(y: np.ndarray, y_hat: np.ndarray) -> float:
@@ -76,15 +66,18 @@ def model_params(params: dict[str, Any], **override: Any) -> dict[str, Any]:
 
 
 def init_D_sweep(arm: ICubArm, params: dict[str, Any], grid: list[float], readings: list[str],
-                 n_samples: int, n_test: int, seed: int) -> pd.DataFrame:
+                 n_samples: int, n_test: int, seed: int,
+                 data: ICubData | None = None) -> pd.DataFrame:
     """§5.2's tuning of init_D with update_D off: one bootstrap of ``n_samples`` random
     configurations per (reading, init_D, point), the same samples for all; its accuracy and
-    receptive fields."""
+    receptive fields. ``data``: the seed's file of :mod:`.ch5_data` (None: made here, the same
+    numbers)."""
+    if data is None:
+        data = make_icub_data(arm, seed, dict.fromkeys(POINTS, int(n_samples)), int(n_test))
     rows = []
     for point in POINTS:
-        Q = arm.random_configurations(train_rng(seed, point), int(n_samples))
-        Y = arm.positions_batch(Q, point)
-        test = test_set(arm, point, int(n_test), seed)
+        Q, Y = data.positions(point, int(n_samples))
+        test = data.test(point, int(n_test))
         for reading in readings:
             s = input_scale(reading)
             for d in grid:
@@ -106,14 +99,17 @@ def best_init_D(sweep: pd.DataFrame, reading: str, point: str = "fingertip",
 
 def learn_model(arm: ICubArm, params: dict[str, Any], point: str, reading: str,
                 n_samples: int, checkpoints: list[int], n_test: int, seed: int,
-                timing: list | None = None) -> tuple[pd.DataFrame, Any]:
+                timing: list | None = None, data: ICubData | None = None
+                ) -> tuple[pd.DataFrame, Any]:
     """The §5.2 bootstrap of one point's model: accuracy and receptive fields at each
     checkpoint (samples), and the model; the learning time (s, the evaluations apart) is
-    appended to ``timing`` if given (kept out of the curve, which is deterministic)."""
+    appended to ``timing`` if given (kept out of the curve, which is deterministic).
+    ``data``: the seed's file of :mod:`.ch5_data` (None: made here, the same numbers)."""
     s = input_scale(reading)
-    Q = arm.random_configurations(train_rng(seed, point), int(n_samples))
-    Y = arm.positions_batch(Q, point)
-    test = test_set(arm, point, int(n_test), seed)
+    if data is None:
+        data = make_icub_data(arm, seed, {point: int(n_samples)}, int(n_test))
+    Q, Y = data.positions(point, int(n_samples))
+    test = data.test(point, int(n_test))
     m = make_lwpr(model_params(params), n_in=4, n_out=3)
     marks = sorted({int(c) for c in checkpoints if 0 < int(c) < n_samples} | {int(n_samples)})
     rows, done, spent = [], 0, 0.0

@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from redlearn.experiments.ch5_init import POINTS, test_set, train_rng
+from redlearn.experiments.ch5_data import POINTS, ICubData, make_icub_data
 from redlearn.robots.icub import ICubArm
 
 
@@ -26,17 +26,15 @@ def make_xcsf(arm: ICubArm, params: dict[str, Any], seed: int, point: str):
 
 
 def bootstrap(arm: ICubArm, params: dict[str, Any], point: str, n_samples: int,
-              checkpoints: list[int], n_test: int, seed: int
+              checkpoints: list[int], n_test: int, seed: int, data: ICubData | None = None
               ) -> tuple[pd.DataFrame, Any, float]:
     """The XCSF model of one point learnt from ``n_samples`` i.i.d. random (q, q̇, ν): its
     velocity NMSE (on §5.2's held-out set) and classifiers at each checkpoint, the model, and
     the learning time (s; kept out of the curve, which is deterministic)."""
-    rng = train_rng(seed, point)
-    Q = arm.random_configurations(rng, int(n_samples))
-    Qd = np.random.default_rng([int(seed), 52, POINTS.index(point)]).uniform(
-        -1.0, 1.0, size=Q.shape)
-    _, V = arm.positions_velocities(Q, Qd, point)
-    Qt, Qdt, _, Vt = test_set(arm, point, int(n_test), seed)
+    if data is None:
+        data = make_icub_data(arm, seed, {point: int(n_samples)}, int(n_test))
+    Q, Qd, V = data.velocities(point, int(n_samples))
+    Qt, Qdt, _, Vt = data.test(point, int(n_test))
     m = make_xcsf(arm, params, seed, point)
     marks = sorted({int(c) for c in checkpoints if 0 < int(c) < n_samples} | {int(n_samples)})
     rows, done, spent = [], 0, 0.0
