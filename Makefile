@@ -11,7 +11,7 @@ BIN := $(VENV)/bin
 RESULTS = $(shell $(BIN)/python -c "from redlearn.paths import results_path; \
 	print(results_path('.', '$(PROFILE)'))")
 
-.PHONY: reproduce test unit e2e venv lint clean
+.PHONY: reproduce test unit e2e test-slurm venv lint clean
 
 # The venv is (re)installed when missing or older than pyproject.toml.
 $(STAMP): pyproject.toml
@@ -20,13 +20,21 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install -e ".[dev]"
 	touch $(STAMP)
 
+# JupyterLab for the reader notebooks: installed by `make reproduce`, not needed by `make test`.
+NB_STAMP := $(VENV)/.stamp-notebooks
+$(NB_STAMP): $(STAMP)
+	$(BIN)/python -m pip install -e ".[dev,notebooks]"
+	touch $(NB_STAMP)
+
 venv: $(STAMP)
 
 ## reproduce: run the pipeline of PROFILE (cores from profiles/default), then its report.
-reproduce: $(STAMP)
+reproduce: $(NB_STAMP)
+	$(BIN)/python -m redlearn.locks   # a killed run's stale lock is removed; a live run's kept
 	$(BIN)/snakemake --configfile workflow/config/$(PROFILE).yaml
 	$(BIN)/snakemake --configfile workflow/config/$(PROFILE).yaml --report $(RESULTS)/report.html
 	@echo "report: $(RESULTS)/report.html   ledger: $(RESULTS)/claims.md"
+	@echo "notebooks: $(BIN)/jupyter lab notebooks/"
 
 ## test: unit tests, then the quick profile end to end in a copy of the tree, then the gate.
 test: unit
@@ -40,6 +48,13 @@ unit: $(STAMP)
 
 e2e: $(STAMP)
 	tools/e2e.sh quick
+
+## test-slurm: the quick profile's chapter 4 jobs through a local single-node Slurm (root,
+## Debian's slurm-wlm; not part of `test`): tools/slurm_test.sh, which starts tools/slurm_local.sh.
+test-slurm: $(STAMP)
+	$(BIN)/python -c "import snakemake_executor_plugin_slurm" 2>/dev/null \
+		|| $(BIN)/python -m pip install -e ".[dev,slurm]"
+	tools/slurm_test.sh
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
