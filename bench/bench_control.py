@@ -72,12 +72,11 @@ from redlearn.control import (  # noqa: E402
     TaskController,
     linalg,
 )
+from redlearn.experiments.ch4_data import random_configurations, train_rng  # noqa: E402
 from redlearn.experiments.ch4_lwpr import (  # noqa: E402
     kinematics_dataset,
     lwpr_factory,
     make_lwpr,
-    random_configurations,
-    train_rng,
 )
 from redlearn.robots import AnalyticArm, PlanarArm, thesis_arm  # noqa: E402
 from redlearn.sim import PyBulletArm  # noqa: E402

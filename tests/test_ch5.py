@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from redlearn.experiments import ch5_init
+from redlearn.experiments import ch5_data, ch5_init
 from redlearn.robots.icub import ICubArm
 
 PARAMS = {"norm_in": [105.5, 160.8, 117.0, 111.5], "init_D": 150.0, "update_D": True,
@@ -33,14 +33,14 @@ class ExactModel:
 
 @pytest.mark.parametrize("reading", ch5_init.READINGS)
 def test_exact_model_has_zero_error_in_either_unit(arm, reading) -> None:
-    test = ch5_init.test_set(arm, "fingertip", 200, seed=3)
+    test = ch5_data.test_set(arm, "fingertip", 200, seed=3)
     pos, vel = ch5_init.accuracy(ExactModel(arm, "fingertip", reading), reading, test)
     assert pos < 1e-20 and vel < 1e-20
 
 
 def test_a_wrong_unit_shows_in_the_velocity_error(arm) -> None:
     """The Jacobian per degree read as per radian: ν̂ off by 180/π."""
-    test = ch5_init.test_set(arm, "elbow", 200, seed=3)
+    test = ch5_data.test_set(arm, "elbow", 200, seed=3)
     _, vel = ch5_init.accuracy(ExactModel(arm, "elbow", "degrees"), "radians", test)
     assert vel > 0.5
 

@@ -24,7 +24,6 @@ import signal
 import subprocess
 import sys
 import time
-import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -274,8 +273,7 @@ def test_a_failed_save_leaves_the_previous_file(tmp_path: Path, learner: str,
 def _state(model: LWPR | XCSF, tmp_path: Path) -> dict[str, np.ndarray]:
     path = tmp_path / f"state_{time.monotonic_ns()}.npz"
     model.save(path)
-    with zipfile.ZipFile(path) as z, np.load(path, allow_pickle=False) as data:
-        assert z.namelist()
+    with np.load(path, allow_pickle=False) as data:
         return {k: data[k] for k in data.files}
 
 

@@ -22,11 +22,9 @@ finish() {
 }
 trap finish EXIT
 
-tar -C "$root" -c \
-    --exclude=./.venv --exclude=./results --exclude=./models --exclude=./data --exclude=./.snakemake \
-    --exclude=./.git \
-    --exclude='__pycache__' --exclude=./.pytest_cache --exclude=./.ruff_cache . \
-    | tar -C "$tmp" -x
+# shellcheck source=tools/tree_archive.sh
+source "$root/tools/tree_archive.sh"
+tree_archive "$root" | tar -C "$tmp" -x
 
 cd "$tmp"
 # redlearn is imported from the venv (this tree's editable install): its numba caches are reused

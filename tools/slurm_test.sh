@@ -57,10 +57,9 @@ trap finish EXIT
 
 # One snapshot of the tree for both runs, so that edits to the working tree during the test
 # cannot make them differ.
-tar -C "$root" -c \
-    --exclude=./.venv --exclude=./results --exclude=./models --exclude=./data --exclude=./.snakemake \
-    --exclude=./.git \
-    --exclude='__pycache__' --exclude=./.pytest_cache --exclude=./.ruff_cache . >"$tmp/tree.tar"
+# shellcheck source=tools/tree_archive.sh
+source "$root/tools/tree_archive.sh"
+tree_archive "$root" >"$tmp/tree.tar"
 mkdir "$tmp/local" "$tmp/slurm"
 tar -C "$tmp/local" -xf "$tmp/tree.tar"
 tar -C "$tmp/slurm" -xf "$tmp/tree.tar"

@@ -31,8 +31,8 @@ def _is_run_process(cmdline: list[str]) -> bool:
     for arg in cmdline:
         name = os.path.basename(arg)
         if name == "snakemake" or name.startswith("snakemake-") or ".snakemake/scripts/" in arg:
-            return True
-    return "-m" in cmdline and "snakemake" in cmdline
+            return True  # also `python -m snakemake`: its argument is "snakemake"
+    return False
 
 
 def live_runs(root: str | Path, proc: str | Path = "/proc") -> list[int] | None:

@@ -32,7 +32,7 @@ rule ch5_init_data:
     params:
         arm=CH5["arm"],
         sizes={p: max(int(CH5_INIT["samples"][p]), int(CH5_INIT["sweep"]["n_samples"]))
-               for p in ("fingertip", "elbow")},
+               for p in CH5_POINTS},
         n_test=CH5_INIT["n_test"],
         seed=lambda wc: int(wc.seed),
     log:

@@ -1,7 +1,7 @@
 """Snakemake script: §5.3.1, refining the simulator-learnt models on the robot, one model and
 seed."""
 
-from redlearn.experiments import ch5_board, ch5_init, ch5_tasks
+from redlearn.experiments import ch5_board, ch5_data, ch5_tasks
 from redlearn.learners.lwpr import LWPR
 from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged, write_run_metrics
@@ -12,7 +12,7 @@ with logged(smk.log[0]):
     arm = ICubArm(ICubArmSpec.from_config(p.arm))
     learners = {pt: LWPR.load(path) for pt, path in
                 zip(ch5_tasks.POINTS, (smk.input.fingertip, smk.input.elbow), strict=True)}
-    test = ch5_init.test_set(arm, "fingertip", int(p.n_test), p.seed)
+    test = ch5_data.test_set(arm, "fingertip", int(p.n_test), p.seed)
     result = ch5_board.refine_on_robot(
         arm, p.robot, p.dt, {**p.numpad, "board": p.board}, {**p.circle, "board": p.board},
         learners, p.reading, p.trials, test)

@@ -16,16 +16,13 @@ foreign or truncated file fails with an error naming it.
 
 from __future__ import annotations
 
-import json
-import zipfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
-from redlearn.atomic import atomic_write
+from redlearn import tagged_npz
 from redlearn.robots.analytic import AnalyticArm
 
 TWO_PI = 2.0 * np.pi
@@ -97,51 +94,19 @@ def make_random_data(analytic: AnalyticArm, seed: int, n_train: int, n_test: int
     return RandomData(int(seed), Q, x, Qt, xt, jt)
 
 
-def write_data(path: str | Path, fmt: str, meta: Mapping[str, Any],
-               arrays: Mapping[str, np.ndarray]) -> None:
-    """An ``.npz`` data file: ``arrays`` and a JSON header (format, version, ``meta``)."""
-    header = {"format": fmt, "format_version": FORMAT_VERSION, **meta}
-    with atomic_write(path) as fh:
-        np.savez(fh, header=np.array(json.dumps(header, sort_keys=True)), **arrays)
-
-
-def read_data(path: str | Path, fmt: str) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
-    """(header, arrays) of a data file of format ``fmt``; ValueError naming the file else."""
-    try:
-        data = np.load(path, allow_pickle=False)
-        if not isinstance(data, np.lib.npyio.NpzFile):
-            raise ValueError("not an .npz archive")
-        with data:
-            arrays = {k: data[k] for k in data.files}
-    except FileNotFoundError:
-        raise
-    except (ValueError, OSError, EOFError, zipfile.BadZipFile, KeyError) as exc:
-        raise ValueError(f"{path}: not a {fmt} data file ({exc})") from exc
-    try:
-        header = json.loads(str(arrays.pop("header")[()]))
-    except (KeyError, json.JSONDecodeError, TypeError, ValueError) as exc:
-        raise ValueError(f"{path}: not a {fmt} data file (no header)") from exc
-    if not isinstance(header, dict) or header.get("format") != fmt:
-        raise ValueError(f"{path}: not a {fmt} data file (format {header!r:.80})")
-    if header.get("format_version") != FORMAT_VERSION:
-        raise ValueError(f"{path}: {fmt} format version {header.get('format_version')!r} "
-                         f"is not supported (this code reads version {FORMAT_VERSION})")
-    return header, arrays
-
-
 def save_random_data(data: RandomData, path: str | Path) -> None:
     arrays = {"q": data.q, "q_test": data.q_test}
     for f in data.x:
         arrays[f"x_{f}"] = data.x[f]
         arrays[f"x_test_{f}"] = data.x_test[f]
         arrays[f"j_test_{f}"] = data.j_test[f]
-    write_data(path, RANDOM_FORMAT, {"seed": data.seed, "frames": list(data.x),
-                                 "rng": {"train": [data.seed, 0], "test": [data.seed, 1]}},
-           arrays)
+    meta = {"seed": data.seed, "frames": list(data.x),
+            "rng": {"train": [data.seed, 0], "test": [data.seed, 1]}}
+    tagged_npz.write(path, RANDOM_FORMAT, FORMAT_VERSION, meta, arrays)
 
 
 def load_random_data(path: str | Path) -> RandomData:
-    header, a = read_data(path, RANDOM_FORMAT)
+    header, a = tagged_npz.read(path, RANDOM_FORMAT, FORMAT_VERSION, f"{RANDOM_FORMAT} data file")
     frames = header["frames"]
     try:
         return RandomData(int(header["seed"]), a["q"], {f: a[f"x_{f}"] for f in frames},
@@ -155,11 +120,13 @@ def save_compare_data(streams: Mapping[str, Mapping[str, np.ndarray]], seed: int
                       path: str | Path) -> None:
     """The comparison's streams (name -> arrays q, qd, xi, nu, J) in one file."""
     arrays = {f"{name}.{k}": v for name, s in streams.items() for k, v in s.items()}
-    write_data(path, COMPARE_FORMAT, {"seed": int(seed), "streams": list(streams)}, arrays)
+    meta = {"seed": int(seed), "streams": list(streams)}
+    tagged_npz.write(path, COMPARE_FORMAT, FORMAT_VERSION, meta, arrays)
 
 
 def load_compare_data(path: str | Path) -> dict[str, dict[str, np.ndarray]]:
-    header, a = read_data(path, COMPARE_FORMAT)
+    header, a = tagged_npz.read(path, COMPARE_FORMAT, FORMAT_VERSION,
+                                f"{COMPARE_FORMAT} data file")
     streams: dict[str, dict[str, np.ndarray]] = {name: {} for name in header["streams"]}
     for key, value in a.items():
         name, _, field = key.partition(".")

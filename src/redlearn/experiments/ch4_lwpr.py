@@ -17,13 +17,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from redlearn.experiments.ch4_data import (  # noqa: F401  (train_rng, test_rng: re-exported)
-    RandomData,
-    make_random_data,
-    random_configurations,
-    test_rng,
-    train_rng,
-)
+from redlearn.experiments.ch4_data import RandomData, make_random_data
 from redlearn.metrics import mean_std_by, nmse
 from redlearn.robots import AnalyticArm
 
@@ -101,6 +95,16 @@ def bootstrap_curve(
     return pd.DataFrame(rows)
 
 
+def seeds_data(analytic: AnalyticArm, frame: str, seeds: Sequence[int], n_samples: int,
+               n_test: int, data: Mapping[int, RandomData] | None = None
+               ) -> dict[int, RandomData]:
+    """Each seed's random data: its file's (``data``) or, for a seed without one, made here
+    (the same numbers)."""
+    data = data or {}
+    return {s: data.get(s) or make_random_data(analytic, s, n_samples, n_test, (frame,))
+            for s in seeds}
+
+
 def tuning_stage(
     analytic: AnalyticArm, frame: str, base: dict[str, Any], name: str,
     values: Sequence[Any], n_samples: int, seeds: Sequence[int], n_test: int,
@@ -110,9 +114,7 @@ def tuning_stage(
     seeds; ``overrides`` are forced during this stage only (update_D off while init_D is
     swept, §5.2)."""
     rows = []
-    for seed in seeds:
-        d = (data or {}).get(seed) or make_random_data(analytic, seed, n_samples, n_test,
-                                                       (frame,))
+    for seed, d in seeds_data(analytic, frame, seeds, n_samples, n_test, data).items():
         Q, X = d.train(frame, n_samples)
         Qt, _, Jt = d.test(frame, n_test)
         for v in values:
@@ -150,10 +152,8 @@ def bootstrap_models(
     ``data``: the seed's file of :mod:`.ch4_data` (None: made here, the same numbers)."""
     budgets = sorted({int(b) for b in budgets})
     if data is None:
-        Q = random_configurations(train_rng(seed), budgets[-1])
-        X, _ = kinematics_dataset(analytic, frame, Q)
-    else:
-        Q, X = data.train(frame, budgets[-1])
+        data = make_random_data(analytic, seed, budgets[-1], 0, (frame,))
+    Q, X = data.train(frame, budgets[-1])
     model = make_lwpr(params)
     done = 0
     for n in budgets:
@@ -320,11 +320,10 @@ def tuning_table(
     also says whether its choice sits on an edge of its grid (then the grid is too narrow to
     call it an optimum)."""
     scores = {}
+    datas = seeds_data(analytic, frame, seeds, n_samples, n_test, data)
     for label, params in (("thesis", thesis), ("selected", selected)):
         nm = []
-        for seed in seeds:
-            d = (data or {}).get(seed) or make_random_data(analytic, seed, n_samples, n_test,
-                                                           (frame,))
+        for seed, d in datas.items():
             model = bootstrap_model(analytic, frame, params, n_samples, seed, d)
             Qt, _, Jt = d.test(frame, n_test)
             nm.append(velocity_nmse(model, Qt, Jt))

@@ -347,7 +347,7 @@ def refine_on_robot(arm: ICubArm, robot: dict, dt: float, numpad: dict[str, Any]
     copy), then ``trials`` numpad runs on the robot refining the models (joint positions from
     the encoders, positions from the analytic model: KDL's part), then the circle again with
     the refined models. Returns both circles' scores and the models' velocity NMSE (held-out
-    ``test`` of :func:`redlearn.experiments.ch5_init.test_set` for the fingertip) before and
+    ``test`` of :func:`redlearn.experiments.ch5_data.test_set` for the fingertip) before and
     after the refinement."""
     import copy
 

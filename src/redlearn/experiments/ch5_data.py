@@ -14,10 +14,11 @@ from pathlib import Path
 
 import numpy as np
 
-from redlearn.experiments.ch4_data import read_data, write_data
+from redlearn import tagged_npz
 from redlearn.robots.icub import ICubArm
 
 FORMAT = "redlearn.data.ch5_init"
+FORMAT_VERSION = 1
 POINTS = ("fingertip", "elbow")
 #: test joint velocities, rad/s (only the direction matters for an NMSE; the scale is that of
 #: the reaching motions)
@@ -100,11 +101,12 @@ def make_icub_data(arm: ICubArm, seed: int, n_train: dict[str, int], n_test: int
 
 def save_icub_data(data: ICubData, path: str | Path) -> None:
     arrays = {f"{p}.{k}": v for p, d in data.points.items() for k, v in d.items()}
-    write_data(path, FORMAT, {"seed": data.seed, "points": list(data.points)}, arrays)
+    meta = {"seed": data.seed, "points": list(data.points)}
+    tagged_npz.write(path, FORMAT, FORMAT_VERSION, meta, arrays)
 
 
 def load_icub_data(path: str | Path) -> ICubData:
-    header, a = read_data(path, FORMAT)
+    header, a = tagged_npz.read(path, FORMAT, FORMAT_VERSION, f"{FORMAT} data file")
     data = ICubData(int(header["seed"]), source=str(path))
     for p in header["points"]:
         try:

@@ -24,14 +24,7 @@ import numpy as np
 import pandas as pd
 
 from redlearn.experiments.ch4_lwpr import make_lwpr
-from redlearn.experiments.ch5_data import (  # noqa: F401  (POINTS, QD_TEST: re-exported)
-    POINTS,
-    QD_TEST,
-    ICubData,
-    make_icub_data,
-    test_set,
-    train_rng,
-)
+from redlearn.experiments.ch5_data import POINTS, ICubData, make_icub_data
 from redlearn.robots.icub import ICubArm
 
 READINGS = ("degrees", "radians")
@@ -50,7 +43,8 @@ def _nmse(y: np.ndarray, y_hat: np.ndarray) -> float:
 
 
 def accuracy(model, reading: str, test: tuple) -> tuple[float, float]:
-    """(position NMSE, velocity NMSE) of an LWPR model on a :func:`test_set`. With q in
+    """(position NMSE, velocity NMSE) of an LWPR model on a test set
+    (:func:`redlearn.experiments.ch5_data.test_set`). With q in
     degrees the learnt Jacobian is per degree: ν̂ = Ĵ (q̇ · 180/π)."""
     Q, Qd, X, V = test
     s = input_scale(reading)

@@ -28,12 +28,8 @@ import numpy as np
 from redlearn.control import AnalyticDynamics
 from redlearn.experiments import ch6_id, ch6_tasks
 from redlearn.experiments.ch4 import Setup
-from redlearn.experiments.ch4_lwpr import (
-    kinematics_dataset,
-    make_lwpr,
-    random_configurations,
-    train_rng,
-)
+from redlearn.experiments.ch4_data import random_configurations, train_rng
+from redlearn.experiments.ch4_lwpr import kinematics_dataset, make_lwpr
 from redlearn.learners.dynamics_models import LWPRDynamicsModel
 from redlearn.learners.kinematic_models import LWPRTaskModel
 from redlearn.robots.analytic import AnalyticArm

@@ -5,13 +5,11 @@ generator state, and the parameters as a JSON string, tagged with a format name 
 
 from __future__ import annotations
 
-import json
-import zipfile
 from pathlib import Path
 
 import numpy as np
 
-from redlearn.atomic import atomic_write
+from redlearn import tagged_npz
 
 FORMAT = "redlearn.xcsf"
 FORMAT_VERSION = 1
@@ -22,39 +20,12 @@ _DTYPES = {"num": np.int64, "cnt": np.int64, "rng": np.uint64}
 
 
 def write(path: str | Path, meta: dict, arrays: dict[str, np.ndarray]) -> None:
-    header = {"format": FORMAT, "format_version": FORMAT_VERSION, **meta}
-    with atomic_write(path) as fh:
-        np.savez(fh, header=np.array(json.dumps(header, sort_keys=True)), **arrays)
+    tagged_npz.write(path, FORMAT, FORMAT_VERSION, meta, arrays)
 
 
 def read(path: str | Path) -> tuple[dict, dict[str, np.ndarray]]:
     """(header, arrays) of a saved model; ValueError on anything that is not one."""
-    try:
-        data = np.load(path, allow_pickle=False)
-    except FileNotFoundError:
-        raise
-    except (ValueError, OSError, EOFError, zipfile.BadZipFile, KeyError) as exc:
-        raise ValueError(f"{path}: not a saved {FORMAT} model ({exc})") from exc
-    if not isinstance(data, np.lib.npyio.NpzFile):
-        raise ValueError(f"{path}: not a saved {FORMAT} model (not an .npz archive)")
-    try:
-        with data:
-            arrays = {k: data[k] for k in data.files}
-    except (ValueError, OSError, EOFError, zipfile.BadZipFile, KeyError) as exc:
-        raise ValueError(f"{path}: not a saved {FORMAT} model ({exc})") from exc
-    if "header" not in arrays:
-        raise ValueError(f"{path}: not a saved {FORMAT} model (no header)")
-    try:
-        header = json.loads(str(arrays.pop("header")[()]))
-    except (json.JSONDecodeError, TypeError, ValueError) as exc:
-        raise ValueError(f"{path}: not a saved {FORMAT} model (bad header)") from exc
-    if not isinstance(header, dict) or header.get("format") != FORMAT:
-        raise ValueError(f"{path}: not a saved {FORMAT} model (format {header!r:.80})")
-    if header.get("format_version") != FORMAT_VERSION:
-        raise ValueError(
-            f"{path}: {FORMAT} format version {header.get('format_version')!r} is not "
-            f"supported (this code reads version {FORMAT_VERSION})"
-        )
+    header, arrays = tagged_npz.read(path, FORMAT, FORMAT_VERSION, f"saved {FORMAT} model")
     missing = [k for k in (*ROW_ARRAYS, "cnt", "rng") if k not in arrays]
     if missing:
         raise ValueError(f"{path}: saved {FORMAT} model lacks arrays {missing}")
