@@ -124,3 +124,81 @@ def _foreign(tmp_path):
     path = tmp_path / "foreign.npz"
     ch4_data.save_compare_data({"random": {"q": np.zeros((2, 3))}}, 0, path)
     return path
+
+
+# --- chapter 6 -----------------------------------------------------------------------------
+
+CH6_SETUP = {"lengths": [0.5, 0.4, 0.2], "masses": [1.0, 0.8, 0.2], "gravity": 9.81}
+CH6_RANGES = {"qd_max": 10.0, "qdd_max": 200.0}
+
+
+def _ch6_file(tmp_path, stream, spec, seed):
+    from redlearn.experiments import ch4, ch6_data
+
+    setup = ch4.Setup.from_params(CH6_SETUP, {"dt": 0.01}, {"sv_tol": 1e-6, "damping": 0.0})
+    path = tmp_path / f"{stream}_seed{seed}.npz"
+    ch6_data.save_states(ch6_data.make_states(stream, setup, spec, seed), path)
+    return setup, ch6_data.load_states(path, stream)
+
+
+def test_ch6_learners_learn_the_same_from_the_file(tmp_path) -> None:
+    """Every chapter 6 bootstrap fed from its stream's file learns, bit for bit, what it
+    learnt from the states drawn in its own job (Fig 6.1, Fig 6.2-6.4, §6.3, Fig 6.7-6.8,
+    the last for LWPR and XCSF from the same file)."""
+    from redlearn.experiments import ch6_id, ch6_joint, ch6_perturb, ch6_tasks
+    from tests.test_ch6 import BOOT, PERTURB, TABLE_6_1
+
+    setup, data = _ch6_file(tmp_path, "id", {**CH6_RANGES, "n_samples": 600, "n_test": 80}, 3)
+    an3 = AnalyticArm(setup.arm())
+    a = ch6_id.bootstrap_curve(an3, TABLE_6_1, 600, 300, 80, 10.0, 200.0, 3, data=data)
+    b = ch6_id.bootstrap_curve(an3, TABLE_6_1, 600, 300, 80, 10.0, 200.0, 3)
+    pd.testing.assert_frame_equal(a, b, check_exact=True)
+    with pytest.raises(ValueError, match="600 states of a 3-joint arm asked from set 'test'"):
+        data.states("test", 600, 3)
+
+    _, data = _ch6_file(tmp_path, "tasks", {**CH6_RANGES, "n_samples": 400}, 1)
+    for x, y in zip(data.states("train", 400, 3),
+                    ch6_tasks.bootstrap_states(an3, 400, 10.0, 200.0, 1), strict=True):
+        np.testing.assert_array_equal(x, y)
+
+    spec = {**CH6_RANGES, "kin_samples": 300, "id_samples": 400}
+    _, data = _ch6_file(tmp_path, "joint", spec, 2)
+    params = {"kin_samples": 300, "id_samples": 400}
+    kin_params = {"norm_in": 2 * np.pi, "init_D": 20.0, "update_D": True, "init_alpha": 1e4,
+                  "w_gen": 0.5, "penalty": 1e-6, "meta": False}
+    probe = np.random.default_rng(0).uniform(0, 6, (20, 9))
+    (k1, d1), (k2, d2) = (ch6_joint.bootstrap_models(an3, params, kin_params, TABLE_6_1,
+                                                     CH6_RANGES, 2, data=d)
+                          for d in (data, None))
+    np.testing.assert_array_equal(d1.predict(probe), d2.predict(probe))
+    for f in ("ee", "wrist"):
+        np.testing.assert_array_equal(k1[f].predict(probe[:, :3]), k2[f].predict(probe[:, :3]))
+
+    an2 = AnalyticArm(ch6_perturb.two_link_arm(setup))
+    pert = {**PERTURB, "bootstrap_samples": 500}
+    x = np.array([0.0, 1.57, 0.1, -0.1, 1.0, -1.0])
+    for stream, learners in (("perturb", ("lwpr", "xcsf")), ("perturb_task", ("lwpr_task",))):
+        _, data = _ch6_file(tmp_path, stream, {"perturbation": pert, "bootstrap": BOOT}, 0)
+        for learner in learners:
+            xp = {"max_pop": 100}
+            m1 = ch6_perturb.make_model(learner, an2, pert, BOOT, xp, 0, data)
+            m2 = ch6_perturb.make_model(learner, an2, pert, BOOT, xp, 0)
+            np.testing.assert_array_equal(m1.torques(x[:2], x[2:4], x[4:]),
+                                          m2.torques(x[:2], x[2:4], x[4:]))
+        with pytest.raises(ValueError, match="learns the 'perturb"):
+            ch6_perturb.make_model("lwpr" if stream == "perturb_task" else "lwpr_task", an2,
+                                   pert, BOOT, {}, 0, data)
+
+
+def test_bad_ch6_files_fail_naming_the_file(tmp_path) -> None:
+    from redlearn.experiments import ch6_data
+
+    _, data = _ch6_file(tmp_path, "tasks", {**CH6_RANGES, "n_samples": 50}, 0)
+    with pytest.raises(ValueError, match="holds the 'tasks' stream, 'id' expected"):
+        ch6_data.load_states(data.source, "id")
+    with pytest.raises(ValueError, match=f"{data.source}.*60 states"):
+        data.states("train", 60, 3)
+    with pytest.raises(ValueError, match="not a redlearn.data.ch6_states"):
+        ch6_data.load_states(_foreign(tmp_path))
+    with pytest.raises(ValueError, match="unknown chapter 6 stream"):
+        ch6_data.make_states("gp", None, {}, 0)

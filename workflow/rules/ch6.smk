@@ -1,4 +1,6 @@
-# Chapter 6, §6.1.1: LWPR learns the inverse dynamics of the chapter 4 arm from random states
+# Chapter 6's random states, one file per stream and seed: data/<profile>/ch6/<stream>/
+# (rule ch6_data; data/README.md), read by the jobs below.
+# §6.1.1: LWPR learns the inverse dynamics of the chapter 4 arm from random states
 # (Fig 6.1, Table 6.1), one job per trial: results/<profile>/ch6/lwpr/id_bootstrap/; then two
 # compatible tasks under torque control (Fig 6.2-6.4, Algorithm 5), the analytic ID against
 # the LWPR ID refined along the task, one job per seed: results/<profile>/ch6/tasks/; and XCSF
@@ -12,11 +14,55 @@ CH6 = config["ch6"]
 CH6_ID_BOOT = CH6["id_bootstrap"]
 CH6_ID_DIR = f"{RESULTS}/ch6/lwpr/id_bootstrap"
 CH6_ID_TRIALS = list(range(CH6_ID_BOOT["trials"])) if "lwpr" in CH6["models"] else []
+CH6_TASKS = CH6["tasks"]
+CH6_JOINT = CH6["joint"]
+CH6_PERT = CH6["perturbation"]
+_CH6_RANGES = {"qd_max": CH6_ID_BOOT["qd_max"], "qdd_max": CH6_ID_BOOT["qdd_max"]}
+#: what each stream of data/<profile>/ch6/ is drawn for (redlearn.experiments.ch6_data)
+CH6_DATA_SPECS = {
+    "id": {**_CH6_RANGES, "n_samples": CH6_ID_BOOT["n_samples"],
+           "n_test": CH6_ID_BOOT["n_test"]},
+    "tasks": {**_CH6_RANGES, "n_samples": CH6_TASKS["bootstrap_samples"]},
+    "joint": {**_CH6_RANGES, "kin_samples": CH6_JOINT["kin_samples"],
+              "id_samples": CH6_JOINT["id_samples"]},
+    "perturb": {"perturbation": CH6_PERT, "bootstrap": CH6_ID_BOOT},
+    "perturb_task": {"perturbation": CH6_PERT},
+}
+
+
+def ch6_data_file(stream):
+    """The data file of ``stream`` for a job's seed (an input function)."""
+    return f"{DATA}/ch6/{stream}/seed{{seed}}.npz"
+
+
+rule ch6_data:
+    """Chapter 6, one stream and seed: the random states (q, q̇, q̈) an inverse-dynamics
+    bootstrap learns, with their analytic torques (data/README.md); every learner of the stage
+    reads this file."""
+    output:
+        f"{DATA}/ch6/{{stream}}/seed{{seed}}.npz",
+    wildcard_constraints:
+        stream="|".join(CH6_DATA_SPECS),
+    params:
+        spec=lambda wc: CH6_DATA_SPECS[wc.stream],
+        stream=lambda wc: wc.stream,
+        robot=config["robot"],
+        sim=config["sim"],
+        control=config["control"],
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch6/data_{{stream}}_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch6/data_{{stream}}_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch6_data.py"
 
 
 rule ch6_id_bootstrap_trial:
     """Fig 6.1, one trial: NMAE of the torques and receptive fields along the random bootstrap
     of the LWPR inverse dynamics (Eq. 6.1)."""
+    input:
+        data=ch6_data_file("id"),
     output:
         curve=f"{CH6_ID_DIR}/trial{{seed}}/curve.csv",
         metrics=f"{CH6_ID_DIR}/trial{{seed}}/metrics.json",
@@ -54,7 +100,6 @@ rule ch6_id_bootstrap_summary:
         "../scripts/ch6_id_bootstrap_summary.py"
 
 
-CH6_TASKS = CH6["tasks"]
 CH6_TASKS_DIR = f"{RESULTS}/ch6/tasks"
 CH6_TASK_SEEDS = CH6_TASKS["seeds"] if {"analytic", "lwpr"} <= set(CH6["models"]) else []
 
@@ -63,6 +108,8 @@ rule ch6_tasks_seed:
     """Fig 6.2-6.4, one seed: the analytic-ID run, and the LWPR ID (bootstrapped on random
     states, refined along the task with the analytic ID driving) tested after each number of
     refining movements."""
+    input:
+        data=ch6_data_file("tasks"),
     output:
         table=f"{CH6_TASKS_DIR}/seed{{seed}}/refinement.csv",
         analytic=f"{CH6_TASKS_DIR}/seed{{seed}}/analytic.parquet",
@@ -262,7 +309,6 @@ rule ch6_xcsf_p2p:
         "../scripts/ch6_xcsf_p2p.py"
 
 
-CH6_PERT = CH6["perturbation"]
 CH6_PERT_DIR = f"{RESULTS}/ch6/perturbation"
 CH6_PERT_LEARNERS = [m for m in CH6_PERT["learners"] if m.split("_")[0] in CH6["models"]]
 CH6_PERT_SEEDS = CH6_PERT["seeds"] if CH6_PERT_LEARNERS else []
@@ -271,6 +317,9 @@ CH6_PERT_SEEDS = CH6_PERT["seeds"] if CH6_PERT_LEARNERS else []
 rule ch6_perturb_run:
     """Fig 6.7-6.8, one learner and seed: the 2-DOF arm under the force with learning on (then
     the force removed: after-effects) and with learning off."""
+    input:
+        data=lambda wc: ch6_data_file(
+            "perturb_task" if wc.learner == "lwpr_task" else "perturb").format(seed=wc.seed),
     output:
         on=f"{CH6_PERT_DIR}/{{learner}}/seed{{seed}}/on.parquet",
         off=f"{CH6_PERT_DIR}/{{learner}}/seed{{seed}}/off.parquet",
@@ -362,7 +411,6 @@ rule ch6_perturb_figures:
         "../scripts/ch6_perturb_figures.py"
 
 
-CH6_JOINT = CH6["joint"]
 CH6_JOINT_DIR = f"{RESULTS}/ch6/joint"
 CH6_JOINT_SEEDS = CH6_JOINT["seeds"] if "lwpr" in CH6["models"] else []
 
@@ -370,6 +418,8 @@ CH6_JOINT_SEEDS = CH6_JOINT["seeds"] if "lwpr" in CH6["models"] else []
 rule ch6_joint_seed:
     """§6.3, one seed: kinematics and inverse dynamics from short random bootstraps, learnt
     simultaneously or one after the other (both schedules, the same bootstraps)."""
+    input:
+        data=ch6_data_file("joint"),
     output:
         simultaneous=f"{CH6_JOINT_DIR}/seed{{seed}}/simultaneous.parquet",
         sequential=f"{CH6_JOINT_DIR}/seed{{seed}}/sequential.parquet",

@@ -2,7 +2,7 @@
 
 import json
 
-from redlearn.experiments import ch6_id
+from redlearn.experiments import ch6_data, ch6_id
 from redlearn.robots import analytic_arm
 from redlearn.smk import logged
 
@@ -12,6 +12,7 @@ with logged(smk.log[0]):
     curve = ch6_id.bootstrap_curve(
         analytic_arm(smk.params.robot), dict(b["params"]), b["n_samples"], b["eval_every"],
         b["n_test"], b["qd_max"], b["qdd_max"], smk.params.seed,
+        data=ch6_data.load_states(smk.input.data, "id"),
     )
     curve.to_csv(smk.output.curve, index=False)
     payload = {

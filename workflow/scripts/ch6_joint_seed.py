@@ -1,6 +1,6 @@
 """Snakemake script: §6.3, kinematics and dynamics learnt at once or one after the other."""
 
-from redlearn.experiments import ch4, ch6_joint
+from redlearn.experiments import ch4, ch6_data, ch6_joint
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
@@ -8,7 +8,8 @@ with logged(smk.log[0]):
     setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     series, metrics = ch6_joint.run_seed(
         setup, dict(smk.params.tasks), dict(smk.params.joint), dict(smk.params.kin_params),
-        dict(smk.params.id_params), dict(smk.params.bootstrap), int(smk.params.seed))
+        dict(smk.params.id_params), dict(smk.params.bootstrap), int(smk.params.seed),
+        data=ch6_data.load_states(smk.input.data, "joint"))
     series["simultaneous"].to_parquet(smk.output.simultaneous, index=False)
     series["sequential"].to_parquet(smk.output.sequential, index=False)
     write_run_metrics(smk.output.metrics, 6, "joint", "lwpr", int(smk.params.seed), metrics)

@@ -1,6 +1,6 @@
 """Snakemake script: Fig 6.7-6.8 (§6.2), one learner and seed under the unknown force."""
 
-from redlearn.experiments import ch4, ch6_perturb
+from redlearn.experiments import ch4, ch6_data, ch6_perturb
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
@@ -8,7 +8,7 @@ with logged(smk.log[0]):
     setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     series, reaches, metrics = ch6_perturb.run_learner(
         setup, dict(smk.params.perturbation), dict(smk.params.bootstrap), dict(smk.params.xcsf),
-        smk.params.learner, int(smk.params.seed))
+        smk.params.learner, int(smk.params.seed), data=ch6_data.load_states(smk.input.data))
     series["on"].to_parquet(smk.output.on, index=False)
     series["off"].to_parquet(smk.output.off, index=False)
     reaches.insert(0, "seed", int(smk.params.seed))

@@ -3,7 +3,7 @@
 import json
 import math
 
-from redlearn.experiments import ch4, ch6_tasks
+from redlearn.experiments import ch4, ch6_data, ch6_tasks
 from redlearn.experiments.ch4_figures import save_figure
 from redlearn.smk import logged
 
@@ -13,7 +13,8 @@ with logged(smk.log[0]):
     boot = {**dict(smk.params.bootstrap), "n_samples": smk.params.tasks["bootstrap_samples"]}
     refined = []
     table, series, metrics = ch6_tasks.refine_and_test(
-        setup, dict(smk.params.tasks), boot, smk.params.seed, refined=refined)
+        setup, dict(smk.params.tasks), boot, smk.params.seed, refined=refined,
+        data=ch6_data.load_states(smk.input.data, "tasks"))
     refined[0].save(smk.output.model)  # the learnt-kinematics condition starts from it
     table.to_csv(smk.output.table, index=False)
     series["analytic"].to_parquet(smk.output.analytic, index=False)

@@ -77,19 +77,37 @@ def nmae(tau_hat: np.ndarray, tau: np.ndarray) -> np.ndarray:
     return out
 
 
+def trial_states(
+    analytic: AnalyticArm, seed: int, n_samples: int, n_test: int, qd_max: float,
+    qdd_max: float,
+) -> tuple[tuple[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]:
+    """Fig 6.1's data of one trial: the random bootstrap (inputs, torques) and the held-out
+    states, each from its own generator of the seed (:mod:`redlearn.experiments.ch6_data`
+    writes them to ``data/<profile>/ch6/id/``)."""
+    dof = analytic.n
+    train = id_dataset(analytic, *random_states(np.random.default_rng([int(seed), 60]),
+                                                n_samples, dof, qd_max, qdd_max))
+    test = id_dataset(analytic, *random_states(np.random.default_rng([int(seed), 61]),
+                                               n_test, dof, qd_max, qdd_max))
+    return train, test
+
+
 def bootstrap_curve(
     analytic: AnalyticArm, params: dict[str, Any], n_samples: int, eval_every: int,
-    n_test: int, qd_max: float, qdd_max: float, seed: int,
+    n_test: int, qd_max: float, qdd_max: float, seed: int, data=None,
 ) -> pd.DataFrame:
     """Fig 6.1 for one trial: NMAE of each torque and receptive fields per output every
-    ``eval_every`` random samples, up to ``n_samples``."""
+    ``eval_every`` random samples, up to ``n_samples``; the states from ``data`` (the trial's
+    :class:`~redlearn.experiments.ch6_data.StatesData`, stream ``id``) or, without it, drawn
+    here by :func:`trial_states` (the same numbers)."""
     if n_samples < 1 or eval_every < 1 or n_test < 1:
         raise ValueError("n_samples, eval_every and n_test must be positive")
     dof = analytic.n
-    X, T = id_dataset(analytic, *random_states(np.random.default_rng([int(seed), 60]),
-                                               n_samples, dof, qd_max, qdd_max))
-    Xt, Tt = id_dataset(analytic, *random_states(np.random.default_rng([int(seed), 61]),
-                                                 n_test, dof, qd_max, qdd_max))
+    if data is None:
+        (X, T), (Xt, Tt) = trial_states(analytic, seed, n_samples, n_test, qd_max, qdd_max)
+    else:
+        X, T = data.states("train", n_samples, dof)
+        Xt, Tt = data.states("test", n_test, dof)
     model = make_lwpr(id_params(params, dof), n_in=3 * dof, n_out=dof)
     checkpoints = list(range(eval_every, n_samples + 1, eval_every))
     if checkpoints[-1] != n_samples:

@@ -39,16 +39,37 @@ SCHEDULES = ("simultaneous", "sequential")
 FRAMES = ("ee", "wrist")
 
 
-def bootstrap_models(analytic: AnalyticArm, params: dict[str, Any], kin_params: dict[str, Any],
-                     id_params: dict[str, Any], boot: dict[str, Any], seed: int):
-    """The short random bootstraps: LWPR kinematics of each frame and the LWPR ID."""
-    Q = random_configurations(train_rng(seed), int(params["kin_samples"]))
-    kin = {f: make_lwpr(kin_params).partial_fit(Q, kinematics_dataset(analytic, f, Q)[0])
-           for f in FRAMES}
+def bootstrap_data(analytic: AnalyticArm, n_kin: int, n_id: int, qd_max: float,
+                   qdd_max: float, seed: int):
+    """The short random bootstraps' data: ``n_kin`` random configurations (chapter 4's
+    stream of the seed) with the positions of each frame, and ``n_id`` random states with
+    their torques (:mod:`redlearn.experiments.ch6_data` writes them to
+    ``data/<profile>/ch6/joint/``). Returns (Q, frame -> positions, X, T)."""
+    Q = random_configurations(train_rng(seed), int(n_kin))
+    positions = {f: kinematics_dataset(analytic, f, Q)[0] for f in FRAMES}
     rng = np.random.default_rng([int(seed), 63])
     X, T = ch6_id.id_dataset(analytic, *ch6_id.random_states(
-        rng, int(params["id_samples"]), analytic.n, float(boot["qd_max"]),
-        float(boot["qdd_max"])))
+        rng, int(n_id), analytic.n, qd_max, qdd_max))
+    return Q, positions, X, T
+
+
+def bootstrap_models(analytic: AnalyticArm, params: dict[str, Any], kin_params: dict[str, Any],
+                     id_params: dict[str, Any], boot: dict[str, Any], seed: int, data=None):
+    """The short random bootstraps: LWPR kinematics of each frame and the LWPR ID, learnt from
+    ``data`` (stream ``joint``) or, without it, from :func:`bootstrap_data` (the same
+    numbers)."""
+    n_kin, n_id = int(params["kin_samples"]), int(params["id_samples"])
+    if data is None:
+        Q, positions, X, T = bootstrap_data(analytic, n_kin, n_id, float(boot["qd_max"]),
+                                            float(boot["qdd_max"]), seed)
+    else:
+        k = data.arrays("kin")
+        Q, positions = k["q"], {f: k[f"x_{f}"] for f in FRAMES}
+        if Q.shape != (n_kin, analytic.n):
+            raise ValueError(f"{data.source}: {n_kin} configurations asked, it holds "
+                             f"{Q.shape}; rerun the rule that writes it (ch6_data)")
+        X, T = data.states("train", n_id, analytic.n)
+    kin = {f: make_lwpr(kin_params).partial_fit(Q, positions[f]) for f in FRAMES}
     dyn = ch6_id.make_lwpr(ch6_id.id_params(id_params, analytic.n), n_in=3 * analytic.n,
                            n_out=analytic.n)
     dyn.partial_fit(X, T)
@@ -117,14 +138,16 @@ def run_schedule(setup: Setup, tasks: dict[str, Any], params: dict[str, Any], ki
 
 def run_seed(setup: Setup, tasks: dict[str, Any], params: dict[str, Any],
              kin_params: dict[str, Any], id_params: dict[str, Any], boot: dict[str, Any],
-             seed: int):
-    """Both schedules from the same bootstraps (one seed). Returns their time series and the
+             seed: int, data=None):
+    """Both schedules from the same bootstraps (one seed; their data from ``data``, stream
+    ``joint``, or drawn here, see :func:`bootstrap_models`). Returns their time series and the
     metrics ``ch6.joint.lwpr.<schedule>_<score>`` plus the ratio of the mean errors
     (simultaneous over sequential) and the models' sizes after the bootstraps."""
     import copy
 
     analytic = AnalyticArm(setup.arm())
-    kin, dyn = bootstrap_models(analytic, params, kin_params, id_params, boot, seed)
+    kin, dyn = bootstrap_models(analytic, params, kin_params, id_params, boot, seed,
+                                data)
     sizes = {"kin_ee_rfs_max": max(kin["ee"].n_rfs), "kin_wrist_rfs_max": max(kin["wrist"].n_rfs),
              "id_rfs_max": max(dyn.n_rfs)}
     series, metrics = {}, {}

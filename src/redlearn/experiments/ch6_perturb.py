@@ -137,24 +137,33 @@ def task_region_states(analytic: AnalyticArm, params: dict[str, Any], reading: d
 
 
 def make_model(learner: str, analytic: AnalyticArm, params: dict[str, Any],
-               boot: dict[str, Any], xcsf_params: dict[str, Any], seed: int):
-    """The bootstrapped inverse dynamics of ``learner`` (learning on)."""
+               boot: dict[str, Any], xcsf_params: dict[str, Any], seed: int, data=None):
+    """The bootstrapped inverse dynamics of ``learner`` (learning on), from the states of
+    ``data`` (stream ``perturb``, or ``perturb_task`` for ``lwpr_task``) or, without it, drawn
+    here by :func:`bootstrap_states` / :func:`task_region_states` (the same numbers)."""
     if learner not in LEARNERS:
         raise ValueError(f"unknown chapter 6 learner {learner!r}; expected one of {LEARNERS}")
     dof = analytic.n
     n = params["bootstrap_samples"]
+    task = learner == "lwpr_task"
+    if data is not None:
+        stream = "perturb_task" if task else "perturb"
+        if data.stream != stream:
+            raise ValueError(f"{data.source}: {learner} learns the {stream!r} stream, the file "
+                             f"holds {data.stream!r}")
+        X, T = data.states("train", int(n), dof)
+    elif task:
+        X, T = task_region_states(analytic, params, params["task_reading"], n, seed)
+    else:
+        X, T = bootstrap_states(analytic, boot, n, seed)
     if learner == "xcsf":
         from redlearn.experiments.ch6_xcsf import make_xcsf_id
 
-        X, T = bootstrap_states(analytic, boot, n, seed)
         qd_max = float(boot["qd_max"])
         model = make_xcsf_id(xcsf_params, dof, qd_max, seed)
         Z = np.hstack([wrap_joint(X[:, :dof]), X[:, dof:2 * dof]])
         model.partial_fit(Z, np.ascontiguousarray(X[:, 2 * dof:]), T)
         return XCSFDynamicsModel(model, qd_max, learn=True, collect_errors=False)
-    task = learner == "lwpr_task"
-    X, T = (task_region_states(analytic, params, params["task_reading"], n, seed) if task
-            else bootstrap_states(analytic, boot, n, seed))
     lp = {**boot["params"], **params["lwpr"]}
     model = ch6_id.make_lwpr(ch6_id.id_params(lp, dof), n_in=3 * dof, n_out=dof)
     model.partial_fit(X, T)
@@ -330,12 +339,13 @@ def phase_metrics(reaches: pd.DataFrame, t_ref: float, tol: float, n_show: int
 
 def run_learner(
     setup: Setup, params: dict[str, Any], boot: dict[str, Any], xcsf_params: dict[str, Any],
-    learner: str, seed: int,
+    learner: str, seed: int, data=None,
 ) -> tuple[dict[str, pd.DataFrame], pd.DataFrame, dict[str, dict[str, Any]]]:
     """Fig 6.7-6.8 for one learner and seed: the ``on`` run (force, then its removal) and the
-    ``off`` run. Returns the time series, the reach table of both runs and the metrics."""
+    ``off`` run, from the bootstrap of :func:`make_model` (``data``: its states). Returns the
+    time series, the reach table of both runs and the metrics."""
     analytic = AnalyticArm(two_link_arm(setup))
-    base = make_model(learner, analytic, params, boot, xcsf_params, seed)
+    base = make_model(learner, analytic, params, boot, xcsf_params, seed, data)
     size_boot = model_size(base)
     off = copy.deepcopy(base)
     off.learns = False

@@ -105,24 +105,36 @@ def run_test(setup: Setup, analytic: AnalyticArm, q0: np.ndarray, params: dict[s
     return ts, scores
 
 
+def bootstrap_states(analytic: AnalyticArm, n: int, qd_max: float, qdd_max: float, seed: int
+                     ) -> tuple[np.ndarray, np.ndarray]:
+    """The LWPR ID's random bootstrap of Fig 6.2-6.4 (inputs, torques), from the seed's own
+    generator (:mod:`redlearn.experiments.ch6_data` writes it to ``data/<profile>/ch6/tasks/``)."""
+    return ch6_id.id_dataset(analytic, *ch6_id.random_states(
+        np.random.default_rng([int(seed), 62]), int(n), analytic.n, qd_max, qdd_max))
+
+
 def refine_and_test(
     setup: Setup, params: dict[str, Any], boot: dict[str, Any], seed: int,
-    progress: bool = False, refined: list | None = None,
+    progress: bool = False, refined: list | None = None, data=None,
 ) -> tuple[pd.DataFrame, dict[str, pd.DataFrame], dict[str, dict[str, dict[str, Any]]]]:
     """Fig 6.2-6.4 with analytic kinematics, one seed: the analytic-ID run, then the LWPR ID
     bootstrapped on ``boot["n_samples"]`` random states, refined along the task for each count
     of ``params["refine_movements"]`` and tested after it. Returns the table (one row per
     count), the time series (``analytic`` and ``lwpr``, the most refined model) and the
     metrics of each model. If ``refined`` is a list, the most refined model (as it was before
-    its test) is appended to it: the learnt-kinematics condition starts from it."""
+    its test) is appended to it: the learnt-kinematics condition starts from it. The bootstrap
+    states come from ``data`` (stream ``tasks``) or, without it, from
+    :func:`bootstrap_states` (the same numbers)."""
     analytic = AnalyticArm(setup.arm())
     q0 = start_posture(analytic, params["ee_goal"], float(params["wrist_goals"][-1]),
                        params["start_guess"])
     ts_analytic, s_analytic = run_test(setup, analytic, q0, params, AnalyticDynamics(analytic))
     dof = analytic.n
-    X, T = ch6_id.id_dataset(analytic, *ch6_id.random_states(
-        np.random.default_rng([int(seed), 62]), int(boot["n_samples"]), dof,
-        float(boot["qd_max"]), float(boot["qdd_max"])))
+    if data is None:
+        X, T = bootstrap_states(analytic, int(boot["n_samples"]), float(boot["qd_max"]),
+                                float(boot["qdd_max"]), seed)
+    else:
+        X, T = data.states("train", int(boot["n_samples"]), dof)
     learner = ch6_id.make_lwpr(ch6_id.id_params(boot["params"], dof), n_in=3 * dof, n_out=dof)
     learner.partial_fit(X, T)
     learner.set_init_D(float(params["refine_init_D"]))
