@@ -42,7 +42,7 @@ test: unit
 
 unit: $(STAMP)
 	@xdist=$$($(BIN)/python -c "import xdist" 2>/dev/null && echo "-n auto" || true); \
-	rc=0; $(BIN)/python -m pytest $$xdist tests/ || rc=$$?; \
+	rc=0; $(BIN)/python -m pytest $$xdist --durations=10 tests/ || rc=$$?; \
 	if [ $$rc -eq 5 ]; then echo "make test: pytest collected no tests" >&2; fi; \
 	exit $$rc
 

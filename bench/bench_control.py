@@ -17,6 +17,12 @@ learnt step goes: one more run with predict_J and update of each learner wrapped
 (same trajectory); the rest (simulator, Eq. 3.7 inversion, RNEA, Python) is the loop's step
 time minus those.
 
+Issue 13 §7 asks the analytic loop at >= 40 % of the bare step's rate in the same run without
+changing any result bit. Beside it, the same loop written out by hand (:func:`inlined_loop`:
+the same PyBullet, Pinocchio and numba calls, no task, model or record object), checked bit for
+bit against the loop's record: how far any restructuring of the Python loop could go while
+every number stays the same.
+
 Targets, chosen before the learnt loops were measured: analytic loop > 5,000 steps/s;
 as_printed learnt loop >= 2,500 steps/s; raw learnt loop >= 1,000 steps/s. Each figure is the
 best of ``--repeat`` runs; the load average is printed (the machine is shared).
@@ -86,6 +92,8 @@ TABLE_4_1 = dict(init_D=20.0, update_D=True, init_alpha=1e4, w_gen=0.5, penalty=
                  meta=False)
 READINGS = {"as_printed": 2 * np.pi, "raw": 1.0}
 TARGETS = {"analytic": 5_000.0, "as_printed": 2_500.0, "raw": 1_000.0}  # steps/s
+#: issue 13 §7: the analytic loop at >= 40 % of the bare step's rate, in the same run
+RATIO_TARGET = 0.40
 FRAMES = ("ee", "wrist")
 
 
@@ -113,6 +121,52 @@ class Timed:
         self.seconds += time.perf_counter() - t0
         self.calls += 1
         return out
+
+
+def inlined_loop(analytic: AnalyticArm, sim: PyBulletArm, steps: int
+                 ) -> tuple[float, np.ndarray, np.ndarray]:
+    """The analytic loop of :func:`make_loop` written out by hand: the same PyBullet, Pinocchio
+    and numba calls on the same arrays, in the same order, with no object in between (no task,
+    model, controller or record) and the cheapest form of each small operation that gives the
+    same numbers. Returns steps/s and the q and τ of every step, which must
+    equal the loop's bit for bit: the ceiling any restructuring of the Python loop that keeps
+    every result bit could reach."""
+    import pinocchio as pin
+    import pybullet as p
+
+    body, joints, cid = sim.body, sim.joints, sim.cid
+    idx = [sim.frame_index[f] for f in (*FRAMES, "elbow")]
+    model, data = analytic.model, analytic.data
+    f_ee, f_wrist = (analytic.frame_ids[f] for f in FRAMES)
+    g1, g2 = np.array([0.2, 0.5]), np.array([0.45, 0.25])
+    kp = np.full(2, TaskController(2).kp)  # K_p = k I, applied elementwise (same numbers)
+    lwa, torque, dt = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED, p.TORQUE_CONTROL, sim.dt
+    joint_states, link_states = p.getJointStates, p.getLinkStates
+    motors, step = p.setJointMotorControlArray, p.stepSimulation
+    jacobians, placements = pin.computeJointJacobians, pin.updateFramePlacements
+    frame_jacobian, rnea = pin.getFrameJacobian, pin.rnea
+    prioritized, tol = linalg.prioritized, linalg.DEFAULT_TOL
+    Q, TAU = np.empty((steps, 3)), np.empty((steps, 3))
+    t0 = time.perf_counter()
+    for k in range(steps):
+        st = joint_states(body, joints, physicsClientId=cid)
+        q = np.array([s[0] for s in st])
+        qd = np.array([s[1] for s in st])
+        xi = np.array([s[0][:2] for s in link_states(body, idx, computeForwardKinematics=1,
+                                                     physicsClientId=cid)])
+        jacobians(model, data, q)
+        placements(model, data)
+        J1 = frame_jacobian(model, data, f_ee, lwa)[:2, :].copy()
+        J2 = frame_jacobian(model, data, f_wrist, lwa)[:2, :].copy()
+        qd_des = prioritized(J1, kp * (g1 - xi[0]), J2, kp * (g2 - xi[1]), tol, 0.0)
+        tau = rnea(model, data, q, qd, (qd_des - qd) / dt)
+        motors(body, joints, torque, forces=tau.tolist(), physicsClientId=cid)
+        step(physicsClientId=cid)
+        Q[k] = q
+        TAU[k] = tau
+    sps = steps / (time.perf_counter() - t0)
+    analytic._q_kin = None  # data was used behind the arm's back
+    return sps, Q, TAU
 
 
 def timed_loop(arm: PlanarArm, analytic: AnalyticArm, q0: np.ndarray, steps: int,
@@ -430,6 +484,13 @@ def main() -> None:
             return args.steps / (time.perf_counter() - t0)
 
     base = max(bare() for _ in range(args.repeat))
+    inlined = 0.0
+    for _ in range(args.repeat):
+        with PyBulletArm(arm, q0=q0) as sim:
+            sps, Q, TAU = inlined_loop(analytic, sim, args.steps)
+        inlined = max(inlined, sps)
+    ref = timed_loop(arm, analytic, q0, args.steps)[1]
+    same = np.array_equal(Q, ref.q) and np.array_equal(TAU, ref.tau)
     # analytic loop: repeat - 1 runs here, the last one below (its end state is the typical
     # state of the stage timings)
     full = max([timed_loop(arm, analytic, q0, args.steps)[0] for _ in range(args.repeat - 1)],
@@ -475,7 +536,11 @@ def main() -> None:
     print(f"analytic control loop (Algorithm 3, 2 tasks, PyBullet): {full:10.0f} steps/s")
     print(f"bare PyBullet step + state read (baseline):            {base:10.0f} steps/s")
     print(f"ratio loop / baseline: {full / base:.2f}   (target: loop > 5000 steps/s: "
-          f"{'met' if full > TARGETS['analytic'] else 'NOT met'})")
+          f"{'met' if full > TARGETS['analytic'] else 'NOT met'}; issue 13: ratio >= "
+          f"{RATIO_TARGET:.2f}: {'met' if full / base >= RATIO_TARGET else 'NOT met'})")
+    print(f"hand-inlined loop, the same calls (q, τ of every step "
+          f"{'bit-identical' if same else 'DIFFERENT'}): {inlined:10.0f} steps/s, ratio "
+          f"{inlined / base:.2f} (the ceiling of the Python loop around these calls)")
     print("\nanalytic loop: where the time goes (each stage timed alone, µs per step and share "
           "of a step):")
     total = 0.0

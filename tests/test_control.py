@@ -347,3 +347,56 @@ def test_loop_rejects_bad_settings(analytic):
             ControlLoop(sim, [task], method="pseudo")
         with pytest.raises(ValueError):
             ControlLoop(sim, [])
+
+
+def test_the_loops_shortcuts_give_the_same_numbers(analytic):
+    """The loop's shortcuts change no bit: the analytic model's Jacobian-only path against its
+    ``predict`` (a subclass replacing ``predict`` alone disables the shortcut; model feedback
+    does not use it), a diagonal K_p applied elementwise against K_p @ e, and the recorded
+    errors against their definition ‖ξ† − ξ‖ of the measured positions."""
+    class ViaPredict(AnalyticTaskModel):
+        def predict(self, q):
+            return super().predict(q)
+
+    def run(model_cls, feedback="measured"):
+        with PyBulletArm(analytic.arm, q0=np.array([-0.3, 0.6, 0.6])) as sim:
+            t1 = Task("ee", model_cls(analytic, "ee"), FixedGoal([0.2, 0.5]), TaskController(2))
+            t2 = Task("wrist", model_cls(analytic, "wrist"), FixedGoal([0.45, 0.25]),
+                      TaskController(2, kp=[3.0, 4.0]))
+            loop = ControlLoop(sim, [t1, t2], AnalyticDynamics(analytic), feedback=feedback)
+            return loop, loop.run(1.0)
+
+    fast_loop, fast = run(AnalyticTaskModel)
+    slow_loop, slow = run(ViaPredict)
+    assert all(f is not None for f in fast_loop._jacobian_only)
+    assert all(f is None for f in slow_loop._jacobian_only)
+    assert all(f is None for f in run(AnalyticTaskModel, "model")[0]._jacobian_only)
+    for name in ("q", "qd", "tau", "qd_des"):
+        np.testing.assert_array_equal(getattr(fast, name), getattr(slow, name))
+    for e_fast, e_slow, g, frame in zip(fast.errors, slow.errors, fast.goals, ("ee", "wrist"),
+                                        strict=True):
+        np.testing.assert_array_equal(e_fast, e_slow)
+        np.testing.assert_array_equal(e_fast, np.linalg.norm(g - fast.frames[frame], axis=1))
+    q = fast.q[-1]
+    np.testing.assert_array_equal(AnalyticTaskModel(analytic, "ee").predict_jacobian(q),
+                                  analytic.position_jacobian(q, "ee")[1])
+    ctrl = TaskController(2, kp=[3.0, 4.0])
+    assert ctrl._kp_diag is not None
+    assert TaskController(2, kp=[[3.0, 1.0], [1.0, 4.0]])._kp_diag is None
+    ref = FixedGoal([0.3, -0.2]).reference(np.zeros(2), 0.0)
+    for xi in np.random.default_rng(0).normal(size=(200, 2)):
+        np.testing.assert_array_equal(ctrl.command(ref, xi), ctrl._kp @ (ref.position - xi))
+
+
+def test_analytic_task_model_on_icub_has_no_jacobian_only_path():
+    """iCub's arm gives the position and the Jacobian together: the model keeps to
+    ``predict`` (chapter 5's analytic runs) and the loop does not take the shortcut."""
+    from redlearn.control.loop import _jacobian_only
+    from redlearn.robots.icub import ICubArm
+
+    arm = ICubArm()
+    model = AnalyticTaskModel(arm, "fingertip")
+    assert _jacobian_only(model) is None
+    q = arm.random_configurations(np.random.default_rng(0), 1)[0]
+    for a, b in zip(model.predict(q), arm.position_jacobian(q, "fingertip"), strict=True):
+        np.testing.assert_array_equal(a, b)

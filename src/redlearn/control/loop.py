@@ -18,6 +18,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
+from numba import njit
 from tqdm.auto import tqdm
 
 from redlearn.control import linalg
@@ -30,6 +31,24 @@ METHODS = ("projection", "extended")
 #: is perceived at another position")
 FEEDBACKS = ("measured", "model")
 _NOISE_BLOCK = 1024  # exploration noise vectors drawn per call of the generator
+
+
+def _jacobian_only(model: TaskModel):
+    """The model's ``predict_jacobian`` if it gives the Jacobian ``predict`` gives: defined
+    beside the ``predict`` in use (a subclass or an instance that replaces ``predict`` alone
+    keeps its own Jacobian), else None."""
+    fn = getattr(model, "predict_jacobian", None)
+    if fn is None or "predict" in getattr(model, "__dict__", {}):
+        return None
+    mro = type(model).__mro__
+    owner = next((c for c in mro if "predict" in c.__dict__), None)
+    return fn if owner is not None and "predict_jacobian" in owner.__dict__ else None
+
+
+@njit(cache=True)
+def _deadbeat(qd_des: np.ndarray, qd: np.ndarray, dt: float) -> np.ndarray:
+    """Step 3, q̈* = (q̇* − q̇)/dt: numpy's two operations in one call (the same numbers)."""
+    return (qd_des - qd) / dt
 
 
 @dataclass
@@ -178,6 +197,9 @@ class ControlLoop:
         else:
             self._query = 2
         self._single = self.tasks[0] if len(self.tasks) == 1 else None
+        # the Jacobian alone where a model gives it for less and its position is not needed
+        self._jacobian_only = [None if self.model_feedback else _jacobian_only(t.model)
+                               for t in self.tasks]
 
     # ------------------------------------------------------------------ one step
     def desired_velocity(
@@ -188,11 +210,12 @@ class ControlLoop:
         task = self._single
         if task is not None:  # one task: q̇* = J⁺ν* (Eq. 1.28); the same numbers as below
             nu, J, ref, xi = self._task_command(task, self._task_rows[0], self._selectors[0],
-                                                q, xi_meas, t, qd)
+                                                self._jacobian_only[0], q, xi_meas, t, qd)
             return linalg.pinv(J, self.sv_tol, self.damping) @ nu, [ref], [xi]
         Js, nus, goals, xis = [], [], [], []
-        for task, row, sel in zip(self.tasks, self._task_rows, self._selectors, strict=True):
-            nu, J, ref, xi = self._task_command(task, row, sel, q, xi_meas, t, qd)
+        for task, row, sel, jac in zip(self.tasks, self._task_rows, self._selectors,
+                                       self._jacobian_only, strict=True):
+            nu, J, ref, xi = self._task_command(task, row, sel, jac, q, xi_meas, t, qd)
             Js.append(J)
             nus.append(nu)
             goals.append(ref)
@@ -212,15 +235,19 @@ class ControlLoop:
         return qd_des, goals, xis
 
     def _task_command(
-        self, task: Task, row: int, sel, q: np.ndarray, xi_meas: np.ndarray, t: float,
+        self, task: Task, row: int, sel, jac, q: np.ndarray, xi_meas: np.ndarray, t: float,
         qd: np.ndarray,
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Step 1 for one task: ν* (Eq. 3.6), its Jacobian Ĵ, the reference ξ† and the
-        measured position ξ."""
+        measured position ξ (``jac``: the model's ``predict_jacobian`` if it is to be used)."""
         xi = xi_meas[row, sel]
-        xi_hat, J = task.model.predict(q)
-        J = J[sel]
-        xi_ctrl = np.asarray(xi_hat)[sel] if self.model_feedback else xi
+        if jac is not None:
+            J = jac(q)[sel]
+            xi_ctrl = xi
+        else:
+            xi_hat, J = task.model.predict(q)
+            J = J[sel]
+            xi_ctrl = np.asarray(xi_hat)[sel] if self.model_feedback else xi
         ref = task.goal.reference(xi_ctrl, t)
         ctrl = task.controller
         nu = ctrl.command(ref, xi_ctrl, J @ qd if ctrl.needs_velocity else None, self.dt)
@@ -256,7 +283,7 @@ class ControlLoop:
             backend.step(qd_des)
         else:
             if self.velocity_gain is None:
-                qdd_des = (qd_des - qd) / self.dt  # Algorithms 3-6
+                qdd_des = _deadbeat(qd_des, qd, self.dt)  # Algorithms 3-6
             else:
                 qdd_des = self.velocity_gain * (qd_des - qd)
             tau = self.dynamics.torques(q, qd, qdd_des)
@@ -289,18 +316,20 @@ class ControlLoop:
         rec_qdd = np.empty((n_steps, n))
         rec_frames = np.empty((n_steps, len(self.frames), getattr(self.backend, "space_dim", 2)))
         rec_goals = [np.empty((n_steps, t.dim)) for t in self.tasks]
-        rec_xi = [np.empty((n_steps, t.dim)) for t in self.tasks]
+        tasks = range(len(self.tasks))
         for k in tqdm(range(n_steps), desc=desc, disable=not progress, mininterval=1.0):
-            q, qd, tau, qd_des, xi_meas, goals, xis = self.step(rec_t[k])
+            q, qd, tau, qd_des, xi_meas, goals, _ = self.step(rec_t[k])
             rec_q[k] = q
             rec_qd[k] = qd
             if tau is not None:
                 rec_tau[k] = tau
             rec_qdd[k] = qd_des
             rec_frames[k] = xi_meas
-            for i in range(len(self.tasks)):
+            for i in tasks:
                 rec_goals[i][k] = goals[i]
-                rec_xi[i][k] = xis[i]
+        # each task's measured position is its components of its frame's row (_task_command)
+        rec_xi = [rec_frames[:, row, sel] for row, sel in zip(self._task_rows, self._selectors,
+                                                              strict=True)]
         return Record(
             t=rec_t, q=rec_q, qd=rec_qd, tau=rec_tau, qd_des=rec_qdd,
             frames={f: rec_frames[:, i] for i, f in enumerate(self.frames)},

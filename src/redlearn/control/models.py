@@ -45,6 +45,10 @@ class TaskModel(Protocol):
 
     def observe(self, sample: StepSample) -> None: ...
 
+    # optional: ``predict_jacobian(q)``, the Jacobian alone (the same numbers as
+    # ``predict(q)[1]``) when the model gives it for less; the loop then uses it whenever
+    # it does not need the model's position
+
 
 @runtime_checkable
 class DynamicsModel(Protocol):
@@ -61,12 +65,24 @@ class AnalyticTaskModel:
     learns = False
 
     def __init__(self, arm: AnalyticArm, frame: str) -> None:
-        arm._frame_id(frame)  # fail early on an unknown frame
+        self._fid = arm._frame_id(frame)  # fails early on an unknown frame
         self.arm = arm
         self.frame = frame
+        # an AnalyticArm has paths by frame id, and the Jacobian alone; another arm (iCub's)
+        # gives both through position_jacobian, and the loop calls predict
+        self._by_id = hasattr(arm, "jacobian_id")
+        if not self._by_id:
+            self.predict_jacobian = None
 
     def predict(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        if self._by_id:
+            return self.arm.position_jacobian_id(q, self._fid)
         return self.arm.position_jacobian(q, self.frame)
+
+    def predict_jacobian(self, q: np.ndarray) -> np.ndarray:
+        """The Jacobian alone, the same numbers as ``predict(q)[1]`` (the loop asks for it
+        when it does not use the model's position: measured feedback)."""
+        return self.arm.jacobian_id(q, self._fid)
 
     def observe(self, sample: StepSample) -> None:
         """The analytic model does not learn."""

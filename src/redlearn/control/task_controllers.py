@@ -60,9 +60,10 @@ class FixedGoal:
     def __init__(self, goal: Sequence[float]) -> None:
         self.goal = np.asarray(goal, dtype=float)
         self._zero = np.zeros_like(self.goal)
+        self._ref = Reference(self.goal, self._zero, self._zero)
 
     def reference(self, xi: np.ndarray, t: float) -> Reference:
-        return Reference(self.goal, self._zero, self._zero)
+        return self._ref
 
 
 @dataclass
@@ -224,6 +225,11 @@ class TaskController:
         self._ki = as_gain(self.ki, self.dim, "ki")
         self._use_kd = bool(np.any(self._kd))
         self._use_ki = bool(np.any(self._ki))
+        # a diagonal K_p (a scalar or per-axis gain, every config's) is applied elementwise:
+        # the same numbers as K_p @ e (each row has one nonzero product), without a matmul
+        off = self._kp - np.diag(np.diag(self._kp))
+        self._kp_diag = np.diag(self._kp).copy() if not np.any(off) else None
+        self._p_only = not (self.feedforward or self._use_kd or self._use_ki)
         #: whether :meth:`command` needs the current task velocity ν (a D term)
         self.needs_velocity = self._use_kd
         self.reset()
@@ -235,7 +241,9 @@ class TaskController:
         self, ref: Reference, xi: np.ndarray, nu: np.ndarray | None = None, dt: float = 0.0
     ) -> np.ndarray:
         err = ref.position - xi
-        out = self._kp @ err
+        out = self._kp @ err if self._kp_diag is None else self._kp_diag * err
+        if self._p_only:
+            return out
         if self.feedforward:
             out = out + ref.velocity
         if self._use_kd:

@@ -66,13 +66,23 @@ class AnalyticArm:
 
     def position_jacobian(self, q: np.ndarray, frame: str = "ee") -> tuple[np.ndarray, np.ndarray]:
         """Both (x, y) and the 2×n Jacobian of ``frame``, from one kinematics pass."""
+        return self.position_jacobian_id(q, self._frame_id(frame))
+
+    def position_jacobian_id(self, q: np.ndarray, fid: int) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`position_jacobian` of the frame of Pinocchio id ``fid`` (``frame_ids``)."""
+        J = self.jacobian_id(q, fid)  # the kinematics of q are in data now
+        return self.data.oMf[fid].translation[:2].copy(), J
+
+    def jacobian_id(self, q: np.ndarray, fid: int) -> np.ndarray:
+        """:meth:`jacobian` of the frame of Pinocchio id ``fid``: the control loop's hot path
+        (no frame-name lookup; the kinematics computed once per q for every frame)."""
         q = self._check_q(q)
-        self._kinematics(q)
-        fid = self._frame_id(frame)
-        return (
-            self.data.oMf[fid].translation[:2].copy(),
-            pin.getFrameJacobian(self.model, self.data, fid, _LWA)[:2, :].copy(),
-        )
+        key = q.tobytes()
+        if key != self._q_kin:
+            pin.computeJointJacobians(self.model, self.data, q)
+            pin.updateFramePlacements(self.model, self.data)
+            self._q_kin = key
+        return pin.getFrameJacobian(self.model, self.data, fid, _LWA)[:2, :].copy()
 
     def positions_jacobians(
         self, Q: np.ndarray, frame: str = "ee"

@@ -70,6 +70,7 @@ class PyBulletArm(PyBulletClient):
         self.joints = [names[f"joint{i + 1}"][0] for i in range(self.n)]
         self.link_index = [names[f"link:link{i + 1}"][0] for i in range(self.n)]
         self.frame_index = {f: names[f"link:{f}"][0] for f in arm.frame_names}
+        self._indices: dict[tuple[str, ...], list[int]] = {}
         for j in range(-1, p.getNumJoints(self.body, physicsClientId=self.cid)):
             p.changeDynamics(
                 self.body, j, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0,
@@ -103,9 +104,17 @@ class PyBulletArm(PyBulletClient):
             self._state = (np.array([s[0] for s in states]), np.array([s[1] for s in states]))
         return self._state[0].copy(), self._state[1].copy()
 
+    def _link_indices(self, frames: Sequence[str]) -> list[int]:
+        """PyBullet's link indices of the named frames (kept per sequence of names)."""
+        key = tuple(frames)
+        idx = self._indices.get(key)
+        if idx is None:
+            idx = self._indices[key] = [self.frame_index[f] for f in key]
+        return idx
+
     def frame_positions(self, frames: Sequence[str]) -> np.ndarray:
         """(k, 2) x-y positions of the named frames, read from the simulator."""
-        idx = [self.frame_index[f] for f in frames]
+        idx = self._link_indices(frames)
         states = p.getLinkStates(
             self.body, idx, computeForwardKinematics=1, physicsClientId=self.cid
         )
@@ -121,7 +130,7 @@ class PyBulletArm(PyBulletClient):
     def frame_positions_velocities(self, frames: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
         """``frame_positions`` and ``frame_velocities`` from one query of the simulator (the
         same numbers: the positions do not depend on the velocity flag)."""
-        idx = [self.frame_index[f] for f in frames]
+        idx = self._link_indices(frames)
         states = p.getLinkStates(
             self.body, idx, computeLinkVelocity=1, computeForwardKinematics=1,
             physicsClientId=self.cid,
