@@ -354,9 +354,13 @@ def test_the_loops_shortcuts_give_the_same_numbers(analytic):
     ``predict`` (a subclass replacing ``predict`` alone disables the shortcut; model feedback
     does not use it), a diagonal K_p applied elementwise against K_p @ e, and the recorded
     errors against their definition ‖ξ† − ξ‖ of the measured positions."""
+    from redlearn.control.loop import _jacobian_only
+
     class ViaPredict(AnalyticTaskModel):
+        """The model as it was: the arm's frame-name methods, one kinematics pass each."""
+
         def predict(self, q):
-            return super().predict(q)
+            return self.arm.position(q, self.frame), self.arm.jacobian(q, self.frame)
 
     def run(model_cls, feedback="measured"):
         with PyBulletArm(analytic.arm, q0=np.array([-0.3, 0.6, 0.6])) as sim:
@@ -378,8 +382,30 @@ def test_the_loops_shortcuts_give_the_same_numbers(analytic):
         np.testing.assert_array_equal(e_fast, e_slow)
         np.testing.assert_array_equal(e_fast, np.linalg.norm(g - fast.frames[frame], axis=1))
     q = fast.q[-1]
-    np.testing.assert_array_equal(AnalyticTaskModel(analytic, "ee").predict_jacobian(q),
-                                  analytic.position_jacobian(q, "ee")[1])
+    for frame in ("ee", "wrist"):
+        model = AnalyticTaskModel(analytic, frame)
+        np.testing.assert_array_equal(model.predict_jacobian(q), analytic.jacobian(q, frame))
+        for a, b in zip(model.predict(q), ViaPredict(analytic, frame).predict(q), strict=True):
+            np.testing.assert_array_equal(a, b)
+
+    class OwnKinematics(AnalyticArm):  # an arm that computes its kinematics its own way
+        def jacobian(self, q, frame="ee"):
+            return 2.0 * super().jacobian(q, frame)
+
+    assert _jacobian_only(AnalyticTaskModel(OwnKinematics(analytic.arm), "ee")) is None
+
+    # components that are not a slice, and a one-component task: the recorded errors are
+    # still those of the measured components
+    with PyBulletArm(analytic.arm, q0=np.array([-0.3, 0.6, 0.6])) as sim:
+        t1 = Task("ee", AnalyticTaskModel(analytic, "ee"), FixedGoal([0.5, 0.2]),
+                  TaskController(2), components=(1, 0))
+        t2 = Task("wrist", AnalyticTaskModel(analytic, "wrist"), FixedGoal([0.3]),
+                  TaskController(1), components=(1,))
+        rec = ControlLoop(sim, [t1, t2], AnalyticDynamics(analytic)).run(0.5)
+    np.testing.assert_array_equal(
+        rec.errors[0], np.linalg.norm(rec.goals[0] - rec.frames["ee"][:, [1, 0]], axis=1))
+    np.testing.assert_array_equal(
+        rec.errors[1], np.linalg.norm(rec.goals[1] - rec.frames["wrist"][:, [1]], axis=1))
     ctrl = TaskController(2, kp=[3.0, 4.0])
     assert ctrl._kp_diag is not None
     assert TaskController(2, kp=[[3.0, 1.0], [1.0, 4.0]])._kp_diag is None

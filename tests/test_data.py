@@ -84,6 +84,44 @@ def test_bad_data_files_fail_naming_the_file(analytic, tmp_path) -> None:
         assert str(path) in str(err.value) and words in str(err.value)
 
 
+def test_xcsf_runs_learn_the_same_from_the_files(analytic, tmp_path) -> None:
+    """Fig 4.8's reaching run and the i.i.d. run fed from the seed's files (the evaluation set,
+    the i.i.d. samples) give their in-job curves bit for bit; a file of another stream, size
+    or seed fails naming it."""
+    from redlearn.experiments import ch4, ch4_xcsf, ch4_xcsf_data
+
+    setup = ch4.Setup.from_params(CH6_SETUP, {"dt": 0.01}, {"sv_tol": 1e-6, "damping": 0.0})
+    params = {"precision": 0.01, "goal_timeout": 10.0, "n_eval": 150, "iterations": 700,
+              "eval_every": 300, "kp": 5.0, "exploration_std": 0.05}
+    xp = {"max_pop": 60, "eps0": 0.1, "offset": 0.0, "compaction_start": 500}
+    specs = {"eval": {"n_eval": 150},
+             "iid": {"iterations": 700, "eval_every": 300, "qdot_max": 1.0}}
+    data = {}
+    for stream, spec in specs.items():
+        path = tmp_path / f"{stream}.npz"
+        ch4_xcsf_data.save_xcsf_data(
+            ch4_xcsf_data.make_xcsf_data(stream, setup.arm(), spec, 1), path)
+        data[stream] = ch4_xcsf_data.load_xcsf_data(path, stream, seed=1, spec=spec,
+                                                    robot=CH6_SETUP)
+    a = ch4_xcsf.run_iid(setup, params, {"qdot_max": 1.0}, xp, 1, data=data)[0]
+    b = ch4_xcsf.run_iid(setup, params, {"qdot_max": 1.0}, xp, 1)[0]
+    pd.testing.assert_frame_equal(a, b, check_exact=True)
+    short = {**params, "iterations": 300}
+    c = ch4_xcsf.run_random_reaching(setup, short, xp, 1, data=data["eval"])[0]
+    d = ch4_xcsf.run_random_reaching(setup, short, xp, 1)[0]
+    pd.testing.assert_frame_equal(c, d, check_exact=True)
+    with pytest.raises(ValueError, match="i.i.d. stream of 300 samples asked"):
+        ch4_xcsf.run_iid(setup, short, {"qdot_max": 1.0}, xp, 1, data=data)
+    with pytest.raises(ValueError, match="evaluation set of 100 asked"):
+        ch4_xcsf.run_random_reaching(setup, {**short, "n_eval": 100}, xp, 1, data=data["eval"])
+    with pytest.raises(ValueError, match=f"{tmp_path / 'iid.npz'}: drawn for stream 'iid'"):
+        ch4_xcsf_data.load_xcsf_data(tmp_path / "iid.npz", "eval")
+    with pytest.raises(ValueError, match="drawn for seed 1"):
+        ch4_xcsf_data.load_xcsf_data(tmp_path / "eval.npz", "eval", seed=2)
+    with pytest.raises(ValueError, match="unknown chapter 4 XCSF stream"):
+        ch4_xcsf_data.make_xcsf_data("test", setup.arm(), {}, 0)
+
+
 # --- chapter 5 -----------------------------------------------------------------------------
 
 ICUB_LWPR = {"norm_in": [105.5, 160.8, 117.0, 111.5], "init_D": 150.0, "update_D": True,
@@ -137,16 +175,17 @@ def _ch6_file(tmp_path, stream, spec, seed):
 
     setup = ch4.Setup.from_params(CH6_SETUP, {"dt": 0.01}, {"sv_tol": 1e-6, "damping": 0.0})
     path = tmp_path / f"{stream}_seed{seed}.npz"
-    ch6_data.save_states(ch6_data.make_states(stream, setup, spec, seed), path)
-    return setup, ch6_data.load_states(path, stream)
+    ch6_data.save_states(ch6_data.make_states(stream, setup.arm(), spec, seed), path)
+    return setup, ch6_data.load_states(path, stream, seed=seed, spec=spec, robot=CH6_SETUP)
 
 
 def test_ch6_learners_learn_the_same_from_the_file(tmp_path) -> None:
     """Every chapter 6 bootstrap fed from its stream's file learns, bit for bit, what it
     learnt from the states drawn in its own job (Fig 6.1, Fig 6.2-6.4, §6.3, Fig 6.7-6.8,
     the last for LWPR and XCSF from the same file)."""
+    from test_ch6 import BOOT, PERTURB, TABLE_6_1
+
     from redlearn.experiments import ch6_id, ch6_joint, ch6_perturb, ch6_tasks
-    from tests.test_ch6 import BOOT, PERTURB, TABLE_6_1
 
     setup, data = _ch6_file(tmp_path, "id", {**CH6_RANGES, "n_samples": 600, "n_test": 80}, 3)
     an3 = AnalyticArm(setup.arm())
@@ -191,11 +230,26 @@ def test_ch6_learners_learn_the_same_from_the_file(tmp_path) -> None:
 
 
 def test_bad_ch6_files_fail_naming_the_file(tmp_path) -> None:
+    """A file drawn for another stream, seed, spec or robot than the job's, asked for
+    another size, foreign or with a malformed header fails with an error naming it."""
+    from redlearn import tagged_npz
     from redlearn.experiments import ch6_data
 
-    _, data = _ch6_file(tmp_path, "tasks", {**CH6_RANGES, "n_samples": 50}, 0)
-    with pytest.raises(ValueError, match="holds the 'tasks' stream, 'id' expected"):
-        ch6_data.load_states(data.source, "id")
+    spec = {**CH6_RANGES, "n_samples": 50}
+    _, data = _ch6_file(tmp_path, "tasks", spec, 0)
+    path = data.source
+    with pytest.raises(ValueError, match=f"{path}: drawn for stream 'tasks'"):
+        ch6_data.load_states(path, "id")
+    for kwargs, word in (({"seed": 1}, "seed"), ({"spec": {**spec, "qd_max": 5.0}}, "spec"),
+                         ({"robot": {**CH6_SETUP, "gravity": 1.62}}, "robot")):
+        with pytest.raises(ValueError, match=f"{path}: drawn for {word}"):
+            ch6_data.load_states(path, "tasks", **kwargs)
+    bad = tmp_path / "bad_header.npz"
+    tagged_npz.write(bad, ch6_data.FORMAT, ch6_data.FORMAT_VERSION, {"seed": 0}, {})
+    with pytest.raises(ValueError, match=f"{bad}: malformed"):
+        ch6_data.load_states(bad)
+    with pytest.raises(ValueError, match="lacks"):
+        data.arrays("train", ("X", "Z"))
     with pytest.raises(ValueError, match=f"{data.source}.*60 states"):
         data.states("train", 60, 3)
     with pytest.raises(ValueError, match="not a redlearn.data.ch6_states"):

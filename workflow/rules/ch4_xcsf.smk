@@ -9,8 +9,43 @@ CH4_XCSF_DIR = f"{RESULTS}/ch4/xcsf"
 CH4_XCSF = CH4["xcsf"]
 
 
+#: what each stream of data/<profile>/ch4/xcsf/ is drawn for (redlearn.experiments.ch4_xcsf_data)
+CH4_XCSF_DATA_SPECS = {
+    "eval": {"n_eval": CH4_XCSF["reaching"]["n_eval"]},
+    "iid": {"iterations": CH4_XCSF["reaching"]["iterations"],
+            "eval_every": CH4_XCSF["reaching"]["eval_every"],
+            "qdot_max": CH4_XCSF["iid"]["qdot_max"]},
+}
+
+
+def ch4_xcsf_data_file(stream):
+    return f"{DATA}/ch4/xcsf/{stream}/seed{{seed}}.npz"
+
+
+rule ch4_xcsf_data:
+    """Fig 4.8, one stream and seed: the held-out evaluation set (read by the reaching run and
+    the i.i.d. run) or the i.i.d. run's samples (data/README.md)."""
+    output:
+        f"{DATA}/ch4/xcsf/{{stream}}/seed{{seed}}.npz",
+    wildcard_constraints:
+        stream="eval|iid",
+    params:
+        spec=lambda wc: CH4_XCSF_DATA_SPECS[wc.stream],
+        stream=lambda wc: wc.stream,
+        robot=config["robot"],
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch4/xcsf/data_{{stream}}_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch4/xcsf/data_{{stream}}_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch4_xcsf_data.py"
+
+
 rule ch4_xcsf_reaching:
     """Fig 4.8, one run: XCSF learns ν = J(q) q̇ from scratch while the arm reaches goals."""
+    input:
+        data=ch4_xcsf_data_file("eval"),
     output:
         curve=f"{CH4_XCSF_DIR}/reaching/seed{{seed}}/curve.csv",
         goals=f"{CH4_XCSF_DIR}/reaching/seed{{seed}}/goals.csv",
@@ -23,6 +58,7 @@ rule ch4_xcsf_reaching:
         sim=config["sim"],
         control=config["control"],
         seed=lambda wc: int(wc.seed),
+        data_spec=CH4_XCSF_DATA_SPECS["eval"],
     log:
         f"{RESULTS}/logs/ch4/xcsf/reaching_seed{{seed}}.log",
     benchmark:
@@ -114,6 +150,9 @@ rule ch4_xcsf_kp_summary:
 
 rule ch4_xcsf_iid:
     """Fig 4.8's learner, iterations, compaction and evaluation on i.i.d. random samples."""
+    input:
+        eval=ch4_xcsf_data_file("eval"),
+        iid=ch4_xcsf_data_file("iid"),
     output:
         curve=f"{CH4_XCSF_DIR}/iid/seed{{seed}}/curve.csv",
         metrics=f"{CH4_XCSF_DIR}/iid/seed{{seed}}/metrics.json",
@@ -125,6 +164,7 @@ rule ch4_xcsf_iid:
         sim=config["sim"],
         control=config["control"],
         seed=lambda wc: int(wc.seed),
+        data_spec=CH4_XCSF_DATA_SPECS,
     log:
         f"{RESULTS}/logs/ch4/xcsf/iid_seed{{seed}}.log",
     benchmark:

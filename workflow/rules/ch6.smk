@@ -47,8 +47,6 @@ rule ch6_data:
         spec=lambda wc: CH6_DATA_SPECS[wc.stream],
         stream=lambda wc: wc.stream,
         robot=config["robot"],
-        sim=config["sim"],
-        control=config["control"],
         seed=lambda wc: int(wc.seed),
     log:
         f"{RESULTS}/logs/ch6/data_{{stream}}_seed{{seed}}.log",
@@ -70,6 +68,7 @@ rule ch6_id_bootstrap_trial:
         bootstrap=CH6_ID_BOOT,
         robot=config["robot"],
         seed=lambda wc: int(wc.seed),
+        data_spec=CH6_DATA_SPECS["id"],
     log:
         f"{RESULTS}/logs/ch6/lwpr/id_bootstrap_trial{{seed}}.log",
     benchmark:
@@ -125,6 +124,7 @@ rule ch6_tasks_seed:
         sim=config["sim"],
         control=config["control"],
         seed=lambda wc: int(wc.seed),
+        data_spec=CH6_DATA_SPECS["tasks"],
     log:
         f"{RESULTS}/logs/ch6/tasks/seed{{seed}}.log",
     benchmark:
@@ -336,6 +336,8 @@ rule ch6_perturb_run:
         control=config["control"],
         learner=lambda wc: wc.learner,
         seed=lambda wc: int(wc.seed),
+        data_spec=lambda wc: CH6_DATA_SPECS["perturb_task" if wc.learner == "lwpr_task"
+                                           else "perturb"],
     log:
         f"{RESULTS}/logs/ch6/perturbation/{{learner}}_seed{{seed}}.log",
     benchmark:
@@ -434,6 +436,7 @@ rule ch6_joint_seed:
         sim=config["sim"],
         control=config["control"],
         seed=lambda wc: int(wc.seed),
+        data_spec=CH6_DATA_SPECS["joint"],
     log:
         f"{RESULTS}/logs/ch6/joint/seed{{seed}}.log",
     benchmark:

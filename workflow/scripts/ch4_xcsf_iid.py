@@ -2,7 +2,7 @@
 
 import json
 
-from redlearn.experiments import ch4, ch4_xcsf
+from redlearn.experiments import ch4, ch4_xcsf, ch4_xcsf_data
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
@@ -11,6 +11,10 @@ with logged(smk.log[0]):
     curve, metrics, _ = ch4_xcsf.run_iid(
         setup, dict(smk.params.reaching), dict(smk.params.iid), dict(smk.params.xcsf),
         smk.params.seed,
+        data={s: ch4_xcsf_data.load_xcsf_data(smk.input[s], s, seed=smk.params.seed,
+                                              spec=smk.params.data_spec[s],
+                                              robot=smk.params.robot)
+              for s in ("eval", "iid")},
     )
     curve.to_csv(smk.output.curve, index=False)
     with open(smk.output.metrics, "w") as fh:

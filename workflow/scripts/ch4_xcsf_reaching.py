@@ -2,7 +2,7 @@
 
 import json
 
-from redlearn.experiments import ch4, ch4_xcsf
+from redlearn.experiments import ch4, ch4_xcsf, ch4_xcsf_data
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
@@ -11,6 +11,8 @@ with logged(smk.log[0]):
     curve, goals, metrics, learner = ch4_xcsf.run_random_reaching(
         setup, dict(smk.params.reaching), dict(smk.params.xcsf), smk.params.seed,
         progress=True,  # a tqdm bar in the log: tail -f it to follow a long run
+        data=ch4_xcsf_data.load_xcsf_data(smk.input.data, "eval", seed=smk.params.seed,
+                                          spec=smk.params.data_spec, robot=smk.params.robot),
     )
     curve.to_csv(smk.output.curve, index=False)
     goals.to_csv(smk.output.goals, index=False)

@@ -12,7 +12,8 @@ with logged(smk.log[0]):
     curve = ch6_id.bootstrap_curve(
         analytic_arm(smk.params.robot), dict(b["params"]), b["n_samples"], b["eval_every"],
         b["n_test"], b["qd_max"], b["qdd_max"], smk.params.seed,
-        data=ch6_data.load_states(smk.input.data, "id"),
+        data=ch6_data.load_states(smk.input.data, "id", seed=smk.params.seed,
+                                  spec=smk.params.data_spec, robot=smk.params.robot),
     )
     curve.to_csv(smk.output.curve, index=False)
     payload = {

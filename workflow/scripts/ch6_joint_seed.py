@@ -9,7 +9,8 @@ with logged(smk.log[0]):
     series, metrics = ch6_joint.run_seed(
         setup, dict(smk.params.tasks), dict(smk.params.joint), dict(smk.params.kin_params),
         dict(smk.params.id_params), dict(smk.params.bootstrap), int(smk.params.seed),
-        data=ch6_data.load_states(smk.input.data, "joint"))
+        data=ch6_data.load_states(smk.input.data, "joint", seed=smk.params.seed,
+                                  spec=smk.params.data_spec, robot=smk.params.robot))
     series["simultaneous"].to_parquet(smk.output.simultaneous, index=False)
     series["sequential"].to_parquet(smk.output.sequential, index=False)
     write_run_metrics(smk.output.metrics, 6, "joint", "lwpr", int(smk.params.seed), metrics)

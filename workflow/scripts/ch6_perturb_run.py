@@ -8,7 +8,9 @@ with logged(smk.log[0]):
     setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     series, reaches, metrics = ch6_perturb.run_learner(
         setup, dict(smk.params.perturbation), dict(smk.params.bootstrap), dict(smk.params.xcsf),
-        smk.params.learner, int(smk.params.seed), data=ch6_data.load_states(smk.input.data))
+        smk.params.learner, int(smk.params.seed),
+        data=ch6_data.load_states(smk.input.data, seed=smk.params.seed,
+                                  spec=smk.params.data_spec, robot=smk.params.robot))
     series["on"].to_parquet(smk.output.on, index=False)
     series["off"].to_parquet(smk.output.off, index=False)
     reaches.insert(0, "seed", int(smk.params.seed))

@@ -14,7 +14,8 @@ with logged(smk.log[0]):
     refined = []
     table, series, metrics = ch6_tasks.refine_and_test(
         setup, dict(smk.params.tasks), boot, smk.params.seed, refined=refined,
-        data=ch6_data.load_states(smk.input.data, "tasks"))
+        data=ch6_data.load_states(smk.input.data, "tasks", seed=smk.params.seed,
+                                  spec=smk.params.data_spec, robot=smk.params.robot))
     refined[0].save(smk.output.model)  # the learnt-kinematics condition starts from it
     table.to_csv(smk.output.table, index=False)
     series["analytic"].to_parquet(smk.output.analytic, index=False)

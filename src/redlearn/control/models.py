@@ -68,9 +68,14 @@ class AnalyticTaskModel:
         self._fid = arm._frame_id(frame)  # fails early on an unknown frame
         self.arm = arm
         self.frame = frame
-        # an AnalyticArm has paths by frame id, and the Jacobian alone; another arm (iCub's)
-        # gives both through position_jacobian, and the loop calls predict
-        self._by_id = hasattr(arm, "jacobian_id")
+        # an AnalyticArm has paths by frame id, and the Jacobian alone; another arm (iCub's),
+        # or a subclass that redefines how the kinematics are computed, gives both through its
+        # position_jacobian, and the loop calls predict
+        cls = type(arm)
+        self._by_id = isinstance(arm, AnalyticArm) and all(
+            getattr(cls, name) is getattr(AnalyticArm, name)
+            for name in ("position_jacobian", "jacobian", "_kinematics", "_check_q",
+                         "position_jacobian_id", "jacobian_id"))
         if not self._by_id:
             self.predict_jacobian = None
 

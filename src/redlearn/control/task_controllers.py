@@ -226,7 +226,9 @@ class TaskController:
         self._use_kd = bool(np.any(self._kd))
         self._use_ki = bool(np.any(self._ki))
         # a diagonal K_p (a scalar or per-axis gain, every config's) is applied elementwise:
-        # the same numbers as K_p @ e (each row has one nonzero product), without a matmul
+        # each row of K_p @ e has one nonzero product, so the same numbers for a finite error
+        # but the sign of an exact zero (K_p @ [-0, 1] gives +0, k·(-0) gives -0) and where
+        # an error component is NaN (K_p @ e is NaN in every row, k·e in that one)
         off = self._kp - np.diag(np.diag(self._kp))
         self._kp_diag = np.diag(self._kp).copy() if not np.any(off) else None
         self._p_only = not (self.feedforward or self._use_kd or self._use_ki)

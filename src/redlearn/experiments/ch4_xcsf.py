@@ -81,9 +81,12 @@ def _loop(sim, analytic, model, goals, kp, setup, exploration_std, seed) -> Cont
 
 def run_random_reaching(
     setup, params: dict[str, Any], xcsf_params: dict[str, Any], seed: int,
-    progress: bool = False,
+    progress: bool = False, data=None,
 ):
-    """Fig 4.8 for one run. Returns (curve, goals table, metrics, trained XCSF)."""
+    """Fig 4.8 for one run. Returns (curve, goals table, metrics, trained XCSF). The held-out
+    evaluation set comes from ``data`` (the seed's file of
+    :mod:`redlearn.experiments.ch4_xcsf_data`) or, without it, from :func:`evaluation_set`
+    (the same numbers)."""
     arm = setup.arm()
     analytic = AnalyticArm(arm)
     rng = np.random.default_rng([int(seed), 0])
@@ -91,7 +94,8 @@ def run_random_reaching(
     model = XCSFTaskModel(learner, "ee", learn=True)
     goals = RandomGoals(reachable_goal_sampler(analytic, rng), float(params["precision"]),
                         float(params["goal_timeout"]))
-    Q, Qd, V, J = evaluation_set(analytic, int(params["n_eval"]), seed)
+    Q, Qd, V, J = (evaluation_set(analytic, int(params["n_eval"]), seed) if data is None
+                   else data_evaluation_set(data, int(params["n_eval"])))
     n_iter, every = int(params["iterations"]), int(params["eval_every"])
     rows = []
 
@@ -134,29 +138,74 @@ def evaluation_row(learner, Q, Qd, V, J, it: int) -> dict[str, Any]:
     }
 
 
+def _chunks(n_iter: int, every: int) -> list[int]:
+    """The sizes of the i.i.d. stream's blocks: up to each evaluation, then to the end."""
+    out, done = [], 0
+    while done < n_iter:
+        n = min(every - done % every, n_iter - done)
+        out.append(n)
+        done += n
+    return out
+
+
+def iid_stream(analytic: AnalyticArm, n_iter: int, every: int, qdot_max: float, seed: int
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The ``xcsf_iid`` run's samples (z = q, x = q̇, ν = J(q) q̇), drawn block by block as
+    :func:`run_iid` learns them, from the seed's stream [seed, 4] (not the evaluation set's
+    [seed, 2]); :mod:`redlearn.experiments.ch4_xcsf_data` writes them to a file."""
+    rng = np.random.default_rng([int(seed), 4])
+    Z, X, N = [], [], []
+    for n in _chunks(int(n_iter), int(every)):
+        Zs = rng.uniform(0.0, TWO_PI, (n, DOF))
+        Xs = rng.uniform(-qdot_max, qdot_max, (n, DOF))
+        Js = np.array([analytic.jacobian(q, "ee") for q in Zs])
+        Z.append(Zs)
+        X.append(Xs)
+        N.append(np.einsum("tij,tj->ti", Js, Xs))
+    empty = np.empty((0, DOF))
+    return tuple(np.concatenate(a) if a else empty for a in (Z, X, N))
+
+
+def data_evaluation_set(data, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`evaluation_set` from an ``eval`` file of
+    :mod:`redlearn.experiments.ch4_xcsf_data`."""
+    d = data.arrays("eval", ("q", "qd", "v", "J"))
+    if d["q"].shape != (int(n), DOF):
+        raise ValueError(f"{data.source}: an evaluation set of {n} asked, it holds "
+                         f"{d['q'].shape[0]}; rerun the rule that writes it")
+    return d["q"], d["qd"], d["v"], d["J"]
+
+
 def run_iid(
     setup, params: dict[str, Any], iid: dict[str, Any], xcsf_params: dict[str, Any], seed: int,
+    data=None,
 ):
     """Fig 4.8's learner on i.i.d. random samples instead of the reaching stream: the same
     XCSF (:func:`make_xcsf`, same seed), iterations, compaction start and evaluation
     (:func:`evaluation_set`, :func:`evaluation_row` every ``eval_every``), one sample
     q ~ U[0, 2π]³, q̇ ~ U[−qdot_max, qdot_max]³, ν = J(q) q̇ (Eq. 3.1, exact) per iteration
     (the Java XCSF protocol of SPEC.md). Returns (curve, metrics, trained XCSF); the metrics
-    are those of :func:`reaching_metrics` without the goal counts, ``ch4.xcsf_iid.xcsf.*``."""
+    are those of :func:`reaching_metrics` without the goal counts, ``ch4.xcsf_iid.xcsf.*``.
+    The evaluation set and the samples come from ``data`` (``{"eval": ..., "iid": ...}``,
+    the seed's files of :mod:`redlearn.experiments.ch4_xcsf_data`) or, without it, are drawn
+    here (the same numbers)."""
     analytic = AnalyticArm(setup.arm())
     learner = make_xcsf(xcsf_params, seed)
-    Q, Qd, V, J = evaluation_set(analytic, int(params["n_eval"]), seed)
     n_iter, every = int(params["iterations"]), int(params["eval_every"])
-    rng = np.random.default_rng([int(seed), 4])  # not the evaluation set's stream [seed, 2]
-    qmax = float(iid["qdot_max"])
+    if data is None:
+        Q, Qd, V, J = evaluation_set(analytic, int(params["n_eval"]), seed)
+        Z, X, N = iid_stream(analytic, n_iter, every, float(iid["qdot_max"]), seed)
+    else:
+        Q, Qd, V, J = data_evaluation_set(data["eval"], int(params["n_eval"]))
+        d = data["iid"].arrays("iid", ("z", "x", "v"))
+        Z, X, N = d["z"], d["x"], d["v"]
+        if Z.shape != (n_iter, DOF):
+            raise ValueError(f"{data['iid'].source}: an i.i.d. stream of {n_iter} samples "
+                             f"asked, it holds {Z.shape[0]}; rerun the rule that writes it")
     rows = [evaluation_row(learner, Q, Qd, V, J, 0)]
     done = 0
-    while done < n_iter:
-        n = min(every - done % every, n_iter - done)
-        Zs = rng.uniform(0.0, TWO_PI, (n, DOF))
-        Xs = rng.uniform(-qmax, qmax, (n, DOF))
-        Js = np.array([analytic.jacobian(q, "ee") for q in Zs])
-        learner.partial_fit(Zs, Xs, np.einsum("tij,tj->ti", Js, Xs))
+    for n in _chunks(n_iter, every):
+        learner.partial_fit(Z[done:done + n], X[done:done + n], N[done:done + n])
         done += n
         if done % every == 0 or done == n_iter:
             rows.append(evaluation_row(learner, Q, Qd, V, J, done))

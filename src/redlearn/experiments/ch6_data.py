@@ -18,16 +18,15 @@ then q̇, then q̈ is not a prefix of a longer one). Written by the rule ``ch6_d
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from redlearn import tagged_npz
-from redlearn.experiments import ch6_id, ch6_joint, ch6_perturb, ch6_tasks
-from redlearn.experiments.ch4 import Setup
+from redlearn.experiments import ch6_id, ch6_joint, ch6_perturb, ch6_tasks, seeded_data
+from redlearn.experiments.seeded_data import SeededData, as_json, robot_of
 from redlearn.robots.analytic import AnalyticArm
+from redlearn.robots.planar_arm import PlanarArm
 
 FORMAT = "redlearn.data.ch6_states"
 FORMAT_VERSION = 1
@@ -41,45 +40,24 @@ STREAMS: dict[str, tuple[str, ...]] = {
 }
 
 
-@dataclass
-class StatesData:
-    """One stream of one seed (module docstring): set name -> array name -> array."""
-
-    stream: str
-    seed: int
-    sets: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
-    source: str = "(in memory)"
-
-    def arrays(self, name: str) -> dict[str, np.ndarray]:
-        if name not in self.sets:
-            raise KeyError(f"{self.source}: no set {name!r} in the {self.stream!r} stream "
-                           f"(it has {sorted(self.sets)})")
-        return self.sets[name]
-
-    def states(self, name: str, n: int, dof: int) -> tuple[np.ndarray, np.ndarray]:
-        """The inputs [q, q̇, q̈] (n, 3·dof) and torques (n, dof) of set ``name``: exactly n of
-        a ``dof``-joint arm, or an error naming the file (it was written for another config)."""
-        d = self.arrays(name)
-        X, T = d["X"], d["T"]
-        if X.shape != (int(n), 3 * int(dof)) or T.shape != (int(n), int(dof)):
-            raise ValueError(
-                f"{self.source}: {n} states of a {dof}-joint arm asked from set {name!r}, it "
-                f"holds X {X.shape} and T {T.shape}; rerun the rule that writes it (ch6_data)")
-        return X, T
+#: one stream of one seed (set name -> array name -> array; ``spec``, ``robot``)
+StatesData = SeededData
 
 
-def _stream(stream: str, seed: int, **sets: dict[str, np.ndarray]) -> StatesData:
-    return StatesData(stream, int(seed), dict(sets))
+def _stream(stream: str, seed: int, spec: dict[str, Any], arm: PlanarArm,
+            **sets: dict[str, np.ndarray]) -> StatesData:
+    return StatesData(stream, int(seed), dict(sets), as_json(spec), robot_of(arm))
 
 
-def make_states(stream: str, setup: Setup, spec: dict[str, Any], seed: int) -> StatesData:
-    """Seed k's ``stream`` for the configuration ``spec`` (what the rule ``ch6_data`` passes:
-    the sizes and ranges of the stage that reads it)."""
+def make_states(stream: str, arm: PlanarArm, spec: dict[str, Any], seed: int) -> StatesData:
+    """Seed k's ``stream`` for the chapter 4 arm ``arm`` (the perturbation streams: its first
+    two links, §6.2) and the configuration ``spec`` (what the rule ``ch6_data`` passes: the
+    sizes and ranges of the stage that reads it)."""
     if stream not in STREAMS:
         raise ValueError(f"unknown chapter 6 stream {stream!r}; expected one of "
                          f"{tuple(STREAMS)}")
     if stream in ("perturb", "perturb_task"):
-        analytic = AnalyticArm(ch6_perturb.two_link_arm(setup))
+        analytic = AnalyticArm(arm.two_link())
         params = dict(spec["perturbation"])
         n = int(params["bootstrap_samples"])
         if stream == "perturb":
@@ -87,40 +65,33 @@ def make_states(stream: str, setup: Setup, spec: dict[str, Any], seed: int) -> S
         else:
             X, T = ch6_perturb.task_region_states(analytic, params, params["task_reading"], n,
                                                   seed)
-        return _stream(stream, seed, train={"X": X, "T": T})
-    analytic = AnalyticArm(setup.arm())
+        return _stream(stream, seed, spec, arm, train={"X": X, "T": T})
+    analytic = AnalyticArm(arm)
     qd_max, qdd_max = float(spec["qd_max"]), float(spec["qdd_max"])
     if stream == "id":
         (X, T), (Xt, Tt) = ch6_id.trial_states(analytic, seed, int(spec["n_samples"]),
                                                int(spec["n_test"]), qd_max, qdd_max)
-        return _stream(stream, seed, train={"X": X, "T": T}, test={"X": Xt, "T": Tt})
+        return _stream(stream, seed, spec, arm, train={"X": X, "T": T},
+                       test={"X": Xt, "T": Tt})
     if stream == "tasks":
         X, T = ch6_tasks.bootstrap_states(analytic, int(spec["n_samples"]), qd_max, qdd_max,
                                           seed)
-        return _stream(stream, seed, train={"X": X, "T": T})
+        return _stream(stream, seed, spec, arm, train={"X": X, "T": T})
     Q, positions, X, T = ch6_joint.bootstrap_data(analytic, int(spec["kin_samples"]),
                                                   int(spec["id_samples"]), qd_max, qdd_max,
                                                   seed)
     kin = {"q": Q, **{f"x_{f}": x for f, x in positions.items()}}
-    return _stream(stream, seed, train={"X": X, "T": T}, kin=kin)
+    return _stream(stream, seed, spec, arm, train={"X": X, "T": T}, kin=kin)
 
 
 def save_states(data: StatesData, path: str | Path) -> None:
-    arrays = {f"{s}.{k}": v for s, d in data.sets.items() for k, v in d.items()}
-    meta = {"seed": data.seed, "stream": data.stream,
-            "sets": {s: sorted(d) for s, d in data.sets.items()}}
-    tagged_npz.write(path, FORMAT, FORMAT_VERSION, meta, arrays)
+    seeded_data.save(data, path, FORMAT, FORMAT_VERSION)
 
 
-def load_states(path: str | Path, stream: str | None = None) -> StatesData:
-    """Read a file of :func:`save_states`; with ``stream``, it must hold that stream."""
-    header, a = tagged_npz.read(path, FORMAT, FORMAT_VERSION, f"{FORMAT} data file")
-    if stream is not None and header["stream"] != stream:
-        raise ValueError(f"{path}: holds the {header['stream']!r} stream, {stream!r} expected")
-    data = StatesData(str(header["stream"]), int(header["seed"]), source=str(path))
-    for s, names in header["sets"].items():
-        try:
-            data.sets[s] = {k: a[f"{s}.{k}"] for k in names}
-        except KeyError as exc:
-            raise ValueError(f"{path}: {FORMAT} data file lacks {exc}") from exc
-    return data
+def load_states(path: str | Path, stream: str | None = None, *, seed: int | None = None,
+                spec: dict[str, Any] | None = None, robot: dict[str, Any] | None = None
+                ) -> StatesData:
+    """Read a file of :func:`save_states` (:func:`redlearn.experiments.seeded_data.load`:
+    each of ``stream``, ``seed``, ``spec``, ``robot`` given must be the file's)."""
+    return seeded_data.load(path, FORMAT, FORMAT_VERSION, stream, seed=seed, spec=spec,
+                            robot=robot)

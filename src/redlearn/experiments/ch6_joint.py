@@ -63,11 +63,7 @@ def bootstrap_models(analytic: AnalyticArm, params: dict[str, Any], kin_params: 
         Q, positions, X, T = bootstrap_data(analytic, n_kin, n_id, float(boot["qd_max"]),
                                             float(boot["qdd_max"]), seed)
     else:
-        k = data.arrays("kin")
-        Q, positions = k["q"], {f: k[f"x_{f}"] for f in FRAMES}
-        if Q.shape != (n_kin, analytic.n):
-            raise ValueError(f"{data.source}: {n_kin} configurations asked, it holds "
-                             f"{Q.shape}; rerun the rule that writes it (ch6_data)")
+        Q, positions = data.configurations("kin", n_kin, analytic.n, FRAMES)
         X, T = data.states("train", n_id, analytic.n)
     kin = {f: make_lwpr(kin_params).partial_fit(Q, positions[f]) for f in FRAMES}
     dyn = ch6_id.make_lwpr(ch6_id.id_params(id_params, analytic.n), n_in=3 * analytic.n,
