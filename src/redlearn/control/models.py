@@ -69,13 +69,9 @@ class AnalyticTaskModel:
         self.arm = arm
         self.frame = frame
         # an AnalyticArm has paths by frame id, and the Jacobian alone; another arm (iCub's),
-        # or a subclass that redefines how the kinematics are computed, gives both through its
-        # position_jacobian, and the loop calls predict
-        cls = type(arm)
-        self._by_id = isinstance(arm, AnalyticArm) and all(
-            getattr(cls, name) is getattr(AnalyticArm, name)
-            for name in ("position_jacobian", "jacobian", "_kinematics", "_check_q",
-                         "position_jacobian_id", "jacobian_id"))
+        # or a subclass (which may compute its kinematics its own way), gives both through
+        # its position_jacobian, and the loop calls predict
+        self._by_id = type(arm) is AnalyticArm
         if not self._by_id:
             self.predict_jacobian = None
 

@@ -77,11 +77,7 @@ class AnalyticArm:
         """:meth:`jacobian` of the frame of Pinocchio id ``fid``: the control loop's hot path
         (no frame-name lookup; the kinematics computed once per q for every frame)."""
         q = self._check_q(q)
-        key = q.tobytes()
-        if key != self._q_kin:
-            pin.computeJointJacobians(self.model, self.data, q)
-            pin.updateFramePlacements(self.model, self.data)
-            self._q_kin = key
+        self._kinematics(q)
         return pin.getFrameJacobian(self.model, self.data, fid, _LWA)[:2, :].copy()
 
     def positions_jacobians(
