@@ -1,13 +1,13 @@
 """Snakemake script: chapter 4's XCSF evaluation set or i.i.d. stream, one seed."""
 
 from redlearn.experiments import ch4_xcsf_data
-from redlearn.robots import analytic_arm
+from redlearn.robots import planar_arm
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     p = smk.params
-    data = ch4_xcsf_data.make_xcsf_data(p.stream, analytic_arm(p.robot).arm, dict(p.spec),
+    data = ch4_xcsf_data.make_xcsf_data(p.stream, planar_arm(p.robot), dict(p.spec),
                                         int(p.seed))
     ch4_xcsf_data.save_xcsf_data(data, smk.output[0])
     for name, arrays in data.sets.items():

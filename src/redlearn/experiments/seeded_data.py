@@ -81,7 +81,6 @@ class SeededData:
         return Q, positions
 
 
-
 def save(data: SeededData, path: str | Path, fmt: str, version: int) -> None:
     """Write ``data`` as a ``fmt`` file of format ``version``."""
     arrays = {f"{s}.{k}": v for s, d in data.sets.items() for k, v in d.items()}
