@@ -16,6 +16,7 @@ from snakemake.exceptions import WorkflowError
 
 from redlearn.config import ConfigError, validate_config
 from redlearn.blas import pin_core
+from redlearn.snakemake_timers import cancel_pending_timers
 
 # Every job inherits OPENBLAS_CORETYPE: one OpenBLAS kernel set on every CPU, so the SVDs
 # of the control loop (and the XCSF runs that learn from it) do not depend on the machine.
@@ -47,6 +48,16 @@ PYTHON = sys.executable  # the interpreter running Snakemake (the project's venv
 
 
 report: "workflow/report/workflow.rst"
+
+
+# The job-rate limiter's timers (profiles/default/config.yaml) would keep Snakemake alive for up
+# to one timespan after the last job; once the workflow is over they have nothing to do.
+onsuccess:
+    cancel_pending_timers()
+
+
+onerror:
+    cancel_pending_timers()
 
 
 rule all:

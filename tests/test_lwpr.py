@@ -561,6 +561,29 @@ def test_prediction_paths_equal_the_sums_in_order(stream) -> None:
     assert taken == {True, False}  # both paths were exercised
 
 
+def test_prediction_jacobian_and_confidence_in_one_pass_equal_their_own_calls(stream) -> None:
+    """``predict_J_conf`` (one pass, mode 3 of the kernel) gives the numbers of ``predict_J``
+    and ``predict_conf`` bit for bit, on both paths of the kernel (printed and raw reading)
+    and where no receptive field is active (confidence 1e20·norm_out, Jacobian 0)."""
+    q, y = stream
+    dense = LWPR(3, 2, **THESIS).partial_fit(q, y)
+    sparse = LWPR(3, 2, **dict(THESIS, norm_in=1.0)).partial_fit(q, y)
+    rng = np.random.default_rng(6)
+    X = np.vstack([rng.uniform(0.0, 2 * np.pi, (200, 3)), [[40.0, -40.0, 40.0]]])
+    for m in (dense, sparse):
+        Y3, J3, C3 = m.predict_J_conf(X)
+        Y1, J1 = m.predict_J(X)
+        Y2, C2 = m.predict_conf(X)
+        for a, b in ((Y3, Y1), (Y3, Y2), (J3, J1), (C3, C2)):
+            np.testing.assert_array_equal(a, b)
+        assert np.all(C3[-1] >= 1e19) and np.all(C3[:-1] < 1e19)
+        assert np.all(J3[-1] == 0.0)
+        y1, j1, c1 = m.predict_J_conf(X[0])
+        np.testing.assert_array_equal(y1, Y3[0])
+        np.testing.assert_array_equal(j1, J3[0])
+        np.testing.assert_array_equal(c1, C3[0])
+
+
 def test_set_init_D_applies_to_new_fields_only(tmp_path):
     """§6.1.1's refinement: init_D changed after a bootstrap; fields made before keep their
     metric, fields made after, away from the old ones (no trustworthy template within

@@ -56,10 +56,12 @@ def velocity_nmse(model, Q: np.ndarray, J: np.ndarray, qdot: float = 1.0,
     return nmse(J @ qd, np.asarray(J_hat) @ qd)
 
 
-def coverage(model, Q: np.ndarray) -> float:
+def coverage(model, Q: np.ndarray, conf: np.ndarray | None = None) -> float:
     """Fraction of configurations where the model has an output: at least one trustworthy
-    receptive field active (LWPR reports an infinite-like confidence, 1e20, where none is)."""
-    _, conf = model.predict_conf(Q)
+    receptive field active (LWPR reports an infinite-like confidence, 1e20, where none is);
+    ``conf``: the model's confidence bounds at ``Q`` if already predicted."""
+    if conf is None:
+        _, conf = model.predict_conf(Q)
     conf = np.asarray(conf)
     return float(np.mean(np.all(conf < 1e19, axis=-1)))
 
@@ -82,13 +84,14 @@ def bootstrap_curve(
         model.partial_fit(Q[done:c], X[done:c])
         done = c
         rfs = np.asarray(model.n_rfs)
-        # one pass for ξ̂ and Ĵ (the same kernel computes ξ̂ as model.predict does, bit for bit)
-        X_hat, J_hat = model.predict_J(Qt)
+        # one pass for ξ̂, Ĵ and the confidence (the same kernel computes each as
+        # model.predict, predict_J and predict_conf do, bit for bit)
+        X_hat, J_hat, conf = model.predict_J_conf(Qt)
         rows.append({
             "seed": seed, "n_samples": c,
             "nmse_vel": velocity_nmse(model, Qt, Jt, qdot, J_hat),
             "nmse_pos": nmse(Xt, X_hat),
-            "coverage": coverage(model, Qt),
+            "coverage": coverage(model, Qt, conf),
             **{f"rfs_out{k + 1}": int(r) for k, r in enumerate(rfs)},
             "rfs_mean": float(rfs.mean()),
         })

@@ -23,6 +23,7 @@ from tqdm.auto import tqdm
 from redlearn.control import ControlLoop, RandomGoals, Task, TaskController
 from redlearn.control.models import AnalyticDynamics, AnalyticTaskModel
 from redlearn.control.task_controllers import GoalAttempt
+from redlearn.experiments.ch4_xcsf_data import _chunks, evaluation_set, iid_stream
 from redlearn.learners.kinematic_models import TWO_PI, XCSFTaskModel, wrap_joint
 from redlearn.metrics import max_deviation
 from redlearn.robots import AnalyticArm
@@ -49,18 +50,6 @@ def xcsf_factory(params: dict[str, Any], seed: int, learn: bool = True):
         }
 
     return factory
-
-
-def evaluation_set(
-    analytic: AnalyticArm, n: int, seed: int
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Held-out q ~ U[0, 2π]³, q̇ ~ U[−1, 1]³, ν = J(q) q̇ and J(q) of the end-effector (the
-    protocol of SPEC.md's Java measurements)."""
-    rng = np.random.default_rng([int(seed), 2])
-    Q = rng.uniform(0.0, TWO_PI, (n, DOF))
-    Qd = rng.uniform(-1.0, 1.0, (n, DOF))
-    J = np.array([analytic.jacobian(q, "ee") for q in Q])
-    return Q, Qd, np.einsum("tij,tj->ti", J, Qd), J
 
 
 def reachable_goal_sampler(analytic: AnalyticArm, rng: np.random.Generator):
@@ -136,34 +125,6 @@ def evaluation_row(learner, Q, Qd, V, J, it: int) -> dict[str, Any]:
         "jacobian_rel_err": float(np.mean(rel)),
         "n_macro": int(learner.n_macro), "n_micro": int(learner.n_micro),
     }
-
-
-def _chunks(n_iter: int, every: int) -> list[int]:
-    """The sizes of the i.i.d. stream's blocks: up to each evaluation, then to the end."""
-    out, done = [], 0
-    while done < n_iter:
-        n = min(every - done % every, n_iter - done)
-        out.append(n)
-        done += n
-    return out
-
-
-def iid_stream(analytic: AnalyticArm, n_iter: int, every: int, qdot_max: float, seed: int
-               ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The ``xcsf_iid`` run's samples (z = q, x = q̇, ν = J(q) q̇), drawn block by block as
-    :func:`run_iid` learns them, from the seed's stream [seed, 4] (not the evaluation set's
-    [seed, 2]); :mod:`redlearn.experiments.ch4_xcsf_data` writes them to a file."""
-    rng = np.random.default_rng([int(seed), 4])
-    Z, X, N = [], [], []
-    for n in _chunks(int(n_iter), int(every)):
-        Zs = rng.uniform(0.0, TWO_PI, (n, DOF))
-        Xs = rng.uniform(-qdot_max, qdot_max, (n, DOF))
-        Js = np.array([analytic.jacobian(q, "ee") for q in Zs])
-        Z.append(Zs)
-        X.append(Xs)
-        N.append(np.einsum("tij,tj->ti", Js, Xs))
-    empty = np.empty((0, DOF))
-    return tuple(np.concatenate(a) if a else empty for a in (Z, X, N))
 
 
 def data_evaluation_set(data, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:

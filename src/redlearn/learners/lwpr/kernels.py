@@ -844,7 +844,7 @@ differs."""
 def _predict_rows(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, J, C,
                   work) -> None:
     """Predictions of the raw-unit rows of ``X`` into ``Y`` (t, n_out) and, by ``mode``, ``J``
-    (t, n_out, n_in) or ``C`` (t, n_out) (see :func:`predict_batch`); ``work`` is scratch of
+    (t, n_out, n_in), ``C`` (t, n_out) or both (see :func:`predict_batch`); ``work`` is scratch of
     length :func:`predict_work_size`.
 
     Per output: the distances of all RFs (a vectorised loop over the scan table), then the list
@@ -950,7 +950,7 @@ def _predict_rows(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, 
             no = par[P_NORM_IN + n + d]
             yv = swy / sw if sw > 0.0 else 0.0
             Y[t, d] = yv * no
-            if mode == 1:
+            if mode == 1 or mode == 3:
                 # Jacobian (thesis Eq. 2.13, SPEC §Jacobian), dw_k/dx = 2 dw/dq D_k (xn - c_k):
                 # per input, the sums over the contributing RFs in order ((D_k (xn - c_k))_i
                 # summed as _distances sums it)
@@ -989,8 +989,9 @@ def _predict_rows(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, 
                                 sdw += gw
                                 sj += yl[k] * gw + wk[k] * sl[k]
                     J[t, d, i] = (sj - yv * sdw) / sw * no / par[P_NORM_IN + i] if sw > 0.0 else 0.0
-            elif mode == 2:
-                # confidence bound (SPEC §Prediction)
+            if mode == 2 or mode == 3:
+                # confidence bound (SPEC §Prediction); it reads what the Jacobian's sums read
+                # and writes only z, so mode 3 gives both, each the number its own mode gives
                 swyy = 0.0
                 sconf = 0.0
                 for c in range(nc):
@@ -1026,7 +1027,7 @@ def predict_batch(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int):
     """Predictions of a batch ``X`` (t, n_in), raw units (SPEC §Prediction, §Jacobian).
 
     ``mode`` 0: prediction only (thesis Eq. 2.8); 1: also the Jacobian (Eq. 2.13); 2: also
-    the confidence. Trustworthy RFs with ``w > cutoff`` contribute; ``q_cut`` is a distance
+    the confidence; 3: both (one pass over the RFs, the numbers of modes 1 and 2). Trustworthy RFs with ``w > cutoff`` contribute; ``q_cut`` is a distance
     beyond which ``w <= cutoff`` for sure; see also :data:`Q_NEGLIGIBLE`. Local models use the
     cached slope: ŷ_k = β0 + slope·(xn - mean_x). Returns ``(ok, Y, J, conf)``; unused outputs
     have a zero-length leading dimension; ``ok`` is False (and nothing computed) if ``X`` holds
@@ -1039,8 +1040,8 @@ def predict_batch(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int):
     if not ok:
         T = 0
     Y = np.zeros((T, n_out))
-    J = np.zeros((T if mode == 1 else 0, n_out, n))
-    C = np.zeros((T if mode == 2 else 0, n_out))
+    J = np.zeros((T if mode == 1 or mode == 3 else 0, n_out, n))
+    C = np.zeros((T if mode == 2 or mode == 3 else 0, n_out))
     work = np.empty(_predict_work_size_nb(n, S.shape[2] - S_PAD))
     _predict_rows(F, S, cnt, par, X[:T], cutoff, q_cut, mode, Y, J, C, work)
     return ok, Y, J, C

@@ -477,6 +477,13 @@ class LWPR:
         single, Yh, _, C = self._predict(X, cutoff, 2)
         return (Yh[0], C[0]) if single else (Yh, C)
 
+    def predict_J_conf(self, X: ArrayLike, *, cutoff: float = DEFAULT_CUTOFF
+                       ) -> tuple[Array, Array, Array]:
+        """:meth:`predict_J` and :meth:`predict_conf` in one pass over the receptive fields:
+        ``(y, J, conf)``, each the numbers its own method gives, bit for bit."""
+        single, Yh, J, C = self._predict(X, cutoff, 3)
+        return (Yh[0], J[0], C[0]) if single else (Yh, J, C)
+
     # -- persistence ------------------------------------------------------------------------
     def save(self, path: str | Path) -> None:
         """Save to ``path`` (``.npz``, no pickle; see :mod:`redlearn.learners.lwpr.io`)."""
