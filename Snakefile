@@ -51,7 +51,8 @@ report: "workflow/report/workflow.rst"
 
 
 # The job-rate limiter's timers (profiles/default/config.yaml) would keep Snakemake alive for up
-# to one timespan after the last job; once the workflow is over they have nothing to do.
+# to one timespan after the last job; once the workflow is over they have nothing to do. (Neither
+# handler runs when an exception escapes Snakemake's scheduler, or with --no-hooks.)
 onsuccess:
     cancel_pending_timers()
 
