@@ -37,13 +37,11 @@ def test_snakemake_timers_are_cancelled_and_their_threads_end() -> None:
 
 
 def test_a_fired_timer_is_not_counted() -> None:
-    done = threading.Event()
-    f = _snakemake_like([])
-    t = threading.Timer(0.0, lambda: (f(), done.set()))
-    t.function.__module__ = "snakemake.x"
+    calls: list = []
+    t = threading.Timer(0.0, _snakemake_like(calls))
     t.start()
-    assert done.wait(5.0)
     t.join(5.0)
+    assert calls == [1]  # it fired
     assert cancel_pending_timers() == 0
 
 

@@ -23,13 +23,11 @@ from tqdm.auto import tqdm
 from redlearn.control import ControlLoop, RandomGoals, Task, TaskController
 from redlearn.control.models import AnalyticDynamics, AnalyticTaskModel
 from redlearn.control.task_controllers import GoalAttempt
-from redlearn.experiments.ch4_xcsf_data import _chunks, evaluation_set, iid_stream
+from redlearn.experiments.ch4_xcsf_data import DOF, _chunks, evaluation_set, iid_stream
 from redlearn.learners.kinematic_models import TWO_PI, XCSFTaskModel, wrap_joint
 from redlearn.metrics import max_deviation
 from redlearn.robots import AnalyticArm
 from redlearn.sim import PyBulletArm
-
-DOF = 3
 
 
 def make_xcsf(params: dict[str, Any], seed: int):

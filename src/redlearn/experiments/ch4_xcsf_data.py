@@ -4,11 +4,10 @@ J(q) of the end-effector, from the seed's generator [seed, 2]) and the i.i.d. sa
 ``xcsf_iid`` run (``iid``: z = q, x = q̇, ν, generator [seed, 4]), each drawn by the function
 the runs of :mod:`redlearn.experiments.ch4_xcsf` have always used, so the reaching run and the
 i.i.d. run read the same held-out set and learn what they learnt from samples drawn in their
-jobs. Written
-by the rule ``ch4_xcsf_data``; read with :func:`load_xcsf_data` (the header checks the seed,
-the sizes and the robot, :mod:`redlearn.experiments.seeded_data`). The draws are here, not in
-:mod:`redlearn.experiments.ch4_xcsf` (which imports them), so that the rule's jobs import
-neither the learners nor the control loop.
+jobs. Written by the rule ``ch4_xcsf_data``; read with :func:`load_xcsf_data` (the header
+checks the seed, the sizes and the robot, :mod:`redlearn.experiments.seeded_data`). The draws
+are here, not in :mod:`redlearn.experiments.ch4_xcsf` (which imports them), so that the rule's
+jobs import neither the learners nor the control loop.
 """
 
 from __future__ import annotations
@@ -81,8 +80,8 @@ def make_xcsf_data(stream: str, arm: PlanarArm, spec: dict[str, Any], seed: int
     if stream == "eval":
         arrays = evaluation_set(analytic, int(spec["n_eval"]), seed)
     elif stream == "iid":
-        arrays = iid_stream(analytic, int(spec["iterations"]),
-                                     int(spec["eval_every"]), float(spec["qdot_max"]), seed)
+        arrays = iid_stream(analytic, int(spec["iterations"]), int(spec["eval_every"]),
+                            float(spec["qdot_max"]), seed)
     else:
         raise ValueError(f"unknown chapter 4 XCSF stream {stream!r}; expected one of "
                          f"{tuple(STREAMS)}")

@@ -844,8 +844,8 @@ differs."""
 def _predict_rows(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, J, C,
                   work) -> None:
     """Predictions of the raw-unit rows of ``X`` into ``Y`` (t, n_out) and, by ``mode``, ``J``
-    (t, n_out, n_in), ``C`` (t, n_out) or both (see :func:`predict_batch`); ``work`` is scratch of
-    length :func:`predict_work_size`.
+    (t, n_out, n_in), ``C`` (t, n_out) or both (see :func:`predict_batch`); ``work`` is
+    scratch of length :func:`predict_work_size`.
 
     Per output: the distances of all RFs (a vectorised loop over the scan table), then the list
     of the contributing RFs in order with their activations, then the local predictions and the
@@ -1027,8 +1027,9 @@ def predict_batch(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int):
     """Predictions of a batch ``X`` (t, n_in), raw units (SPEC §Prediction, §Jacobian).
 
     ``mode`` 0: prediction only (thesis Eq. 2.8); 1: also the Jacobian (Eq. 2.13); 2: also
-    the confidence; 3: both (one pass over the RFs, the numbers of modes 1 and 2). Trustworthy RFs with ``w > cutoff`` contribute; ``q_cut`` is a distance
-    beyond which ``w <= cutoff`` for sure; see also :data:`Q_NEGLIGIBLE`. Local models use the
+    the confidence; 3: both (one pass over the RFs, the numbers of modes 1 and 2).
+    Trustworthy RFs with ``w > cutoff`` contribute; ``q_cut`` is a distance beyond which
+    ``w <= cutoff`` for sure; see also :data:`Q_NEGLIGIBLE`. Local models use the
     cached slope: ŷ_k = β0 + slope·(xn - mean_x). Returns ``(ok, Y, J, conf)``; unused outputs
     have a zero-length leading dimension; ``ok`` is False (and nothing computed) if ``X`` holds
     a NaN or inf (checked here to save a second dispatch per call).
