@@ -530,6 +530,7 @@ def _predict_J_in_order(m: LWPR, x: np.ndarray) -> tuple[np.ndarray, np.ndarray,
                 sdw[i] += gw
                 sj[i] += y * gw + w * S[d, o.s_slope + i, k]
         no = par[P_NORM_IN + n + d]
+        assert sw > 0.0, "no RF contributes: the kernel's zero prediction, not a sum"
         yv = swy / sw
         Y[d] = yv * no
         for i in range(n):
@@ -559,6 +560,63 @@ def test_prediction_paths_equal_the_sums_in_order(stream) -> None:
             for a, b in ((Y1, Y_ref), (J1, J_ref), (Yb[0], Y_ref), (Jb[0], J_ref)):
                 np.testing.assert_array_equal(a, b)
     assert taken == {True, False}  # both paths were exercised
+
+
+@pytest.mark.parametrize("n", [1, 6, 7, 9])
+def test_prediction_equals_the_sums_in_order_for_any_number_of_inputs(n) -> None:
+    """The distances take the coordinates in blocks of up to four (one pass over the RFs per
+    block): for input counts that leave blocks of every size (1-4), predictions and Jacobians
+    are still the scalar sums in order, bit for bit, also at points well outside the data in
+    one coordinate."""
+    rng = np.random.default_rng(n)
+    X = rng.uniform(-1.0, 1.0, (400, n))
+    Y = np.stack([np.sin(X.sum(axis=1)), np.cos(X @ np.arange(1.0, n + 1.0))], axis=1)
+    m = LWPR(n, 2, norm_in=1.5, init_D=2.0 + n, init_alpha=100.0, w_gen=0.3).partial_fit(X, Y)
+    T = rng.uniform(-1.2, 1.2, (10, n))
+    T[5:, -1] = 3.0  # outside the data in the last coordinate only
+    for x in T:
+        Y_ref, J_ref, _ = _predict_J_in_order(m, x)
+        Y1, J1 = m.predict_J(x)
+        np.testing.assert_array_equal(Y1, Y_ref)
+        np.testing.assert_array_equal(J1, J_ref)
+
+
+def test_trusted_minimum_equals_the_sequential_scan() -> None:
+    """The four running minima of the prediction kernel give the number of the sequential
+    scan "if trust[k] and q[k] < q_min": untrusted RFs and NaNs never win, every RF count
+    (none, fewer than four, not a multiple of four) and the minimum in each lane."""
+    from redlearn.learners.lwpr.kernels import _trusted_min
+
+    def scan(q, trust, nrf):
+        q_min = np.inf
+        for k in range(nrf):
+            if trust[k] != 0.0 and q[k] < q_min:
+                q_min = q[k]
+        return q_min
+
+    rng = np.random.default_rng(0)
+    cases = []
+    for nrf in (0, 1, 3, 4, 5, 8, 13, 64):
+        for lane in range(4):
+            q = rng.uniform(0.0, 10.0, nrf)
+            trust = (rng.uniform(size=nrf) < 0.7).astype(float)
+            if nrf > lane:
+                q[lane::4] -= 20.0  # the smallest values in one lane
+            q[rng.uniform(size=nrf) < 0.2] = np.nan
+            cases.append((q, trust, nrf))
+    q = np.array([5.0, np.nan, 1.0, 2.0, 0.5, 3.0])
+    cases.append((q, np.array([1.0, 1.0, 1.0, 1.0, 0.0, 1.0]), 6))  # 0.5 is untrusted
+    cases.append((np.full(7, np.nan), np.ones(7), 7))
+    cases.append((np.zeros(5), np.zeros(5), 5))
+    seen_lanes = set()
+    for q, trust, nrf in cases:
+        want = scan(q, trust, nrf)
+        got = _trusted_min(q, trust, nrf)
+        assert got == want or (np.isinf(got) and np.isinf(want)), (q, trust, got, want)
+        ok = [k for k in range(nrf) if trust[k] != 0.0 and q[k] == want]
+        seen_lanes.update(k % 4 for k in ok)
+    assert seen_lanes == {0, 1, 2, 3}
+    assert _trusted_min(cases[-3][0], cases[-3][1], 6) == 1.0
 
 
 def test_prediction_jacobian_and_confidence_in_one_pass_equal_their_own_calls(stream) -> None:

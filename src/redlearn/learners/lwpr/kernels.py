@@ -15,7 +15,9 @@ number unchanged, bit for bit; ``bench/bench_lwpr.py`` measures the speed):
 * Every update and prediction starts with the distances ``q`` of *all* RFs (~470 on the
   thesis task). They come from the scan table ``S`` (one row per value, RFs along the row):
   small contiguous rows, RF index innermost, vectorised in the prediction kernels. Each ``q`` is
-  accumulated in the order of the scalar loop ``q = 0; for i: q += ...``.
+  accumulated in the order of the scalar loop ``q = 0; for i: q += ...``, four coordinates per
+  pass over the RFs (a diagonal D): 9 inputs (chapter 6's inverse dynamics) take three passes
+  instead of nine, and the smallest q of a prediction is kept in four running minima.
 * An update changes only the RFs with w > 0.001 (~80 on the thesis task): the distances are
   computed first, then the RFs that can matter (``q <= q_skip``, w above the smallest
   threshold) are listed without branches, and only those get an activation. The activations
@@ -139,19 +141,19 @@ def _distances(S, d: int, nrf: int, o, n: int, diag_d: bool, xn, qs, tmp) -> Non
 
     RF index innermost (vectorised where the loop vectorizer is on); per RF the sums run over the
     coordinates in the same order as the scalar ``q = 0; for i: a_i = Σ_j D_ij u_j; q += u_i a_i``,
-    so the numbers are those of the scalar loop.
+    so the numbers are those of the scalar loop. A diagonal D takes the coordinates four at a
+    time (:func:`_diag_terms`): one pass over ``qs`` per four coordinates instead of one per
+    coordinate, the terms still added one by one in coordinate order.
     """
-    for k in range(nrf):
-        qs[k] = 0.0
     if diag_d:
-        for i in range(n):
-            xi = xn[i]
-            c = S[d, o.s_c + i]
-            dii = S[d, o.s_D + i * (n + 1)]
-            for k in range(nrf):
-                u = xi - c[k]
-                qs[k] += u * (dii[k] * u)
+        i = 0
+        while i < n:
+            b = min(4, n - i)
+            _diag_terms(S, d, nrf, o, n, xn, qs, i, b)
+            i += b
     else:
+        for k in range(nrf):
+            qs[k] = 0.0
         for j in range(n):
             xj = xn[j]
             c = S[d, o.s_c + j]
@@ -170,6 +172,51 @@ def _distances(S, d: int, nrf: int, o, n: int, diag_d: bool, xn, qs, tmp) -> Non
             ui = tmp[i]
             for k in range(nrf):
                 qs[k] += ui[k] * a[k]
+
+
+@njit(cache=True, inline="always")
+def _diag_terms(S, d: int, nrf: int, o, n: int, xn, qs, i: int, b: int) -> None:
+    """Add the terms ``u_j (D_jj u_j)``, u = xn - c_k, of the ``b`` (1-4) coordinates
+    j = i, ..., i + b - 1 to ``qs[k]`` in that order (a diagonal D; ``i`` = 0 starts the sums
+    at +0, as ``q = 0; q += ...`` does)."""
+    # rows past the block (b < 4) are read as those of coordinate i and left unused
+    i1 = i + 1 if b > 1 else i
+    i2 = i + 2 if b > 2 else i
+    i3 = i + 3 if b > 3 else i
+    x0, x1, x2, x3 = xn[i], xn[i1], xn[i2], xn[i3]
+    c0, c1, c2, c3 = S[d, o.s_c + i], S[d, o.s_c + i1], S[d, o.s_c + i2], S[d, o.s_c + i3]
+    e0 = S[d, o.s_D + i * (n + 1)]
+    e1 = S[d, o.s_D + i1 * (n + 1)]
+    e2 = S[d, o.s_D + i2 * (n + 1)]
+    e3 = S[d, o.s_D + i3 * (n + 1)]
+    start = i == 0
+    if b == 4:
+        for k in range(nrf):
+            u0 = x0 - c0[k]
+            u1 = x1 - c1[k]
+            u2 = x2 - c2[k]
+            u3 = x3 - c3[k]
+            q = 0.0 if start else qs[k]
+            qs[k] = (((q + u0 * (e0[k] * u0)) + u1 * (e1[k] * u1)) + u2 * (e2[k] * u2)
+                     + u3 * (e3[k] * u3))
+    elif b == 3:
+        for k in range(nrf):
+            u0 = x0 - c0[k]
+            u1 = x1 - c1[k]
+            u2 = x2 - c2[k]
+            q = 0.0 if start else qs[k]
+            qs[k] = ((q + u0 * (e0[k] * u0)) + u1 * (e1[k] * u1)) + u2 * (e2[k] * u2)
+    elif b == 2:
+        for k in range(nrf):
+            u0 = x0 - c0[k]
+            u1 = x1 - c1[k]
+            q = 0.0 if start else qs[k]
+            qs[k] = (q + u0 * (e0[k] * u0)) + u1 * (e1[k] * u1)
+    else:
+        for k in range(nrf):
+            u0 = x0 - c0[k]
+            q = 0.0 if start else qs[k]
+            qs[k] = q + u0 * (e0[k] * u0)
 
 
 @njit(cache=True, inline="always")
@@ -833,6 +880,38 @@ def predict_work_size(n: int, cap: int) -> int:
 
 _predict_work_size_nb = njit(cache=True, inline="always")(predict_work_size)
 
+
+@njit(cache=True, inline="always")
+def _trusted_min(qs, trust, nrf: int) -> float:
+    """The smallest ``qs[k]`` of the trustworthy RFs (``trust[k]`` != 0) among the first
+    ``nrf``, inf if none; NaNs never win (``v < m`` is false for them). Four running minima (RFs
+    k mod 4) instead of one: the comparisons no longer wait for each other. A minimum is
+    exact and does not depend on the order, and q is never -0 (a sum that starts at +0 is
+    never -0), so this is the number of the sequential scan."""
+    m0 = np.inf
+    m1 = np.inf
+    m2 = np.inf
+    m3 = np.inf
+    k = 0
+    while k + 4 <= nrf:
+        v0 = qs[k] if trust[k] != 0.0 else np.inf
+        v1 = qs[k + 1] if trust[k + 1] != 0.0 else np.inf
+        v2 = qs[k + 2] if trust[k + 2] != 0.0 else np.inf
+        v3 = qs[k + 3] if trust[k + 3] != 0.0 else np.inf
+        m0 = v0 if v0 < m0 else m0
+        m1 = v1 if v1 < m1 else m1
+        m2 = v2 if v2 < m2 else m2
+        m3 = v3 if v3 < m3 else m3
+        k += 4
+    while k < nrf:
+        v0 = qs[k] if trust[k] != 0.0 else np.inf
+        m0 = v0 if v0 < m0 else m0
+        k += 1
+    m0 = m1 if m1 < m0 else m0
+    m0 = m2 if m2 < m0 else m0
+    return m3 if m3 < m0 else m0
+
+
 SPARSE_SHARE = 0.25
 """A prediction whose contributing RFs are at most this share of all RFs gathers their entries
 one RF at a time; above it, it runs over the rows of the scan table (vectorised) with zeros for
@@ -881,12 +960,8 @@ def _predict_rows(F, S, cnt, par, X, cutoff: float, q_cut: float, mode: int, Y, 
         for d in range(n_out):
             nrf = cnt[d, C_N_RFS]
             _distances(S, d, nrf, o, n, diag_d, xn, qs, tmp)
-            # the smallest q of the trustworthy RFs
             trust = S[d, o.s_trust]
-            q_min = np.inf
-            for k in range(nrf):
-                if trust[k] != 0.0 and qs[k] < q_min:
-                    q_min = qs[k]
+            q_min = _trusted_min(qs, trust, nrf)
             q_lim = q_cut
             if kernel == KERNEL_GAUSSIAN and q_min + Q_NEGLIGIBLE < q_lim:
                 q_lim = q_min + Q_NEGLIGIBLE
