@@ -612,7 +612,7 @@ def test_trusted_minimum_equals_the_sequential_scan() -> None:
     for q, trust, nrf in cases:
         want = scan(q, trust, nrf)
         got = _trusted_min(q, trust, nrf)
-        assert got == want or (np.isinf(got) and np.isinf(want)), (q, trust, got, want)
+        assert got == want, (q, trust, got, want)
         ok = [k for k in range(nrf) if trust[k] != 0.0 and q[k] == want]
         seen_lanes.update(k % 4 for k in ok)
     assert seen_lanes == {0, 1, 2, 3}
