@@ -48,7 +48,9 @@ and with §5.2's LWPR models of both points (q in degrees, init_D 150, w_gen 0.2
 on ``--icub-samples`` random configurations, each variant of ``ch5.init.variants``: the
 thesis's update_D on, and update_D off), learning on (2 predict_J and 2 updates per step).
 Where the time goes: the backend's step and the learners' calls timed in the loop. Target,
-chosen before measuring (issue 12): the robot backend with LWPR models >= 2,000 steps/s.
+chosen before measuring (issue 12): the robot backend with LWPR models >= 2,000 steps/s. For
+each model the budget line says what that target leaves the two updates: 500 µs a step minus
+the rest of the best run's step (backend, predictions, loop), against what they take.
 
     .venv/bin/python bench/bench_control.py [--steps 20000] [--learnt-steps 2000]
         [--bootstrap 50000] [--readings as_printed raw] [--repeat 3] [--chapters 4 6]
@@ -417,10 +419,21 @@ def print_ch5(r: dict, args: argparse.Namespace) -> None:
                 print(f"      {k:28s} {sec * 1e6:8.1f} µs  {100 * sec / st:5.1f} %")
             print(f"      {'rest of the step':28s} {(st - spent) * 1e6:8.1f} µs  "
                   f"{100 * (st - spent) / st:5.1f} %")
+    budget = 1.0 / CH5_TARGET_ROBOT_LWPR
     for model in CH5_VARIANTS:
         sps = r["robot", model]["steps_per_s"]
         print(f"  target: robot backend with {model} >= {CH5_TARGET_ROBOT_LWPR:.0f} steps/s: "
               f"{'met' if sps >= CH5_TARGET_ROBOT_LWPR else 'NOT met'}")
+        # what the target leaves the learners' updates: the step's budget minus the rest of
+        # the best run's step (backend, predictions, loop; the updates as the timed run took)
+        st = 1.0 / sps
+        upd = sum(sec for k, sec in r["robot", model]["stages"].items() if k.endswith("update"))
+        left = budget - (st - upd)
+        need = ("within it" if upd <= left else f"{upd / left:.1f}x too slow" if left > 0 else
+                "the step without them already exceeds the budget")
+        print(f"      budget {budget * 1e6:.0f} µs a step; the best run's step without the "
+              f"updates: {(st - upd) * 1e6:.0f} µs, leaving {left * 1e6:.0f} µs for the two "
+              f"updates, which take {upd * 1e6:.0f} µs ({need})")
 
 
 def per_call(fn, n: int) -> float:
