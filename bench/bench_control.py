@@ -50,7 +50,8 @@ thesis's update_D on, and update_D off), learning on (2 predict_J and 2 updates 
 Where the time goes: the backend's step and the learners' calls timed in the loop. Target,
 chosen before measuring (issue 12): the robot backend with LWPR models >= 2,000 steps/s. For
 each model the budget line says what that target leaves the two updates: 500 µs a step minus
-the rest of the best run's step (backend, predictions, loop), against what they take.
+the rest of the best run's step (backend, predictions, loop; the updates' own time taken from
+the timed run), against what they take.
 
     .venv/bin/python bench/bench_control.py [--steps 20000] [--learnt-steps 2000]
         [--bootstrap 50000] [--readings as_printed raw] [--repeat 3] [--chapters 4 6]
@@ -429,11 +430,14 @@ def print_ch5(r: dict, args: argparse.Namespace) -> None:
         st = 1.0 / sps
         upd = sum(sec for k, sec in r["robot", model]["stages"].items() if k.endswith("update"))
         left = budget - (st - upd)
-        need = ("within it" if upd <= left else f"{upd / left:.1f}x too slow" if left > 0 else
-                "the step without them already exceeds the budget")
+        if left <= 0:
+            room, need = "nothing", "the step without them already uses up the budget"
+        else:
+            room = f"{left * 1e6:.0f} µs"
+            need = "they fit" if upd <= left else f"{upd / left:.2f}x too slow"
         print(f"      budget {budget * 1e6:.0f} µs a step; the best run's step without the "
-              f"updates: {(st - upd) * 1e6:.0f} µs, leaving {left * 1e6:.0f} µs for the two "
-              f"updates, which take {upd * 1e6:.0f} µs ({need})")
+              f"updates: {(st - upd) * 1e6:.0f} µs, leaving {room} for the two updates, which "
+              f"take {upd * 1e6:.0f} µs in the timed run ({need})")
 
 
 def per_call(fn, n: int) -> float:
