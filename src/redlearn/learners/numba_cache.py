@@ -38,9 +38,11 @@ GROUPS: dict[str, tuple[str, ...]] = {
         f"xcsf/{m}.py" for m in ("rng", "params", "population", "conditions", "rls", "deletion",
                                  "ga", "compaction", "core", "single")
     ),
+    "ssgpr": ("numba_cache.py", "ssgpr/kernels.py"),
+    "semiparametric": ("numba_cache.py", "semiparametric/kernels.py"),
 }
 _GROUP_FILES = {g: tuple(_DIR / f for f in files) for g, files in GROUPS.items()}
-#: the group of each kernel file (a file of both groups, i.e. this one, defines no kernel)
+#: the group of each kernel file (a file of every group, i.e. this one, defines no kernel)
 _GROUP_OF = {p: g for g, files in _GROUP_FILES.items() for p in files}
 
 
