@@ -7,6 +7,9 @@ Each step:
   3. q̈* = (q̇* − q̇)/dt                                      desired joint acceleration
      (or K_v (q̇* − q̇) with ``velocity_gain`` K_v, not in the thesis)
   4. τ = ID(q, q̇, q̈*)                                       desired torques
+     (or, with ``impedance``, ARBORIS's convention: τ = Γ0 + Z q̇(t+dt) with Z = −K_v Â and
+     Γ0 = ID(q, q̇, q̈*) + K_v Â q̇, so that τ = Â K_v (q̇* − q̇(t+dt)) + b̂: Eq. 4.1's
+     semi-implicit integration closes the velocity loop at t+dt)
   5. simulator step
 A velocity-controlled backend (chapter 5) takes q̇* directly. Models learn from each step's
 (q, q̇, q̈, τ, ξ) through their ``observe`` method.
@@ -26,6 +29,10 @@ from redlearn.control.models import DynamicsModel, StepSample, TaskModel
 from redlearn.control.task_controllers import TaskController
 
 METHODS = ("projection", "extended")
+#: what a learning dynamics model is given as the acceleration its torques produced: the one
+#: measured after the step, q̈(t+dt) = (q̇(t+dt) − q̇(t))/dt (Eq. 6.1), or the one the controller
+#: asked for, q̈* (a model then learns what it commanded)
+LEARN_TARGETS = ("measured", "desired")
 #: what the task controllers close the loop on: the measured position of the controlled point,
 #: or the task model's own prediction ξ̂ of it (§3.4: with a learnt model "the controlled point
 #: is perceived at another position")
@@ -98,6 +105,8 @@ class Record:
     goals: list[np.ndarray]
     errors: list[np.ndarray]
     tasks: list[str] = field(default_factory=list)
+    #: time of the step at which the run stopped because the arm was lost (NaN: it was not)
+    diverged_at: float = float("nan")
 
 
 class ControlLoop:
@@ -124,6 +133,17 @@ class ControlLoop:
             tolerates a worse Â (|eig(I − K_v dt A⁻¹Â)| < 1).
         observers: models that learn from every step without acting on it (§6.1.1: a learnt
             ID refined while the analytic one drives the arm); anything with ``observe``.
+        impedance: ARBORIS's controller convention (its doc/simulation.rst; thesis Eq. 4.1):
+            the command is a torque Γ0 and an impedance Z = −K_v Â (Â = ``dynamics.inertia``,
+            K_v = 1/dt or ``velocity_gain``), and the backend integrates τ = Γ0 + Z q̇(t+dt)
+            implicitly (``backend.step(tau0, impedance=Z)``, :class:`ArborisArm`). With an
+            exact model the velocity error is then multiplied by (A + K_v dt Â)⁻¹A per step:
+            stable for any positive definite Â. The torque recorded and learnt is the one
+            applied, Γ0 + Z q̇(t+dt).
+        learn_target: the acceleration the learning models are given (``LEARN_TARGETS``).
+        monitor: called after each command as ``monitor.record(t, q, q̇, q̈*, dynamics)``
+            (:class:`redlearn.control.stability.StabilityMonitor`); it must not change the
+            models.
     """
 
     def __init__(
@@ -141,6 +161,9 @@ class ControlLoop:
         feedback: str = "measured",
         velocity_gain: float | None = None,
         observers: Sequence = (),
+        impedance: bool = False,
+        learn_target: str = "measured",
+        monitor=None,
     ) -> None:
         if method not in METHODS:
             raise ValueError(f"method must be one of {METHODS}, got {method!r}")
@@ -168,6 +191,14 @@ class ControlLoop:
         if velocity_gain is not None and not (np.isfinite(velocity_gain) and velocity_gain > 0):
             raise ValueError(f"velocity_gain must be positive and finite, got {velocity_gain}")
         self.velocity_gain = None if velocity_gain is None else float(velocity_gain)
+        if learn_target not in LEARN_TARGETS:
+            raise ValueError(f"learn_target must be one of {LEARN_TARGETS}, got {learn_target!r}")
+        self.learn_desired = learn_target == "desired"
+        self.impedance = bool(impedance)
+        if self.impedance and (dynamics is None or not hasattr(dynamics, "inertia")):
+            raise ValueError("the impedance law needs a dynamics model with an inertia(q, qd, "
+                             "qdd) method (Â = ∂τ/∂q̈)")
+        self.monitor = monitor
         frames: list[str] = []
         for name in [t.frame for t in self.tasks] + list(record_frames):
             if name not in frames:
@@ -286,17 +317,31 @@ class ControlLoop:
                 qdd_des = _deadbeat(qd_des, qd, self.dt)  # Algorithms 3-6
             else:
                 qdd_des = self.velocity_gain * (qd_des - qd)
+            if self.monitor is not None:
+                self.monitor.record(t, q, qd, qdd_des, self.dynamics)
             tau = self.dynamics.torques(q, qd, qdd_des)
+            kw = {}
+            if self.impedance:  # τ = Γ0 + Z q̇(t+dt), Z = −K_v Â (ARBORIS, Eq. 4.1)
+                kv = 1.0 / self.dt if self.velocity_gain is None else self.velocity_gain
+                Z = -kv * self.dynamics.inertia(q, qd, qdd_des)
+                tau = tau - Z @ qd
+                kw["impedance"] = Z
             if force is not None and force.active(t):
                 backend.step(tau, force=force.force, force_link=force.link,
-                             force_point=force.point)
+                             force_point=force.point, **kw)
             else:
-                backend.step(tau)
-        if self._learners:
+                backend.step(tau, **kw)
+        if self._learners or self.impedance:
             _, qd_next = backend.state()
+            if self.impedance:
+                tau = tau + Z @ qd_next  # the torque applied over the step
+                if self.learn_desired:  # what the implicit law asked for at t+dt
+                    qdd_des = kv * (qd_des - qd_next)
+        if self._learners:
             frames = self.frames
+            qdd = qdd_des if self.learn_desired and tau is not None else (qd_next - qd) / self.dt
             sample = StepSample(
-                t, q, qd, (qd_next - qd) / self.dt, tau, dict(zip(frames, xi_meas, strict=True)),
+                t, q, qd, qdd, tau, dict(zip(frames, xi_meas, strict=True)),
                 None if xi_vel is None else dict(zip(frames, xi_vel, strict=True)),
             )
             for m in self._learners:
@@ -304,7 +349,12 @@ class ControlLoop:
         return q, qd, tau, qd_des, xi_meas, goals, xis
 
     # ------------------------------------------------------------------ a run
-    def run(self, duration: float, progress: bool = False, desc: str = "control") -> Record:
+    def run(self, duration: float, progress: bool = False, desc: str = "control",
+            stop_on_divergence: bool = False) -> Record:
+        """``duration`` s of steps from the backend's state. With ``stop_on_divergence`` a step
+        whose torques or next state are not finite (a lost arm: the backend or a model raises
+        ValueError) ends the run there: the rows from it on are NaN and ``Record.diverged_at``
+        is its time; otherwise the error propagates."""
         n_steps = int(round(duration / self.dt))
         if n_steps <= 0:
             raise ValueError(f"duration must cover at least one step, got {duration}")
@@ -317,8 +367,21 @@ class ControlLoop:
         rec_frames = np.empty((n_steps, len(self.frames), getattr(self.backend, "space_dim", 2)))
         rec_goals = [np.empty((n_steps, t.dim)) for t in self.tasks]
         tasks = range(len(self.tasks))
+        diverged_at = float("nan")
         for k in tqdm(range(n_steps), desc=desc, disable=not progress, mininterval=1.0):
-            q, qd, tau, qd_des, xi_meas, goals, _ = self.step(rec_t[k])
+            if not stop_on_divergence:
+                q, qd, tau, qd_des, xi_meas, goals, _ = self.step(rec_t[k])
+            else:
+                try:
+                    q, qd, tau, qd_des, xi_meas, goals, _ = self.step(rec_t[k])
+                except ValueError:
+                    diverged_at = float(rec_t[k])
+                if not (np.isnan(diverged_at) and np.all(np.isfinite(q))
+                        and np.all(np.isfinite(qd))):
+                    diverged_at = float(rec_t[k]) if np.isnan(diverged_at) else diverged_at
+                    for a in (rec_q, rec_qd, rec_tau, rec_qdd, rec_frames, *rec_goals):
+                        a[k:] = np.nan
+                    break
             rec_q[k] = q
             rec_qd[k] = qd
             if tau is not None:
@@ -336,4 +399,5 @@ class ControlLoop:
             goals=rec_goals,
             errors=[np.linalg.norm(g - x, axis=1) for g, x in zip(rec_goals, rec_xi, strict=True)],
             tasks=[t.name for t in self.tasks],
+            diverged_at=diverged_at,
         )

@@ -58,6 +58,9 @@ class DynamicsModel(Protocol):
 
     def observe(self, sample: StepSample) -> None: ...
 
+    # optional: ``inertia(q, qd, qdd)``, Â = ∂τ/∂q̈ (n, n), for the implicit (impedance)
+    # control law and the stability monitor (redlearn.control.stability)
+
 
 class AnalyticTaskModel:
     """Exact forward kinematics and Jacobian of a frame, from Pinocchio."""
@@ -99,6 +102,10 @@ class AnalyticDynamics:
 
     def torques(self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> np.ndarray:
         return self.arm.inverse_dynamics(q, qd, qdd)
+
+    def inertia(self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> np.ndarray:
+        """∂τ/∂q̈ = A(q), the mass matrix (Eq. 1.15)."""
+        return self.arm.mass_matrix(q)
 
     def observe(self, sample: StepSample) -> None:
         """The analytic model does not learn."""

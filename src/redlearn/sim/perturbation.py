@@ -67,10 +67,11 @@ class JointTorquePerturbation:
             return np.zeros(self.n)
         return self.analytic.jacobian(q, self.frame).T @ self._force
 
-    def step(self, tau: np.ndarray) -> None:
-        """Integrate one step under τ^con + τ^perturb (Algorithm 6, "integration")."""
+    def step(self, tau: np.ndarray, **kw) -> None:
+        """Integrate one step under τ^con + τ^perturb (Algorithm 6, "integration"); other
+        keywords (an ARBORIS backend's ``impedance``) go to the backend."""
         if self._force is None:
-            self.backend.step(tau)
+            self.backend.step(tau, **kw)
             return
         q, _ = self.backend.state()
-        self.backend.step(np.asarray(tau, dtype=float) + self.perturbation(q))
+        self.backend.step(np.asarray(tau, dtype=float) + self.perturbation(q), **kw)

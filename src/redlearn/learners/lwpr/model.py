@@ -308,6 +308,24 @@ class LWPR:
         self._par[start:start + 2 * n * n] = np.concatenate([D0.ravel(), M0.ravel()])
         self._params["init_D"] = D0.tolist()
 
+    def set_w_gen(self, w_gen: float) -> None:
+        """The activation under which a sample creates a new receptive field, from now on
+        (``w_gen``; the reference library reads it at every update): a higher value adds
+        fields wherever the nearest one's weight is below it (chapter 6's reading of the
+        refinement along the task, issue 26). The skip threshold of the update kernel follows
+        (see the constructor)."""
+        if isinstance(w_gen, bool) or not isinstance(w_gen, int | float | np.integer
+                                                     | np.floating):
+            raise ValueError(f"w_gen must be a real number, got {w_gen!r}")
+        w = float(w_gen)
+        if not (math.isfinite(w) and 0.0 < w < 1.0):
+            raise ValueError(f"w_gen must be in (0, 1), got {w_gen!r}")
+        par = self._par
+        par[P_W_GEN] = w
+        thresholds = [W_UPDATE_MIN, 0.1 * w, w, float(par[P_W_PRUNE])]
+        par[P_Q_SKIP] = _q_threshold(min(thresholds), int(par[P_KERNEL])) * (1.0 + 1e-9)
+        self._params["w_gen"] = w
+
     def receptive_fields(self, dim: int = 0) -> dict[str, Array]:
         """Copies of the main RF quantities of output ``dim``: centres (raw input units),
         D (normalised units), mean_x (raw), n_reg, trustworthy, beta0 (raw output units)."""
