@@ -75,9 +75,11 @@ rule all:
 
 include: "workflow/rules/ch4.smk"
 include: "workflow/rules/ch4_lwpr.smk"
+include: "workflow/rules/ch4_ssgpr.smk"
 include: "workflow/rules/ch4_ablation.smk"
 include: "workflow/rules/ch4_xcsf.smk"
 include: "workflow/rules/ch4_compare.smk"
 include: "workflow/rules/ch5.smk"
 include: "workflow/rules/ch6.smk"
+include: "workflow/rules/ch6_readings.smk"
 include: "workflow/rules/ledger.smk"

@@ -38,7 +38,11 @@ states; one predict and one update per step). The learnt IDs lose the arm in thi
 prints the largest |q̇| of the run (a lost arm spins at PyBullet's velocity cap within ~25
 steps) and the LWPR ID's RFs at its end (a lost arm makes it add one RF per output per step).
 Where the time goes: the learners' calls timed in the loop. Target, chosen before measuring
-(issue 11): >= 3,000 steps/s with both models learnt by LWPR.
+(issue 11): >= 3,000 steps/s with both models learnt by LWPR. Issue 26 adds the loop with the
+inverse dynamics of SSGPR (its defaults, 500 features, bootstrapped on the same random states;
+one predict and one update per step) and of the semiparametric model (chapter 6's settings:
+the rigid-body regressor with RLS and an SSGPR residual of q); both keep the arm here. Target,
+fixed by the issue before measuring: >= 2,000 steps/s with the SSGPR ID.
 
 Chapter 5 (``--chapters 5``, issue 12): the Fig 5.2 loop on iCub's left arm (two incompatible
 tasks, fingertip then elbow, projection method, q̇* to the joint-level controllers) on each
@@ -221,6 +225,7 @@ def learnt_loops(args: argparse.Namespace, arm: PlanarArm, analytic: AnalyticArm
 
 
 CH6_TARGET_BOTH_LWPR = 3_000.0  # steps/s, issue 11
+CH6_TARGET_SSGPR = 2_000.0  # steps/s, issue 26
 CH6_TASKS = {"ee_goal": [0.0, 0.5], "wrist_goals": [-0.15, 0.15], "precision": 0.001,
              "kp1": 40.0, "kp2": 0.5, "start_guess": [0.0, 0.6, 0.6], "velocity_gain": None}
 TABLE_6_1 = {"norm_in": [2 * np.pi, 10.0, 200.0], "init_D": 0.1, "update_D": True,
@@ -235,8 +240,14 @@ def ch6_loops(args: argparse.Namespace, arm: PlanarArm, analytic: AnalyticArm) -
     from redlearn.experiments import ch6_id, ch6_tasks
     from redlearn.experiments.ch4 import Setup
     from redlearn.experiments.ch6_xcsf import make_xcsf_id
-    from redlearn.learners.dynamics_models import LWPRDynamicsModel, XCSFDynamicsModel
+    from redlearn.learners.dynamics_models import (
+        LWPRDynamicsModel,
+        RegressionDynamicsModel,
+        XCSFDynamicsModel,
+    )
     from redlearn.learners.kinematic_models import LWPRTaskModel, wrap_joint
+    from redlearn.learners.semiparametric import SemiparametricID
+    from redlearn.learners.ssgpr import SSGPR
 
     setup = Setup(arm.lengths, arm.masses, arm.gravity, 0.01, 1e-6, 0.0)
     q0 = ch6_tasks.start_posture(analytic, CH6_TASKS["ee_goal"], CH6_TASKS["wrist_goals"][-1],
@@ -248,6 +259,9 @@ def ch6_loops(args: argparse.Namespace, arm: PlanarArm, analytic: AnalyticArm) -
     xcsf_id = make_xcsf_id(XCSF_6_1_2, 3, 10.0, args.seed)
     xcsf_id.partial_fit(np.hstack([wrap_joint(X[:, :3]), X[:, 3:6]]),
                         np.ascontiguousarray(X[:, 6:]), T)
+    ssgpr_id = SSGPR(9, 3, seed=args.seed).partial_fit(X, T)
+    semi_id = SemiparametricID(arm, residual_inputs="q", residual_std=10.0,
+                               seed=args.seed).partial_fit(X, T)
     Q = random_configurations(train_rng(args.seed), args.bootstrap)
     kin = {f: make_lwpr({**TABLE_4_1, "norm_in": READINGS["as_printed"]}).partial_fit(
         Q, kinematics_dataset(analytic, f, Q)[0]) for f in FRAMES}
@@ -259,6 +273,10 @@ def ch6_loops(args: argparse.Namespace, arm: PlanarArm, analytic: AnalyticArm) -
         if name == "xcsf_id":
             m = copy.deepcopy(xcsf_id)
             return (XCSFDynamicsModel(m, 10.0, collect_errors=False), None,
+                    {"ID predict": (m, "predict"), "ID update": (m, "update")})
+        if name in ("ssgpr_id", "semi_id"):
+            m = copy.deepcopy(ssgpr_id if name == "ssgpr_id" else semi_id)
+            return (RegressionDynamicsModel(m), None,
                     {"ID predict": (m, "predict"), "ID update": (m, "update")})
         m = copy.deepcopy(lwpr_id)
         timed = {"ID predict": (m, "predict"), "ID update": (m, "update")}
@@ -287,7 +305,7 @@ def ch6_loops(args: argparse.Namespace, arm: PlanarArm, analytic: AnalyticArm) -
         return sps, {k: t.seconds / steps for k, t in timers.items()}, ends
 
     out = {}
-    for name in ("analytic", "lwpr_id", "lwpr_both", "xcsf_id"):
+    for name in ("analytic", "lwpr_id", "lwpr_both", "xcsf_id", "ssgpr_id", "semi_id"):
         run(name, 50)  # warm-up
         best = max(run(name, args.learnt_steps)[0] for _ in range(args.repeat))
         _, stages, ends = run(name, args.learnt_steps, True)
@@ -309,7 +327,9 @@ def print_ch6(r: dict, args: argparse.Namespace) -> None:
     labels = {"analytic": "analytic kinematics + RNEA (baseline)",
               "lwpr_id": "analytic kinematics + LWPR ID",
               "lwpr_both": "LWPR kinematics + LWPR ID",
-              "xcsf_id": "analytic kinematics + XCSF ID"}
+              "xcsf_id": "analytic kinematics + XCSF ID",
+              "ssgpr_id": "analytic kinematics + SSGPR ID",
+              "semi_id": "analytic kinematics + semiparametric ID"}
     for name, label in labels.items():
         sps = r[name]["steps_per_s"]
         st = 1.0 / sps
@@ -328,6 +348,9 @@ def print_ch6(r: dict, args: argparse.Namespace) -> None:
     both = r["lwpr_both"]["steps_per_s"]
     print(f"  target: both models learnt by LWPR >= {CH6_TARGET_BOTH_LWPR:.0f} steps/s: "
           f"{'met' if both >= CH6_TARGET_BOTH_LWPR else 'NOT met'}")
+    ss = r["ssgpr_id"]["steps_per_s"]
+    print(f"  target (issue 26): the SSGPR ID >= {CH6_TARGET_SSGPR:.0f} steps/s: "
+          f"{'met' if ss >= CH6_TARGET_SSGPR else 'NOT met'}")
 
 
 CH5_TARGET_ROBOT_LWPR = 2_000.0  # steps/s, issue 12

@@ -731,6 +731,96 @@ for learner in ("lwpr", "xcsf"):
                                                     lost=("lost", "mean")))
 '''),
     md("""
+## The readings of the thesis's setup, and learners that learn the inverse dynamics well
+
+Not in the thesis (issue 26). Each reading of `ch6.readings` changes one thing of the printed
+setup (Table 6.1's LWPR, PyBullet's explicit integration, the deadbeat q̈* = (q̇* − q̇)/dt, the
+measured q̈ learnt, the refinement with init_D 5) and goes through the stages it changes; SSGPR
+(random features and recursive least squares) and the semiparametric model (the rigid-body
+regressor with RLS on its inertial parameters and an SSGPR of the residual) go through all of
+them. One row per reading, the seeds summarised (a/b: seeds of b that meet the thesis's figure):
+"""),
+    code('''
+readings = table(CH6 / "readings.csv")
+if readings is not None:
+    display(readings.set_index("model"))
+show(CH6 / "readings/fig6_1_learners.png")
+show(CH6 / "readings/fig6_2_readings.png")
+show(CH6 / "readings/fig6_4_readings.png")
+show(CH6 / "readings/fig6_5_6_learners.png")
+'''),
+    md("""
+## Why a learnt inverse dynamics keeps or loses the arm: the stability margin
+
+Algorithms 5-6 command q̈* = K_v (q̇* − q̇) with K_v = 1/dt. With a model τ̂ ≈ Â q̈ + b̂, one step
+of PyBullet's integration multiplies the joint-velocity error by I − K_v dt A⁻¹Â (A the true
+inertia): the loop is stable only if the spectral radius ρ of that matrix is below 1, i.e. every
+eigenvalue of A⁻¹Â lies in (0, 2). Every task and perturbation run records ρ and Â along it
+(`stability*.parquet`); the plots below are rebuilt from those files (the pipeline's own figures
+are in `ch6/stability/`).
+"""),
+    code('''
+import numpy as np
+
+
+def stability_runs(pattern):
+    """{model: [frame per seed]} of the stability files matching ``pattern`` under ch6/."""
+    out = {}
+    for path in sorted(CH6.glob(pattern)):
+        rel = path.relative_to(CH6).parts
+        name = rel[1] if rel[0] == "tasks" and rel[1] != path.parent.name else \
+            (path.stem.split("_", 1)[1] if rel[0] == "tasks" else rel[1])
+        f = pd.read_parquet(path)
+        if "refine_movements" in f:
+            f = f[f.refine_movements == f.refine_movements.max()]
+        out.setdefault(name, []).append(f)
+    return out
+
+
+tasks = {**stability_runs("tasks/seed*/stability_lwpr.parquet"),
+         **stability_runs("tasks/*/seed*/stability.parquet")}
+pert = stability_runs("perturbation/*/seed*/stability_on.parquet")
+for title, groups in (("Fig 6.2-6.4, the most refined model's test", tasks),
+                      ("Fig 6.7-6.8, under the force, learning on", pert)):
+    if not groups:
+        print(f"missing: no stability records of {title}")
+        continue
+    fig, ax = plt.subplots(figsize=(8, 3.6))
+    for name, frames in groups.items():
+        med = pd.concat([f.set_index("t").rho for f in frames], axis=1).median(axis=1)
+        ax.plot(med.index, np.clip(med.to_numpy(), 1e-6, 1e4), lw=1, label=name)
+    ax.axhline(1.0, color="k", ls="--", lw=0.8)
+    ax.set_yscale("log")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("ρ, median over seeds")
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5))
+    plt.show()
+    rows = [{"model": n, "median ρ": float(np.nanmedian(pd.concat(fr).rho)),
+             "share of the run with ρ ≥ 1": float(np.mean(pd.concat(fr).rho >= 1.0)),
+             "smallest Re eig(A⁻¹Â)": float(np.nanmin(pd.concat(fr).eig1_re))}
+            for n, fr in groups.items()]
+    display(pd.DataFrame(rows).set_index("model"))
+'''),
+    md("""
+The learnt inertia against the true one, along the first seed's test of each model: the
+diagonal of Â over that of A (1 is exact; below 0 the model has the wrong sign of inertia).
+"""),
+    code('''
+if tasks:
+    fig, axes = plt.subplots(1, 3, figsize=(11, 3.2), sharey=True)
+    for j, ax in enumerate(axes, start=1):
+        for name, frames in tasks.items():
+            f = frames[0]
+            ax.plot(f.t, f[f"Ahat{j}{j}"] / f[f"A{j}{j}"], lw=1, label=name)
+        ax.axhline(1.0, color="k", lw=0.8, ls=":")
+        ax.set_yscale("symlog", linthresh=0.1)
+        ax.set_title(f"Â{j}{j} / A{j}{j}", fontsize=10)
+        ax.set_xlabel("t (s)")
+    axes[0].legend(fontsize=6)
+    plt.show()
+'''),
+    md("""
 ## §6.3 — kinematics and dynamics learnt at once, and the models' sizes
 
 > learning simultaneously both models should be possible as they are defined on different

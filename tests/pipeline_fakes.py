@@ -96,7 +96,8 @@ def write_ch4_results(results: Path, model: str = "analytic", seeds: tuple[int, 
 
 def write_ch6_results(results: Path, ee_err_max: float = 0.001) -> list[Path]:
     """Write the chapter-6 baseline run (``results/ch6/tasks/seed0/metrics_analytic.json``, the
-    analytic inverse dynamics) that the must-hold claim ch6.tasks.ee_err_bound reads."""
+    analytic inverse dynamics) that the must-hold claim ch6.tasks.ee_err_bound reads, and the
+    task and §6.3 runs of the learnt IDs whose rows must hold too."""
     run = results / "ch6" / "tasks" / "seed0"
     run.mkdir(parents=True, exist_ok=True)
     doc = {"chapter": 6, "case": "tasks", "model": "analytic", "seed": 0,
@@ -108,7 +109,33 @@ def write_ch6_results(results: Path, ee_err_max: float = 0.001) -> list[Path]:
            "metrics": {"ch6.perturb.analytic.force_check_max_diff": {"value": 1e-15, "unit": "m"},
                        "ch6.perturb.analytic.free_dev_max": {"value": 0.004, "unit": "m"}}}
     (pert / "metrics.json").write_text(json.dumps(doc))
-    return [run / "metrics_analytic.json", pert / "metrics.json"]
+    files = [run / "metrics_analytic.json", pert / "metrics.json"]
+    for model in LEARNT_ID_MUST_HOLD:  # the learnt IDs that must control the arm (issue 26)
+        tasks = results / "ch6" / "tasks" / model / "seed0"
+        joint = results / "ch6" / "joint" / model / "seed0"
+        for d, case, metric in ((tasks, "tasks", "ee_err_max"),
+                                (joint, "joint", "simultaneous_ee_err_max")):
+            d.mkdir(parents=True, exist_ok=True)
+            doc = {"chapter": 6, "case": case, "model": model, "seed": 0,
+                   "metrics": {f"ch6.{case}.{model}.{metric}": {"value": ee_err_max,
+                                                                 "unit": "m"}}}
+            (d / "metrics.json").write_text(json.dumps(doc))
+            files.append(d / "metrics.json")
+    return files
+
+
+#: the learnt inverse dynamics of the must-hold chapter 6 rows
+LEARNT_ID_MUST_HOLD = ("ssgpr", "semiparametric")
+
+
+def _shipped_claims() -> list[dict]:
+    """The shipped claims, where the learnt IDs of :data:`LEARNT_ID_MUST_HOLD` keep only the
+    rows that must hold (the fake project runs just those of theirs)."""
+    claims = yaml.safe_load((ROOT / "workflow/config/claims.yaml").read_text("utf-8"))
+    for c in claims:
+        if c["chapter"] == 6 and not set(c.get("must_hold") or ()) & set(LEARNT_ID_MUST_HOLD):
+            c["models"] = [m for m in c["models"] if m not in LEARNT_ID_MUST_HOLD]
+    return claims
 
 
 # Values that meet every shipped chapter-4 criterion (synthetic, for the plumbing tests).
@@ -125,12 +152,13 @@ def make_project(tmp_path: Path, values: dict[str, float], expected: dict) -> Pa
     (cfg / "expected").mkdir(parents=True)
     (cfg / "full.yaml").write_text("profile: full\nresults_dir: results\n")
     (cfg / "quick.yaml").write_text("profile: quick\nresults_dir: results\n")
-    (cfg / "claims.yaml").write_text((ROOT / "workflow/config/claims.yaml").read_text())
+    (cfg / "claims.yaml").write_text(yaml.safe_dump(_shipped_claims(), allow_unicode=True))
     (cfg / "expected" / "quick.yaml").write_text(yaml.safe_dump(expected))
     results = tmp_path / "results" / "quick"
     files = write_ch4_results(results, values=values) + write_ch6_results(results)
     write_aggregate(files, results / "metrics.json", results / "metrics_runs.csv")
     ledger = evaluate(load_claims(cfg / "claims.yaml"), read_runs(results / "metrics_runs.csv"),
-                      chapter_models={4: ["analytic"], 6: ["analytic"]})  # analytic runs only
+                      # analytic runs only, and the learnt IDs that must hold
+                      chapter_models={4: ["analytic"], 6: ["analytic", *LEARNT_ID_MUST_HOLD]})
     write_ledger(ledger, results / "claims.csv", results / "claims.md")
     return tmp_path

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 from pipeline_fakes import ALL_PASS, make_project, run_metrics
 
 from redlearn import cli
@@ -230,7 +231,8 @@ def test_shipped_claims_file() -> None:
     }
     for k in lwpr_only:
         assert claims[k].must_hold == ()
-        assert claims[k].models == (("lwpr", "lwpr_raw", "xcsf") if k.startswith("ch4.under")
+        under = k.startswith("ch4.under")  # SSGPR's §4.3.1 runs learn too (issue 26)
+        assert claims[k].models == (("lwpr", "lwpr_raw", "ssgpr", "xcsf") if under
                                     else ("lwpr", "lwpr_raw"))
     for k, metric in xcsf_only.items():
         assert claims[k].metric == metric and claims[k].models == ("xcsf",)
@@ -269,6 +271,8 @@ def test_shipped_claims_file() -> None:
             ("lwpr", "lwpr_fixed_D", "xcsf") if k.endswith("_precise") else ("lwpr",))
     ch6 = {
         "ch6.id_bootstrap.nmae_tau1": "ch6.id_bootstrap.{model}.nmae_tau1_final",
+        # the same error normalised by the mean |τ1| instead (issue 26: the reading of 0.4)
+        "ch6.id_bootstrap.nmae_tau1_mean_normalised": "ch6.id_bootstrap.{model}.mae_rel_tau1_final",
         "ch6.id_bootstrap.rfs_bound": "ch6.id_bootstrap.{model}.rfs_per_output_final",
         "ch6.id_bootstrap.rfs_reach_thesis": "ch6.id_bootstrap.{model}.rfs_per_output_final",
         "ch6.id_bootstrap.nmae_stable": "ch6.id_bootstrap.{model}.nmae_tau1_change_last_window",
@@ -298,19 +302,37 @@ def test_shipped_claims_file() -> None:
         "ch6.perturb_compare.xcsf_slower": "ch6.perturb_compare.{model}.on_adapt_time_ratio",
         "ch6.joint.simultaneous_possible": "ch6.joint.{model}.simultaneous_ee_err_max",
         "ch6.sizes.lwpr_larger": "ch6.sizes.{model}.over_xcsf_classifiers"}
+    # chapter 6's other readings and learners (issue 26): rows beside the printed setup's,
+    # every one a reading of full.yaml's ch6.readings (or its learnt-kinematics condition)
+    full = yaml.safe_load((ROOT / "workflow" / "config" / "full.yaml").read_text("utf-8"))
+    readings = set(full["ch6"]["readings"])
+    kin = {f"{r}_kin_{k}" for r in readings for k in ("lwpr", "lwpr_raw")}
+
+    def printed_first(k: str, printed: tuple[str, ...]) -> None:
+        models = claims[k].models
+        assert models[: len(printed)] == printed, k
+        assert set(models[len(printed):]) <= readings | kin, k
+        assert set(models[len(printed):]) & readings, k  # the readings do have rows
+
     for k in ch6_perturb:
-        assert claims[k].must_hold == () and claims[k].models == ("lwpr", "lwpr_task", "xcsf")
+        assert claims[k].must_hold == ()
+        printed_first(k, ("lwpr", "lwpr_task", "xcsf"))
     for k in ch6_baselines:
         assert claims[k].must_hold == ("analytic",) and claims[k].models == ("analytic",)
-    assert claims["ch6.tasks.learnt_conditions_alike"].models == ("kin_lwpr", "kin_lwpr_raw")
+    alike = claims["ch6.tasks.learnt_conditions_alike"].models
+    assert alike[:2] == ("kin_lwpr", "kin_lwpr_raw") and set(alike[2:]) <= kin
     for k in ch6:  # learnt inverse dynamics: reported, never required
         assert claims[k].chapter == 6 and claims[k].must_hold == ()
-        assert claims[k].models == ("lwpr",)
+        printed_first(k, ("lwpr",))
     for k in ch6_xcsf:
-        assert claims[k].must_hold == () and claims[k].models == ("xcsf",)
+        assert claims[k].must_hold == () and claims[k].models[0] == "xcsf"
+        assert set(claims[k].models[1:]) <= readings
     bound = claims["ch6.tasks.ee_err_bound"]  # the exact RNEA is the baseline that must hold
-    assert bound.must_hold == ("analytic",)
-    assert bound.models == ("analytic", "lwpr", "kin_lwpr", "kin_lwpr_raw")
+    # and, since issue 26, the learnt inverse dynamics that control the arm: SSGPR's and the
+    # semiparametric model's (the CI gate fails if either loses it)
+    assert bound.must_hold == ("analytic", "ssgpr", "semiparametric")
+    assert claims["ch6.joint.simultaneous_possible"].must_hold == ("ssgpr", "semiparametric")
+    printed_first("ch6.tasks.ee_err_bound", ("analytic", "lwpr", "kin_lwpr", "kin_lwpr_raw"))
     assert claims["ch4.over.task2_err_vs_optimum"].criterion == Criterion("abs<=", 0.001)
     assert claims["ch4.under.straightness_final"].criterion == Criterion("<=", 1.05)
 
@@ -378,7 +400,9 @@ def test_check_passes_on_good_run(tmp_path: Path, capsys) -> None:
     root = make_project(tmp_path, ALL_PASS, expected)
     assert cli.main(["check", "--profile", "quick", "--root", str(root)]) == 0
     out = capsys.readouterr().out
-    assert "11 passed, 0 failed" in out  # 10 must-hold claims (7 of ch4, 3 of ch6), 1 metric
+    # 14 must-hold rows (7 of ch4; 7 of ch6: 3 analytic, 2 each for SSGPR and the
+    # semiparametric ID), 1 metric
+    assert "15 passed, 0 failed" in out
 
 
 def test_check_catches_metric_out_of_tolerance(tmp_path: Path) -> None:
@@ -431,5 +455,6 @@ def test_claims_command_prints_ledger(tmp_path: Path, capsys) -> None:
     root = make_project(tmp_path, ALL_PASS, {})
     assert cli.main(["claims", "--profile", "quick", "--root", str(root)]) == 0
     out = capsys.readouterr().out
-    # the 10 analytic must-hold rows (7 of chapter 4, 3 of chapter 6)
-    assert "ch4.over.task2_err_vs_optimum" in out and "reproduced: 10" in out
+    # the 14 must-hold rows the fake runs (7 of chapter 4; 3 analytic of chapter 6, and the
+    # Fig 6.4 and §6.3 rows of the two learnt IDs)
+    assert "ch4.over.task2_err_vs_optimum" in out and "reproduced: 14" in out

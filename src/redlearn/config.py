@@ -134,7 +134,7 @@ def validate_config(config: dict[str, Any], schema_path: str | Path) -> dict[str
     for error in sorted(validator.iter_errors(config), key=lambda e: key_path(e.absolute_path)):
         messages.extend(_describe(error))
     if not messages:
-        messages = _cross_checks(config)
+        messages = _cross_checks(config) + _ch6_reading_checks(config, schema)
     if messages:
         raise ConfigError(
             f"invalid configuration ({len(messages)} problem(s)):\n  " + "\n  ".join(messages)
@@ -223,6 +223,85 @@ def _cross_checks(config: dict[str, Any]) -> list[str]:
             f"ch6.xcsf_id.iterations ({n})"
         )
     messages += _ch5_checks(config.get("ch5", {}))
+    messages += _ch4_ssgpr_checks(ch4)
+    return messages
+
+
+def _ch4_ssgpr_checks(ch4: dict[str, Any]) -> list[str]:
+    """Chapter 4's SSGPR models (3 inputs q): the encoding's angles are joints of q, a warm-up
+    without a fit is given its scales, and, when ssgpr runs, its warm-up ends within the
+    shortest bootstrap (else the §4.3.1 model would still predict a zero Jacobian)."""
+    messages: list[str] = []
+    params = ch4.get("ssgpr", {}).get("params", {})
+    key = "ch4.ssgpr.params"
+    encoding, angles = params.get("encoding", "raw"), params.get("angle_dims")
+    if encoding == "sincos" and not angles:
+        messages.append(f"config key '{key}.angle_dims': encoding sincos needs the joints "
+                        "that are angles (e.g. [0, 1, 2])")
+    if encoding == "raw" and angles:
+        messages.append(f"config key '{key}.angle_dims': only used with encoding sincos")
+    for i, a in enumerate(angles or []):
+        if isinstance(a, int) and not 0 <= a < 3:
+            messages.append(f"config key '{key}.angle_dims.{i}': {a} is not a joint of the "
+                            "3-DOF arm (0, 1 or 2)")
+        elif a in (angles or [])[:i]:
+            messages.append(f"config key '{key}.angle_dims.{i}': joint {a} listed twice")
+    ell = params.get("length_scale")
+    if isinstance(ell, list) and len(ell) != 3:
+        messages.append(f"config key '{key}.length_scale': one per joint (3), got {len(ell)}")
+    if params.get("warmup") == 0:
+        for k in ("length_scale", "signal_std", "noise_std"):
+            if params.get(k) is None:
+                messages.append(f"config key '{key}.{k}': warmup 0 learns from the first "
+                                "sample, so it must be given (null asks for a fit)")
+    warmup = params.get("warmup")
+    lw = ch4.get("lwpr", {})
+    for name in ("bootstrap_under", "bootstrap_combined"):
+        n = lw.get(name)
+        if ("ssgpr" in ch4.get("models", []) and isinstance(warmup, int)
+                and isinstance(n, int) and warmup > n):
+            messages.append(f"config key '{key}.warmup': {warmup} is longer than the bootstrap "
+                            f"of ch4.lwpr.{name} ({n})")
+            break
+    return messages
+
+
+#: the chapter 6 models that are not readings, and the definition of each reading learner's
+#: parameters in the schema
+_CH6_BUILTIN = ("analytic", "lwpr", "xcsf")
+_CH6_LEARNER_DEFS = {"lwpr": "lwpr_id_overrides", "ssgpr": "ssgpr_params",
+                     "semiparametric": "semiparametric_params"}
+
+
+def _ch6_reading_checks(config: dict[str, Any], schema: Mapping[str, Any]) -> list[str]:
+    """ch6.models names built-in models or readings of ch6.readings; a reading's id_params
+    are its learner's parameters; ARBORIS's impedance needs its integration."""
+    messages: list[str] = []
+    ch6 = config.get("ch6", {})
+    readings = ch6.get("readings", {}) or {}
+    for i, model in enumerate(ch6.get("models", [])):
+        if model not in _CH6_BUILTIN and model not in readings:
+            messages.append(
+                f"config key 'ch6.models.{i}': {model!r} is neither a built-in model "
+                f"({', '.join(_CH6_BUILTIN)}) nor a reading of ch6.readings (known: "
+                f"{', '.join(sorted(readings)) or 'none'})")
+    for name, section in readings.items():
+        key = f"ch6.readings.{name}"
+        if name in (*_CH6_BUILTIN, "lwpr_task") or name.startswith("kin_") or "_kin_" in name:
+            messages.append(f"config key '{key}': the name {name!r} is taken (built-in models, "
+                            "lwpr_task and the kin_ conditions)")
+        learner = section.get("learner", "lwpr")
+        sub = {"$ref": f"#/definitions/{_CH6_LEARNER_DEFS[learner]}",
+               "definitions": schema.get("definitions", {})}
+        for err in jsonschema.Draft7Validator(sub).iter_errors(section.get("id_params", {})):
+            where = key_path([*key.split("."), "id_params", *err.absolute_path])
+            messages.append(f"config key '{where}': {err.message} (a {learner} parameter)")
+        if section.get("impedance") and section.get("integration", "pybullet") != "arboris":
+            messages.append(f"config key '{key}.impedance': ARBORIS's controller impedance needs "
+                            "integration: arboris (PyBullet takes torques only)")
+        refine = section.get("refine", {}) or {}
+        if learner != "lwpr" and ({"w_gen", "init_D"} & set(refine)):
+            messages.append(f"config key '{key}.refine': w_gen and init_D are LWPR settings")
     return messages
 
 

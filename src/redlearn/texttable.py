@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-__all__ = ["format_table"]
+__all__ = ["format_table", "markdown_table"]
 
 
 def format_table(header: Sequence[str], rows: Sequence[Sequence[object]],
@@ -22,3 +22,16 @@ def format_table(header: Sequence[str], rows: Sequence[Sequence[object]],
              for r in table]
     lines.insert(1, "  ".join("-" * w for w in widths))
     return "\n".join(lines)
+
+
+def markdown_table(table) -> str:
+    """A pandas DataFrame as a Markdown table (every cell as text, ``|`` escaped)."""
+    cols = [str(c) for c in table.columns]
+
+    def cell(x: object) -> str:
+        return str(x).replace("|", "\\|").replace("\n", " ")
+
+    lines = ["| " + " | ".join(cols) + " |", "|" + " --- |" * len(cols)]
+    for row in table.itertuples(index=False):
+        lines.append("| " + " | ".join(cell(x) for x in row) + " |")
+    return "\n".join(lines) + "\n"

@@ -29,7 +29,7 @@
   metric: "ch4.under.{model}.reach_err_max"
   criterion: {op: "<=", value: 0.01}
   criterion_text: largest end-effector error at the instants a goal is declared reached
-  models: [analytic, lwpr, lwpr_raw, xcsf]
+  models: [analytic, lwpr, lwpr_raw, ssgpr, xcsf]
   must_hold: [analytic]
   note: >-
     A goal is declared reached when the error falls under the precision, so the bound itself
@@ -50,7 +50,7 @@
   metric: "ch4.under.{model}.straightness_final"
   criterion: {op: "<=", value: 1.05}
   criterion_text: path length over straight distance of the last completed reach (1 = a line)
-  models: [analytic, lwpr, lwpr_raw, xcsf]
+  models: [analytic, lwpr, lwpr_raw, ssgpr, xcsf]
   must_hold: [analytic]
   note: >-
     The thesis does not quantify "almost linear"; a path at most 5 % longer than the straight
@@ -68,7 +68,7 @@
   metric: "ch4.full.{model}.projection.task1_err_after_1s"
   criterion: {op: "<=", value: 0.01}
   criterion_text: largest end-effector (task 1) error after 1 s, projection method
-  models: [analytic, lwpr, lwpr_raw]
+  models: [analytic, lwpr, lwpr_raw, ssgpr]
   must_hold: [analytic]
   note: >-
     Projection method [Nakamura 1990], Eq. 3.7. The initial error is 0.65 m; errors are judged
@@ -88,7 +88,7 @@
   metric: "ch4.full.{model}.extended.task1_err_after_1s"
   criterion: {op: "<=", value: 0.01}
   criterion_text: largest end-effector (task 1) error after 1 s, extended Jacobian method
-  models: [analytic, lwpr, lwpr_raw]
+  models: [analytic, lwpr, lwpr_raw, ssgpr]
   must_hold: [analytic]
   note: >-
     Extended Jacobian [Baillieul 1985], Eq. 3.8 and 4.2.
@@ -107,7 +107,7 @@
   metric: "ch4.full.{model}.methods_err_diff"
   criterion: {op: "<=", value: 0.001}
   criterion_text: "|difference| of the two methods' largest task-1 errors after 1 s"
-  models: [analytic, lwpr, lwpr_raw]
+  models: [analytic, lwpr, lwpr_raw, ssgpr]
   must_hold: [analytic]
   note: >-
     "No major difference" is not quantified; a difference of at most 10 % of the 0.01 m
@@ -125,7 +125,7 @@
   metric: "ch4.over.{model}.task1_err_after_1s"
   criterion: {op: "<=", value: 0.01}
   criterion_text: largest end-effector (task 1) error after 1 s, projection method
-  models: [analytic, lwpr, lwpr_raw]
+  models: [analytic, lwpr, lwpr_raw, ssgpr]
   must_hold: [analytic]
   note: >-
     Only the projection method is run in the over-constrained case, as in the thesis (the
@@ -146,7 +146,7 @@
   metric: "ch4.over.{model}.task2_gap_to_optimum"
   criterion: {op: "abs<=", value: 0.001}
   criterion_text: final wrist (task 2) error minus the smallest error possible with ξ1 on ξ1†
-  models: [analytic, lwpr, lwpr_raw]
+  models: [analytic, lwpr, lwpr_raw, ssgpr]
   must_hold: [analytic]
   note: >-
     The optimum is the geometric minimum of the wrist-to-goal distance over the postures that
@@ -170,7 +170,7 @@
     largest distance of the end-effector path from the straight segment, over the first two
     reaches, minus that over the last two: > 0 when the reaches straighten while the model
     learns
-  models: [lwpr, lwpr_raw, xcsf]
+  models: [lwpr, lwpr_raw, ssgpr, xcsf]
   must_hold: []
   note: >-
     The model is bootstrapped on 2000 random samples only, as in the thesis, and keeps learning
@@ -825,7 +825,7 @@
     NMAE of τ̂1 on held-out random states (the thesis's formula: mean |τ̂1 − τ1| over the
     points divided by the largest predicted |τ̂1|), mean over the checkpoints of the last
     stability window of the bootstrap
-  models: [lwpr]
+  models: [lwpr, lwpr_2300, ssgpr, semiparametric, semiparametric_all]
   must_hold: []
   note: >-
     "Approximatively" is read as within ±25 %. The reference LWPR library on the Fig 6.1
@@ -839,6 +839,28 @@
     0.31 / 0.54 / 1.00: the third torque is not learnt from random states at all, in line with
     §6.1.1's "not enough to bootstrap the process for a three degrees of freedom robot".
 
+- id: ch6.id_bootstrap.nmae_tau1_mean_normalised
+  chapter: 6
+  section: "6.1.1"
+  figure: "Fig 6.1"
+  statement: >-
+    One can see that the normalized error is stabilized approximatively to 0.4.
+  thesis_value: 0.4
+  unit: "1"
+  metric: "ch6.id_bootstrap.{model}.mae_rel_tau1_final"
+  criterion: {op: between, low: 0.3, high: 0.5}
+  criterion_text: >-
+    the other reading of the normaliser: mean |τ̂1 − τ1| over the held-out random states
+    divided by their mean |τ1| (not the largest predicted |τ̂1|), mean over the checkpoints of
+    the last stability window
+  models: [lwpr, lwpr_2300, ssgpr, semiparametric, semiparametric_all]
+  must_hold: []
+  note: >-
+    Not the printed formula (ch6.id_bootstrap.nmae_tau1): the reading of ‖τ̂_max‖ as a typical
+    torque rather than the largest predicted one (issue 26). The largest predicted |τ̂1| of
+    Table 6.1's LWPR is about 87 N·m where the mean |τ1| is about 20, so this normaliser gives
+    about 2.2 times the printed one's NMAE: ≈ 0.47 against 0.21 on one seed at 30,000 samples.
+
 - id: ch6.id_bootstrap.rfs_bound
   chapter: 6
   section: "6.1.1"
@@ -851,7 +873,7 @@
   metric: "ch6.id_bootstrap.{model}.rfs_per_output_final"
   criterion: {op: "<=", value: 2300}
   criterion_text: receptive fields of the largest of the three output models at the end
-  models: [lwpr]
+  models: [lwpr, lwpr_2300]
   must_hold: []
   note: >-
     The bound holds by a wide margin: see ch6.id_bootstrap.rfs_reach_thesis for the count the
@@ -871,7 +893,7 @@
   criterion_text: >-
     receptive fields of the largest output model at the end, within 25 % under the thesis's
     2300 (the cap the thesis says its error is due to, so reached)
-  models: [lwpr]
+  models: [lwpr, lwpr_2300]
   must_hold: []
   note: >-
     Our reading: a count the thesis invokes to explain its error level was reached. The
@@ -893,7 +915,7 @@
   criterion_text: >-
     relative change of the mean NMAE of τ̂1 between the last two stability windows (10,000
     samples each in the full profile) of a 30,000-sample bootstrap
-  models: [lwpr]
+  models: [lwpr, lwpr_2300, ssgpr, semiparametric, semiparametric_all]
   must_hold: []
   note: >-
     "Stabilized" is read as the error level moving by at most 10 % over the last window. Full
@@ -914,7 +936,7 @@
   criterion_text: >-
     relative growth of the receptive fields of the largest output over the last stability
     window (10,000 samples in the full profile) of a 30,000-sample bootstrap
-  models: [lwpr]
+  models: [lwpr, lwpr_2300]
   must_hold: []
   note: >-
     "Stabilized" is read as at most 5 % more receptive fields over the last window. The
@@ -940,8 +962,11 @@
   criterion_text: >-
     largest end-effector error after the first second of a test run (40 s in the full profile),
     the wrist moving between x = -0.15 and +0.15 m
-  models: [analytic, lwpr, kin_lwpr, kin_lwpr_raw]
-  must_hold: [analytic]
+  models: [analytic, lwpr, kin_lwpr, kin_lwpr_raw, lwpr_arboris, lwpr_impedance, lwpr_excite,
+    lwpr_fresh, lwpr_long, lwpr_desired, lwpr_kv, lwpr_2300, ssgpr, semiparametric, semiparametric_all,
+    ssgpr_kin_lwpr, ssgpr_kin_lwpr_raw, semiparametric_kin_lwpr, semiparametric_kin_lwpr_raw,
+    semiparametric_all_kin_lwpr, semiparametric_all_kin_lwpr_raw]
+  must_hold: [analytic, ssgpr, semiparametric]
   note: >-
     The lwpr row is the model refined over the most movements of ch6.tasks.refine_movements.
     Full profile (5 seeds): the exact RNEA 4.3e-5 m; the refined LWPR ID 1.59 m (the arm lost;
@@ -961,7 +986,9 @@
   criterion_text: >-
     |mean end-effector error with learnt kinematics − with analytic kinematics|, same seed and
     the same refined LWPR ID, within a third of the thesis's 0.015 m bound
-  models: [kin_lwpr, kin_lwpr_raw]
+  models: [kin_lwpr, kin_lwpr_raw, ssgpr_kin_lwpr, ssgpr_kin_lwpr_raw, semiparametric_kin_lwpr,
+    semiparametric_kin_lwpr_raw,
+    semiparametric_all_kin_lwpr, semiparametric_all_kin_lwpr_raw]
   must_hold: []
   note: >-
     The learnt kinematics are chapter 4's LWPR models of each reading of Table 4.1 after
@@ -988,7 +1015,8 @@
     fewest refining wrist movements (of ch6.tasks.refine_movements) after which the learnt ID's
     largest end-effector error is within 1.5 times the analytic ID's (accuracy_ratio); none
     (NaN) fails
-  models: [lwpr]
+  models: [lwpr, lwpr_arboris, lwpr_impedance, lwpr_excite, lwpr_fresh, lwpr_long, lwpr_desired,
+    lwpr_kv, lwpr_2300, ssgpr, semiparametric, semiparametric_all]
   must_hold: []
   note: >-
     "Few" is read as at most four movements (two forward and backward). Full profile: no count
@@ -1052,7 +1080,7 @@
   criterion_text: >-
     path length over straight distance of the last completed reach of the run (80 s in the
     full profile); no completed reach (NaN) fails
-  models: [xcsf]
+  models: [xcsf, ssgpr, semiparametric, semiparametric_all]
   must_hold: []
   note: >-
     "Quasi-straight" is read as at most 5 % longer than the segment, as for Fig 4.3. The XCSF
@@ -1077,7 +1105,8 @@
     vertical deviation of the last −0.40 → +0.40 m reach (complete or not) of the run under the
     force with learning off (60 s in the full profile) above the straightness tolerance
     ch6.perturbation.straight_tol (0.01 m)
-  models: [lwpr, lwpr_task, xcsf]
+  models: [lwpr, lwpr_task, xcsf, lwpr_arboris, lwpr_impedance, lwpr_desired, lwpr_kv, lwpr_2300,
+    ssgpr, semiparametric, semiparametric_all]
   must_hold: []
   note: >-
     The 2-DOF arm, goals at y = 0.50 m (thesis silent), the force τ = Jᵀf downwards, the model
@@ -1104,7 +1133,8 @@
     vertical deviation of the fifth −0.40 → +0.40 m reach under the force, learning on, within
     ch6.perturbation.straight_tol (0.01 m, about three times the analytic ID's 3.5 mm without
     the force); fewer than five such reaches (NaN) fails
-  models: [lwpr, lwpr_task, xcsf]
+  models: [lwpr, lwpr_task, xcsf, lwpr_arboris, lwpr_impedance, lwpr_desired, lwpr_kv, lwpr_2300,
+    ssgpr, semiparametric, semiparametric_all]
   must_hold: []
   note: >-
     Full profile (5 seeds). LWPR (Table 6.1 and w_prune 0.9, as §6.2.1): not reproduced, the
@@ -1132,7 +1162,8 @@
   criterion_text: >-
     vertical deviation of the first −0.40 → +0.40 m reach after the force is removed above
     the straightness tolerance (0.01 m)
-  models: [lwpr, lwpr_task, xcsf]
+  models: [lwpr, lwpr_task, xcsf, lwpr_arboris, lwpr_impedance, lwpr_desired, lwpr_kv, lwpr_2300,
+    ssgpr, semiparametric, semiparametric_all]
   must_hold: []
   note: >-
     The force is removed at the first goal switch after 60 s of adaptation. Full profile: holds
@@ -1152,7 +1183,8 @@
   metric: "ch6.perturb.{model}.after_reach_time"
   criterion: {op: between, low: 0.3, high: 0.5}
   criterion_text: mean duration of the completed reaches after the force is removed, 0.4 s ± 25 %
-  models: [lwpr, lwpr_task, xcsf]
+  models: [lwpr, lwpr_task, xcsf, lwpr_arboris, lwpr_impedance, lwpr_desired, lwpr_kv, lwpr_2300,
+    ssgpr, semiparametric, semiparametric_all]
   must_hold: []
   note: >-
     0.4 s cannot follow from the printed K_p = 2 s⁻¹: with a first-order task law a reach of
@@ -1174,7 +1206,8 @@
     seconds from the removal of the force to the start of the first reach after which every
     completed reach stays within 0.01 m of vertical deviation (60 s of after-effects in the
     full profile); never (NaN) fails
-  models: [lwpr, lwpr_task, xcsf]
+  models: [lwpr, lwpr_task, xcsf, lwpr_arboris, lwpr_impedance, lwpr_desired, lwpr_kv, lwpr_2300,
+    ssgpr, semiparametric, semiparametric_all]
   must_hold: []
   note: >-
     "Approximately 20 s" is read as within a factor of two. Full profile: LWPR never (the arm
@@ -1260,8 +1293,8 @@
     largest end-effector error over the last 20 s of the two compatible tasks (Fig 6.4's task
     and bound) with the LWPR kinematics and inverse dynamics learnt together from short random
     bootstraps (5,000 samples each, full profile) for 60 s in all
-  models: [lwpr]
-  must_hold: []
+  models: [lwpr, ssgpr, semiparametric, semiparametric_all]
+  must_hold: [ssgpr, semiparametric]
   note: >-
     Not in the thesis's results: §6.3 leaves it as future work. The kinematics use Table 4.1's
     raw reading (ch6.joint.reading), which chapter 4's evidence favours. The sequential

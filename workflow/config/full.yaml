@@ -15,7 +15,7 @@ control:
   damping: 0.0                  # > 0 switches to damped least squares (Chiaverini 1997)
 
 ch4:
-  models: [analytic, lwpr, lwpr_raw, xcsf]  # kinematic models run in chapter 4 (lwpr*: see lwpr.readings)
+  models: [analytic, lwpr, lwpr_raw, xcsf, ssgpr]  # kinematic models run in chapter 4 (lwpr*: see lwpr.readings; ssgpr: see ssgpr)
   seeds: [0]                    # seeds of the analytic runs (deterministic: one is enough)
   lwpr:                         # LWPR forward-kinematics models (§3.1.1, §4.2-4.3)
     seeds: [0, 1, 2, 3, 4]      # one bootstrap + control job per seed
@@ -41,6 +41,20 @@ ch4:
         tuning_values:          # init_D is 4π² times narrower here than in the as_printed reading
           init_D: [0.125, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 40.0, 80.0]
         trials: 20              # Fig 4.2 trials (ch4.bootstrap.trials: 40 for the printed reading)
+  ssgpr:                        # SSGPR forward-kinematics models (not in the thesis): the §4.3 runs of the LWPR readings,
+    seeds: [0, 1, 2, 3, 4]      # with ch4.lwpr's bootstrap lengths, learning and feedback; one bootstrap + control job per seed
+    params:                     # redlearn.learners.ssgpr.SSGPR keywords (the seed draws the random features: the run's)
+      n_features: 300           # D: Ĵ within 0.5 % of J after 2000 samples (200: 1.3 %; bench/bench_ch4_ssgpr.py); an update costs O(D²)
+      length_scale: null        # null: ℓ, σ_f and σ_n fitted by the GP marginal likelihood on the warm-up samples
+      signal_std: null
+      noise_std: null
+      forgetting: 1.0           # none: the arm does not change
+      encoding: sincos          # each joint enters as (sin q, cos q), periodic as the kinematics
+      angle_dims: [0, 1, 2]     # q1, q2, q3 are angles
+      warmup: 1000              # random samples buffered for the fit, then learnt (at most ch4.lwpr.bootstrap_under)
+      fit_samples: 1000         # the fit's block (O(n³) per L-BFGS step: ~1.5 s per model)
+      fit_maxiter: 200
+      noise_floor: 1.0e-3       # σ_n >= 10⁻³ σ_f: the positions are exact, the ridge keeps the least squares conditioned
   xcsf:                         # XCSF velocity-kinematics models (§3.1.2, §4.4)
     seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19]  # 20 runs
     params:                     # §4.4; the other XCSF parameters keep the Java defaults
@@ -238,7 +252,33 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
       joint_damping: 0.0        # Nm·s/rad, viscous friction of the joints
 
 ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2), the chapter 4 arm
-  models: [analytic, lwpr, xcsf]  # inverse dynamics run in chapter 6: the exact RNEA (baseline), LWPR, XCSF
+  # inverse dynamics run in chapter 6: the exact RNEA (baseline), LWPR (Table 6.1 as printed), XCSF, and the
+  # readings of ch6.readings below (each a model of the ledger)
+  models: [analytic, lwpr, xcsf, ssgpr, semiparametric, semiparametric_all, lwpr_arboris, lwpr_impedance,
+           lwpr_excite, lwpr_fresh, lwpr_long, lwpr_desired, lwpr_kv, lwpr_2300]
+  learners:                     # the learners beside LWPR and XCSF (issue 26), in every stage
+    ssgpr:                      # I-SSGPR (Gijsberts & Metta 2013): 500 random features, the scales fitted on its warm-up
+      params: {}                # its defaults; any SSGPR keyword can be set here
+      online_params: {warmup: 10000}  # Fig 6.5-6.6, from scratch while reaching: the scales fitted on 100 s of reaching, not 10 s
+      id_bootstrap: {trials: 5, eval_every: 500}  # Fig 6.1 beside LWPR: fewer trials and checkpoints (an update costs D²)
+    semiparametric:             # the rigid-body regressor with RLS on its inertial parameters + an SSGPR of the residual
+      params: {residual_inputs: q, residual_std: 10.0}  # the residual of q alone (sin, cos): it cannot change Â = ∂τ̂/∂q̈
+      online_params: {}
+      id_bootstrap: {trials: 5, eval_every: 500}
+  readings:                     # readings of the thesis's setup (redlearn.experiments.ch6_readings), run when in models
+    ssgpr: {label: "SSGPR, raw inputs (defaults)", learner: ssgpr}
+    semiparametric: {label: "rigid body + RLS, SSGPR residual of q", learner: semiparametric}
+    semiparametric_all: {label: "rigid body + RLS, SSGPR residual of (q, q̇, q̈)", learner: semiparametric,
+                         id_params: {residual_inputs: all}}
+    lwpr_arboris: {seeds: [0, 1, 2], label: "ARBORIS's integration (Eq. 4.1), Z = 0", integration: arboris}
+    lwpr_impedance: {seeds: [0, 1, 2], label: "ARBORIS, the controller's impedance Z = -K_v Â", integration: arboris, impedance: true}
+    lwpr_excite: {seeds: [0, 1, 2], label: "q̈ excited during the refinement (σ 20 rad/s²)", refine: {excitation: 20.0}}
+    lwpr_fresh: {seeds: [0, 1, 2], label: "new fields where the nearest is below w 0.9 during the refinement", refine: {w_gen: 0.9}}
+    lwpr_long: {seeds: [0, 1, 2], label: "a longer refinement (up to 32 movements)", refine: {movements: [0, 8, 16, 32]}}
+    lwpr_desired: {seeds: [0, 1, 2], label: "learns the desired q̈* instead of the measured q̈", learn_target: desired}
+    lwpr_kv: {seeds: [0, 1, 2], label: "K_v = 20 s⁻¹ instead of 1/dt", velocity_gain: 20.0}
+    lwpr_2300: {seeds: [0, 1, 2], label: "Fig 6.1's 2,300 fields (init_D 0.4)", id_params: {init_D: 0.4}}
+  stability_every: 5            # the stability monitor records one command in 5 along every task and perturbation run
   id_bootstrap:                 # Fig 6.1 (§6.1.1, Table 6.1): LWPR ID from i.i.d. random states
     trials: 10                  # one job per trial
     params:                     # Table 6.1; the other LWPR parameters keep the library defaults
@@ -311,6 +351,8 @@ ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2)
     bootstrap_samples: 30000     # random states without the force (Fig 6.1's protocol and ranges)
     lwpr:                       # LWPR parameters changed from Fig 6.1's (Table 6.1)
       w_prune: 0.9              # §6.2.1: "we have change the parameter w_prune to 0.9"
+    ssgpr: {forgetting: 0.998}  # SSGPR over ch6.learners.ssgpr.params: a memory of ~5 s, as w_prune makes LWPR "more sensitive to newer input"
+    semiparametric: {residual_params: {forgetting: 0.995}}  # the residual forgets (~2 s); the rigid-body part does not
     goals_x: [-0.40, 0.40]      # m, the end-effector's goals along x, in turn; the arm starts at the first
     height: 0.50                # m, the goals' y (thesis silent)
     ik_guess: [-0.3, 0.8]       # rad, guess of the start posture's IK (elbow side; thesis silent)

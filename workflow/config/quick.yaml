@@ -16,7 +16,7 @@ control:
   damping: 0.0                  # > 0 switches to damped least squares (Chiaverini 1997)
 
 ch4:
-  models: [analytic, lwpr, lwpr_raw, xcsf]  # kinematic models run in chapter 4 (lwpr*: see lwpr.readings)
+  models: [analytic, lwpr, lwpr_raw, xcsf, ssgpr]  # kinematic models run in chapter 4 (lwpr*: see lwpr.readings; ssgpr: see ssgpr)
   seeds: [0]                    # seeds of the analytic runs (deterministic: one is enough)
   lwpr:                         # LWPR forward-kinematics models (§3.1.1, §4.2-4.3)
     seeds: [0, 1]               # one bootstrap + control job per seed
@@ -41,6 +41,20 @@ ch4:
         params: {norm_in: 1.0}
         tuning_values:          # init_D is 4π² times narrower here than in the as_printed reading
           init_D: [0.5, 2.0, 10.0, 40.0]
+  ssgpr:                        # SSGPR forward-kinematics models (not in the thesis): the §4.3 runs of the LWPR readings,
+    seeds: [0, 1]               # with ch4.lwpr's bootstrap lengths, learning and feedback; one bootstrap + control job per seed
+    params:                     # redlearn.learners.ssgpr.SSGPR keywords (the seed draws the random features: the run's)
+      n_features: 300           # D: Ĵ within 0.5 % of J after 2000 samples (bench/bench_ch4_ssgpr.py)
+      length_scale: null        # null: ℓ, σ_f and σ_n fitted by the GP marginal likelihood on the warm-up samples
+      signal_std: null
+      noise_std: null
+      forgetting: 1.0
+      encoding: sincos
+      angle_dims: [0, 1, 2]
+      warmup: 1000              # at most ch4.lwpr.bootstrap_under
+      fit_samples: 1000
+      fit_maxiter: 200
+      noise_floor: 1.0e-3
   xcsf:                         # XCSF velocity-kinematics models (§3.1.2, §4.4)
     seeds: [0, 1, 2]            # full profile: 20 runs
     params:                     # §4.4; the other XCSF parameters keep the Java defaults
@@ -238,7 +252,17 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
       joint_damping: 0.0        # Nm·s/rad, viscous friction of the joints
 
 ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2), the chapter 4 arm
-  models: [analytic, lwpr, xcsf]  # inverse dynamics run in chapter 6: the exact RNEA (baseline), LWPR, XCSF
+  # inverse dynamics run in chapter 6 (the readings of full.yaml's ch6.readings it lists among them)
+  models: [analytic, lwpr, xcsf, ssgpr, semiparametric, lwpr_impedance]
+  learners:
+    ssgpr: {params: {}, online_params: {warmup: 2000}, id_bootstrap: {trials: 1, eval_every: 500}}
+    semiparametric: {params: {residual_inputs: q, residual_std: 10.0}, online_params: {},
+                     id_bootstrap: {trials: 1, eval_every: 500}}
+  readings:                     # full.yaml's readings that quick runs, with the quick profile's seed
+    ssgpr: {label: "SSGPR, raw inputs (defaults)", learner: ssgpr}
+    semiparametric: {label: "rigid body + RLS, SSGPR residual of q", learner: semiparametric}
+    lwpr_impedance: {seeds: [0], label: "ARBORIS, the controller's impedance Z = -K_v Â", integration: arboris, impedance: true}
+  stability_every: 5            # the stability monitor records one command in 5 along every task and perturbation run
   id_bootstrap:                 # Fig 6.1 (§6.1.1, Table 6.1) at test size
     trials: 2                   # one job per trial
     params:                     # Table 6.1; the other LWPR parameters keep the library defaults
@@ -310,6 +334,8 @@ ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2)
     bootstrap_samples: 6000     # random states without the force (Fig 6.1's protocol and ranges)
     lwpr:                       # LWPR parameters changed from Fig 6.1's (Table 6.1)
       w_prune: 0.9              # §6.2.1: "we have change the parameter w_prune to 0.9"
+    ssgpr: {forgetting: 0.998}  # SSGPR over ch6.learners.ssgpr.params (full.yaml's)
+    semiparametric: {residual_params: {forgetting: 0.995}}  # the residual forgets; the rigid-body part does not
     goals_x: [-0.40, 0.40]      # m, the end-effector's goals along x, in turn; the arm starts at the first
     height: 0.50                # m, the goals' y (thesis silent)
     ik_guess: [-0.3, 0.8]       # rad, guess of the start posture's IK (elbow side; thesis silent)

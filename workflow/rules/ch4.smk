@@ -2,14 +2,19 @@
 # One job per (model, case, seed): results/<profile>/ch4/<model>/<case>/seed<seed>/.
 # Needs from the Snakefile: config, RESULTS, MODELS, RUN_METRICS, CHAPTER_TARGETS.
 # Learnt-model runs (lwpr, lwpr_raw: the readings of Table 4.1) start from bootstrapped models
-# made in ch4_lwpr.smk.
+# made in ch4_lwpr.smk; those of ssgpr (not in the thesis) from the models of ch4_ssgpr.smk,
+# with the LWPR runs' bootstrap lengths, learning and feedback.
 
 CH4 = config["ch4"]
 # the LWPR models of the profile: one per reading of Table 4.1's normalisation
 CH4_LWPR_MODELS = [m for m in CH4["models"] if m in CH4["lwpr"]["readings"]]
+# the SSGPR models of the profile (ch4.ssgpr), and every model bootstrapped on random data
+# before §4.3 and learning during control
+CH4_SSGPR_MODELS = [m for m in CH4["models"] if m == "ssgpr"]
+CH4_BOOTSTRAPPED = CH4_LWPR_MODELS + CH4_SSGPR_MODELS
 # cases each model runs: XCSF only in the point-to-point task (§4.4, Fig 4.10), as the thesis
 CH4_CASES = {"analytic": ("under", "full", "over"), "xcsf": ("under",),
-             **{m: ("under", "full", "over") for m in CH4_LWPR_MODELS}}
+             **{m: ("under", "full", "over") for m in CH4_BOOTSTRAPPED}}
 
 
 def lwpr_params(model):
@@ -31,7 +36,7 @@ def ch4_budget(case):
 
 def _ch4_case_inputs(case):
     def inputs(wc):
-        if wc.model not in CH4_LWPR_MODELS:
+        if wc.model not in CH4_BOOTSTRAPPED:
             return {}
         base = f"{MODELS}/ch4/{wc.model}/seed{wc.seed}"
         n = ch4_budget(case)
@@ -91,7 +96,7 @@ def _ch4_case_params(case):
     def params(wc):
         if wc.model == "xcsf":
             return {**CH4[case], **CH4["xcsf"]["under"]}
-        if wc.model in CH4_LWPR_MODELS:
+        if wc.model in CH4_BOOTSTRAPPED:
             return {**CH4[case], "feedback": CH4["lwpr"]["feedback"]}
         return CH4[case]
 
@@ -99,9 +104,9 @@ def _ch4_case_params(case):
 
 
 for _case, _models, _figures in (
-    ("under", "|".join(["analytic", *CH4_LWPR_MODELS]), None),
-    ("full", "|".join(["analytic", *CH4_LWPR_MODELS]), None),
-    ("over", "|".join(["analytic", *CH4_LWPR_MODELS]), None),
+    ("under", "|".join(["analytic", *CH4_BOOTSTRAPPED]), None),
+    ("full", "|".join(["analytic", *CH4_BOOTSTRAPPED]), None),
+    ("over", "|".join(["analytic", *CH4_BOOTSTRAPPED]), None),
     ("under", "xcsf", {"fig4_10": ("Fig 4.10", "4.4 XCSF")}),
 ):
 
@@ -123,7 +128,7 @@ for _case, _models, _figures in (
             seed=lambda wc: int(wc.seed),
             learner=lambda wc: "lwpr" if wc.model in CH4_LWPR_MODELS else wc.model,
             learn=lambda wc: (
-                CH4["lwpr"]["learn_during_control"] if wc.model in CH4_LWPR_MODELS else None
+                CH4["lwpr"]["learn_during_control"] if wc.model in CH4_BOOTSTRAPPED else None
             ),
             xcsf=lambda wc: CH4["xcsf"]["params"] if wc.model == "xcsf" else None,
         log:

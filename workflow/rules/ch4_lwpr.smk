@@ -32,7 +32,8 @@ def ch4_model_seeds():
 
 def ch4_random_sizes(seed):
     """(training, test) samples the stages reading seed k's random data need of it: the Fig 4.2
-    trial k, the §4.2.1 tuning, the models of seed k; the file holds the largest."""
+    trial k, the §4.2.1 tuning, the LWPR and SSGPR models of seed k; the file holds the
+    largest."""
     seed = int(seed)
     n_train, n_test = 0, 0
     if any(seed in lwpr_trials(m) for m in CH4_LWPR_MODELS):
@@ -43,6 +44,8 @@ def ch4_random_sizes(seed):
         n_test = max(n_test, CH4_TUNING["n_test"])
     if seed in ch4_model_seeds():
         n_train = max(n_train, max(lwpr_budgets()))
+    if CH4_SSGPR_MODELS and seed in CH4["ssgpr"]["seeds"]:  # the SSGPR models (ch4_ssgpr.smk)
+        n_train = max(n_train, ch4_budget("under"), ch4_budget("full"))
     return n_train, n_test
 
 

@@ -117,9 +117,11 @@ rule ch6_tasks_seed:
         metrics_lwpr=f"{CH6_TASKS_DIR}/seed{{seed}}/metrics_lwpr.json",
         png=f"{CH6_TASKS_DIR}/seed{{seed}}/fig6_4.png",
         model=f"{MODELS}/ch6/lwpr/tasks_seed{{seed}}/id_refined.npz",
+        stability=f"{CH6_TASKS_DIR}/seed{{seed}}/stability_lwpr.parquet",
     params:
         tasks=CH6_TASKS,
         bootstrap=CH6_ID_BOOT,
+        stability_every=CH6["stability_every"],
         robot=config["robot"],
         sim=config["sim"],
         control=config["control"],
@@ -286,6 +288,7 @@ rule ch6_xcsf_p2p:
         model=f"{MODELS}/ch6/xcsf/seed{{seed}}/id.npz",
     output:
         series=f"{CH6_P2P_DIR}/seed{{seed}}/timeseries.parquet",
+        stability=f"{CH6_P2P_DIR}/seed{{seed}}/stability.parquet",
         metrics=f"{CH6_P2P_DIR}/seed{{seed}}/metrics.json",
         png=report(
             f"{CH6_P2P_DIR}/seed{{seed}}/fig6_6.png",
@@ -297,6 +300,7 @@ rule ch6_xcsf_p2p:
     params:
         p2p=CH6_P2P,
         qd_max=CH6_XID["qd_max"],
+        stability_every=CH6["stability_every"],
         robot=config["robot"],
         sim=config["sim"],
         control=config["control"],
@@ -324,11 +328,14 @@ rule ch6_perturb_run:
         on=f"{CH6_PERT_DIR}/{{learner}}/seed{{seed}}/on.parquet",
         off=f"{CH6_PERT_DIR}/{{learner}}/seed{{seed}}/off.parquet",
         reaches=f"{CH6_PERT_DIR}/{{learner}}/seed{{seed}}/reaches.csv",
+        stability_on=f"{CH6_PERT_DIR}/{{learner}}/seed{{seed}}/stability_on.parquet",
+        stability_off=f"{CH6_PERT_DIR}/{{learner}}/seed{{seed}}/stability_off.parquet",
         metrics=f"{CH6_PERT_DIR}/{{learner}}/seed{{seed}}/metrics.json",
     wildcard_constraints:
         learner="lwpr|lwpr_task|xcsf",
     params:
         perturbation=CH6_PERT,
+        stability_every=CH6["stability_every"],
         bootstrap=CH6_ID_BOOT,
         xcsf=CH6["xcsf_id"]["params"],
         robot=config["robot"],

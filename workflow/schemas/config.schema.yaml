@@ -137,6 +137,69 @@ definitions:
       add_threshold: {$ref: "#/definitions/positive"}
       kernel: {type: string, enum: [gaussian, bisquare]}
 
+  lwpr_id_overrides:
+    description: LWPR parameters a chapter 6 reading changes from Table 6.1 (norm_in per joint kind)
+    type: object
+    additionalProperties: false
+    properties:
+      norm_in:
+        type: array
+        items: {$ref: "#/definitions/positive"}
+        minItems: 3
+        maxItems: 3
+      norm_out: {oneOf: [{$ref: "#/definitions/positive"}, {$ref: "#/definitions/positive_list"}]}
+      init_D: {oneOf: [{$ref: "#/definitions/positive"}, {$ref: "#/definitions/positive_list"}]}
+      init_alpha: {oneOf: [{$ref: "#/definitions/positive"}, {$ref: "#/definitions/positive_list"}]}
+      w_gen: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      w_prune: {type: number, exclusiveMinimum: 0}
+      penalty: {$ref: "#/definitions/nonnegative"}
+      update_D: {type: boolean}
+      meta: {type: boolean}
+      add_threshold: {$ref: "#/definitions/positive"}
+      kernel: {type: string, enum: [gaussian, bisquare]}
+  ssgpr_params:
+    description: >-
+      SSGPR keyword arguments (redlearn.learners.ssgpr.SSGPR); a missing one keeps the
+      learner's default (null length_scale, signal_std, noise_std: fitted at the end of the
+      warm-up by the marginal likelihood)
+    type: object
+    additionalProperties: false
+    properties:
+      n_features: {type: integer, minimum: 2, multipleOf: 2}
+      length_scale:
+        oneOf: [{type: "null"}, {$ref: "#/definitions/positive"},
+                {$ref: "#/definitions/positive_list"}]
+      signal_std: {oneOf: [{type: "null"}, {$ref: "#/definitions/positive"}]}
+      noise_std: {oneOf: [{type: "null"}, {$ref: "#/definitions/positive"}]}
+      forgetting: {type: number, exclusiveMinimum: 0, maximum: 1}
+      encoding: {type: string, enum: [raw, sincos]}
+      angle_dims:
+        oneOf: [{type: "null"}, {type: array, items: {type: integer, minimum: 0}, minItems: 1}]
+      warmup: {type: integer, minimum: 0}
+      fit_samples: {type: integer, minimum: 2}
+      fit_maxiter: {type: integer, minimum: 1}
+      noise_floor: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  semiparametric_params:
+    description: >-
+      SemiparametricID keyword arguments (redlearn.learners.semiparametric): the rigid-body
+      model's RLS and the SSGPR of its residual
+    type: object
+    additionalProperties: false
+    properties:
+      prior_std: {$ref: "#/definitions/positive"}
+      forgetting: {type: number, exclusiveMinimum: 0, maximum: 1}
+      residual_inputs: {type: string, enum: [all, q, none]}
+      residual_start: {type: integer, minimum: 0}
+      residual_std: {$ref: "#/definitions/positive"}
+      residual_params: {$ref: "#/definitions/ssgpr_params"}
+  learner_stage:
+    description: a chapter 6 learner's settings of one stage
+    type: object
+    additionalProperties: false
+    properties:
+      trials: {type: integer, minimum: 1}
+      eval_every: {type: integer, minimum: 1}
+
 properties:
   profile:
     description: name of the profile; outputs go to <results_dir>/<profile>/
@@ -203,10 +266,10 @@ properties:
         type: array
         items:
           type: string
-          enum: [analytic, lwpr, lwpr_raw, xcsf]
+          enum: [analytic, lwpr, lwpr_raw, xcsf, ssgpr]
         minItems: 1
         uniqueItems: true
-        default: [analytic, lwpr, lwpr_raw, xcsf]
+        default: [analytic, lwpr, lwpr_raw, xcsf, ssgpr]
       seeds:
         description: seeds of the analytic runs, one job per seed
         type: array
@@ -286,6 +349,37 @@ properties:
                     description: Fig 4.2 trials of this reading (default ch4.bootstrap.trials)
                     type: integer
                     minimum: 1
+
+      ssgpr:
+        description: >-
+          SSGPR forward-kinematics models (not in the thesis), model ssgpr of ch4.models: run in
+          the §4.3 cases where the LWPR readings run, with ch4.lwpr's bootstrap lengths
+          (bootstrap_under, bootstrap_combined), learn_during_control and feedback
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          seeds:
+            description: one bootstrap and one control job per seed (its models' random features too)
+            $ref: "#/definitions/seed_list"
+            default: [0, 1, 2, 3, 4]
+          params:
+            description: >-
+              SSGPR keyword arguments of both points' models (3 inputs q, 2 outputs ξ); the
+              warm-up at most ch4.lwpr.bootstrap_under, angle_dims indices of q (0-2)
+            $ref: "#/definitions/ssgpr_params"
+            default:
+              n_features: 300
+              length_scale: null
+              signal_std: null
+              noise_std: null
+              forgetting: 1.0
+              encoding: sincos
+              angle_dims: [0, 1, 2]
+              warmup: 1000
+              fit_samples: 1000
+              fit_maxiter: 200
+              noise_floor: 1.0e-3
 
       xcsf:
         description: XCSF velocity-kinematics models (§3.1.2, §4.4)
@@ -961,14 +1055,111 @@ properties:
     default: {}
     properties:
       models:
-        description: inverse dynamics run in chapter 6 (analytic = the exact RNEA, the baseline)
+        description: >-
+          inverse dynamics run in chapter 6 (analytic = the exact RNEA, the baseline; lwpr =
+          Table 6.1 as printed; xcsf), and the readings of ch6.readings to run (each a model of
+          the ledger: another reading of the thesis's setup, or another learner)
         type: array
         items:
           type: string
-          enum: [analytic, lwpr, xcsf]
+          pattern: "^[a-z][a-z0-9_]*$"
         minItems: 1
         uniqueItems: true
-        default: [analytic, lwpr, xcsf]
+        default: ["analytic", "lwpr", "xcsf", "ssgpr", "semiparametric", "semiparametric_all", "lwpr_arboris", "lwpr_impedance", "lwpr_excite", "lwpr_fresh", "lwpr_long", "lwpr_desired", "lwpr_kv", "lwpr_2300"]
+      learners:
+        description: >-
+          the learners of the inverse dynamics beside LWPR and XCSF (issue 26): their parameters
+          in every stage, and their Fig 6.1 trials and evaluation step
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          ssgpr:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              params: {$ref: "#/definitions/ssgpr_params", default: {}}
+              online_params:
+                description: over params in Fig 6.5-6.6's stage (learnt from scratch while reaching)
+                $ref: "#/definitions/ssgpr_params"
+                default: {"warmup": 10000}
+              id_bootstrap: {$ref: "#/definitions/learner_stage", default: {"trials": 5, "eval_every": 500}}
+          semiparametric:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              params: {$ref: "#/definitions/semiparametric_params", default: {"residual_inputs": "q", "residual_std": 10.0}}
+              online_params:
+                description: over params in Fig 6.5-6.6's stage (learnt from scratch while reaching)
+                $ref: "#/definitions/semiparametric_params"
+                default: {}
+              id_bootstrap: {$ref: "#/definitions/learner_stage", default: {"trials": 5, "eval_every": 500}}
+      readings:
+        description: >-
+          named readings of the chapter 6 setup (redlearn.experiments.ch6_readings), each run
+          through Fig 6.1-6.4 and 6.7-6.8 when listed in ch6.models: the learner (lwpr, ssgpr,
+          semiparametric) and its parameters over Table 6.1's or ch6.learners', the integration
+          (pybullet, arboris: Eq. 4.1 as ARBORIS's doc writes it) and ARBORIS's controller
+          impedance, K_v, what is learnt during control (the measured q̈ or the desired q̈*), and
+          how the refinement along the task runs
+        type: object
+        default:
+          ssgpr: {"label": "SSGPR, raw inputs (defaults)", "learner": "ssgpr"}
+          semiparametric: {"label": "rigid body + RLS, SSGPR residual of q", "learner": "semiparametric"}
+          semiparametric_all: {"label": "rigid body + RLS, SSGPR residual of (q, q̇, q̈)", "learner": "semiparametric", "id_params": {"residual_inputs": "all"}}
+          lwpr_arboris: {"seeds": [0, 1, 2], "label": "ARBORIS's integration (Eq. 4.1), Z = 0", "integration": "arboris"}
+          lwpr_impedance: {"seeds": [0, 1, 2], "label": "ARBORIS, the controller's impedance Z = -K_v Â", "integration": "arboris", "impedance": true}
+          lwpr_excite: {"seeds": [0, 1, 2], "label": "q̈ excited during the refinement (σ 20 rad/s²)", "refine": {"excitation": 20.0}}
+          lwpr_fresh: {"seeds": [0, 1, 2], "label": "new fields where the nearest is below w 0.9 during the refinement", "refine": {"w_gen": 0.9}}
+          lwpr_long: {"seeds": [0, 1, 2], "label": "a longer refinement (up to 32 movements)", "refine": {"movements": [0, 8, 16, 32]}}
+          lwpr_desired: {"seeds": [0, 1, 2], "label": "learns the desired q̈* instead of the measured q̈", "learn_target": "desired"}
+          lwpr_kv: {"seeds": [0, 1, 2], "label": "K_v = 20 s⁻¹ instead of 1/dt", "velocity_gain": 20.0}
+          lwpr_2300: {"seeds": [0, 1, 2], "label": "Fig 6.1's 2,300 fields (init_D 0.4)", "id_params": {"init_D": 0.4}}
+        additionalProperties: false
+        patternProperties:
+          "^[a-z][a-z0-9_]*$":
+            type: object
+            additionalProperties: false
+            required: [label]
+            properties:
+              label: {type: string, minLength: 1}
+              seeds:
+                description: >-
+                  the seeds (and Fig 6.1 trials) of this reading's jobs, in place of each
+                  stage's (a reading that loses the arm on every seed needs fewer)
+                $ref: "#/definitions/seed_list"
+              learner: {type: string, enum: [lwpr, ssgpr, semiparametric]}
+              id_params:
+                description: >-
+                  parameters over the learner's (lwpr: Table 6.1, see lwpr_id_overrides;
+                  ssgpr, semiparametric: their keyword arguments)
+                type: object
+              integration: {type: string, enum: [pybullet, arboris]}
+              impedance: {type: boolean}
+              velocity_gain: {oneOf: [{type: "null"}, {$ref: "#/definitions/positive"}]}
+              learn_target: {type: string, enum: [measured, desired]}
+              refine:
+                type: object
+                additionalProperties: false
+                properties:
+                  excitation: {$ref: "#/definitions/nonnegative"}
+                  w_gen: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+                  fresh: {type: boolean}
+                  movements:
+                    type: array
+                    items: {type: integer, minimum: 0}
+                    minItems: 1
+                    uniqueItems: true
+                  init_D: {$ref: "#/definitions/positive"}
+      stability_every:
+        description: >-
+          the stability monitor (redlearn.control.stability) records one control command in
+          this many along every task and perturbation run
+        type: integer
+        minimum: 1
+        default: 5
       id_bootstrap:
         description: Fig 6.1 (§6.1.1, Table 6.1), LWPR inverse dynamics from random states
         type: object
@@ -1286,6 +1477,16 @@ properties:
               init_D: {$ref: "#/definitions/positive"}
               w_gen: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
               update_D: {type: boolean}
+          ssgpr:
+            description: >-
+              SSGPR parameters of this stage over ch6.learners.ssgpr.params (its forgetting:
+              what makes it follow the force, as w_prune does for LWPR)
+            $ref: "#/definitions/ssgpr_params"
+            default: {forgetting: 0.998}
+          semiparametric:
+            description: semiparametric parameters of this stage over ch6.learners.semiparametric.params
+            $ref: "#/definitions/semiparametric_params"
+            default: {residual_params: {forgetting: 0.995}}
           goals_x:
             description: the end-effector's goals along x, m, in turn
             type: array

@@ -4,15 +4,16 @@ from pathlib import Path
 
 import pandas as pd
 
-from redlearn.experiments import ch4, ch4_lwpr, ch4_xcsf
+from redlearn.experiments import ch4, ch4_lwpr, ch4_ssgpr, ch4_xcsf
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     factory, reference = None, None
-    if smk.params.learner == "lwpr":
-        factory = ch4_lwpr.lwpr_factory(
+    if smk.params.learner in ("lwpr", "ssgpr"):  # bootstrapped models, learning on (§4.3)
+        make = ch4_lwpr.lwpr_factory if smk.params.learner == "lwpr" else ch4_ssgpr.ssgpr_factory
+        factory = make(
             {"ee": smk.input.ee_model, "wrist": smk.input.wrist_model}, learn=smk.params.learn
         )
         reference = pd.read_parquet(smk.input.reference)

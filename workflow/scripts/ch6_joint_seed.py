@@ -1,16 +1,24 @@
-"""Snakemake script: §6.3, kinematics and dynamics learnt at once or one after the other."""
+"""Snakemake script: §6.3, kinematics and dynamics learnt at once or one after the other (the
+LWPR ID of Table 6.1, or the inverse dynamics of a reading of ch6.readings)."""
 
 from redlearn.experiments import ch4, ch6_data, ch6_joint
+from redlearn.experiments.ch6_readings import PRINTED, Reading
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    section = getattr(smk.params, "reading", None)
+    reading = PRINTED if section is None else Reading.from_config(smk.params.name, section)
+    id_params = (dict(smk.params.id_params) if section is None
+                 else dict(smk.params.learner_params))
     series, metrics = ch6_joint.run_seed(
         setup, dict(smk.params.tasks), dict(smk.params.joint), dict(smk.params.kin_params),
-        dict(smk.params.id_params), dict(smk.params.bootstrap), int(smk.params.seed),
+        id_params, dict(smk.params.bootstrap), int(smk.params.seed),
         data=ch6_data.load_states(smk.input.data, "joint", seed=smk.params.seed,
-                                  spec=smk.params.data_spec, robot=smk.params.robot))
+                                  spec=smk.params.data_spec, robot=smk.params.robot),
+        reading=reading)
     series["simultaneous"].to_parquet(smk.output.simultaneous, index=False)
     series["sequential"].to_parquet(smk.output.sequential, index=False)
-    write_run_metrics(smk.output.metrics, 6, "joint", "lwpr", int(smk.params.seed), metrics)
+    write_run_metrics(smk.output.metrics, 6, "joint", reading.name, int(smk.params.seed),
+                      metrics)

@@ -3,6 +3,8 @@
 import json
 import math
 
+import pandas as pd
+
 from redlearn.experiments import ch4, ch6_data, ch6_tasks
 from redlearn.experiments.ch4_figures import save_figure
 from redlearn.smk import logged
@@ -11,11 +13,13 @@ smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     boot = {**dict(smk.params.bootstrap), "n_samples": smk.params.tasks["bootstrap_samples"]}
-    refined = []
+    refined, stability = [], []
     table, series, metrics = ch6_tasks.refine_and_test(
         setup, dict(smk.params.tasks), boot, smk.params.seed, refined=refined,
         data=ch6_data.load_states(smk.input.data, "tasks", seed=smk.params.seed,
-                                  spec=smk.params.data_spec, robot=smk.params.robot))
+                                  spec=smk.params.data_spec, robot=smk.params.robot),
+        stability=stability, stability_every=int(smk.params.stability_every))
+    pd.concat(stability, ignore_index=True).to_parquet(smk.output.stability, index=False)
     refined[0].save(smk.output.model)  # the learnt-kinematics condition starts from it
     table.to_csv(smk.output.table, index=False)
     series["analytic"].to_parquet(smk.output.analytic, index=False)

@@ -3,18 +3,24 @@
 import json
 import math
 
+from redlearn.control.stability import StabilityMonitor
 from redlearn.experiments import ch4, ch6_xcsf
 from redlearn.experiments.ch4_figures import save_figure
 from redlearn.learners.xcsf import XCSF
+from redlearn.robots.analytic import AnalyticArm
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     p = dict(smk.params.p2p)
     setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    analytic = AnalyticArm(setup.arm())
+    monitor = StabilityMonitor(analytic, setup.dt, p.get("velocity_gain"), "explicit",
+                               int(smk.params.stability_every))
     ts, metrics = ch6_xcsf.run_point_to_point(setup, p, XCSF.load(smk.input.model),
-                                              float(smk.params.qd_max))
+                                              float(smk.params.qd_max), monitor=monitor)
     ts.to_parquet(smk.output.series, index=False)
+    monitor.frame().to_parquet(smk.output.stability, index=False)
     save_figure(ch6_xcsf.fig_point_to_point(ts, p["windows"], p["goal"], p["start"],
                                             float(p["precision"])),
                 smk.output.png[: -len(".png")])

@@ -10,8 +10,10 @@ ranges") and labels them with the analytic inverse dynamics (RNEA, Eq. 1.17). Ev
 
     NMAE = Σ_i |τ̂_i − τ_i| / (n_p · max_i |τ̂_i|)       (per joint; the thesis plots τ1)
 
-and its receptive fields are counted per output; the NMSE of each torque (MSE over the
-variance of τ_j on the held-out states) is recorded beside it.
+(the other reading of its normaliser, the mean |τ_j| of the points instead of the largest
+predicted one, is recorded as ``mae_rel_tau<j>``: 0.47 for τ1 where the printed formula gives
+0.21, issue 26) and its receptive fields are counted per output; the NMSE of each torque (MSE
+over the variance of τ_j on the held-out states) is recorded beside it.
 """
 
 from __future__ import annotations
@@ -94,21 +96,30 @@ def trial_states(
 
 def bootstrap_curve(
     analytic: AnalyticArm, params: dict[str, Any], n_samples: int, eval_every: int,
-    n_test: int, qd_max: float, qdd_max: float, seed: int, data=None,
+    n_test: int, qd_max: float, qdd_max: float, seed: int, data=None, learner=None,
+    data_samples: int | None = None,
 ) -> pd.DataFrame:
     """Fig 6.1 for one trial: NMAE of each torque and receptive fields per output every
     ``eval_every`` random samples, up to ``n_samples``; the states from ``data`` (the trial's
-    :class:`~redlearn.experiments.ch6_data.StatesData`, stream ``id``) or, without it, drawn
-    here by :func:`trial_states` (the same numbers)."""
+    :class:`~redlearn.experiments.ch6_data.StatesData`, stream ``id``, of ``data_samples``
+    states, default ``n_samples``: the first ``n_samples`` are learnt) or, without it, drawn
+    here by :func:`trial_states` (the same numbers). ``learner``: a fresh model to learn
+    (another learner than Table 6.1's LWPR from ``params``, issue 26); without receptive
+    fields, its ``rfs_*`` columns are -1."""
     if n_samples < 1 or eval_every < 1 or n_test < 1:
         raise ValueError("n_samples, eval_every and n_test must be positive")
     dof = analytic.n
+    n_data = int(n_samples if data_samples is None else data_samples)
+    if n_data < n_samples:
+        raise ValueError(f"{n_samples} samples asked from a stream of {n_data}")
     if data is None:
-        (X, T), (Xt, Tt) = trial_states(analytic, seed, n_samples, n_test, qd_max, qdd_max)
+        (X, T), (Xt, Tt) = trial_states(analytic, seed, n_data, n_test, qd_max, qdd_max)
     else:
-        X, T = data.states("train", n_samples, dof)
+        X, T = data.states("train", n_data, dof)
         Xt, Tt = data.states("test", n_test, dof)
-    model = make_lwpr(id_params(params, dof), n_in=3 * dof, n_out=dof)
+    X, T = X[:n_samples], T[:n_samples]
+    model = (make_lwpr(id_params(params, dof), n_in=3 * dof, n_out=dof) if learner is None
+             else learner)
     checkpoints = list(range(eval_every, n_samples + 1, eval_every))
     if checkpoints[-1] != n_samples:
         checkpoints.append(n_samples)
@@ -119,18 +130,22 @@ def bootstrap_curve(
         pred = model.predict(Xt)
         err = nmae(pred, Tt)
         mse = np.mean((pred - Tt) ** 2, axis=0) / np.var(Tt, axis=0)
-        rfs = np.asarray(model.n_rfs)
+        # the other reading of §6.1.1's normalisation: by the mean |τ_j| of the points
+        rel = np.mean(np.abs(pred - Tt), axis=0) / np.mean(np.abs(Tt), axis=0)
+        rfs = np.asarray(getattr(model, "n_rfs", [-1] * dof))
         rows.append({
             "seed": seed, "n_samples": c,
             **{f"nmae_tau{j + 1}": float(err[j]) for j in range(dof)},
             **{f"nmse_tau{j + 1}": float(mse[j]) for j in range(dof)},
+            **{f"mae_rel_tau{j + 1}": float(rel[j]) for j in range(dof)},
             **{f"rfs_out{j + 1}": int(rfs[j]) for j in range(dof)},
             "rfs_max": int(rfs.max()),
         })
     return pd.DataFrame(rows)
 
 
-def trial_metrics(curve: pd.DataFrame, window: int) -> dict[str, dict[str, Any]]:
+def trial_metrics(curve: pd.DataFrame, window: int, model: str = "lwpr"
+                  ) -> dict[str, dict[str, Any]]:
     """Per-trial metrics of Fig 6.1 for the ledger (the thesis: "stabilized both in terms of
     prediction error and in term of number of receptive fields after 3·10⁴ training samples";
     "the normalized error is stabilized approximatively to 0.4"):
@@ -151,16 +166,22 @@ def trial_metrics(curve: pd.DataFrame, window: int) -> dict[str, dict[str, Any]]
     if prev.empty or at_start.empty:
         raise ValueError(f"no checkpoint in the window before the last {window} samples")
     level = float(last.nmae_tau1.mean())
-    pre = "ch6.id_bootstrap.lwpr"
+    pre = f"ch6.id_bootstrap.{model}"
     end = curve.iloc[-1]
+    rfs = {  # a learner without receptive fields (rfs_max -1) has no such metrics
+        f"{pre}.rfs_per_output_final": {"value": float(end.rfs_max), "unit": "1"},
+        f"{pre}.rfs_growth_last_window": {
+            "value": float(end.rfs_max / at_start.iloc[-1].rfs_max - 1.0), "unit": "1"},
+    } if end.rfs_max >= 0 else {}
     return {
         f"{pre}.nmae_tau1_final": {"value": level, "unit": "1"},
         f"{pre}.nmae_tau1_change_last_window": {
             "value": float(abs(level / prev.nmae_tau1.mean() - 1.0)), "unit": "1"},
-        f"{pre}.rfs_per_output_final": {"value": float(end.rfs_max), "unit": "1"},
-        f"{pre}.rfs_growth_last_window": {
-            "value": float(end.rfs_max / at_start.iloc[-1].rfs_max - 1.0), "unit": "1"},
+        **rfs,
         f"{pre}.n_samples_final": {"value": float(n_end), "unit": "1"},
+        # the NMAE normalised by the mean |τ1| instead of the largest predicted |τ̂1|
+        **({f"{pre}.mae_rel_tau1_final": {"value": float(last.mae_rel_tau1.mean()),
+                                           "unit": "1"}} if "mae_rel_tau1" in curve else {}),
         # not thesis claims: how good each torque is (NMSE 1 = the variance of τ_j)
         **{f"{pre}.nmse_tau{j}_final": {"value": float(last[f"nmse_tau{j}"].mean()), "unit": "1"}
            for j in range(1, 10) if f"nmse_tau{j}" in curve},
@@ -169,7 +190,8 @@ def trial_metrics(curve: pd.DataFrame, window: int) -> dict[str, dict[str, Any]]
 
 def summarise_trials(curves: Sequence[pd.DataFrame]) -> pd.DataFrame:
     """Mean and standard deviation over trials at each checkpoint."""
-    cols = [c for c in curves[0].columns if c.startswith(("nmae_tau", "nmse_tau", "rfs_"))]
+    cols = [c for c in curves[0].columns
+            if c.startswith(("nmae_tau", "nmse_tau", "mae_rel_tau", "rfs_"))]
     return mean_std_by(curves, "n_samples", cols, "n_trials")
 
 

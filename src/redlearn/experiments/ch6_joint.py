@@ -30,10 +30,10 @@ from redlearn.experiments import ch6_id, ch6_tasks
 from redlearn.experiments.ch4 import Setup
 from redlearn.experiments.ch4_data import random_configurations, train_rng
 from redlearn.experiments.ch4_lwpr import kinematics_dataset, make_lwpr
-from redlearn.learners.dynamics_models import LWPRDynamicsModel
+from redlearn.experiments.ch6_readings import PRINTED, Reading, model_size
+from redlearn.learners.dynamics_models import LWPRDynamicsModel, RegressionDynamicsModel
 from redlearn.learners.kinematic_models import LWPRTaskModel
 from redlearn.robots.analytic import AnalyticArm
-from redlearn.sim.pybullet_backend import PyBulletArm
 
 SCHEDULES = ("simultaneous", "sequential")
 FRAMES = ("ee", "wrist")
@@ -54,10 +54,11 @@ def bootstrap_data(analytic: AnalyticArm, n_kin: int, n_id: int, qd_max: float,
 
 
 def bootstrap_models(analytic: AnalyticArm, params: dict[str, Any], kin_params: dict[str, Any],
-                     id_params: dict[str, Any], boot: dict[str, Any], seed: int, data=None):
-    """The short random bootstraps: LWPR kinematics of each frame and the LWPR ID, learnt from
-    ``data`` (stream ``joint``) or, without it, from :func:`bootstrap_data` (the same
-    numbers)."""
+                     id_params: dict[str, Any], boot: dict[str, Any], seed: int, data=None,
+                     reading: Reading = PRINTED):
+    """The short random bootstraps: LWPR kinematics of each frame and the LWPR ID (or the
+    ``reading``'s learner of the ID from ``id_params``), learnt from ``data`` (stream
+    ``joint``) or, without it, from :func:`bootstrap_data` (the same numbers)."""
     n_kin, n_id = int(params["kin_samples"]), int(params["id_samples"])
     if data is None:
         Q, positions, X, T = bootstrap_data(analytic, n_kin, n_id, float(boot["qd_max"]),
@@ -66,8 +67,7 @@ def bootstrap_models(analytic: AnalyticArm, params: dict[str, Any], kin_params: 
         Q, positions = data.configurations("kin", n_kin, analytic.n, FRAMES)
         X, T = data.states("train", n_id, analytic.n)
     kin = {f: make_lwpr(kin_params).partial_fit(Q, positions[f]) for f in FRAMES}
-    dyn = ch6_id.make_lwpr(ch6_id.id_params(id_params, analytic.n), n_in=3 * analytic.n,
-                           n_out=analytic.n)
+    dyn = reading.make_learner(analytic.arm, id_params, seed)
     dyn.partial_fit(X, T)
     return kin, dyn
 
@@ -84,9 +84,10 @@ def _scores(ts, t_from: float) -> dict[str, float]:
 
 
 def run_schedule(setup: Setup, tasks: dict[str, Any], params: dict[str, Any], kin: dict,
-                 dyn, schedule: str):
-    """One schedule from the bootstrapped models (consumed: they learn). Returns the time
-    series of the whole run and the scores of its last ``duration`` s."""
+                 dyn, schedule: str, reading: Reading = PRINTED):
+    """One schedule from the bootstrapped models (consumed: they learn), in the ``reading``'s
+    simulator and loop. Returns the time series of the whole run and the scores of its last
+    ``duration`` s."""
     import pandas as pd
 
     if schedule not in SCHEDULES:
@@ -96,7 +97,8 @@ def run_schedule(setup: Setup, tasks: dict[str, Any], params: dict[str, Any], ki
                                  tasks["start_guess"])
     t_kin, t_id, dur = (float(params[k]) for k in ("kin_time", "id_time", "duration"))
     kin_models = {f: LWPRTaskModel(m, f, learn=True) for f, m in kin.items()}
-    learnt_id = LWPRDynamicsModel(dyn, learn=True)
+    wrap = LWPRDynamicsModel if reading.learner == "lwpr" else RegressionDynamicsModel
+    learnt_id = wrap(dyn, learn=True)
     if schedule == "simultaneous":
         phases = [(t_kin + t_id + dur, learnt_id, ())]
     else:
@@ -104,11 +106,11 @@ def run_schedule(setup: Setup, tasks: dict[str, Any], params: dict[str, Any], ki
                   (t_id, AnalyticDynamics(analytic), (learnt_id,)),
                   (dur, learnt_id, ())]
     frames: list[pd.DataFrame] = []
-    with PyBulletArm(setup.arm(), setup.dt, q0=q0) as sim:
+    with reading.backend(setup.arm(), setup.dt, q0) as sim:
         t0 = 0.0
         for length, dynamics, observers in phases:
             loop, _ = ch6_tasks._loop(setup, analytic, sim, tasks, dynamics, observers=observers,
-                                      kinematics=kin_models)
+                                      kinematics=kin_models, reading=reading)
             n = int(round(length / setup.dt))
             rows = np.empty((n, 4 + analytic.n))
             stop = n
@@ -134,23 +136,24 @@ def run_schedule(setup: Setup, tasks: dict[str, Any], params: dict[str, Any], ki
 
 def run_seed(setup: Setup, tasks: dict[str, Any], params: dict[str, Any],
              kin_params: dict[str, Any], id_params: dict[str, Any], boot: dict[str, Any],
-             seed: int, data=None):
+             seed: int, data=None, reading: Reading = PRINTED):
     """Both schedules from the same bootstraps (one seed; their data from ``data``, stream
     ``joint``, or drawn here, see :func:`bootstrap_models`). Returns their time series and the
-    metrics ``ch6.joint.lwpr.<schedule>_<score>`` plus the ratio of the mean errors
-    (simultaneous over sequential) and the models' sizes after the bootstraps."""
+    metrics ``ch6.joint.<reading>.<schedule>_<score>`` plus the ratio of the mean errors
+    (simultaneous over sequential) and the models' sizes after the bootstraps. ``reading``:
+    the learner of the ID (``id_params`` its parameters), the simulator and the loop."""
     import copy
 
     analytic = AnalyticArm(setup.arm())
     kin, dyn = bootstrap_models(analytic, params, kin_params, id_params, boot, seed,
-                                data)
+                                data, reading)
     sizes = {"kin_ee_rfs_max": max(kin["ee"].n_rfs), "kin_wrist_rfs_max": max(kin["wrist"].n_rfs),
-             "id_rfs_max": max(dyn.n_rfs)}
+             **{f"id_{k}": v for k, v in model_size(dyn).items() if k != "rfs_total"}}
     series, metrics = {}, {}
-    pre = "ch6.joint.lwpr"
+    pre = f"ch6.joint.{reading.name}"
     for schedule in SCHEDULES:
         ts, s = run_schedule(setup, tasks, params, copy.deepcopy(kin), copy.deepcopy(dyn),
-                             schedule)
+                             schedule, reading)
         series[schedule] = ts
         for k, v in s.items():
             metrics[f"{pre}.{schedule}_{k}"] = {"value": v,

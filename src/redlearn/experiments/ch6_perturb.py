@@ -45,14 +45,20 @@ from redlearn.control import (
 )
 from redlearn.control.ik import solve_ik
 from redlearn.control.loop import ExternalForce
+from redlearn.control.stability import StabilityMonitor
 from redlearn.experiments import ch6_id
 from redlearn.experiments.ch4 import Setup
-from redlearn.learners.dynamics_models import LWPRDynamicsModel, XCSFDynamicsModel
+from redlearn.experiments.ch6_readings import PRINTED, Reading, merge_params
+from redlearn.experiments.ch6_readings import model_size as reading_model_size
+from redlearn.learners.dynamics_models import (
+    LWPRDynamicsModel,
+    RegressionDynamicsModel,
+    XCSFDynamicsModel,
+)
 from redlearn.learners.kinematic_models import wrap_joint
 from redlearn.robots.analytic import AnalyticArm
 from redlearn.robots.planar_arm import PlanarArm
 from redlearn.sim.perturbation import JointTorquePerturbation
-from redlearn.sim.pybullet_backend import PyBulletArm
 
 #: lwpr: Table 6.1 and w_prune 0.9 bootstrapped in Fig 6.1's ranges (as printed); lwpr_task:
 #: the same learner bootstrapped on the task's region (``task_reading``); xcsf: §6.1.2's XCSF
@@ -137,10 +143,19 @@ def task_region_states(analytic: AnalyticArm, params: dict[str, Any], reading: d
 
 
 def make_model(learner: str, analytic: AnalyticArm, params: dict[str, Any],
-               boot: dict[str, Any], xcsf_params: dict[str, Any], seed: int, data=None):
+               boot: dict[str, Any], xcsf_params: dict[str, Any], seed: int, data=None,
+               reading: Reading | None = None, learner_params: dict[str, Any] | None = None):
     """The bootstrapped inverse dynamics of ``learner`` (learning on), from the states of
     ``data`` (stream ``perturb``, or ``perturb_task`` for ``lwpr_task``) or, without it, drawn
-    here by :func:`bootstrap_states` / :func:`task_region_states` (the same numbers)."""
+    here by :func:`bootstrap_states` / :func:`task_region_states` (the same numbers).
+
+    With a ``reading`` (:mod:`redlearn.experiments.ch6_readings`; ``learner`` is then its
+    name) the reading's learner is bootstrapped on the ``perturb`` stream: LWPR from Table 6.1
+    with this stage's ``lwpr`` settings (w_prune 0.9), another learner from
+    ``learner_params`` with this stage's settings of it (``params[<learner>]``, e.g. SSGPR's
+    forgetting), the reading's ``id_params`` over both."""
+    if reading is not None:
+        return _make_reading_model(reading, analytic, params, boot, learner_params, seed, data)
     if learner not in LEARNERS:
         raise ValueError(f"unknown chapter 6 learner {learner!r}; expected one of {LEARNERS}")
     dof = analytic.n
@@ -173,20 +188,39 @@ def make_model(learner: str, analytic: AnalyticArm, params: dict[str, Any],
     return LWPRDynamicsModel(model, learn=True)
 
 
+def _make_reading_model(reading: Reading, analytic: AnalyticArm, params: dict[str, Any],
+                        boot: dict[str, Any], learner_params: dict[str, Any] | None, seed: int,
+                        data=None):
+    dof = analytic.n
+    n = params["bootstrap_samples"]
+    if data is not None:
+        if data.stream != "perturb":
+            raise ValueError(f"{data.source}: the reading {reading.name} learns the 'perturb' "
+                             f"stream, the file holds {data.stream!r}")
+        X, T = data.states("train", int(n), dof)
+    else:
+        X, T = bootstrap_states(analytic, boot, n, seed)
+    if reading.learner == "lwpr":
+        base = {**boot["params"], **params["lwpr"]}
+    else:
+        base = merge_params(learner_params or {}, params.get(reading.learner) or {})
+    model = reading.make_learner(analytic.arm, base, seed)
+    model.partial_fit(X, T)
+    wrap = LWPRDynamicsModel if reading.learner == "lwpr" else RegressionDynamicsModel
+    return wrap(model, learn=True)
+
+
 def model_size(dynamics) -> dict[str, float]:
-    """Receptive fields (LWPR, per output and total) or classifiers (XCSF)."""
-    if isinstance(dynamics, LWPRDynamicsModel):
-        rfs = [int(v) for v in dynamics.learner.n_rfs]
-        return {"rfs_max": float(max(rfs)), "rfs_total": float(sum(rfs))}
-    if isinstance(dynamics, XCSFDynamicsModel):
-        return {"macro": float(dynamics.learner.n_macro), "micro": float(dynamics.learner.n_micro)}
-    return {}
+    """Receptive fields (LWPR, per output and total), classifiers (XCSF), features (SSGPR)."""
+    learner = getattr(dynamics, "learner", None)
+    return {} if learner is None else reading_model_size(learner)
 
 
 # ---------------------------------------------------------------------------- a run
 def run_reaching(
     setup: Setup, params: dict[str, Any], dynamics, force_on: float, force_off: float | None,
     duration: float, application: str | None = None, after: float = math.inf,
+    reading: Reading = PRINTED, monitor: StabilityMonitor | None = None,
 ) -> tuple[pd.DataFrame, GoalSequence, float]:
     """The reaching task of Algorithm 6 for at most ``duration`` s with ``dynamics`` giving
     the torques. The force acts from ``force_on`` s; from ``force_off`` s it is removed at the
@@ -195,7 +229,8 @@ def run_reaching(
     link). Returns the time series (t, q, q̇, τ^con, ee x-y, the goal's index, whether the
     force acted), the goal sequence and the instant of the goal switch after which the force
     was removed (the steps after it are free; NaN if it never was). A run whose torques or
-    state stop being finite ends there."""
+    state stop being finite ends there. ``reading`` gives the simulator and the loop's law;
+    ``monitor`` records the velocity loop's stability margin along the run."""
     application = application or params["force_application"]
     arm = two_link_arm(setup)
     analytic = AnalyticArm(arm)
@@ -208,11 +243,12 @@ def run_reaching(
     goal_idx = np.full(n_steps, -1, dtype=np.int64)
     forced = np.zeros(n_steps, dtype=bool)
     removed_at = math.nan
-    with PyBulletArm(arm, setup.dt, q0=q0) as sim:
+    with reading.backend(arm, setup.dt, q0) as sim:
         gs = GoalSequence(goals(params), float(params["precision"]))
         task = Task("ee", AnalyticTaskModel(analytic, "ee"), gs,
                     TaskController(2, kp=float(params["kp"])))
-        gain = params.get("velocity_gain")
+        if application == "pybullet" and reading.integration != "pybullet":
+            raise ValueError("force_application 'pybullet' needs the PyBullet integration")
         if application == "joint_torque":
             backend = JointTorquePerturbation(sim, analytic, None)
             external = None
@@ -223,8 +259,8 @@ def run_reaching(
             raise ValueError(f"force_application must be 'joint_torque' or 'pybullet', "
                              f"got {application!r}")
         loop = ControlLoop(backend, [task], dynamics, sv_tol=setup.sv_tol, damping=setup.damping,
-                           external_force=external,
-                           velocity_gain=None if gain is None else float(gain))
+                           external_force=external, monitor=monitor,
+                           **reading.loop_kwargs(params.get("velocity_gain")))
         on = False
         k_end = n_steps
         for k in range(n_steps):
@@ -339,20 +375,38 @@ def phase_metrics(reaches: pd.DataFrame, t_ref: float, tol: float, n_show: int
 
 def run_learner(
     setup: Setup, params: dict[str, Any], boot: dict[str, Any], xcsf_params: dict[str, Any],
-    learner: str, seed: int, data=None,
+    learner: str, seed: int, data=None, reading: Reading | None = None,
+    learner_params: dict[str, Any] | None = None, stability: dict | None = None,
+    stability_every: int = 5,
 ) -> tuple[dict[str, pd.DataFrame], pd.DataFrame, dict[str, dict[str, Any]]]:
     """Fig 6.7-6.8 for one learner and seed: the ``on`` run (force, then its removal) and the
     ``off`` run, from the bootstrap of :func:`make_model` (``data``: its states). Returns the
-    time series, the reach table of both runs and the metrics."""
+    time series, the reach table of both runs and the metrics. With a ``reading``, its learner,
+    simulator and loop (``learner`` is its name). If ``stability`` is a dict, the stability
+    monitor's frame of each run is put in it under ``on`` and ``off``."""
     analytic = AnalyticArm(two_link_arm(setup))
-    base = make_model(learner, analytic, params, boot, xcsf_params, seed, data)
+    base = make_model(learner, analytic, params, boot, xcsf_params, seed, data, reading,
+                      learner_params)
+    run_reading = PRINTED if reading is None else reading
     size_boot = model_size(base)
     off = copy.deepcopy(base)
     off.learns = False
     t_a, t_b = float(params["adapt_duration"]), float(params["after_duration"])
+
+    def monitor():
+        if stability is None:
+            return None
+        gain = run_reading.loop_kwargs(params.get("velocity_gain"))["velocity_gain"]
+        return StabilityMonitor(analytic, setup.dt, gain, run_reading.law, stability_every)
+
+    mon_on, mon_off = monitor(), monitor()
     ts_on, gs_on, removed = run_reaching(setup, params, base, 0.0, t_a,
-                                         t_a + float(params["switch_timeout"]) + t_b, after=t_b)
-    ts_off, gs_off, _ = run_reaching(setup, params, off, 0.0, None, t_a)
+                                         t_a + float(params["switch_timeout"]) + t_b, after=t_b,
+                                         reading=run_reading, monitor=mon_on)
+    ts_off, gs_off, _ = run_reaching(setup, params, off, 0.0, None, t_a, reading=run_reading,
+                                     monitor=mon_off)
+    if stability is not None:
+        stability["on"], stability["off"] = mon_on.frame(), mon_off.frame()
     h, lost, tol = float(params["height"]), float(params["lost_deviation"]), float(
         params["straight_tol"])
     r_on = reach_table(ts_on, gs_on, h, lost, removed, "on")

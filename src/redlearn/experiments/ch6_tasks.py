@@ -33,9 +33,11 @@ from redlearn.control import (
     TaskController,
 )
 from redlearn.control.ik import solve_ik
+from redlearn.control.stability import StabilityMonitor
 from redlearn.experiments import ch6_id
 from redlearn.experiments.ch4 import Setup
-from redlearn.learners.dynamics_models import LWPRDynamicsModel
+from redlearn.experiments.ch6_readings import PRINTED, ExcitedDynamics, Reading, model_size
+from redlearn.learners.dynamics_models import LWPRDynamicsModel, RegressionDynamicsModel
 from redlearn.robots.analytic import AnalyticArm
 from redlearn.sim.pybullet_backend import PyBulletArm
 
@@ -69,25 +71,33 @@ def _tasks(analytic: AnalyticArm, params: dict[str, Any], kinematics: dict | Non
 
 
 def _loop(setup: Setup, analytic: AnalyticArm, sim: PyBulletArm, params: dict[str, Any],
-          dynamics, observers=(), kinematics: dict | None = None
-          ) -> tuple[ControlLoop, GoalSequence]:
+          dynamics, observers=(), kinematics: dict | None = None,
+          reading: Reading = PRINTED, monitor=None) -> tuple[ControlLoop, GoalSequence]:
     tasks, goals = _tasks(analytic, params, kinematics)
-    gain = params.get("velocity_gain")
     loop = ControlLoop(sim, tasks, dynamics, method="projection", record_frames=FRAMES,
-                       sv_tol=setup.sv_tol, damping=setup.damping,
-                       velocity_gain=None if gain is None else float(gain),
-                       observers=observers)
+                       sv_tol=setup.sv_tol, damping=setup.damping, observers=observers,
+                       monitor=monitor, **reading.loop_kwargs(params.get("velocity_gain")))
     return loop, goals
 
 
+def stability_monitor(setup: Setup, analytic: AnalyticArm, params: dict[str, Any],
+                      reading: Reading, every: int) -> StabilityMonitor:
+    """The stability monitor of a run of this stage and reading (its K_v and law)."""
+    gain = reading.loop_kwargs(params.get("velocity_gain"))["velocity_gain"]
+    return StabilityMonitor(analytic, setup.dt, gain, reading.law, every)
+
+
 def run_test(setup: Setup, analytic: AnalyticArm, q0: np.ndarray, params: dict[str, Any],
-             dynamics, kinematics: dict | None = None) -> tuple[pd.DataFrame, dict[str, float]]:
+             dynamics, kinematics: dict | None = None, reading: Reading = PRINTED,
+             monitor: StabilityMonitor | None = None) -> tuple[pd.DataFrame, dict[str, float]]:
     """The two tasks for ``params["duration"]`` s from q0 with ``dynamics`` giving the
-    torques (and ``kinematics`` the task models, analytic if None); its time series and
-    scores (end-effector error after ``settle_time``, wrist goals reached)."""
-    with PyBulletArm(setup.arm(), setup.dt, q0=q0) as sim:
-        loop, goals = _loop(setup, analytic, sim, params, dynamics, kinematics=kinematics)
-        rec = loop.run(float(params["duration"]))
+    torques (and ``kinematics`` the task models, analytic if None), in the reading's simulator
+    and loop; its time series and scores (end-effector error after ``settle_time``, wrist
+    goals reached). ``monitor`` records the velocity loop's stability margin along it."""
+    with reading.backend(setup.arm(), setup.dt, q0) as sim:
+        loop, goals = _loop(setup, analytic, sim, params, dynamics, kinematics=kinematics,
+                            reading=reading, monitor=monitor)
+        rec = loop.run(float(params["duration"]), stop_on_divergence=True)
     settle = rec.t >= float(params["settle_time"])
     err1 = rec.errors[0]
     ts = pd.DataFrame({
@@ -101,6 +111,7 @@ def run_test(setup: Setup, analytic: AnalyticArm, q0: np.ndarray, params: dict[s
         "ee_err_max": float(np.max(err1[settle])) if finite else float("nan"),
         "ee_err_mean": float(np.mean(err1[settle])) if finite else float("nan"),
         "wrist_movements": float(len(goals.switches)),
+        "diverged_at": float(rec.diverged_at),
     }
     return ts, scores
 
@@ -116,35 +127,59 @@ def bootstrap_states(analytic: AnalyticArm, n: int, qd_max: float, qdd_max: floa
 def refine_and_test(
     setup: Setup, params: dict[str, Any], boot: dict[str, Any], seed: int,
     progress: bool = False, refined: list | None = None, data=None,
+    reading: Reading = PRINTED, learner_params: dict[str, Any] | None = None,
+    stability: list | None = None, stability_every: int = 5,
 ) -> tuple[pd.DataFrame, dict[str, pd.DataFrame], dict[str, dict[str, dict[str, Any]]]]:
-    """Fig 6.2-6.4 with analytic kinematics, one seed: the analytic-ID run, then the LWPR ID
+    """Fig 6.2-6.4 with analytic kinematics, one seed: the analytic-ID run, then the learnt ID
     bootstrapped on ``boot["n_samples"]`` random states, refined along the task for each count
     of ``params["refine_movements"]`` and tested after it. Returns the table (one row per
-    count), the time series (``analytic`` and ``lwpr``, the most refined model) and the
-    metrics of each model. If ``refined`` is a list, the most refined model (as it was before
-    its test) is appended to it: the learnt-kinematics condition starts from it. The bootstrap
-    states come from ``data`` (stream ``tasks``) or, without it, from
-    :func:`bootstrap_states` (the same numbers)."""
+    count), the time series (``analytic`` and the reading's name, the most refined model) and
+    the metrics of each model. If ``refined`` is a list, the most refined model (as it was
+    before its test) is appended to it: the learnt-kinematics condition starts from it. The
+    bootstrap states come from ``data`` (stream ``tasks``) or, without it, from
+    :func:`bootstrap_states` (the same numbers).
+
+    ``reading`` (:mod:`redlearn.experiments.ch6_readings`) gives the learner (from
+    ``learner_params``, Table 6.1's ``boot["params"]`` if None), the simulator and the loop of
+    every run, and how the refinement runs (excitation, w_gen, a fresh model, its lengths,
+    init_D). If ``stability`` is a list, the stability monitor's frame of each test run
+    (:class:`~redlearn.control.stability.StabilityMonitor`, one command in
+    ``stability_every``) is appended to it, with its refinement count in ``refine_movements``.
+    """
     analytic = AnalyticArm(setup.arm())
     q0 = start_posture(analytic, params["ee_goal"], float(params["wrist_goals"][-1]),
                        params["start_guess"])
-    ts_analytic, s_analytic = run_test(setup, analytic, q0, params, AnalyticDynamics(analytic))
+    ts_analytic, s_analytic = run_test(setup, analytic, q0, params, AnalyticDynamics(analytic),
+                                       reading=reading)
     dof = analytic.n
-    if data is None:
-        X, T = bootstrap_states(analytic, int(boot["n_samples"]), float(boot["qd_max"]),
-                                float(boot["qdd_max"]), seed)
-    else:
-        X, T = data.states("train", int(boot["n_samples"]), dof)
-    learner = ch6_id.make_lwpr(ch6_id.id_params(boot["params"], dof), n_in=3 * dof, n_out=dof)
-    learner.partial_fit(X, T)
-    learner.set_init_D(float(params["refine_init_D"]))
-    counts = sorted(int(m) for m in params["refine_movements"])
+    refine = dict(reading.refine)
+    learner = reading.make_learner(setup.arm(), boot["params"] if learner_params is None
+                                   else learner_params, seed)
+    if not refine.get("fresh", False):
+        if data is None:
+            X, T = bootstrap_states(analytic, int(boot["n_samples"]), float(boot["qd_max"]),
+                                    float(boot["qdd_max"]), seed)
+        else:
+            X, T = data.states("train", int(boot["n_samples"]), dof)
+        learner.partial_fit(X, T)
+    is_lwpr = reading.learner == "lwpr"
+    if is_lwpr:
+        learner.set_init_D(float(refine.get("init_D", params["refine_init_D"])))
+        w_gen_test = float(learner.params["w_gen"])
+        if refine.get("w_gen") is not None:
+            learner.set_w_gen(float(refine["w_gen"]))
+    counts = sorted(int(m) for m in refine.get("movements", params["refine_movements"]))
+    wrap = LWPRDynamicsModel if is_lwpr else RegressionDynamicsModel
+    excitation = float(refine.get("excitation", 0.0))
+    driver = (ExcitedDynamics(analytic, excitation, seed) if excitation > 0
+              else AnalyticDynamics(analytic))
     rows, ts_learnt = [], None
-    # the refinement: the analytic ID drives the arm along the task while LWPR learns (Eq. 6.1)
-    watcher = LWPRDynamicsModel(learner, learn=True)
-    with PyBulletArm(setup.arm(), setup.dt, q0=q0) as sim:
-        drive, goals = _loop(setup, analytic, sim, params, AnalyticDynamics(analytic),
-                             observers=[watcher])
+    # the refinement: the analytic ID drives the arm along the task while the model learns
+    # (Eq. 6.1)
+    watcher = wrap(learner, learn=True)
+    with reading.backend(setup.arm(), setup.dt, q0) as sim:
+        drive, goals = _loop(setup, analytic, sim, params, driver, observers=[watcher],
+                             reading=reading)
         k, t, max_steps = 0, 0.0, int(round(float(params["refine_timeout"]) / setup.dt))
         for m in counts:
             while len(goals.switches) < m and k < max_steps:
@@ -153,33 +188,45 @@ def refine_and_test(
                 t = k * setup.dt
             reached = len(goals.switches) >= m
             model = copy.deepcopy(learner)
+            if is_lwpr and refine.get("w_gen") is not None:
+                model.set_w_gen(w_gen_test)  # the refinement's threshold, not the test's
             if refined is not None and m == counts[-1]:
                 refined.append(copy.deepcopy(model))
-            ts, s = run_test(setup, analytic, q0, params, LWPRDynamicsModel(model, learn=True))
+            monitor = (stability_monitor(setup, analytic, params, reading, stability_every)
+                       if stability is not None else None)
+            ts, s = run_test(setup, analytic, q0, params, wrap(model, learn=True),
+                             reading=reading, monitor=monitor)
+            if monitor is not None:
+                frame = monitor.frame()
+                frame.insert(0, "refine_movements", m)
+                stability.append(frame)
+            size = model_size(model)
             rows.append({"seed": seed, "refine_movements": m, "refine_reached": reached,
-                         "refine_time": t, "rfs_max": int(max(model.n_rfs)), **s})
+                         "refine_time": t, "rfs_max": int(size["rfs_max"]) if "rfs_max" in size
+                         else -1, **s})
             ts_learnt = ts
     table = pd.DataFrame(rows)
     ratio = float(params["accuracy_ratio"])
     ok = table[table.ee_err_max <= ratio * s_analytic["ee_err_max"]]
     needed = float(ok.refine_movements.min()) if len(ok) else float("nan")
     last = table.iloc[-1]
+    name = reading.name
 
     def unit(k: str) -> str:
-        return "m" if k.startswith("ee") else "1"
+        return "m" if k.startswith("ee") else "s" if k == "diverged_at" else "1"
 
     metrics = {
         "analytic": {f"ch6.tasks.analytic.{k}": {"value": v, "unit": unit(k)}
                      for k, v in s_analytic.items()},
-        "lwpr": {
-            **{f"ch6.tasks.lwpr.{k}": {"value": float(last[k]), "unit": unit(k)}
+        name: {
+            **{f"ch6.tasks.{name}.{k}": {"value": float(last[k]), "unit": unit(k)}
                for k in s_analytic},
-            "ch6.tasks.lwpr.ee_err_max_unrefined": {
+            f"ch6.tasks.{name}.ee_err_max_unrefined": {
                 "value": float(table.iloc[0].ee_err_max), "unit": "m"},
-            "ch6.tasks.lwpr.refine_movements_needed": {"value": needed, "unit": "1"},
+            f"ch6.tasks.{name}.refine_movements_needed": {"value": needed, "unit": "1"},
         },
     }
-    return table, {"analytic": ts_analytic, "lwpr": ts_learnt}, metrics
+    return table, {"analytic": ts_analytic, name: ts_learnt}, metrics
 
 
 def fig_errors(series: dict[str, pd.DataFrame], bound: float = 0.015):
@@ -224,14 +271,17 @@ def fig_refinement(table: pd.DataFrame, analytic_err: float):
 # ------------------------------------------------------------------ learnt kinematics
 def run_learnt_kinematics(
     setup: Setup, params: dict[str, Any], id_model, kinematics: dict[str, Any], condition: str,
-    learnt_id_metrics: dict[str, dict[str, Any]] | None = None,
+    learnt_id_metrics: dict[str, dict[str, Any]] | None = None, reading: Reading = PRINTED,
+    monitor: StabilityMonitor | None = None,
 ) -> tuple[pd.DataFrame, dict[str, dict[str, Any]]]:
     """Fig 6.3-6.4's third condition, one seed: learnt kinematics (``kinematics``: frame ->
     LWPR forward-kinematics model, chapter 4's bootstrap) and the learnt inverse dynamics
     ``id_model`` (the seed's most refined LWPR ID), both learning during the run, from the
     same start as the other conditions. Metrics under ``ch6.tasks.<condition>.``; with the
     same seed's learnt-ID metrics, also the gap between the two learnt conditions' mean
-    end-effector errors (the thesis: "no significant difference")."""
+    end-effector errors (the thesis: "no significant difference"). ``reading``: the ID's
+    learner, simulator and loop (the kinematic models are any estimator with LWPR's
+    ``predict_J``/``update``: LWPR, SSGPR)."""
     from redlearn.learners.kinematic_models import LWPRTaskModel
 
     analytic = AnalyticArm(setup.arm())
@@ -241,13 +291,16 @@ def run_learnt_kinematics(
     missing = {"ee", "wrist"} - set(kin)
     if missing:
         raise ValueError(f"the learnt-kinematics condition needs models of {sorted(missing)}")
-    ts, s = run_test(setup, analytic, q0, params, LWPRDynamicsModel(id_model, learn=True),
-                     kinematics=kin)
+    wrap = LWPRDynamicsModel if reading.learner == "lwpr" else RegressionDynamicsModel
+    ts, s = run_test(setup, analytic, q0, params, wrap(id_model, learn=True),
+                     kinematics=kin, reading=reading, monitor=monitor)
     pre = f"ch6.tasks.{condition}"
-    metrics = {f"{pre}.{k}": {"value": v, "unit": "1" if k == "wrist_movements" else "m"}
+    metrics = {f"{pre}.{k}": {"value": v, "unit": {"wrist_movements": "1",
+                                                   "diverged_at": "s"}.get(k, "m")}
                for k, v in s.items()}
     if learnt_id_metrics is not None:
-        other = learnt_id_metrics.get("ch6.tasks.lwpr.ee_err_mean", {}).get("value")
+        other = learnt_id_metrics.get(f"ch6.tasks.{reading.name}.ee_err_mean",
+                                      {}).get("value")
         mine = s["ee_err_mean"]
         gap = abs(mine - other) if other is not None and np.isfinite(mine) else float("nan")
         metrics[f"{pre}.ee_err_mean_gap_vs_learnt_id"] = {"value": float(gap), "unit": "m"}

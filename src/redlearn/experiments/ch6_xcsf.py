@@ -32,7 +32,6 @@ from redlearn.experiments.ch4_xcsf import reachable_goal_sampler
 from redlearn.learners.dynamics_models import XCSFDynamicsModel
 from redlearn.metrics import mean_std_by, segment_reaches
 from redlearn.robots.analytic import AnalyticArm
-from redlearn.sim.pybullet_backend import PyBulletArm
 
 TWO_PI = 2.0 * np.pi
 
@@ -50,11 +49,19 @@ def make_xcsf_id(params: dict[str, Any], dof: int, qd_max: float, seed: int):
 
 def run_learning_curve(
     setup: Setup, params: dict[str, Any], xcsf_params: dict[str, Any], seed: int,
-    progress: bool = False,
+    progress: bool = False, model=None, reading=None,
 ) -> tuple[pd.DataFrame, XCSFDynamicsModel]:
     """Fig 6.5 for one run: online MAE of each torque and the classifier counts every
-    ``eval_every`` control steps over ``iterations`` steps of random reaching."""
+    ``eval_every`` control steps over ``iterations`` steps of random reaching. ``model``: the
+    learning dynamics model to watch instead of XCSF (anything with ``observe``,
+    ``take_errors``, ``skipped`` and ``learner``: :class:`OnlineErrors`); its size columns are
+    those of :func:`redlearn.experiments.ch6_readings.model_size`; ``reading`` its simulator.
+    """
     from tqdm.auto import tqdm
+
+    from redlearn.experiments.ch6_readings import PRINTED, model_size
+
+    reading = PRINTED if reading is None else reading
 
     arm = setup.arm()
     analytic = AnalyticArm(arm)
@@ -62,14 +69,15 @@ def run_learning_curve(
     rng = np.random.default_rng([int(seed), 65])
     goals = RandomGoals(reachable_goal_sampler(analytic, rng), float(params["precision"]),
                         float(params["goal_timeout"]))
-    model = XCSFDynamicsModel(make_xcsf_id(xcsf_params, dof, float(params["qd_max"]), seed),
-                              float(params["qd_max"]))
+    if model is None:
+        model = XCSFDynamicsModel(make_xcsf_id(xcsf_params, dof, float(params["qd_max"]),
+                                               seed), float(params["qd_max"]))
     n_iter, every = int(params["iterations"]), int(params["eval_every"])
     if n_iter < 1 or every < 1:
         raise ValueError("iterations and eval_every must be positive")
     q0 = rng.uniform(0.0, TWO_PI, dof)
     rows = []
-    with PyBulletArm(arm, setup.dt, q0=q0) as sim:
+    with reading.backend(arm, setup.dt, q0) as sim:
         task = Task("ee", AnalyticTaskModel(analytic, "ee"), goals,
                     TaskController(2, kp=float(params["kp"])))
         loop = ControlLoop(sim, [task], AnalyticDynamics(analytic), sv_tol=setup.sv_tol,
@@ -83,7 +91,8 @@ def run_learning_curve(
                 rows.append({
                     "seed": seed, "iteration": k + 1,
                     **{f"mae_tau{j + 1}": float(mae[j]) for j in range(dof)},
-                    "n_macro": int(model.learner.n_macro), "n_micro": int(model.learner.n_micro),
+                    **{(f"n_{k}" if k in ("macro", "micro") else k): int(v)
+                       for k, v in model_size(model.learner).items()},
                     "skipped": int(model.skipped),
                     "goals_reached": sum(a.reached for a in goals.attempts),
                 })
@@ -154,14 +163,18 @@ def fig_learning_curve(summary: pd.DataFrame, max_pop: int):
 
 # ------------------------------------------------------------------ Fig 6.6
 def run_point_to_point(
-    setup: Setup, params: dict[str, Any], learner, qd_max: float,
+    setup: Setup, params: dict[str, Any], learner, qd_max: float, dynamics=None,
+    name: str = "xcsf", reading=None, monitor=None,
 ) -> tuple[pd.DataFrame, dict[str, dict[str, Any]]]:
     """Fig 6.6 for one run: the §4.3.1 point-to-point task with analytic kinematics and the
     torques of the XCSF inverse dynamics (Eq. 6.3), learning on (Eq. 6.2), for
     ``params["duration"]`` s. A run whose torques stop being finite ends there (recorded in
-    ``diverged_at``)."""
+    ``diverged_at``). ``dynamics``: another learnt inverse dynamics in its place (metrics
+    under ``ch6.xcsf_p2p.<name>``), ``reading`` its simulator and loop
+    (:mod:`redlearn.experiments.ch6_readings`), ``monitor`` a stability monitor."""
     from redlearn.control import GoalSequence
     from redlearn.control.ik import solve_ik
+    from redlearn.experiments.ch6_readings import PRINTED
 
     arm = setup.arm()
     analytic = AnalyticArm(arm)
@@ -169,20 +182,24 @@ def run_point_to_point(
     q0 = solve_ik(AnalyticTaskModel(analytic, "ee").predict, start,
                   np.asarray(params["ik_guess"], float))
     goals = GoalSequence([params["goal"], start], float(params["precision"]), cyclic=True)
-    model = XCSFDynamicsModel(learner, qd_max, learn=bool(params["learn"]))
+    reading = PRINTED if reading is None else reading
+    if dynamics is None:
+        model = XCSFDynamicsModel(learner, qd_max, learn=bool(params["learn"]))
+    else:
+        model = dynamics
+        model.learns = bool(params["learn"])
     n = int(round(float(params["duration"]) / setup.dt))
     t = np.arange(n) * setup.dt
     path = np.full((n, 2), np.nan)
     ref = np.full((n, 2), np.nan)
     qd_abs = np.full(n, np.nan)
     diverged_at = float("nan")
-    gain = params.get("velocity_gain")
-    with PyBulletArm(arm, setup.dt, q0=q0) as sim:
+    with reading.backend(arm, setup.dt, q0) as sim:
         task = Task("ee", AnalyticTaskModel(analytic, "ee"), goals,
                     TaskController(2, kp=float(params["kp"])))
         loop = ControlLoop(sim, [task], model, sv_tol=setup.sv_tol,
-                           damping=setup.damping,
-                           velocity_gain=None if gain is None else float(gain))
+                           damping=setup.damping, monitor=monitor,
+                           **reading.loop_kwargs(params.get("velocity_gain")))
         for k in range(n):
             try:
                 _, qd, _, _, xi, refs, _ = loop.step(t[k])
@@ -200,7 +217,7 @@ def run_point_to_point(
                                [s.error for s in goals.switches]) if ok.any()
                else pd.DataFrame(columns=["straightness", "max_deviation"]))  # diverged at once
     nr = len(reaches)
-    pre = "ch6.xcsf_p2p.xcsf"
+    pre = f"ch6.xcsf_p2p.{name}"
     metrics = {
         f"{pre}.n_reaches": {"value": float(nr), "unit": "1"},
         f"{pre}.straightness_final": {

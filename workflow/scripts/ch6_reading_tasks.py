@@ -1,0 +1,31 @@
+"""Snakemake script: Fig 6.2-6.4 for one reading of ch6.readings and seed, with the stability
+margin of every test run."""
+
+import pandas as pd
+
+from redlearn.experiments import ch4, ch6_data, ch6_tasks
+from redlearn.experiments.ch6_readings import Reading
+from redlearn.smk import logged, write_run_metrics
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    reading = Reading.from_config(smk.params.name, smk.params.reading)
+    boot = {**dict(smk.params.bootstrap), "n_samples": smk.params.tasks["bootstrap_samples"]}
+    refined, stability = [], []
+    table, series, metrics = ch6_tasks.refine_and_test(
+        setup, dict(smk.params.tasks), boot, smk.params.seed, refined=refined,
+        data=ch6_data.load_states(smk.input.data, "tasks", seed=smk.params.seed,
+                                  spec=smk.params.data_spec, robot=smk.params.robot),
+        reading=reading, learner_params=dict(smk.params.learner_params), stability=stability,
+        stability_every=int(smk.params.stability_every))
+    refined[0].save(smk.output.model)  # the learnt-kinematics condition starts from it
+    table.to_csv(smk.output.table, index=False)
+    series["analytic"].to_parquet(smk.output.analytic, index=False)
+    series[reading.name].to_parquet(smk.output.series, index=False)
+    pd.concat(stability, ignore_index=True).to_parquet(smk.output.stability, index=False)
+    write_run_metrics(smk.output.metrics, 6, "tasks", reading.name, int(smk.params.seed),
+                      {**metrics[reading.name],
+                       **{k.replace("ch6.tasks.analytic.", f"ch6.tasks.{reading.name}.analytic_"):
+                          v for k, v in metrics["analytic"].items()}})
+    print(table.to_string())

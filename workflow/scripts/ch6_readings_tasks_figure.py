@@ -1,0 +1,24 @@
+"""Snakemake script: Fig 6.2 and 6.4 with every reading and learner."""
+
+import json
+
+import pandas as pd
+
+from redlearn.experiments import ch6_readings_figures as rf
+from redlearn.experiments.ch4_figures import save_figure
+from redlearn.smk import logged
+
+smk = snakemake  # noqa: F821 (injected by Snakemake)
+with logged(smk.log[0]):
+    names = list(smk.params.names)
+    tables = {m: pd.concat([pd.read_csv(f) for f in smk.params.tables[m]], ignore_index=True)
+              for m in names}
+    series = {m: [pd.read_parquet(f) for f in smk.params.series[m]] for m in names}
+    analytic = [pd.read_parquet(f) for f in smk.input.analytic]
+    settle = 1.0
+    err = max(float(a.err1[a.t >= settle].max()) for a in analytic)
+    labels = dict(smk.params.labels)
+    save_figure(rf.fig_readings_refinement(tables, err, labels), smk.output.fig62[: -len(".png")])
+    save_figure(rf.fig_readings_errors(series, labels), smk.output.fig64[: -len(".png")])
+    print(json.dumps({m: float(t.groupby("refine_movements").ee_err_max.median().iloc[-1])
+                      for m, t in tables.items()}, indent=1))
