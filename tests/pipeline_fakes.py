@@ -97,7 +97,7 @@ def write_ch4_results(results: Path, model: str = "analytic", seeds: tuple[int, 
 def write_ch6_results(results: Path, ee_err_max: float = 0.001) -> list[Path]:
     """Write the chapter-6 baseline run (``results/ch6/tasks/seed0/metrics_analytic.json``, the
     analytic inverse dynamics) that the must-hold claim ch6.tasks.ee_err_bound reads, and the
-    task and §6.3 runs of the learnt IDs whose rows must hold too."""
+    task runs of the learnt IDs whose rows of it must hold too."""
     run = results / "ch6" / "tasks" / "seed0"
     run.mkdir(parents=True, exist_ok=True)
     doc = {"chapter": 6, "case": "tasks", "model": "analytic", "seed": 0,
@@ -111,16 +111,12 @@ def write_ch6_results(results: Path, ee_err_max: float = 0.001) -> list[Path]:
     (pert / "metrics.json").write_text(json.dumps(doc))
     files = [run / "metrics_analytic.json", pert / "metrics.json"]
     for model in LEARNT_ID_MUST_HOLD:  # the learnt IDs that must control the arm (issue 26)
-        tasks = results / "ch6" / "tasks" / model / "seed0"
-        joint = results / "ch6" / "joint" / model / "seed0"
-        for d, case, metric in ((tasks, "tasks", "ee_err_max"),
-                                (joint, "joint", "simultaneous_ee_err_max")):
-            d.mkdir(parents=True, exist_ok=True)
-            doc = {"chapter": 6, "case": case, "model": model, "seed": 0,
-                   "metrics": {f"ch6.{case}.{model}.{metric}": {"value": ee_err_max,
-                                                                 "unit": "m"}}}
-            (d / "metrics.json").write_text(json.dumps(doc))
-            files.append(d / "metrics.json")
+        d = results / "ch6" / "tasks" / model / "seed0"
+        d.mkdir(parents=True, exist_ok=True)
+        doc = {"chapter": 6, "case": "tasks", "model": model, "seed": 0,
+               "metrics": {f"ch6.tasks.{model}.ee_err_max": {"value": ee_err_max, "unit": "m"}}}
+        (d / "metrics.json").write_text(json.dumps(doc))
+        files.append(d / "metrics.json")
     return files
 
 

@@ -181,6 +181,11 @@ def test_refine_and_test_plumbing():
     assert metrics["analytic"]["ch6.tasks.analytic.ee_err_max"]["value"] < 1e-3
     assert all(k.startswith("ch6.tasks.lwpr.") for k in metrics["lwpr"])
     assert "ch6.tasks.lwpr.refine_movements_needed" in metrics["lwpr"]
+    # the fields the refinement created are counted before each test (none before refining;
+    # a model only grows while it refines), and the longest refinement's count is a metric
+    assert table.refine_new_rfs.iloc[0] == 0 and table.refine_new_rfs.iloc[1] >= 0
+    assert (metrics["lwpr"]["ch6.tasks.lwpr.refine_new_rfs"]["value"]
+            == table.refine_new_rfs.iloc[-1])
 
 
 # ------------------------------------------------------------------ Fig 6.5

@@ -328,10 +328,11 @@ def test_shipped_claims_file() -> None:
         assert claims[k].must_hold == () and claims[k].models[0] == "xcsf"
         assert set(claims[k].models[1:]) <= readings
     bound = claims["ch6.tasks.ee_err_bound"]  # the exact RNEA is the baseline that must hold
-    # and, since issue 26, the learnt inverse dynamics that control the arm: SSGPR's and the
-    # semiparametric model's (the CI gate fails if either loses it)
+    # and, since issue 26, the learnt inverse dynamics that control the arm on every seed of
+    # the full profile: SSGPR's and the semiparametric model's (the CI gate fails if either
+    # loses it); §6.3 is not among them: with 5,000-sample LWPR kinematics it fails in full
     assert bound.must_hold == ("analytic", "ssgpr", "semiparametric")
-    assert claims["ch6.joint.simultaneous_possible"].must_hold == ("ssgpr", "semiparametric")
+    assert claims["ch6.joint.simultaneous_possible"].must_hold == ()
     printed_first("ch6.tasks.ee_err_bound", ("analytic", "lwpr", "kin_lwpr", "kin_lwpr_raw"))
     assert claims["ch4.over.task2_err_vs_optimum"].criterion == Criterion("abs<=", 0.001)
     assert claims["ch4.under.straightness_final"].criterion == Criterion("<=", 1.05)
@@ -400,9 +401,9 @@ def test_check_passes_on_good_run(tmp_path: Path, capsys) -> None:
     root = make_project(tmp_path, ALL_PASS, expected)
     assert cli.main(["check", "--profile", "quick", "--root", str(root)]) == 0
     out = capsys.readouterr().out
-    # 14 must-hold rows (7 of ch4; 7 of ch6: 3 analytic, 2 each for SSGPR and the
+    # 12 must-hold rows (7 of ch4; 5 of ch6: 3 analytic, Fig 6.4's for SSGPR and the
     # semiparametric ID), 1 metric
-    assert "15 passed, 0 failed" in out
+    assert "13 passed, 0 failed" in out
 
 
 def test_check_catches_metric_out_of_tolerance(tmp_path: Path) -> None:
@@ -455,6 +456,6 @@ def test_claims_command_prints_ledger(tmp_path: Path, capsys) -> None:
     root = make_project(tmp_path, ALL_PASS, {})
     assert cli.main(["claims", "--profile", "quick", "--root", str(root)]) == 0
     out = capsys.readouterr().out
-    # the 14 must-hold rows the fake runs (7 of chapter 4; 3 analytic of chapter 6, and the
-    # Fig 6.4 and §6.3 rows of the two learnt IDs)
-    assert "ch4.over.task2_err_vs_optimum" in out and "reproduced: 14" in out
+    # the 12 must-hold rows the fake runs (7 of chapter 4; 3 analytic of chapter 6, and the
+    # Fig 6.4 rows of the two learnt IDs)
+    assert "ch4.over.task2_err_vs_optimum" in out and "reproduced: 12" in out

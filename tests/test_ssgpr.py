@@ -1,7 +1,8 @@
 """Properties of :class:`redlearn.learners.ssgpr.SSGPR` (incremental sparse spectrum GP
 regression, Gijsberts & Metta 2013).
 
-Speed and the chapter 6 accuracy are measured in ``bench/bench_ssgpr.py`` only.
+Speed is measured in ``bench/bench_ssgpr.py`` only; the chapter 6 accuracy of the defaults is
+tested here too (issue 26's bar) and measured for every D there.
 """
 
 from __future__ import annotations
@@ -363,6 +364,23 @@ def test_learns_the_2dof_inverse_dynamics(arm2, encoding: str, bound: float) -> 
     m.partial_fit(X[500:], T[500:])
     err = nmse(m.predict(Xt), Tt)
     assert np.all(err < bound), err
+
+
+def test_the_defaults_learn_the_3dof_inverse_dynamics_of_fig_6_1() -> None:
+    """Issue 26's bar for the defaults: ``SSGPR(9, 3)`` with nothing else set, fed the raw
+    (q, q̇, q̈) → τ of Fig 6.1's protocol (the thesis's 3-DOF arm), reaches at 15,000 samples
+    an NMSE ≤ 0.05 on τ1 and τ2 and ≤ 0.5 on τ3 (measured: 0.003 / 0.006 / 0.03; Table 6.1's
+    LWPR on the same stream 0.27 / 0.62 / 1.0)."""
+    from redlearn.experiments import ch6_id
+    from redlearn.robots.analytic import AnalyticArm
+    from redlearn.robots.planar_arm import PlanarArm
+
+    arm = AnalyticArm(PlanarArm((0.5, 0.4, 0.2), (1.0, 0.8, 0.2), 9.81))
+    (X, T), (Xt, Tt) = ch6_id.trial_states(arm, 0, 15000, 1000, 10.0, 200.0)
+    m = SSGPR(9, 3)
+    m.partial_fit(X, T)
+    err = nmse(m.predict(Xt), Tt)
+    assert err[0] <= 0.05 and err[1] <= 0.05 and err[2] <= 0.5, err
 
 
 # --- bad numbers -----------------------------------------------------------------------------

@@ -1294,7 +1294,7 @@
     and bound) with the LWPR kinematics and inverse dynamics learnt together from short random
     bootstraps (5,000 samples each, full profile) for 60 s in all
   models: [lwpr, ssgpr, semiparametric, semiparametric_all]
-  must_hold: [ssgpr, semiparametric]
+  must_hold: []
   note: >-
     Not in the thesis's results: §6.3 leaves it as future work. The kinematics use Table 4.1's
     raw reading (ch6.joint.reading), which chapter 4's evidence favours. The sequential

@@ -252,6 +252,7 @@ TABLE_COLUMNS = (
     ("fig6_1_nmse_tau3", "ch6.id_bootstrap.{m}.nmse_tau3_final", "mean", ""),
     ("fig6_4_ee_err_max", "ch6.tasks.{m}.ee_err_max", "mean", "m"),
     ("fig6_4_seeds_under_bound", "ch6.tasks.{m}.ee_err_max", "under:0.015", ""),
+    ("fig6_2_new_rfs", "ch6.tasks.{m}.refine_new_rfs", "mean", ""),
     ("fig6_2_movements_needed", "ch6.tasks.{m}.refine_movements_needed", "mean", ""),
     ("fig6_6_straightness", "ch6.xcsf_p2p.{m}.straightness_final", "mean", ""),
     ("fig6_7_dev_fifth", "ch6.perturb.{m}.on_dev_fifth", "mean", "m"),
@@ -286,8 +287,9 @@ def _summarise(values: list[float], how: str, tol: float) -> str:
 def readings_table(runs: list[Mapping[str, Any]], names: list[str], labels: Mapping[str, str],
                    stages: Mapping[str, list[str]], tol: float) -> pd.DataFrame:
     """Reading × (Fig 6.1 fields and NMAE, Fig 6.4 largest error and seeds under 0.015 m, the
-    refinement needed, Fig 6.6 straightness, Fig 6.7 deviation of the fifth reach and seeds
-    adapted (within ``tol``) or lost, Fig 6.8 recovery time, §6.3) from the runs' metrics
+    fields the refinement created (LWPR, all outputs) and the refinement needed, Fig 6.6
+    straightness, Fig 6.7 deviation of the fifth reach and seeds adapted (within ``tol``) or
+    lost, Fig 6.8 recovery time, §6.3) from the runs' metrics
     files (mean ± std over seeds; a/b: seeds of b that meet it). A stage a reading does not
     change shows "= lwpr" (it is the printed setup's run)."""
     values: dict[str, list[float]] = {}

@@ -163,6 +163,7 @@ def refine_and_test(
             X, T = data.states("train", int(boot["n_samples"]), dof)
         learner.partial_fit(X, T)
     is_lwpr = reading.learner == "lwpr"
+    boot_rfs = model_size(learner).get("rfs_total", -1.0)  # -1: not a receptive-field model
     if is_lwpr:
         learner.set_init_D(float(refine.get("init_D", params["refine_init_D"])))
         w_gen_test = float(learner.params["w_gen"])
@@ -192,6 +193,8 @@ def refine_and_test(
                 model.set_w_gen(w_gen_test)  # the refinement's threshold, not the test's
             if refined is not None and m == counts[-1]:
                 refined.append(copy.deepcopy(model))
+            # receptive fields the refinement created (all outputs), counted before the test
+            new_rfs = (model_size(model)["rfs_total"] - boot_rfs) if boot_rfs >= 0 else -1.0
             monitor = (stability_monitor(setup, analytic, params, reading, stability_every)
                        if stability is not None else None)
             ts, s = run_test(setup, analytic, q0, params, wrap(model, learn=True),
@@ -202,8 +205,8 @@ def refine_and_test(
                 stability.append(frame)
             size = model_size(model)
             rows.append({"seed": seed, "refine_movements": m, "refine_reached": reached,
-                         "refine_time": t, "rfs_max": int(size["rfs_max"]) if "rfs_max" in size
-                         else -1, **s})
+                         "refine_time": t, "refine_new_rfs": int(new_rfs),
+                         "rfs_max": int(size["rfs_max"]) if "rfs_max" in size else -1, **s})
             ts_learnt = ts
     table = pd.DataFrame(rows)
     ratio = float(params["accuracy_ratio"])
@@ -226,6 +229,9 @@ def refine_and_test(
             f"ch6.tasks.{name}.refine_movements_needed": {"value": needed, "unit": "1"},
         },
     }
+    if int(last["refine_new_rfs"]) >= 0:  # LWPR: the fields the longest refinement created
+        metrics[name][f"ch6.tasks.{name}.refine_new_rfs"] = {
+            "value": float(last["refine_new_rfs"]), "unit": "1"}
     return table, {"analytic": ts_analytic, name: ts_learnt}, metrics
 
 
