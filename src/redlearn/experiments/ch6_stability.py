@@ -64,6 +64,14 @@ def summary_row(frame: pd.DataFrame, lost_at: float) -> dict[str, float]:
     }
 
 
+def _grid(plt, n: int, cols: int = 4):
+    """A figure of n panels, at most ``cols`` a row, sharing the y axis."""
+    cols = min(cols, max(1, n))
+    rows = int(math.ceil(n / cols))
+    return plt.subplots(rows, cols, figsize=(3.3 * cols, 2.7 * rows), squeeze=False,
+                        sharey=True)
+
+
 def _title(name: str, labels: Mapping[str, str], width: int = 44) -> str:
     """A panel's title: the model and its label, wrapped to the panel's width."""
     return textwrap.fill(f"{name}: {labels.get(name, name)}", width)
@@ -96,10 +104,7 @@ def fig_radius(groups: Mapping[str, tuple[Sequence[pd.DataFrame], Sequence[float
     from redlearn.experiments.ch4_figures import plt
 
     names = list(groups)
-    cols = min(4, max(1, len(names)))
-    rows = int(math.ceil(len(names) / cols))
-    fig, axes = plt.subplots(rows, cols, figsize=(3.3 * cols, 2.7 * rows), squeeze=False,
-                             sharey=True)
+    fig, axes = _grid(plt, len(names))
     for ax, name in zip(axes.ravel(), names, strict=False):
         frames, lost = groups[name]
         _panel(ax, frames, lost, _title(name, labels))
@@ -122,10 +127,7 @@ def fig_eigenvalues(groups: Mapping[str, pd.DataFrame], labels: Mapping[str, str
     from redlearn.experiments.ch4_figures import plt
 
     names = list(groups)
-    cols = min(4, max(1, len(names)))
-    rows = int(math.ceil(len(names) / cols))
-    fig, axes = plt.subplots(rows, cols, figsize=(3.3 * cols, 2.7 * rows), squeeze=False,
-                             sharey=True)
+    fig, axes = _grid(plt, len(names))
     for ax, name in zip(axes.ravel(), names, strict=False):
         f = groups[name]
         ax.axhspan(0.0, 2.0, color="tab:green", alpha=0.12, lw=0)

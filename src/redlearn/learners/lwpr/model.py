@@ -77,6 +77,7 @@ from redlearn.learners.lwpr.layout import (
     layout,
     scan_table,
 )
+from redlearn.learners.shapes import checked_xy
 
 __all__ = ["LWPR", "DEFAULT_CUTOFF"]
 
@@ -347,25 +348,7 @@ class LWPR:
     def _check_xy(self, X: ArrayLike, Y: ArrayLike, single: bool) -> tuple[Array, Array]:
         """Shapes checked, as C-contiguous float64 2-D arrays; finiteness is checked by the
         kernel (which learns nothing from a stream holding a NaN or inf)."""
-        X = np.ascontiguousarray(X, dtype=np.float64)
-        Y = np.ascontiguousarray(Y, dtype=np.float64)
-        if single:
-            if X.shape != (self._n_in,):
-                raise ValueError(f"x must have shape ({self._n_in},), got {X.shape}")
-            if Y.ndim == 0 and self._n_out == 1:
-                Y = Y.reshape(1)
-            if Y.shape != (self._n_out,):
-                raise ValueError(f"y must have shape ({self._n_out},), got {Y.shape}")
-            X = X.reshape(1, -1)
-            Y = Y.reshape(1, -1)
-        else:
-            if X.ndim != 2 or X.shape[1] != self._n_in:
-                raise ValueError(f"X must have shape (t, {self._n_in}), got {X.shape}")
-            if Y.ndim == 1 and self._n_out == 1:
-                Y = Y.reshape(-1, 1)
-            if Y.shape != (X.shape[0], self._n_out):
-                raise ValueError(f"Y must have shape ({X.shape[0]}, {self._n_out}), got {Y.shape}")
-        return X, Y
+        return checked_xy(X, Y, self._n_in, self._n_out, single)
 
     def _grow(self) -> None:
         n_out, cap, size = self._F.shape

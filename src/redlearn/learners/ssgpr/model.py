@@ -70,6 +70,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from redlearn.learners.shapes import checked_xy
 from redlearn.learners.ssgpr import io as ssgpr_io
 from redlearn.learners.ssgpr.hyper import fit_hyperparameters
 from redlearn.learners.ssgpr.kernels import (
@@ -454,25 +455,7 @@ class SSGPR:
 
     # -- learning ---------------------------------------------------------------------------
     def _check_xy(self, X: ArrayLike, Y: ArrayLike, single: bool) -> tuple[Array, Array]:
-        X = np.ascontiguousarray(X, dtype=np.float64)
-        Y = np.ascontiguousarray(Y, dtype=np.float64)
-        if single:
-            if X.shape != (self._n_in,):
-                raise ValueError(f"x must have shape ({self._n_in},), got {X.shape}")
-            if Y.ndim == 0 and self._n_out == 1:
-                Y = Y.reshape(1)
-            if Y.shape != (self._n_out,):
-                raise ValueError(f"y must have shape ({self._n_out},), got {Y.shape}")
-            X = X.reshape(1, -1)
-            Y = Y.reshape(1, -1)
-        else:
-            if X.ndim != 2 or X.shape[1] != self._n_in:
-                raise ValueError(f"X must have shape (t, {self._n_in}), got {X.shape}")
-            if Y.ndim == 1 and self._n_out == 1:
-                Y = Y.reshape(-1, 1)
-            if Y.shape != (X.shape[0], self._n_out):
-                raise ValueError(f"Y must have shape ({X.shape[0]}, {self._n_out}), got {Y.shape}")
-        return X, Y
+        return checked_xy(X, Y, self._n_in, self._n_out, single)
 
     def _learn(self, X: Array, Y: Array, Yp: Array) -> Array:
         """RLS-learn the rows of ``X``, ``Y`` (after the warm-up); ``Yp`` receives the
