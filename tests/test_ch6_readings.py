@@ -90,6 +90,47 @@ def test_monitor_records_the_margin_along_a_run(analytic):
         StabilityMonitor(analytic, 0.01, every=0)
 
 
+@pytest.mark.parametrize("law", ["explicit", "impedance"])
+def test_monitor_is_exact_for_one_arboris_step(analytic, law):
+    """One ArborisArm step under Algorithm 5's law with Â = k A (exact bias): the velocity
+    error e = q̇* − q̇ becomes M e with M the monitor's iteration matrix of A + dt N(q, q̇)
+    (ARBORIS integrates N q̇ implicitly, Eq. 4.1); the mass matrix alone misses it."""
+    dt, k = 0.01, 1.7
+    kv = 1.0 / dt
+    rng = np.random.default_rng(5)
+    q, qd, qd_star = rng.uniform(-1, 1, 3), rng.uniform(-3, 3, 3), rng.uniform(-3, 3, 3)
+    A = analytic.mass_matrix(q)
+    A_hat = k * A
+    tau = analytic.inverse_dynamics(q, qd, k * kv * (qd_star - qd))
+    Z = None
+    if law == "impedance":  # τ = τ₀ + Z q̇(t+dt), τ₀ = ÎD + K_v Â q̇, Z = −K_v Â
+        tau, Z = tau + kv * A_hat @ qd, -kv * A_hat
+    sim = ArborisArm(thesis_arm(), dt, q, qd)
+    sim.step(tau, impedance=Z)
+    e, e_next = qd_star - qd, qd_star - sim.state()[1]
+    A_step = A + dt * analytic.coriolis_matrix(q, qd)
+    np.testing.assert_allclose(e_next, iteration_matrix(A_step, A_hat, kv * dt, law) @ e,
+                               rtol=1e-9, atol=1e-12)
+    assert np.abs(e_next - iteration_matrix(A, A_hat, kv * dt, law) @ e).max() > 1e-4
+    # the monitor reads the same matrix when told the integration is implicit in N
+    mon = StabilityMonitor(analytic, dt, None, law, every=1, implicit_coriolis=True)
+    mon.record(0.0, q, qd, np.zeros(3), ScaledInertia(analytic, k))
+    f = mon.frame()
+    assert f.rho.iloc[0] == pytest.approx(
+        spectral_radius(iteration_matrix(A_step, A_hat, kv * dt, law)), rel=1e-12)
+    assert f.kv_dt.iloc[0] == pytest.approx(1.0)
+
+
+def test_monitor_without_a_finite_inertia_reads_no_margin(analytic):
+    class NoInertia(ScaledInertia):
+        def inertia(self, q, qd, qdd):
+            return np.full((3, 3), np.nan)
+
+    mon = StabilityMonitor(analytic, 0.01, every=1)
+    mon.record(0.0, np.zeros(3), np.zeros(3), np.zeros(3), NoInertia(analytic, 1.0))
+    assert np.isinf(mon.frame().rho.iloc[0]) and np.isinf(mon.frame().rho_explicit.iloc[0])
+
+
 def test_lwpr_inertia_is_the_q_dd_slope_of_its_prediction(analytic):
     model = ch6_id.make_lwpr(ch6_id.id_params(TABLE_6_1, 3), n_in=9, n_out=3)
     X, T = ch6_id.id_dataset(analytic, *ch6_id.random_states(np.random.default_rng(3), 800, 3,

@@ -257,6 +257,25 @@ def test_bad_chapter_6_values_are_named() -> None:
     assert "ch6.tasks" in errors_of(cfg) and "force" in errors_of(cfg)
 
 
+def test_bad_chapter_6_learner_values_are_named() -> None:
+    """Chapter 6's SSGPR sections (issue 26): angles among the arm's joints (the 2-DOF arm's
+    under the force), a warm-up of 0 with its scales, and the readings' bounds positive."""
+    cfg = load("quick")
+    cfg["ch6"]["learners"]["ssgpr"]["params"].update(encoding="sincos", angle_dims=[0, 1, 2])
+    errors = errors_of(cfg)  # fine on the 3-DOF arm, not on the perturbation's 2-DOF arm
+    assert "'ch6.perturbation.ssgpr.angle_dims.2'" in errors
+    assert "'ch6.learners.ssgpr.params.angle_dims" not in errors
+    cfg = load("quick")
+    cfg["ch6"]["learners"]["ssgpr"]["online_params"]["warmup"] = 0
+    assert "'ch6.learners.ssgpr.online_params.length_scale': warmup 0" in errors_of(cfg)
+    cfg = load("quick")
+    cfg["ch6"]["learners"]["ssgpr"]["params"]["encoding"] = "sincos"
+    assert "'ch6.learners.ssgpr.params.angle_dims': encoding sincos needs" in errors_of(cfg)
+    cfg = load("quick")
+    cfg["ch6"]["tasks"]["error_bound"] = 0.0
+    assert "ch6.tasks.error_bound" in errors_of(cfg)
+
+
 def test_bad_perturbation_values_are_named() -> None:
     cfg = load("quick")
     cfg["ch6"]["perturbation"]["force"] = -30.0  # a negative magnitude

@@ -134,7 +134,8 @@ def validate_config(config: dict[str, Any], schema_path: str | Path) -> dict[str
     for error in sorted(validator.iter_errors(config), key=lambda e: key_path(e.absolute_path)):
         messages.extend(_describe(error))
     if not messages:
-        messages = _cross_checks(config) + _ch6_reading_checks(config, schema)
+        messages = (_cross_checks(config) + _ch6_reading_checks(config, schema)
+                    + _ch6_ssgpr_checks(config.get("ch6", {})))
     if messages:
         raise ConfigError(
             f"invalid configuration ({len(messages)} problem(s)):\n  " + "\n  ".join(messages)
@@ -227,33 +228,43 @@ def _cross_checks(config: dict[str, Any]) -> list[str]:
     return messages
 
 
-def _ch4_ssgpr_checks(ch4: dict[str, Any]) -> list[str]:
-    """Chapter 4's SSGPR models (3 inputs q): the encoding's angles are joints of q, a warm-up
-    without a fit is given its scales, and, when ssgpr runs, its warm-up ends within the
-    shortest bootstrap (else the §4.3.1 model would still predict a zero Jacobian)."""
+def _ssgpr_param_checks(params: Mapping[str, Any], key: str, n_joints: int,
+                        n_in: int) -> list[str]:
+    """An SSGPR parameter section of a model with ``n_in`` inputs whose first ``n_joints`` are
+    the joint angles: the encoding's angles are joints, per-input length scales are one per
+    input, and a warm-up without a fit is given its scales."""
     messages: list[str] = []
-    params = ch4.get("ssgpr", {}).get("params", {})
-    key = "ch4.ssgpr.params"
     encoding, angles = params.get("encoding", "raw"), params.get("angle_dims")
     if encoding == "sincos" and not angles:
         messages.append(f"config key '{key}.angle_dims': encoding sincos needs the joints "
-                        "that are angles (e.g. [0, 1, 2])")
+                        f"that are angles (e.g. {list(range(n_joints))})")
     if encoding == "raw" and angles:
         messages.append(f"config key '{key}.angle_dims': only used with encoding sincos")
     for i, a in enumerate(angles or []):
-        if isinstance(a, int) and not 0 <= a < 3:
+        if isinstance(a, int) and not 0 <= a < n_joints:
             messages.append(f"config key '{key}.angle_dims.{i}': {a} is not a joint of the "
-                            "3-DOF arm (0, 1 or 2)")
+                            f"{n_joints}-DOF arm (0 to {n_joints - 1})")
         elif a in (angles or [])[:i]:
             messages.append(f"config key '{key}.angle_dims.{i}': joint {a} listed twice")
     ell = params.get("length_scale")
-    if isinstance(ell, list) and len(ell) != 3:
-        messages.append(f"config key '{key}.length_scale': one per joint (3), got {len(ell)}")
+    if isinstance(ell, list) and len(ell) != n_in:
+        messages.append(f"config key '{key}.length_scale': one per input ({n_in}), got "
+                        f"{len(ell)}")
     if params.get("warmup") == 0:
         for k in ("length_scale", "signal_std", "noise_std"):
             if params.get(k) is None:
                 messages.append(f"config key '{key}.{k}': warmup 0 learns from the first "
                                 "sample, so it must be given (null asks for a fit)")
+    return messages
+
+
+def _ch4_ssgpr_checks(ch4: dict[str, Any]) -> list[str]:
+    """Chapter 4's SSGPR models (3 inputs q): :func:`_ssgpr_param_checks`, and, when ssgpr
+    runs, its warm-up ends within the shortest bootstrap (else the §4.3.1 model would still
+    predict a zero Jacobian)."""
+    params = ch4.get("ssgpr", {}).get("params", {})
+    key = "ch4.ssgpr.params"
+    messages = _ssgpr_param_checks(params, key, 3, 3)
     warmup = params.get("warmup")
     lw = ch4.get("lwpr", {})
     for name in ("bootstrap_under", "bootstrap_combined"):
@@ -263,6 +274,24 @@ def _ch4_ssgpr_checks(ch4: dict[str, Any]) -> list[str]:
             messages.append(f"config key '{key}.warmup': {warmup} is longer than the bootstrap "
                             f"of ch4.lwpr.{name} ({n})")
             break
+    return messages
+
+
+def _ch6_ssgpr_checks(ch6: dict[str, Any]) -> list[str]:
+    """Chapter 6's SSGPR inverse dynamics (inputs q, q̇, q̈ of the 3-DOF arm, 9; the
+    perturbation's 2-DOF arm reads the same parameters, so angles must be among its 2 joints
+    there): :func:`_ssgpr_param_checks` of each stage's merged parameters."""
+    messages: list[str] = []
+    section = ch6.get("learners", {}).get("ssgpr", {})
+    base = dict(section.get("params", {}))
+    stages = [("ch6.learners.ssgpr.params", base, 3, 9),
+              ("ch6.learners.ssgpr.online_params", {**base, **section.get("online_params", {})},
+               3, 9)]
+    if "ssgpr" in ch6.get("models", []):
+        stages.append(("ch6.perturbation.ssgpr",
+                       {**base, **ch6.get("perturbation", {}).get("ssgpr", {})}, 2, 6))
+    for key, params, joints, n_in in stages:
+        messages += _ssgpr_param_checks(params, key, joints, n_in)
     return messages
 
 

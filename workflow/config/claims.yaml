@@ -859,7 +859,9 @@
     Not the printed formula (ch6.id_bootstrap.nmae_tau1): the reading of ‖τ̂_max‖ as a typical
     torque rather than the largest predicted one (issue 26). The largest predicted |τ̂1| of
     Table 6.1's LWPR is about 87 N·m where the mean |τ1| is about 20, so this normaliser gives
-    about 2.2 times the printed one's NMAE: ≈ 0.47 against 0.21 on one seed at 30,000 samples.
+    about 2.5 times the printed one's NMAE. Full profile, 10 trials at 30,000 samples (2026-12-23):
+    0.54 ± 0.02 against 0.21 ± 0.01 by the printed formula; bench/probe_ch6_fig61.py gives
+    0.47-0.52 on seeds 0-1 of its own stream.
 
 - id: ch6.id_bootstrap.rfs_bound
   chapter: 6
@@ -963,7 +965,7 @@
     largest end-effector error after the first second of a test run (40 s in the full profile),
     the wrist moving between x = -0.15 and +0.15 m
   models: [analytic, lwpr, kin_lwpr, kin_lwpr_raw, lwpr_arboris, lwpr_impedance, lwpr_excite,
-    lwpr_fresh, lwpr_long, lwpr_desired, lwpr_kv, lwpr_2300, ssgpr, semiparametric, semiparametric_all,
+    lwpr_wgen, lwpr_fresh, lwpr_long, lwpr_desired, lwpr_kv, lwpr_2300, ssgpr, semiparametric, semiparametric_all,
     ssgpr_kin_lwpr, ssgpr_kin_lwpr_raw, semiparametric_kin_lwpr, semiparametric_kin_lwpr_raw,
     semiparametric_all_kin_lwpr, semiparametric_all_kin_lwpr_raw]
   must_hold: [analytic, ssgpr, semiparametric]
@@ -1015,7 +1017,7 @@
     fewest refining wrist movements (of ch6.tasks.refine_movements) after which the learnt ID's
     largest end-effector error is within 1.5 times the analytic ID's (accuracy_ratio); none
     (NaN) fails
-  models: [lwpr, lwpr_arboris, lwpr_impedance, lwpr_excite, lwpr_fresh, lwpr_long, lwpr_desired,
+  models: [lwpr, lwpr_arboris, lwpr_impedance, lwpr_excite, lwpr_wgen, lwpr_fresh, lwpr_long, lwpr_desired,
     lwpr_kv, lwpr_2300, ssgpr, semiparametric, semiparametric_all]
   must_hold: []
   note: >-

@@ -255,14 +255,18 @@ ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2)
   # inverse dynamics run in chapter 6: the exact RNEA (baseline), LWPR (Table 6.1 as printed), XCSF, and the
   # readings of ch6.readings below (each a model of the ledger)
   models: [analytic, lwpr, xcsf, ssgpr, semiparametric, semiparametric_all, lwpr_arboris, lwpr_impedance,
-           lwpr_excite, lwpr_fresh, lwpr_long, lwpr_desired, lwpr_kv, lwpr_2300]
+           lwpr_excite, lwpr_wgen, lwpr_fresh, lwpr_long, lwpr_desired, lwpr_kv, lwpr_2300]
   learners:                     # the learners beside LWPR and XCSF (issue 26), in every stage
     ssgpr:                      # I-SSGPR (Gijsberts & Metta 2013): 500 random features, the scales fitted on its warm-up
-      params: {}                # its defaults; any SSGPR keyword can be set here
+      params:                   # SSGPR's defaults spelled out (null scales: fitted by the marginal likelihood on the warm-up)
+        {n_features: 500, length_scale: null, signal_std: null, noise_std: null, forgetting: 1.0, encoding: raw,
+         angle_dims: null, warmup: 1000, fit_samples: 1000, fit_maxiter: 200, noise_floor: 1.0e-3}
       online_params: {warmup: 10000}  # Fig 6.5-6.6, from scratch while reaching: the scales fitted on 100 s of reaching, not 10 s
       id_bootstrap: {trials: 5, eval_every: 500}  # Fig 6.1 beside LWPR: fewer trials and checkpoints (an update costs D²)
     semiparametric:             # the rigid-body regressor with RLS on its inertial parameters + an SSGPR of the residual
-      params: {residual_inputs: q, residual_std: 10.0}  # the residual of q alone (sin, cos): it cannot change Â = ∂τ̂/∂q̈
+      params:                   # the residual of q alone (sin, cos): it cannot change Â = ∂τ̂/∂q̈; its SSGPR has given scales (no warm-up)
+        {prior_std: 100.0, forgetting: 1.0, residual_inputs: q, residual_start: 500, residual_std: 10.0,
+         residual_params: {n_features: 200, length_scale: 1.0, signal_std: 1.0, noise_std: 0.1, forgetting: 1.0}}
       online_params: {}
       id_bootstrap: {trials: 5, eval_every: 500}
   readings:                     # readings of the thesis's setup (redlearn.experiments.ch6_readings), run when in models
@@ -273,7 +277,8 @@ ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2)
     lwpr_arboris: {seeds: [0, 1, 2], label: "ARBORIS's integration (Eq. 4.1), Z = 0", integration: arboris}
     lwpr_impedance: {seeds: [0, 1, 2], label: "ARBORIS, the controller's impedance Z = -K_v Â", integration: arboris, impedance: true}
     lwpr_excite: {seeds: [0, 1, 2], label: "q̈ excited during the refinement (σ 20 rad/s²)", refine: {excitation: 20.0}}
-    lwpr_fresh: {seeds: [0, 1, 2], label: "new fields where the nearest is below w 0.9 during the refinement", refine: {w_gen: 0.9}}
+    lwpr_wgen: {seeds: [0, 1, 2], label: "new fields where the nearest is below w 0.9 during the refinement", refine: {w_gen: 0.9}}
+    lwpr_fresh: {seeds: [0, 1, 2], label: "a fresh model (no random bootstrap) refined along the path", refine: {fresh: true}}
     lwpr_long: {seeds: [0, 1, 2], label: "a longer refinement (up to 32 movements)", refine: {movements: [0, 8, 16, 32]}}
     lwpr_desired: {seeds: [0, 1, 2], label: "learns the desired q̈* instead of the measured q̈", learn_target: desired}
     lwpr_kv: {seeds: [0, 1, 2], label: "K_v = 20 s⁻¹ instead of 1/dt", velocity_gain: 20.0}
@@ -310,6 +315,8 @@ ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2)
     refine_movements: [0, 1, 2, 4, 8]  # wrist movements refined along before each test
     refine_timeout: 300.0       # s, longest refinement run
     accuracy_ratio: 1.5         # "as accurately as with the analytical model": within 1.5x its largest error
+    error_bound: 0.015          # m, Fig 6.4's "errors, inferior to 0.015m": the readings' table and figures count seeds under it
+    lost_error: 0.15            # m, a test has lost the arm once its end-effector error passes this (the stability figures)
     velocity_gain: null         # s⁻¹, q̈* = K_v (q̇* − q̇); null = 1/dt as Algorithms 5-6
     kinematics_readings: [lwpr, lwpr_raw]  # the learnt-kinematics condition: chapter 4's LWPR models of each reading
     kinematics_samples: 50000    # ... after this many random samples (one of chapter 4's bootstrap lengths; thesis silent)

@@ -255,9 +255,16 @@ ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2)
   # inverse dynamics run in chapter 6 (the readings of full.yaml's ch6.readings it lists among them)
   models: [analytic, lwpr, xcsf, ssgpr, semiparametric, lwpr_impedance]
   learners:
-    ssgpr: {params: {}, online_params: {warmup: 2000}, id_bootstrap: {trials: 1, eval_every: 500}}
-    semiparametric: {params: {residual_inputs: q, residual_std: 10.0}, online_params: {},
-                     id_bootstrap: {trials: 1, eval_every: 500}}
+    ssgpr:                      # full.yaml's, fewer trials and a shorter online warm-up
+      params: {n_features: 500, length_scale: null, signal_std: null, noise_std: null, forgetting: 1.0, encoding: raw,
+               angle_dims: null, warmup: 1000, fit_samples: 1000, fit_maxiter: 200, noise_floor: 1.0e-3}
+      online_params: {warmup: 2000}
+      id_bootstrap: {trials: 1, eval_every: 500}
+    semiparametric:
+      params: {prior_std: 100.0, forgetting: 1.0, residual_inputs: q, residual_start: 500, residual_std: 10.0,
+               residual_params: {n_features: 200, length_scale: 1.0, signal_std: 1.0, noise_std: 0.1, forgetting: 1.0}}
+      online_params: {}
+      id_bootstrap: {trials: 1, eval_every: 500}
   readings:                     # full.yaml's readings that quick runs, with the quick profile's seed
     ssgpr: {label: "SSGPR, raw inputs (defaults)", learner: ssgpr}
     semiparametric: {label: "rigid body + RLS, SSGPR residual of q", learner: semiparametric}
@@ -293,6 +300,8 @@ ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2)
     refine_movements: [0, 1]    # wrist movements refined along before each test
     refine_timeout: 60.0        # s, longest refinement run
     accuracy_ratio: 1.5         # "as accurately as with the analytical model": within 1.5x its largest error
+    error_bound: 0.015          # m, Fig 6.4's "errors, inferior to 0.015m": the readings' table and figures count seeds under it
+    lost_error: 0.15            # m, a test has lost the arm once its end-effector error passes this (the stability figures)
     velocity_gain: null         # s⁻¹, q̈* = K_v (q̇* − q̇); null = 1/dt as Algorithms 5-6
     kinematics_readings: [lwpr, lwpr_raw]  # the learnt-kinematics condition: chapter 4's LWPR models of each reading
     kinematics_samples: 10000    # ... after this many random samples (one of chapter 4's bootstrap lengths; thesis silent)

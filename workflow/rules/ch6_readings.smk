@@ -241,6 +241,8 @@ rule ch6_readings_tasks_figure:
         series={n: ch6_task_files(n)[1] for n in ["lwpr", *CH6_R_TASKS]},
         labels={"lwpr": "Table 6.1 as printed",
                 **{n: CH6_READINGS[n].label for n in CH6_R_TASKS}},
+        settle_time=CH6_TASKS["settle_time"],
+        error_bound=CH6_TASKS["error_bound"],
     log:
         f"{RESULTS}/logs/ch6/readings/tasks_figure.log",
     script:
@@ -483,6 +485,7 @@ rule ch6_stability:
         pert_files={m: dict(zip(("stability", "series"), ch6_pert_files(m)))
                     for m in CH6_STAB_PERT_NAMES},
         perturbation=CH6_PERT,
+        lost_error=CH6_TASKS["lost_error"],
         labels={"lwpr": "Table 6.1 as printed", "lwpr_task": "bootstrapped on the task's region",
                 "xcsf": "XCSF (§6.1.2)", **{n: r.label for n, r in CH6_READINGS.items()}},
     log:
@@ -525,6 +528,7 @@ rule ch6_readings_table:
         stages={"lwpr": ["id", "tasks", "perturbation"],
                 **{n: list(CH6_READINGS[n].stages) for n in CH6_READINGS}},
         straight_tol=CH6_PERT["straight_tol"],
+        error_bound=CH6_TASKS["error_bound"],
     log:
         f"{RESULTS}/logs/ch6/readings_table.log",
     script:

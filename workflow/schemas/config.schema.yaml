@@ -1065,7 +1065,7 @@ properties:
           pattern: "^[a-z][a-z0-9_]*$"
         minItems: 1
         uniqueItems: true
-        default: ["analytic", "lwpr", "xcsf", "ssgpr", "semiparametric", "semiparametric_all", "lwpr_arboris", "lwpr_impedance", "lwpr_excite", "lwpr_fresh", "lwpr_long", "lwpr_desired", "lwpr_kv", "lwpr_2300"]
+        default: ["analytic", "lwpr", "xcsf", "ssgpr", "semiparametric", "semiparametric_all", "lwpr_arboris", "lwpr_impedance", "lwpr_excite", "lwpr_wgen", "lwpr_fresh", "lwpr_long", "lwpr_desired", "lwpr_kv", "lwpr_2300"]
       learners:
         description: >-
           the learners of the inverse dynamics beside LWPR and XCSF (issue 26): their parameters
@@ -1079,7 +1079,7 @@ properties:
             additionalProperties: false
             default: {}
             properties:
-              params: {$ref: "#/definitions/ssgpr_params", default: {}}
+              params: {$ref: "#/definitions/ssgpr_params", default: {"n_features": 500, "length_scale": null, "signal_std": null, "noise_std": null, "forgetting": 1.0, "encoding": "raw", "angle_dims": null, "warmup": 1000, "fit_samples": 1000, "fit_maxiter": 200, "noise_floor": 0.001}}
               online_params:
                 description: over params in Fig 6.5-6.6's stage (learnt from scratch while reaching)
                 $ref: "#/definitions/ssgpr_params"
@@ -1090,7 +1090,7 @@ properties:
             additionalProperties: false
             default: {}
             properties:
-              params: {$ref: "#/definitions/semiparametric_params", default: {"residual_inputs": "q", "residual_std": 10.0}}
+              params: {$ref: "#/definitions/semiparametric_params", default: {"prior_std": 100.0, "forgetting": 1.0, "residual_inputs": "q", "residual_start": 500, "residual_std": 10.0, "residual_params": {"n_features": 200, "length_scale": 1.0, "signal_std": 1.0, "noise_std": 0.1, "forgetting": 1.0}}}
               online_params:
                 description: over params in Fig 6.5-6.6's stage (learnt from scratch while reaching)
                 $ref: "#/definitions/semiparametric_params"
@@ -1112,7 +1112,8 @@ properties:
           lwpr_arboris: {"seeds": [0, 1, 2], "label": "ARBORIS's integration (Eq. 4.1), Z = 0", "integration": "arboris"}
           lwpr_impedance: {"seeds": [0, 1, 2], "label": "ARBORIS, the controller's impedance Z = -K_v Â", "integration": "arboris", "impedance": true}
           lwpr_excite: {"seeds": [0, 1, 2], "label": "q̈ excited during the refinement (σ 20 rad/s²)", "refine": {"excitation": 20.0}}
-          lwpr_fresh: {"seeds": [0, 1, 2], "label": "new fields where the nearest is below w 0.9 during the refinement", "refine": {"w_gen": 0.9}}
+          lwpr_wgen: {"seeds": [0, 1, 2], "label": "new fields where the nearest is below w 0.9 during the refinement", "refine": {"w_gen": 0.9}}
+          lwpr_fresh: {"seeds": [0, 1, 2], "label": "a fresh model (no random bootstrap) refined along the path", "refine": {"fresh": true}}
           lwpr_long: {"seeds": [0, 1, 2], "label": "a longer refinement (up to 32 movements)", "refine": {"movements": [0, 8, 16, 32]}}
           lwpr_desired: {"seeds": [0, 1, 2], "label": "learns the desired q̈* instead of the measured q̈", "learn_target": "desired"}
           lwpr_kv: {"seeds": [0, 1, 2], "label": "K_v = 20 s⁻¹ instead of 1/dt", "velocity_gain": 20.0}
@@ -1277,6 +1278,14 @@ properties:
             type: number
             minimum: 1
             default: 1.5
+          error_bound:
+            description: m, Fig 6.4's bound on the end-effector error (the readings' table and figures)
+            $ref: "#/definitions/positive"
+            default: 0.015
+          lost_error:
+            description: m, a test has lost the arm once its end-effector error passes this
+            $ref: "#/definitions/positive"
+            default: 0.15
           velocity_gain:
             description: K_v of q̈* = K_v (q̇* − q̇), s⁻¹; null = 1/dt (Algorithms 5-6)
             oneOf: [{type: "null"}, {$ref: "#/definitions/positive"}]

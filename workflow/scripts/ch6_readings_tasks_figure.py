@@ -15,10 +15,11 @@ with logged(smk.log[0]):
               for m in names}
     series = {m: [pd.read_parquet(f) for f in smk.params.series[m]] for m in names}
     analytic = [pd.read_parquet(f) for f in smk.input.analytic]
-    settle = 1.0
+    settle, bound = float(smk.params.settle_time), float(smk.params.error_bound)
     err = max(float(a.err1[a.t >= settle].max()) for a in analytic)
     labels = dict(smk.params.labels)
-    save_figure(rf.fig_readings_refinement(tables, err, labels), smk.output.fig62[: -len(".png")])
-    save_figure(rf.fig_readings_errors(series, labels), smk.output.fig64[: -len(".png")])
+    save_figure(rf.fig_readings_refinement(tables, err, labels, bound),
+                smk.output.fig62[: -len(".png")])
+    save_figure(rf.fig_readings_errors(series, labels, bound), smk.output.fig64[: -len(".png")])
     print(json.dumps({m: float(t.groupby("refine_movements").ee_err_max.median().iloc[-1])
                       for m, t in tables.items()}, indent=1))

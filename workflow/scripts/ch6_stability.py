@@ -16,7 +16,7 @@ with logged(smk.log[0]):
         for stab, series in zip(files["stability"], files["series"], strict=True):
             f = pd.read_parquet(stab)
             f = f[f.refine_movements == f.refine_movements.max()]  # the most refined test
-            t_lost = st.task_lost_time(pd.read_parquet(series))
+            t_lost = st.task_lost_time(pd.read_parquet(series), float(smk.params.lost_error))
             frames.append(f)
             lost.append(t_lost)
             rows.append({"stage": "tasks", "model": name, "file": stab, "run": "test",
@@ -50,7 +50,8 @@ with logged(smk.log[0]):
                 smk.output.perturbation[: -len(".png")])
     save_figure(st.fig_eigenvalues(eig_groups, labels,
                                    "Fig 6.2-6.4: eigenvalues of A⁻¹Â along the first seed's "
-                                   "test (deadbeat law stable in the green band)"),
+                                   "test (the explicit law stable in the green band, "
+                                   "0 < λ < 2/(K_v dt))"),
                 smk.output.inertia[: -len(".png")])
     print(table.groupby(["stage", "model"])[["rho_median", "share_rho_ge_1", "eig_min",
                                              "lost_at"]].mean().to_string())

@@ -16,6 +16,9 @@ In ARBORIS's convention (:class:`redlearn.sim.arboris_backend.ArborisArm`, the l
     e(t+dt) = (A + K_v dt Â)⁻¹ A e(t) + ...                                 (impedance)
 
 whose spectral radius is below 1 for any Â with eigenvalues of A⁻¹Â of positive real part.
+ARBORIS also integrates the Coriolis term N q̇ implicitly ((M/dt + N − ΣZ) q̇(t+dt), Eq. 4.1):
+with ``implicit_coriolis`` both laws read A + dt N(q, q̇) in place of A (exact for one step of
+:class:`~redlearn.sim.arboris_backend.ArborisArm`; the difference is O(dt |N|/|A|)).
 
 :class:`StabilityMonitor` records, every ``every`` control steps, Â = ``dynamics.inertia`` at
 the command, A = the analytic mass matrix at q, the eigenvalues of A⁻¹Â and the spectral radius
@@ -58,12 +61,14 @@ class StabilityMonitor:
         analytic: the robot's analytic model (``mass_matrix``), the true A.
         dt: the control step (s).
         velocity_gain: K_v of the run (None: 1/dt, Algorithms 5-6 as printed).
-        law: "explicit" (PyBullet, Z = 0) or "impedance" (ARBORIS with Z = −K_v Â).
+        law: "explicit" (Z = 0) or "impedance" (ARBORIS with Z = −K_v Â).
         every: record one command in ``every``.
+        implicit_coriolis: the integration treats N q̇ implicitly (ARBORIS): the effective
+            inertia of one step is A + dt N(q, q̇) (``analytic.coriolis_matrix``).
     """
 
     def __init__(self, analytic, dt: float, velocity_gain: float | None = None,
-                 law: str = "explicit", every: int = 5) -> None:
+                 law: str = "explicit", every: int = 5, implicit_coriolis: bool = False) -> None:
         if law not in LAWS:
             raise ValueError(f"law must be one of {LAWS}, got {law!r}")
         if int(every) < 1:
@@ -73,6 +78,7 @@ class StabilityMonitor:
         kv = 1.0 / self.dt if velocity_gain is None else float(velocity_gain)
         self.kv_dt = kv * self.dt
         self.law = law
+        self.implicit_coriolis = bool(implicit_coriolis)
         self.every = int(every)
         self.n = int(analytic.n)
         self._k = 0
@@ -87,16 +93,21 @@ class StabilityMonitor:
             return
         n = self.n
         A = self.analytic.mass_matrix(q)
+        # the inertia one step of the integration sees (ARBORIS: N q̇ implicit)
+        A_step = A + self.dt * self.analytic.coriolis_matrix(q, qd) if self.implicit_coriolis \
+            else A
         A_hat = np.asarray(dynamics.inertia(q, qd, qdd), dtype=float)
         row = np.full(3 + 2 * n + 2 * n * n, np.nan)
         row[0] = t
         if np.all(np.isfinite(A_hat)):
-            lam = np.linalg.eigvals(np.linalg.solve(A, A_hat))
+            lam = np.linalg.eigvals(np.linalg.solve(A_step, A_hat))
             lam = lam[np.lexsort((lam.imag, lam.real))]
-            row[1] = spectral_radius(iteration_matrix(A, A_hat, self.kv_dt, self.law))
+            row[1] = spectral_radius(iteration_matrix(A_step, A_hat, self.kv_dt, self.law))
             row[2] = float(np.max(np.abs(1.0 - self.kv_dt * lam)))  # the explicit law's
             row[3:3 + n] = lam.real
             row[3 + n:3 + 2 * n] = lam.imag
+        else:  # a model that predicts no finite inertia: the loop has no margin at all
+            row[1] = row[2] = np.inf
         row[3 + 2 * n:3 + 2 * n + n * n] = A.ravel()
         row[3 + 2 * n + n * n:] = A_hat.ravel()
         self._rows.append(row)
@@ -110,6 +121,10 @@ class StabilityMonitor:
 
     def frame(self) -> pd.DataFrame:
         """One row per recorded command: t, ``rho`` (the run's law), ``rho_explicit``, the
-        eigenvalues of A⁻¹Â (sorted by real part) and the entries of A and Â."""
+        eigenvalues of A⁻¹Â (A + dt N with ``implicit_coriolis``; sorted by real part) and the
+        entries of A (the mass matrix) and Â; ``kv_dt`` is the run's K_v dt (the band of the
+        explicit law's stability is 0 < λ < 2 / (K_v dt))."""
         data = np.array(self._rows) if self._rows else np.empty((0, len(self.columns())))
-        return pd.DataFrame(data, columns=self.columns())
+        frame = pd.DataFrame(data, columns=self.columns())
+        frame["kv_dt"] = self.kv_dt
+        return frame

@@ -397,7 +397,8 @@ def run_learner(
         if stability is None:
             return None
         gain = run_reading.loop_kwargs(params.get("velocity_gain"))["velocity_gain"]
-        return StabilityMonitor(analytic, setup.dt, gain, run_reading.law, stability_every)
+        return StabilityMonitor(analytic, setup.dt, gain, run_reading.law, stability_every,
+                                implicit_coriolis=run_reading.integration == "arboris")
 
     mon_on, mon_off = monitor(), monitor()
     ts_on, gs_on, removed = run_reaching(setup, params, base, 0.0, t_a,

@@ -251,7 +251,7 @@ TABLE_COLUMNS = (
     ("fig6_1_nmae_tau1", "ch6.id_bootstrap.{m}.nmae_tau1_final", "mean", ""),
     ("fig6_1_nmse_tau3", "ch6.id_bootstrap.{m}.nmse_tau3_final", "mean", ""),
     ("fig6_4_ee_err_max", "ch6.tasks.{m}.ee_err_max", "mean", "m"),
-    ("fig6_4_seeds_under_bound", "ch6.tasks.{m}.ee_err_max", "under:0.015", ""),
+    ("fig6_4_seeds_under_bound", "ch6.tasks.{m}.ee_err_max", "under:bound", ""),
     ("fig6_2_new_rfs", "ch6.tasks.{m}.refine_new_rfs", "mean", ""),
     ("fig6_2_movements_needed", "ch6.tasks.{m}.refine_movements_needed", "mean", ""),
     ("fig6_6_straightness", "ch6.xcsf_p2p.{m}.straightness_final", "mean", ""),
@@ -264,7 +264,7 @@ TABLE_COLUMNS = (
 )
 
 
-def _summarise(values: list[float], how: str, tol: float) -> str:
+def _summarise(values: list[float], how: str, tol: float, bound: float) -> str:
     vals = [math.nan if v is None else float(v) for v in values]
     n = len(vals)
     if n == 0:
@@ -274,8 +274,8 @@ def _summarise(values: list[float], how: str, tol: float) -> str:
     if how == "finite":
         return f"{int(np.sum(np.isfinite(vals)))}/{n}"
     if how.startswith("under:"):
-        bound = tol if how == "under:tol" else float(how.split(":")[1])
-        return f"{int(np.sum(np.asarray(vals) <= bound))}/{n}"
+        limit = tol if how == "under:tol" else bound
+        return f"{int(np.sum(np.asarray(vals) <= limit))}/{n}"
     finite = [v for v in vals if np.isfinite(v)]
     if not finite:
         return f"NaN ({n})"
@@ -285,8 +285,9 @@ def _summarise(values: list[float], how: str, tol: float) -> str:
 
 
 def readings_table(runs: list[Mapping[str, Any]], names: list[str], labels: Mapping[str, str],
-                   stages: Mapping[str, list[str]], tol: float) -> pd.DataFrame:
-    """Reading × (Fig 6.1 fields and NMAE, Fig 6.4 largest error and seeds under 0.015 m, the
+                   stages: Mapping[str, list[str]], tol: float,
+                   bound: float = 0.015) -> pd.DataFrame:
+    """Reading × (Fig 6.1 fields and NMAE, Fig 6.4 largest error and seeds under ``bound``, the
     fields the refinement created (LWPR, all outputs) and the refinement needed, Fig 6.6
     straightness, Fig 6.7 deviation of the fifth reach and seeds adapted (within ``tol``) or
     lost, Fig 6.8 recovery time, §6.3) from the runs' metrics
@@ -305,7 +306,7 @@ def readings_table(runs: list[Mapping[str, Any]], names: list[str], labels: Mapp
             stage = stage_of[col.split("_")[0] + "_" + col.split("_")[1]]
             key = template.format(m=name)
             if key in values:
-                row[col] = _summarise(values[key], how, tol)
+                row[col] = _summarise(values[key], how, tol, bound)
             elif stage not in stages.get(name, []) and stage in ("id", "perturbation"):
                 row[col] = "= lwpr"
             else:

@@ -8,7 +8,7 @@ integration, (A + K_v dt Â)⁻¹A with ARBORIS's impedance) and the eigenvalues
 Â = ∂τ̂/∂q̈ is the inertia the learnt model implies and A the true one. ρ > 1 means the velocity
 loop amplifies its error at every step: the arm is lost within a few steps unless the model
 learns its way back. The figures draw ρ over time for each model and seed with the boundary at
-1 and the instant the arm was lost (a task's end-effector error above :data:`TASK_LOST_ERROR`,
+1 and the instant the arm was lost (a task's end-effector error above ``ch6.tasks.lost_error``,
 a perturbation run's end effector beyond ``lost_deviation`` of the goals' height), and the
 eigenvalues of A⁻¹Â against the band of the
 deadbeat law's stability, 0 < λ < 2 (1 is the exact model).
@@ -23,8 +23,8 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-#: a task run has lost the arm once its end-effector error passes this (m): ten times the
-#: thesis's 0.015 m bound of Fig 6.4
+#: the default of ``ch6.tasks.lost_error``: a task run has lost the arm once its end-effector
+#: error passes this (m), ten times the thesis's 0.015 m bound of Fig 6.4
 TASK_LOST_ERROR = 0.15
 #: ρ is drawn from here (an exact model's is ~1e-12, rounding)
 RHO_FLOOR = 1e-6
@@ -53,11 +53,11 @@ def summary_row(frame: pd.DataFrame, lost_at: float) -> dict[str, float]:
     before = t < lost_at if np.isfinite(lost_at) else np.ones(len(t), dtype=bool)
     rho = frame.rho.to_numpy()[before]
     eig = frame[[c for c in frame.columns if c.endswith("_re")]].to_numpy()[before]
-    finite = np.isfinite(rho)
+    known = ~np.isnan(rho)  # inf: a model without a finite inertia, no margin at all
     return {
-        "rho_median": float(np.median(rho[finite])) if finite.any() else math.nan,
-        "rho_max": float(np.max(rho[finite])) if finite.any() else math.nan,
-        "share_rho_ge_1": float(np.mean(rho[finite] >= 1.0)) if finite.any() else math.nan,
+        "rho_median": float(np.median(rho[known])) if known.any() else math.nan,
+        "rho_max": float(np.max(rho[known])) if known.any() else math.nan,
+        "share_rho_ge_1": float(np.mean(rho[known] >= 1.0)) if known.any() else math.nan,
         "eig_min": float(np.nanmin(eig)) if eig.size and np.isfinite(eig).any() else math.nan,
         "eig_max": float(np.nanmax(eig)) if eig.size and np.isfinite(eig).any() else math.nan,
         "lost_at": lost_at,
@@ -123,14 +123,17 @@ def fig_radius(groups: Mapping[str, tuple[Sequence[pd.DataFrame], Sequence[float
 def fig_eigenvalues(groups: Mapping[str, pd.DataFrame], labels: Mapping[str, str],
                     title: str):
     """One panel per model: the real parts of the eigenvalues of A⁻¹Â over time (one seed),
-    the deadbeat law's stable band 0 < λ < 2 shaded, the exact model's λ = 1 dotted."""
+    the explicit law's stable band 0 < λ < 2/(K_v dt) shaded (2 for the deadbeat law), the
+    exact model's λ = 1 dotted."""
     from redlearn.experiments.ch4_figures import plt
 
     names = list(groups)
     fig, axes = _grid(plt, len(names))
     for ax, name in zip(axes.ravel(), names, strict=False):
         f = groups[name]
-        ax.axhspan(0.0, 2.0, color="tab:green", alpha=0.12, lw=0)
+        # the explicit law's stable band, 0 < λ < 2/(K_v dt) (2 at K_v = 1/dt)
+        kv_dt = float(f.kv_dt.iloc[0]) if "kv_dt" in f and len(f) else 1.0
+        ax.axhspan(0.0, 2.0 / kv_dt, color="tab:green", alpha=0.12, lw=0)
         ax.axhline(1.0, color="k", lw=0.7, ls=":")
         for j, c in enumerate(sorted(c for c in f.columns if c.endswith("_re"))):
             ax.plot(f.t, f[c], lw=0.8, label=f"λ{j + 1}")

@@ -84,7 +84,8 @@ def stability_monitor(setup: Setup, analytic: AnalyticArm, params: dict[str, Any
                       reading: Reading, every: int) -> StabilityMonitor:
     """The stability monitor of a run of this stage and reading (its K_v and law)."""
     gain = reading.loop_kwargs(params.get("velocity_gain"))["velocity_gain"]
-    return StabilityMonitor(analytic, setup.dt, gain, reading.law, every)
+    return StabilityMonitor(analytic, setup.dt, gain, reading.law, every,
+                            implicit_coriolis=reading.integration == "arboris")
 
 
 def run_test(setup: Setup, analytic: AnalyticArm, q0: np.ndarray, params: dict[str, Any],

@@ -175,6 +175,14 @@ class AnalyticArm:
         self._q_kin = None
         return np.triu(m) + np.triu(m, 1).T
 
+    def coriolis_matrix(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+        """N(q, q̇), with N q̇ the Coriolis and centrifugal torques (Pinocchio's
+        ``computeCoriolisMatrix``; ARBORIS integrates N q̇ implicitly, Eq. 4.1)."""
+        N = pin.computeCoriolisMatrix(self.model, self.data, self._check_q(q),
+                                      np.asarray(qd, dtype=float)).copy()
+        self._q_kin = None
+        return N
+
     def forward_dynamics(
         self, q: np.ndarray, qd: np.ndarray, tau: np.ndarray, tau_ext: np.ndarray | None = None
     ) -> np.ndarray:

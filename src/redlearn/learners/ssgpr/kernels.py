@@ -29,9 +29,9 @@ update (along rows) with the forward substitution Rᵀt = φ of the new R riding
 per row), then the back substitution Rg = t (a dot product per row). The inner loops run over
 contiguous row views, which numba compiles to vector code (indexing ``R[k, j]`` with a loop
 counter that starts past 0 does not vectorise: ~2.5x slower); the dot products (:func:`_dot`)
-are compiled with fast-math reassociation so that their sums vectorise (~4x; the sums then
-differ from the sequential order by rounding only, and are deterministic for a given build).
-Nothing else uses fast-math flags.
+keep four running sums in a fixed order, which vectorises without fast-math, so the numbers
+are the same bits on every CPU (reassociation by the compiler would depend on the host's vector
+width). No kernel uses fast-math flags.
 A stream (``partial_fit``) is one compiled call; ``update`` is the same kernel on a one-row
 stream, so the two give the same numbers bit for bit.
 """
