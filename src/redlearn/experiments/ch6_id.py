@@ -12,8 +12,8 @@ ranges") and labels them with the analytic inverse dynamics (RNEA, Eq. 1.17). Ev
 
 (the other reading of its normaliser, the mean |τ_j| of the points instead of the largest
 predicted one, is recorded as ``mae_rel_tau<j>``: 0.54 for τ1 in the full profile where the
-printed formula gives 0.21, issue 26) and its receptive fields are counted per output; the NMSE of each torque (MSE
-over the variance of τ_j on the held-out states) is recorded beside it.
+printed formula gives 0.21, issue 26) and its receptive fields are counted per output; the
+NMSE of each torque (MSE over the variance of τ_j on the held-out states) is recorded beside it.
 """
 
 from __future__ import annotations
