@@ -6,15 +6,17 @@ from __future__ import annotations
 
 import json
 import zipfile
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 
 from redlearn.atomic import atomic_write
 
-__all__ = ["write", "read"]
+__all__ = ["write", "read", "rebuild"]
+
+T = TypeVar("T")
 
 
 def write(path: str | Path, fmt: str, version: int, meta: Mapping[str, Any],
@@ -55,3 +57,15 @@ def read(path: str | Path, fmt: str, version: int, kind: str
         raise ValueError(f"{path}: {fmt} format version {header.get('format_version')!r} is not "
                          f"supported (this code reads version {version})")
     return header, arrays
+
+
+def rebuild(build: Callable[[], T], path: str | Path, kind: str) -> T:
+    """``build()``, the object of a file's header and arrays: its own ``ValueError`` passes,
+    any other error (a missing key, a wrong type) is a ``ValueError`` naming the file as a
+    corrupt ``kind``."""
+    try:
+        return build()
+    except ValueError:
+        raise
+    except Exception as exc:  # missing keys, wrong types...
+        raise ValueError(f"{path}: corrupt {kind} ({type(exc).__name__}: {exc})") from exc

@@ -369,19 +369,19 @@ class ControlLoop:
         tasks = range(len(self.tasks))
         diverged_at = float("nan")
         for k in tqdm(range(n_steps), desc=desc, disable=not progress, mininterval=1.0):
-            if not stop_on_divergence:
+            try:
                 q, qd, tau, qd_des, xi_meas, goals, _ = self.step(rec_t[k])
-            else:
-                try:
-                    q, qd, tau, qd_des, xi_meas, goals, _ = self.step(rec_t[k])
-                except ValueError:
-                    diverged_at = float(rec_t[k])
-                if not (np.isnan(diverged_at) and np.all(np.isfinite(q))
-                        and np.all(np.isfinite(qd))):
-                    diverged_at = float(rec_t[k]) if np.isnan(diverged_at) else diverged_at
-                    for a in (rec_q, rec_qd, rec_tau, rec_qdd, rec_frames, *rec_goals):
-                        a[k:] = np.nan
-                    break
+                lost = stop_on_divergence and not (np.all(np.isfinite(q))
+                                                   and np.all(np.isfinite(qd)))
+            except ValueError:
+                if not stop_on_divergence:
+                    raise
+                lost = True
+            if lost:  # the arm is lost: the run ends here, its remaining rows NaN
+                diverged_at = float(rec_t[k])
+                for a in (rec_q, rec_qd, rec_tau, rec_qdd, rec_frames, *rec_goals):
+                    a[k:] = np.nan
+                break
             rec_q[k] = q
             rec_qd[k] = qd
             if tau is not None:

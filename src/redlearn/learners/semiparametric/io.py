@@ -43,12 +43,7 @@ def save(model: SemiparametricID, path: str | Path) -> None:
 
 def load(cls: type[M], path: str | Path) -> M:
     header, arrays = tagged_npz.read(path, FORMAT, FORMAT_VERSION, KIND)
-    try:
-        return _from(cls, header, arrays, Path(path))
-    except ValueError:
-        raise
-    except Exception as exc:  # missing keys, wrong types...
-        raise ValueError(f"{path}: corrupt {KIND} ({type(exc).__name__}: {exc})") from exc
+    return tagged_npz.rebuild(lambda: _from(cls, header, arrays, Path(path)), path, KIND)
 
 
 def _from(cls: type[M], header: dict, a: dict[str, np.ndarray], path: Path) -> M:

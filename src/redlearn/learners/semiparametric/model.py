@@ -251,8 +251,10 @@ class SemiparametricID:
         return out
 
     # ------------------------------------------------------------------ learning
-    def _learn(self, X: Array, Y: Array) -> Array:
-        Ys = self.regressors(X)
+    def _learn(self, X: Array, Y: Array, Ys: Array | None = None) -> Array:
+        """Learn the rows of X, Y in order; ``Ys``: their regressors if already computed."""
+        if Ys is None:
+            Ys = self.regressors(X)
         start = self._params["residual_start"]
         before = self._n_data
         # the parametric part (compiled, sample by sample), then its residuals at each π̂_t
@@ -273,8 +275,11 @@ class SemiparametricID:
     def update(self, x: ArrayLike, y: ArrayLike) -> Array:
         """Learn one sample; returns the prediction before the update, (n,) (as SSGPR's)."""
         X, Y = self._check_xy(x, y, single=True)
-        before = self.predict(X[0])
-        self._learn(X, Y)
+        Ys = self.regressors(X)  # one regressor for the prediction and the update
+        before = Ys[0] @ self._theta
+        if self._residual is not None and self._residual_active:
+            before = before + self._residual.predict(self._res_input(X))[0]
+        self._learn(X, Y, Ys)
         return before
 
     def partial_fit(self, X: ArrayLike, Y: ArrayLike) -> SemiparametricID:

@@ -61,12 +61,7 @@ def from_state(cls: type[M], header: dict[str, Any], arrays: dict[str, np.ndarra
                path: str | Path) -> M:
     """The model of :func:`state`'s header and arrays (read from the file ``path``, named in
     the errors)."""
-    try:
-        return _from(cls, header, arrays, Path(path))
-    except ValueError:
-        raise
-    except Exception as exc:  # missing keys, wrong types...
-        raise ValueError(f"{path}: corrupt {KIND} ({type(exc).__name__}: {exc})") from exc
+    return tagged_npz.rebuild(lambda: _from(cls, header, arrays, Path(path)), path, KIND)
 
 
 def load(cls: type[M], path: str | Path) -> M:
