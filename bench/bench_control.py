@@ -33,8 +33,8 @@ exact RNEA (baseline), by LWPR (Table 6.1, bootstrapped on ``--id-bootstrap`` ra
 9 inputs, 3 outputs; learning on: one predict and one update per step), by LWPR with the
 kinematics learnt by LWPR too (Table 4.1 as printed, ``--bootstrap`` samples; 2 more predict_J
 and 2 more updates per step), and by XCSF (§6.1.2's settings, bootstrapped on the same random
-states; one predict and one update per step). The learnt IDs lose the arm in this loop (README,
-"Chapter 6"), as the pipeline's runs do, so each run is the work the pipeline does: each line
+states; one predict and one update per step). The learnt IDs lose the arm in this loop
+(docs/ch6.md), as the pipeline's runs do, so each run is the work the pipeline does: each line
 prints the largest |q̇| of the run (a lost arm spins at PyBullet's velocity cap within ~25
 steps) and the LWPR ID's RFs at its end (a lost arm makes it add one RF per output per step).
 Where the time goes: the learners' calls timed in the loop. Target, chosen before measuring

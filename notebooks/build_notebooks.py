@@ -662,8 +662,8 @@ if summary is not None:
 > the limited precision of the dynamics model.
 
 The exact inverse dynamics is the baseline; the LWPR model is bootstrapped on random states,
-refined along the task while the exact one drives, then tested alone (learning on). The
-README's "Chapter 6" explains what the numbers show.
+refined along the task while the exact one drives, then tested alone (learning on).
+`docs/ch6.md` explains what the numbers show.
 """),
     code('''
 show(CH6 / "tasks/fig6_2.png")

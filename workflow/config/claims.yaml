@@ -554,7 +554,7 @@
     With ξ2† = ξ1† and the fingertip on its goal, the elbow's error cannot fall below the
     forearm-and-hand length (0.20 m): ε2 barely moves, so its settling time is that of a
     few-millimetre change. The goal is read in root_link's axes from the fingertip's start
-    position (ch5.tasks.goal_frame): in the waist frame itself it is out of reach (README).
+    position (ch5.tasks.goal_frame): in the waist frame itself it is out of reach (docs/choices.md).
 
 - id: ch5.tasks.robot.task1_sooner
   chapter: 5
@@ -643,7 +643,7 @@
   models: [analytic, lwpr, lwpr_fixed_D, xcsf]
   must_hold: []
   note: >-
-    Board and keys are our choice (README): the board's face 0.285 m in front of the waist,
+    Board and keys are our choice (docs/choices.md): the board's face 0.285 m in front of the waist,
     keys 5 cm apart around (y, z) = (−0.15, 0.05) m, the fingertip 4 cm off the board at start.
 
 - id: ch5.numpad.robot.sequence_done
@@ -1024,7 +1024,7 @@
     "Few" is read as at most four movements (two forward and backward). Full profile: no count
     up to 8 gives control on any of 5 seeds; the learnt ID loses the arm (end-effector error
     1.59 ± 0.003 m, the arm's reach) after 0, 1, 2, 4 and 8 refining movements alike. The
-    README's "Chapter 6" gives the measured cause: Algorithm 5's deadbeat velocity loop
+    docs/ch6.md gives the measured cause: Algorithm 5's deadbeat velocity loop
     and the inertia ∂τ̂/∂q̈ the LWPR model implies.
 
 # §6.1.2, Fig 6.5: XCSF learns the inverse dynamics (Eq. 6.2) while the arm reaches random goals
@@ -1090,7 +1090,7 @@
     how its model started. Full profile (5 seeds): the arm is lost at once, joint velocities
     reach PyBullet's 10⁶ rad/s clamp, and the few "reaches" are the flailing arm crossing a
     goal (path 970-8,100 times the segment). XCSF's Â = ∂τ̂/∂q̈ has the wrong sign on the
-    diagonal at most postures (README, "Chapter 6"), the same deadbeat-loop
+    diagonal at most postures (docs/ch6.md), the same deadbeat-loop
     instability as the LWPR ID.
 
 - id: ch6.perturb.off_not_compensated
@@ -1115,7 +1115,7 @@
     bootstrapped on 30,000 random states without the force. Full profile (5 seeds): the claim
     holds for every model, but for lwpr and xcsf trivially: with learning off neither controls
     the arm, so the "deviation" is the arm lost (1.17 m for LWPR, 1.38 m for XCSF, on a 0.9 m
-    arm). lwpr_task (the same LWPR bootstrapped on the task's region, README) shows the
+    arm). lwpr_task (the same LWPR bootstrapped on the task's region, docs/ch6.md) shows the
     thesis's picture: the arm sags 0.39-0.40 m under the force in 4 of 5 seeds (0.75 m in one)
     and never reaches +0.40 m, as the exact ID, which does not know the force either, sags
     0.46 m (ch6.perturb.analytic.force_dev_max).
@@ -1145,7 +1145,7 @@
     the force, so the printed loop (q̈* = (q̇* − q̇)/dt, Algorithm 6) with this learnt ID is
     unstable before any force acts (as in Fig 6.2-6.4). lwpr_task, the reading found by a
     probe under which the learnt LWPR controls this arm without the force (45 reaches in 60 s
-    on 4 of 4 seeds, 6-14 mm; README): under 30 N the first reach deviates 16-23 cm and the
+    on 4 of 4 seeds, 6-14 mm; docs/ch6.md): under 30 N the first reach deviates 16-23 cm and the
     fifth 6-12 cm in 4 seeds, but only 2 of 5 seeds keep the arm to the end of the 60 s (the
     probe: at 10 N 4 of 6 seeds adapt to 1.8-3.3 cm). XCSF (the thesis shows none): in 3 of 5
     seeds the arm keeps reaching under the force and the fifth reach deviates 1.5-2.8 cm (the
