@@ -1,6 +1,6 @@
 """Benchmark: SSGPR as chapter 4's forward-kinematics model (not in the thesis), against LWPR.
 
-Accuracy and cost of the models :mod:`redlearn.experiments.ch4_ssgpr` bootstraps for §4.3 (the
+Accuracy and cost of the models :mod:`redlearn.experiments.ch4.ssgpr` bootstraps for §4.3 (the
 choice of ``ch4.ssgpr.params.n_features`` rests on it). For each ``--features`` D, seed and
 point (end effector, wrist): an SSGPR model (``--params``: the other keywords, default
 full.yaml's ``ch4.ssgpr.params``) learns seed k's random bootstrap (the stream of
@@ -44,7 +44,9 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMB
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
-from redlearn.experiments import ch4_data, ch4_lwpr, ch4_ssgpr  # noqa: E402
+from redlearn.experiments.ch4 import data as ch4_data  # noqa: E402
+from redlearn.experiments.ch4 import lwpr as ch4_lwpr  # noqa: E402
+from redlearn.experiments.ch4 import ssgpr as ch4_ssgpr  # noqa: E402
 from redlearn.robots import analytic_arm, planar_arm  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]

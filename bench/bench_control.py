@@ -85,12 +85,12 @@ from redlearn.control import (  # noqa: E402
     TaskController,
     linalg,
 )
-from redlearn.experiments.ch4_data import random_configurations, train_rng  # noqa: E402
-from redlearn.experiments.ch4_lwpr import (  # noqa: E402
+from redlearn.experiments.ch4.lwpr import (  # noqa: E402
     kinematics_dataset,
     lwpr_factory,
     make_lwpr,
 )
+from redlearn.experiments.common.sampling import random_configurations, train_rng  # noqa: E402
 from redlearn.robots import AnalyticArm, PlanarArm, thesis_arm  # noqa: E402
 from redlearn.sim import PyBulletArm  # noqa: E402
 
@@ -237,9 +237,10 @@ def ch6_loops(args: argparse.Namespace, arm: PlanarArm, analytic: AnalyticArm) -
     """Steps/s of the Algorithm 5 loop with each inverse dynamics, and where the time goes."""
     import copy
 
-    from redlearn.experiments import ch6_id, ch6_tasks
-    from redlearn.experiments.ch4 import Setup
-    from redlearn.experiments.ch6_xcsf import make_xcsf_id
+    from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
+    from redlearn.experiments.ch6 import tasks as ch6_tasks
+    from redlearn.experiments.ch6.xcsf import make_xcsf_id
+    from redlearn.experiments.common.setup import Setup
     from redlearn.learners.dynamics_models import (
         LWPRDynamicsModel,
         RegressionDynamicsModel,
@@ -366,7 +367,8 @@ def ch5_loops(args: argparse.Namespace) -> dict:
     import yaml
 
     from redlearn.config import validate_config
-    from redlearn.experiments import ch5_init, ch5_tasks
+    from redlearn.experiments.ch5 import init as ch5_init
+    from redlearn.experiments.ch5 import tasks as ch5_tasks
     from redlearn.robots.icub import ICubArm, ICubArmSpec
     from redlearn.sim.icub_backend import ICubPyBullet
 

@@ -471,8 +471,10 @@ def ch6_streams(args: argparse.Namespace) -> dict:
     import copy
 
     from redlearn.control import AnalyticDynamics
-    from redlearn.experiments import ch6_id, ch6_perturb, ch6_tasks
-    from redlearn.experiments.ch4 import Setup
+    from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
+    from redlearn.experiments.ch6 import perturb as ch6_perturb
+    from redlearn.experiments.ch6 import tasks as ch6_tasks
+    from redlearn.experiments.common.setup import Setup
     from redlearn.learners.dynamics_models import LWPRDynamicsModel
     from redlearn.robots import AnalyticArm, thesis_arm
     from redlearn.sim import PyBulletArm
@@ -536,7 +538,7 @@ def run_ch6(args: argparse.Namespace) -> None:
         return LWPR(n_in, n_out, norm_out=ref["norm_out"], **p)
 
     # warm-up (compilation)
-    from redlearn.experiments import ch6_id
+    from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
 
     ch6_id.make_lwpr(ch6_id.id_params(TABLE_6_1, 3), n_in=9, n_out=3).partial_fit(X[:300], T[:300])
     runs = []

@@ -64,7 +64,7 @@ DEFAULT_D = SSGPR(9, 3).n_features
 
 
 def stream(seed: int, n: int, n_test: int):
-    from redlearn.experiments import ch6_id
+    from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
     from redlearn.robots.analytic import AnalyticArm
     from redlearn.robots.planar_arm import PlanarArm
 
@@ -131,7 +131,8 @@ def run_ssgpr(D: int, encoding: str, data, args) -> dict:
 
 
 def run_lwpr(data, args) -> dict:
-    from redlearn.experiments.ch6_id import id_params, make_lwpr
+    from redlearn.experiments.ch6.inverse_dynamics import id_params
+    from redlearn.experiments.common.learners import make_lwpr
 
     (X, T), (Xt, Tt) = data
     warm = make_lwpr(id_params(TABLE_6_1, 3), n_in=9, n_out=3).partial_fit(X[:300], T[:300])

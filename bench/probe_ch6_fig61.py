@@ -19,7 +19,8 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from redlearn.experiments.ch6_id import id_params, make_lwpr, nmae, trial_states
+from redlearn.experiments.ch6.inverse_dynamics import id_params, nmae, trial_states
+from redlearn.experiments.common.learners import make_lwpr
 from redlearn.robots import analytic_arm
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from redlearn.experiments import ch4
+from redlearn.experiments.common.setup import Setup
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -18,5 +18,5 @@ def cfg() -> dict:
 
 
 @pytest.fixture(scope="module")
-def setup(cfg) -> ch4.Setup:
-    return ch4.Setup.from_params(cfg["robot"], cfg["sim"], cfg["control"])
+def setup(cfg) -> Setup:
+    return Setup.from_params(cfg["robot"], cfg["sim"], cfg["control"])

@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from redlearn.experiments import ch4
-from redlearn.experiments.geometry import posture_at_distance, wrist_optimum
+from redlearn.experiments.ch4 import cases as ch4
+from redlearn.experiments.ch4.geometry import posture_at_distance, wrist_optimum
 from redlearn.metrics import max_deviation, nmse, segment_reaches, straightness
 from redlearn.robots import AnalyticArm, thesis_arm
 

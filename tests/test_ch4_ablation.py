@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from redlearn.claims import parse_claims
-from redlearn.experiments import ch4_ablation
+from redlearn.experiments.ch4 import ablation as ch4_ablation
 
 CLAIMS = parse_claims([
     {"id": "ch4.full.task1_err_after_1s.projection", "chapter": 4, "section": "4.3.2",

@@ -9,7 +9,10 @@ import pandas as pd
 import pytest
 
 from redlearn.control.models import StepSample
-from redlearn.experiments import ch4, ch4_compare, ch4_lwpr, ch4_xcsf
+from redlearn.experiments.ch4 import cases as ch4
+from redlearn.experiments.ch4 import compare as ch4_compare
+from redlearn.experiments.ch4 import lwpr as ch4_lwpr
+from redlearn.experiments.ch4 import xcsf as ch4_xcsf
 from redlearn.learners.kinematic_models import LWPRTaskModel, XCSFTaskModel
 from redlearn.robots import AnalyticArm, thesis_arm
 

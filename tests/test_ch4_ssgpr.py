@@ -12,7 +12,10 @@ import pytest
 import yaml
 
 from redlearn.config import ConfigError, validate_config
-from redlearn.experiments import ch4, ch4_data, ch4_ssgpr
+from redlearn.experiments.ch4 import cases as ch4
+from redlearn.experiments.ch4 import data as ch4_data
+from redlearn.experiments.ch4 import ssgpr as ch4_ssgpr
+from redlearn.experiments.common.setup import Setup
 from redlearn.robots import analytic_arm
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -88,7 +91,7 @@ def test_under_case_with_ssgpr_models_reaches_its_goals(models, tmp_path: Path) 
         made.append(m)
         return m
 
-    setup = ch4.Setup.from_params(FULL["robot"], FULL["sim"], FULL["control"])
+    setup = Setup.from_params(FULL["robot"], FULL["sim"], FULL["control"])
     params = {**FULL["ch4"]["under"], "duration": 8.0, "feedback": "measured"}
     result = ch4.run_under(setup, params, model="ssgpr", seed=0, factory=factory)
     m = {k: v["value"] for k, v in result.metrics.items()}

@@ -7,7 +7,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from redlearn.experiments import ch5_data, ch5_init
+from redlearn.experiments.ch5 import data as ch5_data
+from redlearn.experiments.ch5 import init as ch5_init
 from redlearn.robots.icub import ICubArm
 
 PARAMS = {"norm_in": [105.5, 160.8, 117.0, 111.5], "init_D": 150.0, "update_D": True,
@@ -102,7 +103,7 @@ def test_model_metrics_are_named_by_variant_and_flag_a_model_getting_worse() -> 
 
 # ----------------------------------------------------------------------------- §5.3, Fig 5.2
 from redlearn.control import ControlLoop, FixedGoal, Task, TaskController  # noqa: E402
-from redlearn.experiments import ch5_tasks  # noqa: E402
+from redlearn.experiments.ch5 import tasks as ch5_tasks  # noqa: E402
 from redlearn.learners.kinematic_models import ScaledLWPRTaskModel  # noqa: E402
 from redlearn.sim.icub_backend import ICubPyBullet  # noqa: E402
 
@@ -169,7 +170,7 @@ def test_waist_frame_goal_is_out_of_reach(arm) -> None:
 
 
 # ----------------------------------------------------------------------------- §5.3.1-5.3.2
-from redlearn.experiments import ch5_board  # noqa: E402
+from redlearn.experiments.ch5 import board as ch5_board  # noqa: E402
 
 BOARD = {"plane_x": -0.28, "centre_yz": [-0.15, 0.05], "size_yz": [0.3, 0.3], "spacing": 0.05,
          "friction": 0.3}

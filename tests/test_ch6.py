@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from redlearn.experiments import ch6_id
+from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
 from redlearn.robots import AnalyticArm, thesis_arm
 
 TABLE_6_1 = {"norm_in": [2 * np.pi, 10.0, 200.0], "init_D": 0.1, "update_D": True,
@@ -96,8 +96,8 @@ def test_trial_metrics_windows():
 
 # ------------------------------------------------------------------ Fig 6.2-6.4
 from redlearn.control.models import StepSample  # noqa: E402
-from redlearn.experiments import ch6_tasks  # noqa: E402
-from redlearn.experiments.ch4 import Setup  # noqa: E402
+from redlearn.experiments.ch6 import tasks as ch6_tasks  # noqa: E402
+from redlearn.experiments.common.setup import Setup  # noqa: E402
 from redlearn.learners.dynamics_models import LWPRDynamicsModel  # noqa: E402
 
 TASKS = {"ee_goal": [0.0, 0.5], "wrist_goals": [-0.15, 0.15], "precision": 0.001,
@@ -192,7 +192,7 @@ def test_refine_and_test_plumbing():
 def test_xcsf_dynamics_model_learns_eq_6_2(analytic):
     """XCSF's condition is (q mod 2π, q̇), its input q̈, its output τ; the online error is the
     prediction before each update; a state faster than qd_max is counted, not learnt."""
-    from redlearn.experiments import ch6_xcsf
+    from redlearn.experiments.ch6 import xcsf as ch6_xcsf
     from redlearn.learners.dynamics_models import XCSFDynamicsModel
 
     params = {"max_pop": 200, "min_stretch": 0.25, "compaction_type": 0, "closest_match": True}
@@ -215,7 +215,7 @@ def test_xcsf_dynamics_model_learns_eq_6_2(analytic):
 
 
 def test_fig_6_5_run_fills_the_population():
-    from redlearn.experiments import ch6_xcsf
+    from redlearn.experiments.ch6 import xcsf as ch6_xcsf
 
     params = {"iterations": 1500, "eval_every": 500, "kp": 5.0, "precision": 0.01,
               "goal_timeout": 10.0, "qd_max": 10.0}
@@ -246,7 +246,7 @@ class OracleXCSF:
 
 
 def test_fig_6_6_run_with_an_exact_model_goes_straight(analytic):
-    from redlearn.experiments import ch6_xcsf
+    from redlearn.experiments.ch6 import xcsf as ch6_xcsf
 
     p = {"start": [0.1, 1.0], "goal": [0.2, 0.5], "precision": 0.01, "kp": 5.0,
          "duration": 4.0, "ik_guess": [0.0, 0.6, 0.6], "learn": True, "velocity_gain": None}
@@ -261,7 +261,7 @@ def test_fig_6_6_run_with_an_exact_model_goes_straight(analytic):
 
 
 # ------------------------------------------------------------------ Fig 6.7-6.8
-from redlearn.experiments import ch6_perturb  # noqa: E402
+from redlearn.experiments.ch6 import perturb as ch6_perturb  # noqa: E402
 from redlearn.sim.perturbation import JointTorquePerturbation  # noqa: E402
 from redlearn.sim.pybullet_backend import PyBulletArm  # noqa: E402
 
@@ -382,7 +382,7 @@ def test_task_region_bootstrap_covers_the_segment(analytic2):
 
 
 def test_size_table_and_ratio():
-    from redlearn.experiments import ch6_sizes
+    from redlearn.experiments.ch6 import sizes as ch6_sizes
 
     summary = {"ch6.id_bootstrap.lwpr.rfs_per_output_final": {"mean": 300.0, "std": 4.0, "n": 10},
                "ch6.xcsf_id.xcsf.macro_final": {"mean": 900.0, "std": 7.0, "n": 5},

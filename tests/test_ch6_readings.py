@@ -18,9 +18,12 @@ from redlearn.control import (
     TaskController,
 )
 from redlearn.control.stability import StabilityMonitor, iteration_matrix, spectral_radius
-from redlearn.experiments import ch6_id, ch6_perturb, ch6_readings, ch6_tasks
-from redlearn.experiments.ch4 import Setup
-from redlearn.experiments.ch6_readings import ExcitedDynamics, Reading, readings_table
+from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
+from redlearn.experiments.ch6 import perturb as ch6_perturb
+from redlearn.experiments.ch6 import readings as ch6_readings
+from redlearn.experiments.ch6 import tasks as ch6_tasks
+from redlearn.experiments.ch6.readings import ExcitedDynamics, Reading, readings_table
+from redlearn.experiments.common.setup import Setup
 from redlearn.learners.dynamics_models import LWPRDynamicsModel, OnlineErrors
 from redlearn.robots import AnalyticArm, thesis_arm
 from redlearn.sim.arboris_backend import ArborisArm

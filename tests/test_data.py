@@ -1,5 +1,5 @@
-"""The data sets of ``data/<profile>/`` (:mod:`redlearn.experiments.ch4_data`,
-:mod:`redlearn.experiments.ch5_data`): a learner fed
+"""The data sets of ``data/<profile>/`` (:mod:`redlearn.experiments.ch4.data`,
+:mod:`redlearn.experiments.ch5.data`): a learner fed
 from the file learns exactly what it learnt from samples drawn in its own job, a reader takes a
 prefix of a longer stream, and a bad file fails with an error naming it."""
 
@@ -9,7 +9,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from redlearn.experiments import ch4_compare, ch4_data, ch4_lwpr
+from redlearn.experiments.ch4 import compare as ch4_compare
+from redlearn.experiments.ch4 import data as ch4_data
+from redlearn.experiments.ch4 import lwpr as ch4_lwpr
+from redlearn.experiments.common.setup import Setup
 from redlearn.robots import AnalyticArm, thesis_arm
 
 
@@ -88,9 +91,10 @@ def test_xcsf_runs_learn_the_same_from_the_files(analytic, tmp_path) -> None:
     """Fig 4.8's reaching run and the i.i.d. run fed from the seed's files (the evaluation set,
     the i.i.d. samples) give their in-job curves bit for bit; a file of another stream, size
     or seed fails naming it."""
-    from redlearn.experiments import ch4, ch4_xcsf, ch4_xcsf_data
+    from redlearn.experiments.ch4 import xcsf as ch4_xcsf
+    from redlearn.experiments.ch4 import xcsf_data as ch4_xcsf_data
 
-    setup = ch4.Setup.from_params(CH6_SETUP, {"dt": 0.01}, {"sv_tol": 1e-6, "damping": 0.0})
+    setup = Setup.from_params(CH6_SETUP, {"dt": 0.01}, {"sv_tol": 1e-6, "damping": 0.0})
     params = {"precision": 0.01, "goal_timeout": 10.0, "n_eval": 150, "iterations": 700,
               "eval_every": 300, "kp": 5.0, "exploration_std": 0.05}
     xp = {"max_pop": 60, "eps0": 0.1, "offset": 0.0, "compaction_start": 500}
@@ -131,7 +135,9 @@ ICUB_LWPR = {"norm_in": [105.5, 160.8, 117.0, 111.5], "init_D": 150.0, "update_D
 def test_icub_learners_learn_the_same_from_the_file(tmp_path) -> None:
     """LWPR's and XCSF's iCub bootstraps read one file per seed; fed from it they learn what
     they learnt from samples drawn in their own jobs, bit for bit; the sweep reads a prefix."""
-    from redlearn.experiments import ch5_data, ch5_init, ch5_xcsf
+    from redlearn.experiments.ch5 import data as ch5_data
+    from redlearn.experiments.ch5 import init as ch5_init
+    from redlearn.experiments.ch5 import xcsf as ch5_xcsf
     from redlearn.robots.icub import ICubArm
 
     arm = ICubArm()
@@ -171,9 +177,9 @@ CH6_RANGES = {"qd_max": 10.0, "qdd_max": 200.0}
 
 
 def _ch6_file(tmp_path, stream, spec, seed):
-    from redlearn.experiments import ch4, ch6_data
+    from redlearn.experiments.ch6 import data as ch6_data
 
-    setup = ch4.Setup.from_params(CH6_SETUP, {"dt": 0.01}, {"sv_tol": 1e-6, "damping": 0.0})
+    setup = Setup.from_params(CH6_SETUP, {"dt": 0.01}, {"sv_tol": 1e-6, "damping": 0.0})
     path = tmp_path / f"{stream}_seed{seed}.npz"
     ch6_data.save_states(ch6_data.make_states(stream, setup.arm(), spec, seed), path)
     return setup, ch6_data.load_states(path, stream, seed=seed, spec=spec, robot=CH6_SETUP)
@@ -185,7 +191,10 @@ def test_ch6_learners_learn_the_same_from_the_file(tmp_path) -> None:
     the last for LWPR and XCSF from the same file)."""
     from test_ch6 import BOOT, PERTURB, TABLE_6_1
 
-    from redlearn.experiments import ch6_id, ch6_joint, ch6_perturb, ch6_tasks
+    from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
+    from redlearn.experiments.ch6 import joint as ch6_joint
+    from redlearn.experiments.ch6 import perturb as ch6_perturb
+    from redlearn.experiments.ch6 import tasks as ch6_tasks
 
     setup, data = _ch6_file(tmp_path, "id", {**CH6_RANGES, "n_samples": 600, "n_test": 80}, 3)
     an3 = AnalyticArm(setup.arm())
@@ -233,7 +242,7 @@ def test_bad_ch6_files_fail_naming_the_file(tmp_path) -> None:
     """A file drawn for another stream, seed, spec or robot than the job's, asked for
     another size, foreign or with a malformed header fails with an error naming it."""
     from redlearn import tagged_npz
-    from redlearn.experiments import ch6_data
+    from redlearn.experiments.ch6 import data as ch6_data
 
     spec = {**CH6_RANGES, "n_samples": 50}
     _, data = _ch6_file(tmp_path, "tasks", spec, 0)

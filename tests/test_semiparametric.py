@@ -9,7 +9,7 @@ import copy
 import numpy as np
 import pytest
 
-from redlearn.experiments import ch6_id
+from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
 from redlearn.learners.semiparametric import SemiparametricID
 from redlearn.robots import AnalyticArm, thesis_arm
 

@@ -43,7 +43,7 @@ def data() -> tuple[np.ndarray, np.ndarray]:
 @pytest.fixture(scope="module")
 def arm2() -> tuple[tuple[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]:
     """The 2-DOF arm's inverse dynamics, x = (q, q̇, q̈) → τ (chapter 6's protocol)."""
-    from redlearn.experiments import ch6_id
+    from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
     from redlearn.robots.analytic import AnalyticArm
     from redlearn.robots.planar_arm import PlanarArm
 
@@ -371,7 +371,7 @@ def test_the_defaults_learn_the_3dof_inverse_dynamics_of_fig_6_1() -> None:
     (q, q̇, q̈) → τ of Fig 6.1's protocol (the thesis's 3-DOF arm), reaches at 15,000 samples
     an NMSE ≤ 0.05 on τ1 and τ2 and ≤ 0.5 on τ3 (measured: 0.003 / 0.006 / 0.03; Table 6.1's
     LWPR on the same stream 0.27 / 0.62 / 1.0)."""
-    from redlearn.experiments import ch6_id
+    from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
     from redlearn.robots.analytic import AnalyticArm
     from redlearn.robots.planar_arm import PlanarArm
 

@@ -5,7 +5,7 @@
 # Needs from the Snakefile: config, RESULTS, MODELS, RUN_METRICS, CHAPTER_TARGETS; from
 # ch4.smk: CH4, CH4_LWPR_MODELS; from ch4_lwpr.smk: CH4_LWPR_ONLY, CH4_READINGS_DIR.
 
-from redlearn.experiments import ch4_ablation
+from redlearn.experiments.ch4 import ablation as ch4_ablation
 
 CH4_ABLATION = CH4["ablation"]
 CH4_ABLATION_SETTINGS = ch4_ablation.settings(CH4_ABLATION, CH4["lwpr"]["bootstrap_combined"])

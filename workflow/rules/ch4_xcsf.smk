@@ -9,7 +9,7 @@ CH4_XCSF_DIR = f"{RESULTS}/ch4/xcsf"
 CH4_XCSF = CH4["xcsf"]
 
 
-#: what each stream of data/<profile>/ch4/xcsf/ is drawn for (redlearn.experiments.ch4_xcsf_data)
+#: what each stream of data/<profile>/ch4/xcsf/ is drawn for (redlearn.experiments.ch4.xcsf_data)
 CH4_XCSF_DATA_SPECS = {
     "eval": {"n_eval": CH4_XCSF["reaching"]["n_eval"]},
     "iid": {"iterations": CH4_XCSF["reaching"]["iterations"],

@@ -18,7 +18,7 @@ CH6_TASKS = CH6["tasks"]
 CH6_JOINT = CH6["joint"]
 CH6_PERT = CH6["perturbation"]
 _CH6_RANGES = {"qd_max": CH6_ID_BOOT["qd_max"], "qdd_max": CH6_ID_BOOT["qdd_max"]}
-#: what each stream of data/<profile>/ch6/ is drawn for (redlearn.experiments.ch6_data)
+#: what each stream of data/<profile>/ch6/ is drawn for (redlearn.experiments.ch6.data)
 CH6_DATA_SPECS = {
     "id": {**_CH6_RANGES, "n_samples": CH6_ID_BOOT["n_samples"],
            "n_test": CH6_ID_BOOT["n_test"]},

@@ -1,5 +1,5 @@
 # Chapter 6's readings of the thesis's setup and the learners beside LWPR (issue 26): each
-# reading of ch6.readings listed in ch6.models (redlearn.experiments.ch6_readings) goes through
+# reading of ch6.readings listed in ch6.models (redlearn.experiments.ch6.readings) goes through
 # the stages it changes, one job per reading and seed:
 #   Fig 6.1      results/<profile>/ch6/<reading>/id_bootstrap/trial<k>/  (another learner or its
 #                parameters), and one figure beside LWPR: ch6/readings/fig6_1_learners.png
@@ -11,7 +11,7 @@
 # then the stability margin of every run (ch6/stability/) and the table of the readings
 # (ch6/readings.csv, .md). Needs ch6.smk's names (include it after).
 
-from redlearn.experiments.ch6_readings import merge_params, readings_of
+from redlearn.experiments.ch6.readings import merge_params, readings_of
 
 CH6_READINGS = {name: r for name, r in readings_of(CH6.get("readings")).items()
                 if name in CH6["models"]}

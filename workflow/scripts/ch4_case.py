@@ -4,12 +4,16 @@ from pathlib import Path
 
 import pandas as pd
 
-from redlearn.experiments import ch4, ch4_lwpr, ch4_ssgpr, ch4_xcsf
+from redlearn.experiments.ch4 import cases as ch4
+from redlearn.experiments.ch4 import lwpr as ch4_lwpr
+from redlearn.experiments.ch4 import ssgpr as ch4_ssgpr
+from redlearn.experiments.ch4 import xcsf as ch4_xcsf
+from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
-    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     factory, reference = None, None
     if smk.params.learner in ("lwpr", "ssgpr"):  # bootstrapped models, learning on (§4.3)
         make = ch4_lwpr.lwpr_factory if smk.params.learner == "lwpr" else ch4_ssgpr.ssgpr_factory

@@ -2,12 +2,14 @@
 
 import json
 
-from redlearn.experiments import ch4, ch4_compare, ch4_data
+from redlearn.experiments.ch4 import compare as ch4_compare
+from redlearn.experiments.ch4 import data as ch4_data
+from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
-    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     curves, metrics = ch4_compare.run_comparison(
         setup, dict(smk.params.compare), {m: dict(p) for m, p in smk.params.lwpr.items()},
         dict(smk.params.xcsf), smk.params.seed, ch4_data.load_compare_data(smk.input.data),

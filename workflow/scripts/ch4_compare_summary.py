@@ -2,8 +2,8 @@
 
 import pandas as pd
 
-from redlearn.experiments import ch4_compare
-from redlearn.experiments.ch4_figures import save_figure
+from redlearn.experiments.ch4 import compare as ch4_compare
+from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)

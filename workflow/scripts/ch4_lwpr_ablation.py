@@ -4,12 +4,15 @@ setting of the ablation (bootstrap length, feedback, learning during control).""
 import dataclasses
 from pathlib import Path
 
-from redlearn.experiments import ch4, ch4_ablation, ch4_lwpr
+from redlearn.experiments.ch4 import ablation as ch4_ablation
+from redlearn.experiments.ch4 import cases as ch4
+from redlearn.experiments.ch4 import lwpr as ch4_lwpr
+from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
-    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     model, case = smk.wildcards.model, smk.wildcards.case
     for (setting, spec), out in zip(smk.params.settings.items(), smk.output.metrics, strict=True):
         n = spec["bootstrap"]

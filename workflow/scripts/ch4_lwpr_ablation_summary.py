@@ -5,8 +5,8 @@ import json
 import pandas as pd
 
 from redlearn.claims import load_claims
-from redlearn.experiments import ch4_ablation
-from redlearn.experiments.ch4_figures import save_figure
+from redlearn.experiments.ch4 import ablation as ch4_ablation
+from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)

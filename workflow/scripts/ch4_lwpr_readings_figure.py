@@ -3,8 +3,8 @@
 
 import pandas as pd
 
-from redlearn.experiments import ch4_lwpr
-from redlearn.experiments.ch4_figures import save_figure
+from redlearn.experiments.ch4 import lwpr as ch4_lwpr
+from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)

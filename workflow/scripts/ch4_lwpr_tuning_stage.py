@@ -2,7 +2,8 @@
 
 import json
 
-from redlearn.experiments import ch4_data, ch4_lwpr
+from redlearn.experiments.ch4 import data as ch4_data
+from redlearn.experiments.ch4 import lwpr as ch4_lwpr
 from redlearn.robots import analytic_arm
 from redlearn.smk import logged
 

@@ -1,6 +1,6 @@
 """Snakemake script: seed k's random bootstrap and test set of chapter 4 (§3.1.1, §4.2)."""
 
-from redlearn.experiments import ch4_data
+from redlearn.experiments.ch4 import data as ch4_data
 from redlearn.robots import analytic_arm
 from redlearn.smk import logged
 

@@ -2,7 +2,8 @@
 after each bootstrap length of §4.3, from one random stream, each saved; the log gives the
 fitted scales and, where the seed's file holds a test set, the relative Jacobian error."""
 
-from redlearn.experiments import ch4_data, ch4_ssgpr
+from redlearn.experiments.ch4 import data as ch4_data
+from redlearn.experiments.ch4 import ssgpr as ch4_ssgpr
 from redlearn.robots import analytic_arm
 from redlearn.smk import logged
 

@@ -1,6 +1,6 @@
 """Snakemake script: chapter 4's XCSF evaluation set or i.i.d. stream, one seed."""
 
-from redlearn.experiments import ch4_xcsf_data
+from redlearn.experiments.ch4 import xcsf_data as ch4_xcsf_data
 from redlearn.robots import planar_arm
 from redlearn.smk import logged
 

@@ -2,12 +2,14 @@
 
 import json
 
-from redlearn.experiments import ch4, ch4_xcsf, ch4_xcsf_data
+from redlearn.experiments.ch4 import xcsf as ch4_xcsf
+from redlearn.experiments.ch4 import xcsf_data as ch4_xcsf_data
+from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
-    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     curve, metrics, _ = ch4_xcsf.run_iid(
         setup, dict(smk.params.reaching), dict(smk.params.iid), dict(smk.params.xcsf),
         smk.params.seed,

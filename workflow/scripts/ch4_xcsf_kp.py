@@ -2,13 +2,14 @@
 
 import json
 
-from redlearn.experiments import ch4, ch4_xcsf
+from redlearn.experiments.ch4 import xcsf as ch4_xcsf
+from redlearn.experiments.common.setup import Setup
 from redlearn.learners.xcsf import XCSF
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
-    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     learner = XCSF.load(smk.input.model)
     series, goals, metrics = ch4_xcsf.run_kp_versatility(
         setup, learner, dict(smk.params.kp), smk.params.seed

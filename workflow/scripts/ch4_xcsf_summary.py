@@ -2,8 +2,8 @@
 
 import pandas as pd
 
-from redlearn.experiments import ch4_xcsf
-from redlearn.experiments.ch4_figures import save_figure
+from redlearn.experiments.ch4 import xcsf as ch4_xcsf
+from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)

@@ -1,6 +1,7 @@
 """Snakemake script: Fig 5.4 (numpad) or Fig 5.6-5.7 (circle), the first seed of each model."""
 
-from redlearn.experiments import ch5_board, ch5_tasks
+from redlearn.experiments.ch5 import board as ch5_board
+from redlearn.experiments.ch5 import tasks as ch5_tasks
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)

@@ -3,7 +3,8 @@ and seed (§5.3.1-5.3.2)."""
 
 import json
 
-from redlearn.experiments import ch5_board, ch5_tasks
+from redlearn.experiments.ch5 import board as ch5_board
+from redlearn.experiments.ch5 import tasks as ch5_tasks
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)

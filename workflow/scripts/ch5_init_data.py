@@ -1,6 +1,6 @@
 """Snakemake script: §5.2's random data of both iCub points, one seed."""
 
-from redlearn.experiments import ch5_data
+from redlearn.experiments.ch5 import data as ch5_data
 from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged
 

@@ -2,7 +2,7 @@
 
 import pandas as pd
 
-from redlearn.experiments import ch5_init
+from redlearn.experiments.ch5 import init as ch5_init
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)

@@ -1,6 +1,7 @@
 """Snakemake script: §5.2's init_D sweep (update_D off), one seed."""
 
-from redlearn.experiments import ch5_data, ch5_init
+from redlearn.experiments.ch5 import data as ch5_data
+from redlearn.experiments.ch5 import init as ch5_init
 from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged, write_run_metrics
 

@@ -1,7 +1,9 @@
 """Snakemake script: §5.3.1, refining the simulator-learnt models on the robot, one model and
 seed."""
 
-from redlearn.experiments import ch5_board, ch5_data, ch5_tasks
+from redlearn.experiments.ch5 import board as ch5_board
+from redlearn.experiments.ch5 import data as ch5_data
+from redlearn.experiments.ch5 import tasks as ch5_tasks
 from redlearn.learners.lwpr import LWPR
 from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged, write_run_metrics

@@ -1,7 +1,8 @@
 """Snakemake script: the circle on the robot backend with scaled velocity-PID gains and
 torque limits (§5.4's argument, not a thesis figure), one setting."""
 
-from redlearn.experiments import ch5_board, ch5_tasks
+from redlearn.experiments.ch5 import board as ch5_board
+from redlearn.experiments.ch5 import tasks as ch5_tasks
 from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged, write_run_metrics
 

@@ -2,7 +2,7 @@
 
 import json
 
-from redlearn.experiments import ch5_board
+from redlearn.experiments.ch5 import board as ch5_board
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)

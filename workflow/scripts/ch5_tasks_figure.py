@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from redlearn.experiments import ch5_tasks
+from redlearn.experiments.ch5 import tasks as ch5_tasks
 from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged, write_run_metrics
 

@@ -1,6 +1,6 @@
 """Snakemake script: Fig 5.2 (§5.3), one backend, task model and seed."""
 
-from redlearn.experiments import ch5_tasks
+from redlearn.experiments.ch5 import tasks as ch5_tasks
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)

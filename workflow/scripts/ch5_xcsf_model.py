@@ -1,7 +1,8 @@
 """Snakemake script: XCSF's model of one iCub point from i.i.d. random samples, one seed (not in
 the thesis; beside §5.2's LWPR models)."""
 
-from redlearn.experiments import ch5_data, ch5_xcsf
+from redlearn.experiments.ch5 import data as ch5_data
+from redlearn.experiments.ch5 import xcsf as ch5_xcsf
 from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged, write_run_metrics
 

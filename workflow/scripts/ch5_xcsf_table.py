@@ -1,7 +1,7 @@
 """Snakemake script: LWPR against XCSF on iCub (simulator), one table."""
 
 from redlearn.aggregate import runs_table
-from redlearn.experiments import ch5_xcsf
+from redlearn.experiments.ch5 import xcsf as ch5_xcsf
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)

@@ -1,6 +1,6 @@
 """Snakemake script: one stream of chapter 6's random states, one seed."""
 
-from redlearn.experiments import ch6_data
+from redlearn.experiments.ch6 import data as ch6_data
 from redlearn.robots import planar_arm
 from redlearn.smk import logged
 

@@ -2,7 +2,8 @@
 
 import json
 
-from redlearn.experiments import ch6_data, ch6_id
+from redlearn.experiments.ch6 import data as ch6_data
+from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
 from redlearn.robots import analytic_arm
 from redlearn.smk import logged
 

@@ -1,13 +1,15 @@
 """Snakemake script: §6.3, kinematics and dynamics learnt at once or one after the other (the
 LWPR ID of Table 6.1, or the inverse dynamics of a reading of ch6.readings)."""
 
-from redlearn.experiments import ch4, ch6_data, ch6_joint
-from redlearn.experiments.ch6_readings import PRINTED, Reading
+from redlearn.experiments.ch6 import data as ch6_data
+from redlearn.experiments.ch6 import joint as ch6_joint
+from redlearn.experiments.ch6.readings import PRINTED, Reading
+from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
-    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     section = getattr(smk.params, "reading", None)
     reading = PRINTED if section is None else Reading.from_config(smk.params.name, section)
     id_params = (dict(smk.params.id_params) if section is None

@@ -3,7 +3,7 @@
 import json
 import math
 
-from redlearn.experiments import ch6_perturb
+from redlearn.experiments.ch6 import perturb as ch6_perturb
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)

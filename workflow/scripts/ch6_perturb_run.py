@@ -1,13 +1,15 @@
 """Snakemake script: Fig 6.7-6.8 (§6.2), one learner (or reading of ch6.readings) and seed
 under the unknown force, with the stability margin of both runs."""
 
-from redlearn.experiments import ch4, ch6_data, ch6_perturb
-from redlearn.experiments.ch6_readings import Reading
+from redlearn.experiments.ch6 import data as ch6_data
+from redlearn.experiments.ch6 import perturb as ch6_perturb
+from redlearn.experiments.ch6.readings import Reading
+from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
-    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     section = getattr(smk.params, "reading", None)
     reading = None if section is None else Reading.from_config(smk.params.name, section)
     name = smk.params.learner if reading is None else reading.name

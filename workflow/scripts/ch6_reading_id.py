@@ -1,8 +1,9 @@
 """Snakemake script: Fig 6.1 for one reading of ch6.readings and trial (its learner along the
 random bootstrap of Table 6.1's LWPR)."""
 
-from redlearn.experiments import ch6_data, ch6_id
-from redlearn.experiments.ch6_readings import Reading
+from redlearn.experiments.ch6 import data as ch6_data
+from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
+from redlearn.experiments.ch6.readings import Reading
 from redlearn.robots import analytic_arm
 from redlearn.smk import logged, write_run_metrics
 

@@ -1,14 +1,15 @@
 """Snakemake script: Fig 6.5 for a reading's learner (not XCSF), one seed: it learns the inverse
 dynamics from scratch while the arm reaches random goals with the analytic models."""
 
-from redlearn.experiments import ch4, ch6_online
-from redlearn.experiments.ch6_readings import Reading
+from redlearn.experiments.ch6 import online as ch6_online
+from redlearn.experiments.ch6.readings import Reading
+from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     p = dict(smk.params.xcsf_id)
-    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     reading = Reading.from_config(smk.params.name, smk.params.reading)
     curve, model = ch6_online.run_learning_curve(setup, p, reading,
                                                  dict(smk.params.learner_params),

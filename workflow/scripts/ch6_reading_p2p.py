@@ -2,16 +2,17 @@
 task with the torques of its online-learnt model, learning on."""
 
 from redlearn.control.stability import StabilityMonitor
-from redlearn.experiments import ch4, ch6_xcsf
-from redlearn.experiments.ch4_figures import save_figure
-from redlearn.experiments.ch6_readings import Reading
+from redlearn.experiments.ch6 import xcsf as ch6_xcsf
+from redlearn.experiments.ch6.readings import Reading
+from redlearn.experiments.common.plotting import save_figure
+from redlearn.experiments.common.setup import Setup
 from redlearn.robots.analytic import AnalyticArm
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     p = dict(smk.params.p2p)
-    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     reading = Reading.from_config(smk.params.name, smk.params.reading)
     gain = reading.loop_kwargs(p.get("velocity_gain"))["velocity_gain"]
     monitor = StabilityMonitor(AnalyticArm(setup.arm()), setup.dt, gain, reading.law,

@@ -3,13 +3,15 @@ margin of every test run."""
 
 import pandas as pd
 
-from redlearn.experiments import ch4, ch6_data, ch6_tasks
-from redlearn.experiments.ch6_readings import Reading
+from redlearn.experiments.ch6 import data as ch6_data
+from redlearn.experiments.ch6 import tasks as ch6_tasks
+from redlearn.experiments.ch6.readings import Reading
+from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
-    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     reading = Reading.from_config(smk.params.name, smk.params.reading)
     boot = {**dict(smk.params.bootstrap), "n_samples": smk.params.tasks["bootstrap_samples"]}
     refined, stability = [], []

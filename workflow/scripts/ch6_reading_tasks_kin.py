@@ -4,15 +4,16 @@
 import json
 
 from redlearn.control.stability import StabilityMonitor
-from redlearn.experiments import ch4, ch6_tasks
-from redlearn.experiments.ch6_readings import Reading
+from redlearn.experiments.ch6 import tasks as ch6_tasks
+from redlearn.experiments.ch6.readings import Reading
+from redlearn.experiments.common.setup import Setup
 from redlearn.learners.lwpr import LWPR
 from redlearn.robots.analytic import AnalyticArm
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
-    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     reading = Reading.from_config(smk.params.name, smk.params.reading)
     with open(smk.input.metrics_id) as fh:
         learnt_id = json.load(fh)["metrics"]

@@ -3,7 +3,7 @@ readings.csv and .md), from the runs' metrics."""
 
 import json
 
-from redlearn.experiments.ch6_readings import readings_table
+from redlearn.experiments.ch6.readings import readings_table
 from redlearn.smk import logged
 from redlearn.texttable import markdown_table
 

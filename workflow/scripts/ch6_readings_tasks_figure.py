@@ -4,8 +4,8 @@ import json
 
 import pandas as pd
 
-from redlearn.experiments import ch6_readings_figures as rf
-from redlearn.experiments.ch4_figures import save_figure
+from redlearn.experiments.ch6 import readings_figures as rf
+from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)

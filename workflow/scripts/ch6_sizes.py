@@ -1,7 +1,7 @@
 """Snakemake script: §6.3's model sizes and accuracies, from the chapter 6 runs' metrics."""
 
 from redlearn.aggregate import aggregate, runs_table
-from redlearn.experiments import ch6_sizes
+from redlearn.experiments.ch6 import sizes as ch6_sizes
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)

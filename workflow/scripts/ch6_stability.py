@@ -1,10 +1,10 @@
 """Snakemake script: the stability margin of every chapter 6 task and perturbation run
-(redlearn.experiments.ch6_stability)."""
+(redlearn.experiments.ch6.stability)."""
 
 import pandas as pd
 
-from redlearn.experiments import ch6_stability as st
-from redlearn.experiments.ch4_figures import save_figure
+from redlearn.experiments.ch6 import stability as st
+from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)

@@ -2,15 +2,16 @@
 
 import pandas as pd
 
-from redlearn.experiments import ch4, ch6_tasks
-from redlearn.experiments.ch4_figures import save_figure
+from redlearn.experiments.ch6 import tasks as ch6_tasks
+from redlearn.experiments.common.plotting import save_figure
+from redlearn.experiments.common.setup import Setup
 from redlearn.robots.analytic import AnalyticArm
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     p = dict(smk.params.tasks)
-    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     runs = {"analytic": [pd.read_parquet(f) for f in smk.input.analytic],
             "lwpr": [pd.read_parquet(f) for f in smk.input.lwpr]}
     kin = list(smk.input.kin)

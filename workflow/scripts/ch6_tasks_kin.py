@@ -2,13 +2,14 @@
 
 import json
 
-from redlearn.experiments import ch4, ch6_tasks
+from redlearn.experiments.ch6 import tasks as ch6_tasks
+from redlearn.experiments.common.setup import Setup
 from redlearn.learners.lwpr import LWPR
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
-    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     with open(smk.input.metrics_lwpr) as fh:
         learnt_id = json.load(fh)["metrics"]
     condition = f"kin_{smk.params.reading}"

@@ -5,13 +5,15 @@ import math
 
 import pandas as pd
 
-from redlearn.experiments import ch4, ch6_data, ch6_tasks
-from redlearn.experiments.ch4_figures import save_figure
+from redlearn.experiments.ch6 import data as ch6_data
+from redlearn.experiments.ch6 import tasks as ch6_tasks
+from redlearn.experiments.common.plotting import save_figure
+from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
-    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     boot = {**dict(smk.params.bootstrap), "n_samples": smk.params.tasks["bootstrap_samples"]}
     refined, stability = [], []
     table, series, metrics = ch6_tasks.refine_and_test(

@@ -5,8 +5,8 @@ import json
 import numpy as np
 import pandas as pd
 
-from redlearn.experiments import ch6_tasks
-from redlearn.experiments.ch4_figures import save_figure
+from redlearn.experiments.ch6 import tasks as ch6_tasks
+from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)

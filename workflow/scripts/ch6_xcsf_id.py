@@ -2,13 +2,14 @@
 
 import json
 
-from redlearn.experiments import ch4, ch6_xcsf
+from redlearn.experiments.ch6 import xcsf as ch6_xcsf
+from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     p = dict(smk.params.xcsf_id)
-    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     curve, model = ch6_xcsf.run_learning_curve(setup, p, dict(p["params"]), smk.params.seed,
                                                progress=True)
     curve.to_csv(smk.output.curve, index=False)

@@ -4,8 +4,9 @@ import json
 import math
 
 from redlearn.control.stability import StabilityMonitor
-from redlearn.experiments import ch4, ch6_xcsf
-from redlearn.experiments.ch4_figures import save_figure
+from redlearn.experiments.ch6 import xcsf as ch6_xcsf
+from redlearn.experiments.common.plotting import save_figure
+from redlearn.experiments.common.setup import Setup
 from redlearn.learners.xcsf import XCSF
 from redlearn.robots.analytic import AnalyticArm
 from redlearn.smk import logged
@@ -13,7 +14,7 @@ from redlearn.smk import logged
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     p = dict(smk.params.p2p)
-    setup = ch4.Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
+    setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     analytic = AnalyticArm(setup.arm())
     monitor = StabilityMonitor(analytic, setup.dt, p.get("velocity_gain"), "explicit",
                                int(smk.params.stability_every))

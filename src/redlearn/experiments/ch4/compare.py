@@ -39,8 +39,8 @@ from redlearn.control import (
     Task,
     TaskController,
 )
-from redlearn.experiments.ch4_lwpr import make_lwpr
-from redlearn.experiments.ch4_xcsf import make_xcsf, reachable_goal_sampler
+from redlearn.experiments.common.learners import make_lwpr, make_xcsf
+from redlearn.experiments.common.sampling import reachable_goal_sampler
 from redlearn.learners.kinematic_models import TWO_PI, wrap_joint
 from redlearn.metrics import nmse
 from redlearn.robots import AnalyticArm

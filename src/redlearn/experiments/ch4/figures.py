@@ -7,28 +7,14 @@ learnt-model result can be drawn beside the analytic one) and returns a matplotl
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from pathlib import Path
 
-import matplotlib
+import numpy as np
+import pandas as pd
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
+from redlearn.experiments.common.plotting import plt, save_figure  # noqa: F401  (re-exported)
 
 COLORS = {"analytic": "tab:blue", "lwpr": "tab:orange", "xcsf": "tab:green"}
 TASK1, TASK2 = "tab:blue", "tab:red"
-
-
-def save_figure(fig: plt.Figure, stem: str | Path) -> list[Path]:
-    """Write ``stem.png`` (150 dpi) and ``stem.pdf``; returns both paths."""
-    stem = Path(stem)
-    stem.parent.mkdir(parents=True, exist_ok=True)
-    out = [stem.with_suffix(".png"), stem.with_suffix(".pdf")]
-    fig.savefig(out[0], dpi=150, bbox_inches="tight")
-    fig.savefig(out[1], bbox_inches="tight")
-    plt.close(fig)
-    return out
 
 
 def _goal_marker(ax, xy, precision: float, label: str | None = None) -> None:

@@ -1,8 +1,8 @@
 """Chapter 6, Fig 6.5-6.6 with another learner in XCSF's place (issue 26): the inverse dynamics
 learnt from scratch while the arm reaches random goals with the analytic models (§6.1.2's
-protocol, :func:`redlearn.experiments.ch6_xcsf.run_learning_curve`), the online error of each
+protocol, :func:`redlearn.experiments.ch6.xcsf.run_learning_curve`), the online error of each
 torque (the prediction made before each update, per ``eval_every`` steps); then that model
-drives the §4.3.1 point-to-point task (Fig 6.6, :func:`~redlearn.experiments.ch6_xcsf.
+drives the §4.3.1 point-to-point task (Fig 6.6, :func:`~redlearn.experiments.ch6.xcsf.
 run_point_to_point`).
 """
 
@@ -13,9 +13,9 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from redlearn.experiments import ch6_xcsf
-from redlearn.experiments.ch4 import Setup
-from redlearn.experiments.ch6_readings import Reading
+from redlearn.experiments.ch6 import xcsf as ch6_xcsf
+from redlearn.experiments.ch6.readings import Reading
+from redlearn.experiments.common.setup import Setup
 from redlearn.learners.dynamics_models import OnlineErrors
 
 

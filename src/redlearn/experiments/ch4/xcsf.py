@@ -8,7 +8,7 @@
 * :func:`run_kp_versatility` — Fig 4.9: the model after compaction, frozen, drives the arm to a
   sequence of random goals with several operational gains.
 * Fig 4.10 (the point-to-point task of §4.3.1 learnt from scratch) is
-  :func:`redlearn.experiments.ch4.run_under` with :func:`xcsf_factory`.
+  :func:`redlearn.experiments.ch4.cases.run_under` with :func:`xcsf_factory`.
 """
 
 from __future__ import annotations
@@ -23,23 +23,17 @@ from tqdm.auto import tqdm
 from redlearn.control import ControlLoop, RandomGoals, Task, TaskController
 from redlearn.control.models import AnalyticDynamics, AnalyticTaskModel
 from redlearn.control.task_controllers import GoalAttempt
-from redlearn.experiments.ch4_xcsf_data import DOF, _chunks, evaluation_set, iid_stream
+from redlearn.experiments.ch4.xcsf_data import DOF, _chunks, evaluation_set, iid_stream
+from redlearn.experiments.common.learners import make_xcsf
+from redlearn.experiments.common.sampling import reachable_goal_sampler
 from redlearn.learners.kinematic_models import TWO_PI, XCSFTaskModel, wrap_joint
 from redlearn.metrics import max_deviation
 from redlearn.robots import AnalyticArm
 from redlearn.sim import PyBulletArm
 
 
-def make_xcsf(params: dict[str, Any], seed: int):
-    """XCSF(z = q mod 2π, x = q̇, y = ν) for the 3-link arm (Eq. 3.1), q mapped to [0, 1]."""
-    from redlearn.learners.xcsf import XCSF
-
-    return XCSF(DOF, DOF, 2, seed=int(seed), z_low=np.zeros(DOF), z_high=np.full(DOF, TWO_PI),
-                **params)
-
-
 def xcsf_factory(params: dict[str, Any], seed: int, learn: bool = True):
-    """A model factory for :mod:`redlearn.experiments.ch4`: fresh (empty) XCSF models."""
+    """A model factory for :mod:`redlearn.experiments.ch4.cases`: fresh (empty) XCSF models."""
 
     def factory() -> dict[str, XCSFTaskModel]:
         return {
@@ -48,15 +42,6 @@ def xcsf_factory(params: dict[str, Any], seed: int, learn: bool = True):
         }
 
     return factory
-
-
-def reachable_goal_sampler(analytic: AnalyticArm, rng: np.random.Generator):
-    """Goals in the reachable space: the end-effector of a random configuration."""
-
-    def sample() -> np.ndarray:
-        return analytic.position(rng.uniform(0.0, TWO_PI, DOF), "ee")
-
-    return sample
 
 
 def _loop(sim, analytic, model, goals, kp, setup, exploration_std, seed) -> ControlLoop:
@@ -72,7 +57,7 @@ def run_random_reaching(
 ):
     """Fig 4.8 for one run. Returns (curve, goals table, metrics, trained XCSF). The held-out
     evaluation set comes from ``data`` (the seed's file of
-    :mod:`redlearn.experiments.ch4_xcsf_data`) or, without it, from :func:`evaluation_set`
+    :mod:`redlearn.experiments.ch4.xcsf_data`) or, without it, from :func:`evaluation_set`
     (the same numbers)."""
     arm = setup.arm()
     analytic = AnalyticArm(arm)
@@ -127,7 +112,7 @@ def evaluation_row(learner, Q, Qd, V, J, it: int) -> dict[str, Any]:
 
 def data_evaluation_set(data, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """:func:`evaluation_set` from an ``eval`` file of
-    :mod:`redlearn.experiments.ch4_xcsf_data`."""
+    :mod:`redlearn.experiments.ch4.xcsf_data`."""
     d = data.arrays("eval", ("q", "qd", "v", "J"))
     if d["q"].shape != (int(n), DOF):
         raise ValueError(f"{data.source}: an evaluation set of {n} asked, it holds "
@@ -146,7 +131,7 @@ def run_iid(
     (the Java XCSF protocol of SPEC.md). Returns (curve, metrics, trained XCSF); the metrics
     are those of :func:`reaching_metrics` without the goal counts, ``ch4.xcsf_iid.xcsf.*``.
     The evaluation set and the samples come from ``data`` (``{"eval": ..., "iid": ...}``,
-    the seed's files of :mod:`redlearn.experiments.ch4_xcsf_data`) or, without it, are drawn
+    the seed's files of :mod:`redlearn.experiments.ch4.xcsf_data`) or, without it, are drawn
     here (the same numbers)."""
     analytic = AnalyticArm(setup.arm())
     learner = make_xcsf(xcsf_params, seed)

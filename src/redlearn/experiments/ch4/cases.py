@@ -38,37 +38,14 @@ from redlearn.control import (
     TaskController,
 )
 from redlearn.control.ik import solve_ik
-from redlearn.experiments.geometry import posture_at_distance, wrist_optimum
+from redlearn.experiments.ch4.geometry import posture_at_distance, wrist_optimum
+from redlearn.experiments.common.setup import Setup
 from redlearn.metrics import max_after, segment_reaches
-from redlearn.robots import AnalyticArm, PlanarArm
+from redlearn.robots import AnalyticArm
 from redlearn.sim import PyBulletArm
 
 FRAMES = ("elbow", "wrist", "ee")
 MODELS = ("analytic",)
-
-
-@dataclass
-class Setup:
-    """Robot, simulation and linear-algebra settings shared by the three cases."""
-
-    lengths: tuple[float, ...]
-    masses: tuple[float, ...]
-    gravity: float
-    dt: float
-    sv_tol: float
-    damping: float
-
-    @classmethod
-    def from_params(cls, robot: dict, sim: dict, control: dict) -> Setup:
-        return cls(
-            tuple(robot["lengths"]), tuple(robot["masses"]), float(robot["gravity"]),
-            float(sim["dt"]), float(control["sv_tol"]), float(control["damping"]),
-        )
-
-    def arm(self) -> PlanarArm:
-        if len(self.lengths) != 3:
-            raise ValueError("chapter 4 uses the 3-DOF arm: give three link lengths")
-        return PlanarArm(self.lengths, self.masses, self.gravity)
 
 
 @dataclass
@@ -315,7 +292,7 @@ def write_figures(
 ) -> list[Path]:
     """The thesis figures of a case, as PNG and PDF (Fig 4.3; 4.4-4.5; 4.6-4.7). A
     ``reference`` time series (the analytic run) is drawn beside a learnt-model run."""
-    from redlearn.experiments import ch4_figures as figs
+    from redlearn.experiments.ch4 import figures as figs
 
     out = Path(out_dir)
     ts = result.timeseries

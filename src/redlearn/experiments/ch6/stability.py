@@ -78,7 +78,7 @@ def _title(name: str, labels: Mapping[str, str], width: int = 44) -> str:
 
 
 def _panel(ax, frames: Sequence[pd.DataFrame], lost: Sequence[float], title: str) -> None:
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     cmap = plt.get_cmap("tab10")
     for i, (f, t_lost) in enumerate(zip(frames, lost, strict=True)):
@@ -101,7 +101,7 @@ def fig_radius(groups: Mapping[str, tuple[Sequence[pd.DataFrame], Sequence[float
                labels: Mapping[str, str], title: str):
     """One panel per model: ρ over time for each seed, the boundary ρ = 1 (dashed), × where
     the arm was lost."""
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     names = list(groups)
     fig, axes = _grid(plt, len(names))
@@ -125,7 +125,7 @@ def fig_eigenvalues(groups: Mapping[str, pd.DataFrame], labels: Mapping[str, str
     """One panel per model: the real parts of the eigenvalues of A⁻¹Â over time (one seed),
     the explicit law's stable band 0 < λ < 2/(K_v dt) shaded (2 for the deadbeat law), the
     exact model's λ = 1 dotted."""
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     names = list(groups)
     fig, axes = _grid(plt, len(names))

@@ -26,11 +26,12 @@ from typing import Any
 import numpy as np
 
 from redlearn.control import AnalyticDynamics
-from redlearn.experiments import ch6_id, ch6_tasks
-from redlearn.experiments.ch4 import Setup
-from redlearn.experiments.ch4_data import random_configurations, train_rng
-from redlearn.experiments.ch4_lwpr import kinematics_dataset, make_lwpr
-from redlearn.experiments.ch6_readings import PRINTED, Reading, model_size
+from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
+from redlearn.experiments.ch6 import tasks as ch6_tasks
+from redlearn.experiments.ch6.readings import PRINTED, Reading, model_size
+from redlearn.experiments.common.learners import kinematics_dataset, make_lwpr
+from redlearn.experiments.common.sampling import random_configurations, train_rng
+from redlearn.experiments.common.setup import Setup
 from redlearn.learners.dynamics_models import LWPRDynamicsModel, RegressionDynamicsModel
 from redlearn.learners.kinematic_models import LWPRTaskModel
 from redlearn.robots.analytic import AnalyticArm
@@ -43,7 +44,7 @@ def bootstrap_data(analytic: AnalyticArm, n_kin: int, n_id: int, qd_max: float,
                    qdd_max: float, seed: int):
     """The short random bootstraps' data: ``n_kin`` random configurations (chapter 4's
     stream of the seed) with the positions of each frame, and ``n_id`` random states with
-    their torques (:mod:`redlearn.experiments.ch6_data` writes them to
+    their torques (:mod:`redlearn.experiments.ch6.data` writes them to
     ``data/<profile>/ch6/joint/``). Returns (Q, frame -> positions, X, T)."""
     Q = random_configurations(train_rng(seed), int(n_kin))
     positions = {f: kinematics_dataset(analytic, f, Q)[0] for f in FRAMES}
@@ -171,7 +172,7 @@ def run_seed(setup: Setup, tasks: dict[str, Any], params: dict[str, Any],
 def fig_schedules(series: dict[str, list], bound: float = 0.015):
     """The end-effector error of each schedule over time (median over seeds, band between the
     smallest and largest seed)."""
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     fig, ax = plt.subplots(figsize=(6.8, 3.6))
     for name, runs in series.items():

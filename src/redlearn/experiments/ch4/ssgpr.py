@@ -13,8 +13,8 @@ learner with LWPR's API; q mod 2π changes nothing under the default sin/cos enc
 * :func:`make_ssgpr` — an SSGPR model of one point from the ``ch4.ssgpr.params`` mapping; its
   random frequencies are drawn from the run's seed.
 * :func:`bootstrap_models` — the models of one point after each bootstrap length, from one
-  stream (as :func:`redlearn.experiments.ch4_lwpr.bootstrap_models`).
-* :func:`ssgpr_factory` — the model factory of :func:`redlearn.experiments.ch4.run_case`.
+  stream (as :func:`redlearn.experiments.ch4.lwpr.bootstrap_models`).
+* :func:`ssgpr_factory` — the model factory of :func:`redlearn.experiments.ch4.cases.run_case`.
 * :func:`jacobian_error` — ‖Ĵ − J‖_F / ‖J‖_F against the exact Jacobians, the accuracy that the
   choice of ``n_features`` rests on (``bench/bench_ch4_ssgpr.py``).
 """
@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from redlearn.experiments.ch4_data import RandomData, make_random_data
+from redlearn.experiments.ch4.data import RandomData, make_random_data
 from redlearn.robots import AnalyticArm
 
 #: SSGPR keyword arguments the pipeline may set (``seed`` is the run's, the rest keep the
@@ -74,9 +74,9 @@ def bootstrap_models(
 
 
 def ssgpr_factory(paths: dict[str, str], learn: bool = True):
-    """A model factory for :mod:`redlearn.experiments.ch4`: each call loads fresh copies of the
-    bootstrapped SSGPR models (frame -> saved file), so every run starts from the same models;
-    :class:`LWPRTaskModel` serves any learner with LWPR's ``predict_J``/``update``."""
+    """A model factory for :mod:`redlearn.experiments.ch4.cases`: each call loads fresh copies of
+    the bootstrapped SSGPR models (frame -> saved file), so every run starts from the same
+    models; :class:`LWPRTaskModel` serves any learner with LWPR's ``predict_J``/``update``."""
     from redlearn.learners.kinematic_models import LWPRTaskModel
     from redlearn.learners.ssgpr import SSGPR
 

@@ -10,7 +10,7 @@ loop closed on the measured position, the models learning during control):
   model "the controlled point is perceived at another position");
 * learning during control on or off.
 
-Each (reading, case, setting, seed) is one run of :func:`redlearn.experiments.ch4.run_full` or
+Each (reading, case, setting, seed) is one run of :func:`redlearn.experiments.ch4.cases.run_full` or
 ``run_over``; its metrics are renamed ``ch4.ablation.<model>.<setting>.<case>.<name>``.
 :func:`ablation_table` then judges every setting with the criteria of the claims the §4.3 runs
 are judged by (Eq. 3.7-3.8 precision bounds, the over-constrained optimum).

@@ -27,8 +27,8 @@ from redlearn.control import (
     Task,
     TaskController,
 )
-from redlearn.experiments.ch4 import Setup
-from redlearn.experiments.ch4_xcsf import reachable_goal_sampler
+from redlearn.experiments.common.sampling import reachable_goal_sampler
+from redlearn.experiments.common.setup import Setup
 from redlearn.learners.dynamics_models import XCSFDynamicsModel
 from redlearn.metrics import mean_std_by, segment_reaches
 from redlearn.robots.analytic import AnalyticArm
@@ -55,11 +55,11 @@ def run_learning_curve(
     ``eval_every`` control steps over ``iterations`` steps of random reaching. ``model``: the
     learning dynamics model to watch instead of XCSF (anything with ``observe``,
     ``take_errors``, ``skipped`` and ``learner``: :class:`OnlineErrors`); its size columns are
-    those of :func:`redlearn.experiments.ch6_readings.model_size`; ``reading`` its simulator.
+    those of :func:`redlearn.experiments.ch6.readings.model_size`; ``reading`` its simulator.
     """
     from tqdm.auto import tqdm
 
-    from redlearn.experiments.ch6_readings import PRINTED, model_size
+    from redlearn.experiments.ch6.readings import PRINTED, model_size
 
     reading = PRINTED if reading is None else reading
 
@@ -135,7 +135,7 @@ def summarise_runs(curves: list[pd.DataFrame]) -> pd.DataFrame:
 def fig_learning_curve(summary: pd.DataFrame, max_pop: int):
     """Fig 6.5: online MAE of τ̂1 (left) and macro/micro-classifiers (right) against the
     control steps, mean ± std over runs."""
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
     n = summary.iteration
@@ -171,10 +171,10 @@ def run_point_to_point(
     ``params["duration"]`` s. A run whose torques stop being finite ends there (recorded in
     ``diverged_at``). ``dynamics``: another learnt inverse dynamics in its place (metrics
     under ``ch6.xcsf_p2p.<name>``), ``reading`` its simulator and loop
-    (:mod:`redlearn.experiments.ch6_readings`), ``monitor`` a stability monitor."""
+    (:mod:`redlearn.experiments.ch6.readings`), ``monitor`` a stability monitor."""
     from redlearn.control import GoalSequence
     from redlearn.control.ik import solve_ik
-    from redlearn.experiments.ch6_readings import PRINTED
+    from redlearn.experiments.ch6.readings import PRINTED
 
     arm = setup.arm()
     analytic = AnalyticArm(arm)
@@ -233,7 +233,7 @@ def run_point_to_point(
 
 def fig_point_to_point(ts: pd.DataFrame, windows, goal, start, precision: float):
     """Fig 6.6: the end-effector path in each time window."""
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     fig, axes = plt.subplots(1, len(windows), figsize=(3.0 * len(windows), 3.2), squeeze=False)
     for ax, (a, b) in zip(axes[0], windows, strict=True):

@@ -23,28 +23,18 @@ from pathlib import Path
 import numpy as np
 
 from redlearn import tagged_npz
+from redlearn.experiments.common.sampling import (  # noqa: F401  (part of this module's API)
+    TWO_PI,
+    random_configurations,
+    test_rng,
+    train_rng,
+)
 from redlearn.robots.analytic import AnalyticArm
 
-TWO_PI = 2.0 * np.pi
 FRAMES = ("ee", "wrist")
 RANDOM_FORMAT = "redlearn.data.ch4_random"
 COMPARE_FORMAT = "redlearn.data.ch4_compare"
 FORMAT_VERSION = 1
-
-
-def train_rng(seed: int) -> np.random.Generator:
-    """The generator of seed k's random bootstrap."""
-    return np.random.default_rng([int(seed), 0])
-
-
-def test_rng(seed: int) -> np.random.Generator:
-    """The generator of seed k's held-out test set."""
-    return np.random.default_rng([int(seed), 1])
-
-
-def random_configurations(rng: np.random.Generator, n: int, dof: int = 3) -> np.ndarray:
-    """q ~ U[0, 2π]^dof (§3.1.1: "chosen randomly between joint limits ... [0, 2π]")."""
-    return rng.uniform(0.0, TWO_PI, size=(n, dof))
 
 
 @dataclass

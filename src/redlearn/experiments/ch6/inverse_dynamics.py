@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from redlearn.experiments.ch4_lwpr import make_lwpr  # noqa: F401  (re-exported for tests)
+from redlearn.experiments.common.learners import make_lwpr
 from redlearn.metrics import mean_std_by
 from redlearn.robots.analytic import AnalyticArm
 
@@ -84,7 +84,7 @@ def trial_states(
     qdd_max: float,
 ) -> tuple[tuple[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]:
     """Fig 6.1's data of one trial: the random bootstrap (inputs, torques) and the held-out
-    states, each from its own generator of the seed (:mod:`redlearn.experiments.ch6_data`
+    states, each from its own generator of the seed (:mod:`redlearn.experiments.ch6.data`
     writes them to ``data/<profile>/ch6/id/``)."""
     dof = analytic.n
     train = id_dataset(analytic, *random_states(np.random.default_rng([int(seed), 60]),
@@ -101,7 +101,7 @@ def bootstrap_curve(
 ) -> pd.DataFrame:
     """Fig 6.1 for one trial: NMAE of each torque and receptive fields per output every
     ``eval_every`` random samples, up to ``n_samples``; the states from ``data`` (the trial's
-    :class:`~redlearn.experiments.ch6_data.StatesData`, stream ``id``, of ``data_samples``
+    :class:`~redlearn.experiments.ch6.data.StatesData`, stream ``id``, of ``data_samples``
     states, default ``n_samples``: the first ``n_samples`` are learnt) or, without it, drawn
     here by :func:`trial_states` (the same numbers). ``learner``: a fresh model to learn
     (another learner than Table 6.1's LWPR from ``params``, issue 26); without receptive
@@ -203,7 +203,7 @@ THESIS_RFS = 2300.0
 def fig_id_bootstrap(summary: pd.DataFrame):
     """Fig 6.1: NMAE of τ1 (left axis) and receptive fields per output (right axis) against the
     random samples, mean ± std over trials, with the thesis's 0.4 and 2300."""
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
     n = summary.n_samples

@@ -347,11 +347,12 @@ def refine_on_robot(arm: ICubArm, robot: dict, dt: float, numpad: dict[str, Any]
     copy), then ``trials`` numpad runs on the robot refining the models (joint positions from
     the encoders, positions from the analytic model: KDL's part), then the circle again with
     the refined models. Returns both circles' scores and the models' velocity NMSE (held-out
-    ``test`` of :func:`redlearn.experiments.ch5_data.test_set` for the fingertip) before and
+    ``test`` of :func:`redlearn.experiments.ch5.data.test_set` for the fingertip) before and
     after the refinement."""
     import copy
 
-    from redlearn.experiments import ch5_init, ch5_tasks
+    from redlearn.experiments.ch5 import init as ch5_init
+    from redlearn.experiments.ch5 import tasks as ch5_tasks
 
     def circle_with(models: dict) -> dict[str, float]:
         m = ch5_tasks.task_models(arm, "lwpr", copy.deepcopy(models), reading)[0]

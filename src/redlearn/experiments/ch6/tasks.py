@@ -34,9 +34,9 @@ from redlearn.control import (
 )
 from redlearn.control.ik import solve_ik
 from redlearn.control.stability import StabilityMonitor
-from redlearn.experiments import ch6_id
-from redlearn.experiments.ch4 import Setup
-from redlearn.experiments.ch6_readings import PRINTED, ExcitedDynamics, Reading, model_size
+from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
+from redlearn.experiments.ch6.readings import PRINTED, ExcitedDynamics, Reading, model_size
+from redlearn.experiments.common.setup import Setup
 from redlearn.learners.dynamics_models import LWPRDynamicsModel, RegressionDynamicsModel
 from redlearn.robots.analytic import AnalyticArm
 from redlearn.sim.pybullet_backend import PyBulletArm
@@ -120,7 +120,7 @@ def run_test(setup: Setup, analytic: AnalyticArm, q0: np.ndarray, params: dict[s
 def bootstrap_states(analytic: AnalyticArm, n: int, qd_max: float, qdd_max: float, seed: int
                      ) -> tuple[np.ndarray, np.ndarray]:
     """The LWPR ID's random bootstrap of Fig 6.2-6.4 (inputs, torques), from the seed's own
-    generator (:mod:`redlearn.experiments.ch6_data` writes it to ``data/<profile>/ch6/tasks/``)."""
+    generator (:mod:`redlearn.experiments.ch6.data` writes it to ``data/<profile>/ch6/tasks/``)."""
     return ch6_id.id_dataset(analytic, *ch6_id.random_states(
         np.random.default_rng([int(seed), 62]), int(n), analytic.n, qd_max, qdd_max))
 
@@ -140,7 +140,7 @@ def refine_and_test(
     bootstrap states come from ``data`` (stream ``tasks``) or, without it, from
     :func:`bootstrap_states` (the same numbers).
 
-    ``reading`` (:mod:`redlearn.experiments.ch6_readings`) gives the learner (from
+    ``reading`` (:mod:`redlearn.experiments.ch6.readings`) gives the learner (from
     ``learner_params``, Table 6.1's ``boot["params"]`` if None), the simulator and the loop of
     every run, and how the refinement runs (excitation, w_gen, a fresh model, its lengths,
     init_D). If ``stability`` is a list, the stability monitor's frame of each test run
@@ -238,7 +238,7 @@ def refine_and_test(
 
 def fig_errors(series: dict[str, pd.DataFrame], bound: float = 0.015):
     """Fig 6.4: the end-effector error over time for each condition, the thesis's 0.015 m."""
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     fig, ax = plt.subplots(figsize=(6.4, 3.6))
     labels = {"analytic": "analytic kinematics + analytic ID",
@@ -259,7 +259,7 @@ def fig_errors(series: dict[str, pd.DataFrame], bound: float = 0.015):
 def fig_refinement(table: pd.DataFrame, analytic_err: float):
     """Fig 6.2's claim: the end-effector error of the learnt ID after each number of refining
     movements, against the analytic ID's."""
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     fig, ax = plt.subplots(figsize=(5.6, 3.6))
     for seed, g in table.groupby("seed"):
@@ -331,7 +331,7 @@ def fig_stroboscope(series: dict[str, pd.DataFrame], analytic: AnalyticArm, ever
                     t_max: float, ee_goal: Sequence[float]):
     """Fig 6.3: the arm drawn every ``every`` s over the first ``t_max`` s of each condition
     (one panel each), darker later; the end-effector goal and the wrist's two goal lines."""
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     names = list(series)
     fig, axes = plt.subplots(1, len(names), figsize=(3.2 * len(names), 3.4), squeeze=False,
@@ -379,7 +379,7 @@ def median_band(ax, runs: Sequence[pd.DataFrame], label: str, column: str = "err
 def fig_errors_over_seeds(series: dict[str, Sequence[pd.DataFrame]], bound: float = 0.015):
     """Fig 6.4 over seeds: each condition's end-effector error over time, median line and the
     band between the smallest and largest seed."""
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     fig, ax = plt.subplots(figsize=(6.8, 3.8))
     for name, runs in series.items():

@@ -2,11 +2,11 @@
 held-out evaluation set of Fig 4.8 (``eval``: q ~ U[0, 2π]³, q̇ ~ U[−1, 1]³, ν = J(q) q̇ and
 J(q) of the end-effector, from the seed's generator [seed, 2]) and the i.i.d. samples of the
 ``xcsf_iid`` run (``iid``: z = q, x = q̇, ν, generator [seed, 4]), each drawn by the function
-the runs of :mod:`redlearn.experiments.ch4_xcsf` have always used, so the reaching run and the
+the runs of :mod:`redlearn.experiments.ch4.xcsf` have always used, so the reaching run and the
 i.i.d. run read the same held-out set and learn what they learnt from samples drawn in their
 jobs. Written by the rule ``ch4_xcsf_data``; read with :func:`load_xcsf_data` (the header
-checks the seed, the sizes and the robot, :mod:`redlearn.experiments.seeded_data`). The draws
-are here, not in :mod:`redlearn.experiments.ch4_xcsf` (which imports them), so that the rule's
+checks the seed, the sizes and the robot, :mod:`redlearn.experiments.common.seeded_data`). The draws
+are here, not in :mod:`redlearn.experiments.ch4.xcsf` (which imports them), so that the rule's
 jobs import neither the learners nor the control loop.
 """
 
@@ -17,9 +17,9 @@ from typing import Any
 
 import numpy as np
 
-from redlearn.experiments import seeded_data
-from redlearn.experiments.ch4_data import TWO_PI
-from redlearn.experiments.seeded_data import SeededData, as_json, robot_of
+from redlearn.experiments.common import seeded_data
+from redlearn.experiments.common.sampling import TWO_PI
+from redlearn.experiments.common.seeded_data import SeededData, as_json, robot_of
 from redlearn.robots.analytic import AnalyticArm
 from redlearn.robots.planar_arm import PlanarArm
 
@@ -55,7 +55,7 @@ def _chunks(n_iter: int, every: int) -> list[int]:
 def iid_stream(analytic: AnalyticArm, n_iter: int, every: int, qdot_max: float, seed: int
                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The ``xcsf_iid`` run's samples (z = q, x = q̇, ν = J(q) q̇), drawn block by block as
-    :func:`redlearn.experiments.ch4_xcsf.run_iid` learns them, from the seed's stream
+    :func:`redlearn.experiments.ch4.xcsf.run_iid` learns them, from the seed's stream
     [seed, 4] (not the evaluation set's [seed, 2]); :func:`make_xcsf_data` writes them to a
     file."""
     rng = np.random.default_rng([int(seed), 4])

@@ -152,7 +152,7 @@ class Reading:
         dof = arm.n_dof
         params = merge_params(learner_params, self.id_params)
         if self.learner == "lwpr":
-            from redlearn.experiments import ch6_id
+            from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
 
             return ch6_id.make_lwpr(ch6_id.id_params(params, dof), n_in=3 * dof, n_out=dof)
         if self.learner == "ssgpr":

@@ -8,7 +8,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from redlearn.experiments.ch6_tasks import median_band
+from redlearn.experiments.ch6.tasks import median_band
 from redlearn.metrics import mean_std_by
 
 
@@ -21,7 +21,7 @@ def id_summary(curves: Sequence[pd.DataFrame]) -> pd.DataFrame:
 def fig_learners_id(summaries: Mapping[str, pd.DataFrame], labels: Mapping[str, str]):
     """Fig 6.1 for every learner: the NMAE of τ̂1 (the thesis's formula) and the NMSE of each
     torque against the random samples, mean ± std over trials."""
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     fig, axes = plt.subplots(1, 4, figsize=(14.0, 3.6))
     cols = [("nmae_tau1", "NMAE of τ1 (Fig 6.1's formula)")] + [
@@ -50,7 +50,7 @@ def fig_readings_refinement(tables: Mapping[str, pd.DataFrame], analytic_err: fl
                             labels: Mapping[str, str], bound: float = 0.015):
     """Fig 6.2 for every reading: the largest end-effector error of the test after each count
     of refining movements (median over seeds, band from the smallest to the largest)."""
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     fig, ax = plt.subplots(figsize=(7.6, 4.2))
     for name, t in tables.items():
@@ -77,7 +77,7 @@ def fig_readings_errors(series: Mapping[str, Sequence[pd.DataFrame]], labels: Ma
                         bound: float = 0.015):
     """Fig 6.4 for every reading: the end-effector error over time of the most refined model's
     test (median over seeds, band from the smallest to the largest)."""
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     fig, ax = plt.subplots(figsize=(7.6, 4.2))
     for name, runs in series.items():
@@ -98,7 +98,7 @@ def fig_online(curves: Mapping[str, Sequence[pd.DataFrame]],
                windows: Sequence[Sequence[float]], start: Sequence[float], goal: Sequence[float]):
     """Fig 6.5-6.6 for every learner beside XCSF: the online MAE of τ̂1 during random reaching
     (mean over seeds), and the first seed's point-to-point path in the last window of Fig 6.6."""
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.0))
     ax = axes[0]

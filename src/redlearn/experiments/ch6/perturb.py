@@ -46,10 +46,10 @@ from redlearn.control import (
 from redlearn.control.ik import solve_ik
 from redlearn.control.loop import ExternalForce
 from redlearn.control.stability import StabilityMonitor
-from redlearn.experiments import ch6_id
-from redlearn.experiments.ch4 import Setup
-from redlearn.experiments.ch6_readings import PRINTED, Reading, merge_params
-from redlearn.experiments.ch6_readings import model_size as reading_model_size
+from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
+from redlearn.experiments.ch6.readings import PRINTED, Reading, merge_params
+from redlearn.experiments.ch6.readings import model_size as reading_model_size
+from redlearn.experiments.common.setup import Setup
 from redlearn.learners.dynamics_models import (
     LWPRDynamicsModel,
     RegressionDynamicsModel,
@@ -149,7 +149,7 @@ def make_model(learner: str, analytic: AnalyticArm, params: dict[str, Any],
     ``data`` (stream ``perturb``, or ``perturb_task`` for ``lwpr_task``) or, without it, drawn
     here by :func:`bootstrap_states` / :func:`task_region_states` (the same numbers).
 
-    With a ``reading`` (:mod:`redlearn.experiments.ch6_readings`; ``learner`` is then its
+    With a ``reading`` (:mod:`redlearn.experiments.ch6.readings`; ``learner`` is then its
     name) the reading's learner is bootstrapped on the ``perturb`` stream: LWPR from Table 6.1
     with this stage's ``lwpr`` settings (w_prune 0.9), another learner from
     ``learner_params`` with this stage's settings of it (``params[<learner>]``, e.g. SSGPR's
@@ -172,7 +172,7 @@ def make_model(learner: str, analytic: AnalyticArm, params: dict[str, Any],
     else:
         X, T = bootstrap_states(analytic, boot, n, seed)
     if learner == "xcsf":
-        from redlearn.experiments.ch6_xcsf import make_xcsf_id
+        from redlearn.experiments.ch6.xcsf import make_xcsf_id
 
         qd_max = float(boot["qd_max"])
         model = make_xcsf_id(xcsf_params, dof, qd_max, seed)
@@ -518,7 +518,7 @@ def reach_paths(series: Sequence[pd.DataFrame], reaches: Sequence[pd.DataFrame],
 
 def _path_panel(ax, paths: dict[int, np.ndarray], goals_x: Sequence[float], title: str,
                 tol: float) -> None:
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     lo, hi = min(goals_x), max(goals_x)
     cmap = plt.get_cmap("viridis")
@@ -554,7 +554,7 @@ def fig_perturbation(paths_on: dict[int, np.ndarray], paths_off: dict[int, np.nd
     """Fig 6.7: the vertical deviation of five successive −0.40 → +0.40 m reaches under the
     force, learning on and off (mean over the seeds where the reach kept the arm, shaded ±
     std; the legend counts them)."""
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.6), sharey=True)
     _path_panel(axes[0], paths_on, goals_x, f"{learner.upper()} ID, learning on", tol)
@@ -572,7 +572,7 @@ def fig_after_effects(paths: dict[int, np.ndarray], reaches: Sequence[pd.DataFra
     """Fig 6.8: after the force is removed, the paths of successive forward reaches (left) and
     every reach's vertical deviation over time since the removal (right, one colour per
     seed)."""
-    from redlearn.experiments.ch4_figures import plt
+    from redlearn.experiments.common.plotting import plt
 
     fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.6))
     _path_panel(axes[0], paths, goals_x, f"{learner.upper()} ID after the force is removed", tol)

@@ -1,8 +1,8 @@
 """Seeded data sets as files: named sets of arrays drawn from one seed for one stage, with a
 header saying what they were drawn for (the stream, the seed, the stage's sizes and ranges,
 the robot), so that a job reading a file left from another config fails with an error naming
-it. Chapter 4's XCSF data (:mod:`redlearn.experiments.ch4_xcsf_data`) and chapter 6's states
-(:mod:`redlearn.experiments.ch6_data`) are written and read through it, each in its own
+it. Chapter 4's XCSF data (:mod:`redlearn.experiments.ch4.xcsf_data`) and chapter 6's states
+(:mod:`redlearn.experiments.ch6.data`) are written and read through it, each in its own
 format (the tagged npz of :mod:`redlearn.tagged_npz`).
 """
 

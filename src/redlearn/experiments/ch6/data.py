@@ -23,8 +23,12 @@ from typing import Any
 
 import numpy as np
 
-from redlearn.experiments import ch6_id, ch6_joint, ch6_perturb, ch6_tasks, seeded_data
-from redlearn.experiments.seeded_data import SeededData, as_json, robot_of
+from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
+from redlearn.experiments.ch6 import joint as ch6_joint
+from redlearn.experiments.ch6 import perturb as ch6_perturb
+from redlearn.experiments.ch6 import tasks as ch6_tasks
+from redlearn.experiments.common import seeded_data
+from redlearn.experiments.common.seeded_data import SeededData, as_json, robot_of
 from redlearn.robots.analytic import AnalyticArm
 from redlearn.robots.planar_arm import PlanarArm
 
@@ -91,7 +95,7 @@ def save_states(data: StatesData, path: str | Path) -> None:
 def load_states(path: str | Path, stream: str | None = None, *, seed: int | None = None,
                 spec: dict[str, Any] | None = None, robot: dict[str, Any] | None = None
                 ) -> StatesData:
-    """Read a file of :func:`save_states` (:func:`redlearn.experiments.seeded_data.load`:
+    """Read a file of :func:`save_states` (:func:`redlearn.experiments.common.seeded_data.load`:
     each of ``stream``, ``seed``, ``spec``, ``robot`` given must be the file's)."""
     return seeded_data.load(path, FORMAT, FORMAT_VERSION, stream, seed=seed, spec=spec,
                             robot=robot)

@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from redlearn.experiments.ch5_data import POINTS, ICubData, make_icub_data
+from redlearn.experiments.ch5.data import POINTS, ICubData, make_icub_data
 from redlearn.robots.icub import ICubArm
 
 

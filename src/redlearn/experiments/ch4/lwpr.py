@@ -17,33 +17,10 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from redlearn.experiments.ch4_data import RandomData, make_random_data
+from redlearn.experiments.ch4.data import RandomData, make_random_data
+from redlearn.experiments.common.learners import make_lwpr
 from redlearn.metrics import mean_std_by, nmse
 from redlearn.robots import AnalyticArm
-
-#: LWPR keyword arguments the pipeline may set (the rest keep the library defaults).
-LWPR_KEYS = (
-    "norm_in", "norm_out", "init_D", "init_alpha", "w_gen", "w_prune", "penalty", "diag_only",
-    "update_D", "meta", "meta_rate", "init_lambda", "final_lambda", "tau_lambda", "init_S2",
-    "add_threshold", "kernel",
-)
-
-
-def make_lwpr(params: dict[str, Any], n_in: int = 3, n_out: int = 2):
-    """An LWPR model from a parameter mapping (unknown keys are an error)."""
-    from redlearn.learners.lwpr import LWPR
-
-    unknown = set(params) - set(LWPR_KEYS)
-    if unknown:
-        raise ValueError(f"unknown LWPR parameters: {sorted(unknown)}")
-    return LWPR(n_in, n_out, **params)
-
-
-def kinematics_dataset(
-    analytic: AnalyticArm, frame: str, Q: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
-    """Positions (n, 2) and Jacobians (n, 2, dof) of ``frame`` at each configuration."""
-    return analytic.positions_jacobians(Q, frame)
 
 
 def velocity_nmse(model, Q: np.ndarray, J: np.ndarray, qdot: float = 1.0,
@@ -166,8 +143,9 @@ def bootstrap_models(
 
 
 def lwpr_factory(paths: dict[str, str], learn: bool = True):
-    """A model factory for :mod:`redlearn.experiments.ch4`: each call loads fresh copies of the
-    bootstrapped models (frame -> saved LWPR file), so every run starts from the same models."""
+    """A model factory for :mod:`redlearn.experiments.ch4.cases`: each call loads fresh copies of
+    the bootstrapped models (frame -> saved LWPR file), so every run starts from the same
+    models."""
     from redlearn.learners.kinematic_models import LWPRTaskModel
     from redlearn.learners.lwpr import LWPR
 

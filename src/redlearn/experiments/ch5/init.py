@@ -23,8 +23,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from redlearn.experiments.ch4_lwpr import make_lwpr
-from redlearn.experiments.ch5_data import POINTS, ICubData, make_icub_data
+from redlearn.experiments.ch5.data import POINTS, ICubData, make_icub_data
+from redlearn.experiments.common.learners import make_lwpr
 from redlearn.robots.icub import ICubArm
 
 READINGS = ("degrees", "radians")
@@ -44,7 +44,7 @@ def _nmse(y: np.ndarray, y_hat: np.ndarray) -> float:
 
 def accuracy(model, reading: str, test: tuple) -> tuple[float, float]:
     """(position NMSE, velocity NMSE) of an LWPR model on a test set
-    (:func:`redlearn.experiments.ch5_data.test_set`). With q in
+    (:func:`redlearn.experiments.ch5.data.test_set`). With q in
     degrees the learnt Jacobian is per degree: ν̂ = Ĵ (q̇ · 180/π)."""
     Q, Qd, X, V = test
     s = input_scale(reading)

@@ -26,7 +26,7 @@ import pandas as pd
 
 from redlearn.control import ControlLoop, FixedGoal, Task, TaskController
 from redlearn.control.models import AnalyticTaskModel
-from redlearn.experiments.ch5_init import input_scale
+from redlearn.experiments.ch5.init import input_scale
 from redlearn.learners.kinematic_models import ScaledLWPRTaskModel, XCSFTaskModel
 from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.sim.icub_backend import ICubPyBullet
