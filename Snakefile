@@ -15,12 +15,14 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 
 from redlearn.config import ConfigError, validate_config
-from redlearn.blas import pin_core
+from redlearn.blas import pin_core, pin_threads
 from redlearn.snakemake_timers import cancel_pending_timers
 
 # Every job inherits OPENBLAS_CORETYPE: one OpenBLAS kernel set on every CPU, so the SVDs
-# of the control loop (and the XCSF runs that learn from it) do not depend on the machine.
+# of the control loop (and the XCSF runs that learn from it) do not depend on the machine; and
+# one BLAS thread (every job has one core), so SSGPR's products do not depend on the core count.
 pin_core()
+pin_threads()
 
 
 configfile: "workflow/config/full.yaml"

@@ -55,3 +55,40 @@ def test_pinned_results_equal_an_explicit_haswell_run():
 def test_explicit_setting_is_kept():
     got = _probe("Sandybridge")
     assert {v.lower() for v in got["cores"].values()} == {"sandybridge"}
+
+
+# SSGPR's regression (products of 200 x 200 matrices): bit-exact via hex, and the thread counts
+_THREADS_PROBE = """
+import json, sys
+import redlearn
+import numpy as np
+from redlearn.blas import loaded_threads
+from redlearn.learners.ssgpr import SSGPR
+rng = np.random.default_rng(3)
+X = rng.uniform(-1, 1, (600, 4))
+Y = np.c_[np.sin(X @ [1.0, 2.0, -1.0, 0.5]), X[:, 0] * X[:, 1]]
+m = SSGPR(4, 2, n_features=200, warmup=300).partial_fit(X, Y)
+json.dump({"threads": loaded_threads(), "y": [v.hex() for v in m.predict(X[:50]).ravel()]},
+          sys.stdout)
+"""
+
+
+def _threads_probe(threads: str | None) -> dict:
+    env = {k: v for k, v in os.environ.items() if k not in blas.THREAD_ENVS}
+    if threads is not None:
+        env["OPENBLAS_NUM_THREADS"] = threads
+    out = subprocess.run([sys.executable, "-c", _THREADS_PROBE], env=env, check=True,
+                         capture_output=True, text=True)  # fmt: skip
+    return json.loads(out.stdout)
+
+
+def test_import_pins_one_blas_thread_whatever_the_core_count():
+    """Results must not depend on the machine's core count: importing redlearn gives every
+    OpenBLAS one thread, and SSGPR's numbers equal those of an explicit one-thread run."""
+    got = _threads_probe(None)
+    assert got["threads"] and set(got["threads"].values()) == {1}, got["threads"]
+    assert got["y"] == _threads_probe("1")["y"]
+
+
+def test_explicit_thread_count_is_kept():
+    assert set(_threads_probe("2")["threads"].values()) == {2}

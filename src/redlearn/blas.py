@@ -17,6 +17,13 @@ it before (SciPy's copy, the one that matters, loads with the first ``scipy.lina
 the first compiled SVD). :func:`loaded_cores` says which kernels the loaded libraries use, and
 :func:`check_cores` warns when they are not :data:`CORE`. An explicit ``OPENBLAS_CORETYPE`` in
 the environment is left alone.
+
+The number of OpenBLAS threads is pinned to one the same way (:func:`pin_threads`): a threaded
+product splits its work by the thread count, and the splits round differently, so SSGPR's
+random-feature regression (500 × 500 products) gave other bits on a machine with another number
+of cores. One thread per process is also what a pipeline job has (every rule runs with one
+core): two jobs on two cores each starting two spinning OpenBLAS threads ran SSGPR's fit three
+times slower than one thread each.
 """
 
 from __future__ import annotations
@@ -59,26 +66,60 @@ def pin_core() -> bool:
     return True
 
 
-def loaded_cores() -> dict[str, str]:
-    """{library file: kernel set} of the OpenBLAS libraries loaded in this process (Linux)."""
+THREAD_ENVS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+def pin_threads() -> None:
+    """Default the BLAS thread counts (:data:`THREAD_ENVS`) to 1; values already set are left
+    alone. Effective only for libraries loaded afterwards, like :func:`pin_core`."""
+    for name in THREAD_ENVS:
+        os.environ.setdefault(name, "1")
+
+
+_THREADS_SYMBOLS = ("scipy_openblas_get_num_threads64_", "scipy_openblas_get_num_threads",
+                    "openblas_get_num_threads64_", "openblas_get_num_threads")  # fmt: skip
+
+
+def _loaded_openblas() -> list[ctypes.CDLL]:
+    """The OpenBLAS libraries loaded in this process (Linux)."""
     try:
         with open("/proc/self/maps") as fh:
             fields = [ln.split() for ln in fh]
         libs = {f[-1] for f in fields if len(f) >= 6}
         paths = sorted(p for p in libs if "openblas" in os.path.basename(p).lower())
     except OSError:
-        return {}
-    out = {}
+        return []
+    out = []
     for p in paths:
         try:
-            lib = ctypes.CDLL(p)  # already loaded: the same handle
+            out.append(ctypes.CDLL(p))  # already loaded: the same handle
         except OSError:
             continue
+    return out
+
+
+def loaded_threads() -> dict[str, int]:
+    """{library file: thread count} of the OpenBLAS libraries loaded in this process (Linux)."""
+    out = {}
+    for lib in _loaded_openblas():
+        for sym in _THREADS_SYMBOLS:
+            f = getattr(lib, sym, None)
+            if f is not None:
+                f.restype = ctypes.c_int
+                out[os.path.basename(lib._name)] = int(f())
+                break
+    return out
+
+
+def loaded_cores() -> dict[str, str]:
+    """{library file: kernel set} of the OpenBLAS libraries loaded in this process (Linux)."""
+    out = {}
+    for lib in _loaded_openblas():
         for sym in _CORENAME_SYMBOLS:
             f = getattr(lib, sym, None)
             if f is not None:
                 f.restype = ctypes.c_char_p
-                out[os.path.basename(p)] = f().decode()
+                out[os.path.basename(lib._name)] = f().decode()
                 break
     return out
 
