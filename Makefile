@@ -58,7 +58,7 @@ test-slurm: $(STAMP)
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
-	$(BIN)/python notebooks/build_notebooks.py --check
+	$(BIN)/python tools/check_notebooks.py   # notebooks/*.py and their .ipynb agree
 
 clean:
 	rm -rf results .snakemake .pytest_cache .ruff_cache

@@ -1,8 +1,9 @@
-"""Reader notebooks: generated from build_notebooks.py, parameterised, and runnable."""
+"""Reader notebooks: percent scripts paired with their .ipynb, parameterised, and runnable."""
 
 from __future__ import annotations
 
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -12,41 +13,109 @@ import pytest
 from pipeline_fakes import ALL_PASS, make_project
 
 ROOT = Path(__file__).resolve().parents[1]
-NOTEBOOK = ROOT / "notebooks" / "ch4_task_combination.ipynb"
+NOTEBOOKS = ROOT / "notebooks"
+NOTEBOOK = NOTEBOOKS / "ch4_task_combination.ipynb"
+NAMES = ["ch4_task_combination", "ch5_icub", "ch6_dynamics"]
+
+sys.path.insert(0, str(ROOT / "tools"))
+from check_notebooks import check  # noqa: E402
+
+sys.path.pop(0)
 
 
-def test_notebook_matches_its_generator() -> None:
-    proc = subprocess.run([sys.executable, str(ROOT / "notebooks" / "build_notebooks.py"),
-                           "--check"], capture_output=True, text=True)
-    assert proc.returncode == 0, proc.stderr
+def _run(notebook: Path, out: Path, cwd: Path, *params: str) -> subprocess.CompletedProcess:
+    """Execute ``notebook`` with papermill (PROFILE quick and ``params``) from ``cwd``."""
+    args = [sys.executable, "-m", "papermill", str(notebook), str(out), "-k", "python3",
+            "-p", "PROFILE", "quick"]
+    for i in range(0, len(params), 2):
+        args += ["-p", params[i], params[i + 1]]
+    return subprocess.run(args, cwd=cwd, capture_output=True, text=True, timeout=600)
 
 
-def test_first_code_cell_is_parameters() -> None:
-    nb = nbformat.read(NOTEBOOK, as_version=4)
-    first = next(c for c in nb.cells if c.cell_type == "code")
-    assert first.metadata.get("tags") == ["parameters"]
-    assert 'PROFILE = None' in first.source and "RESULTS = None" in first.source
-    assert all(not c.get("outputs") for c in nb.cells if c.cell_type == "code")
+def _text(out: Path) -> str:
+    return "".join(o.get("text", "") for c in nbformat.read(out, as_version=4).cells
+                   if c.cell_type == "code" for o in c.outputs)
 
 
-def test_notebook_runs_on_results_in_the_documented_format(tmp_path: Path) -> None:
+def _fake_project(tmp_path: Path) -> Path:
     (tmp_path / "project").mkdir()
     project = make_project(tmp_path / "project", ALL_PASS, {})
     (project / "notebooks").mkdir()
+    return project
+
+
+def test_scripts_and_notebooks_are_in_sync() -> None:
+    assert sorted(p.stem for p in NOTEBOOKS.glob("*.py")) == NAMES
+    assert check(NOTEBOOKS) == []
+
+
+def _edit_script(folder: Path) -> None:
+    script = folder / "ch5_icub.py"
+    script.write_text(script.read_text().replace("PROFILE = None", "PROFILE = 'full'", 1))
+
+
+def _edit_notebook(folder: Path) -> None:
+    path = folder / "ch6_dynamics.ipynb"
+    nb = nbformat.read(path, as_version=4)
+    nb.cells[-1].source += "\nprint('edited in Jupyter only')"
+    nbformat.write(nb, path)
+
+
+def _add_cell_to_script(folder: Path) -> None:
+    script = folder / "ch4_task_combination.py"
+    script.write_text(script.read_text() + "\n# %%\nprint('a new cell')\n")
+
+
+def _keep_outputs(folder: Path) -> None:
+    path = folder / "ch4_task_combination.ipynb"
+    nb = nbformat.read(path, as_version=4)
+    cell = next(c for c in nb.cells if c.cell_type == "code")
+    cell.outputs = [nbformat.v4.new_output("stream", text="executed\n")]
+    nbformat.write(nb, path)
+
+
+def _notebook_without_script(folder: Path) -> None:
+    shutil.copy(folder / "ch5_icub.ipynb", folder / "extra.ipynb")
+
+
+@pytest.mark.parametrize("edit", [_edit_script, _edit_notebook, _add_cell_to_script,
+                                  _keep_outputs, _notebook_without_script])
+def test_sync_check_fails_when_one_side_only_is_edited(tmp_path: Path, edit) -> None:
+    folder = tmp_path / "notebooks"
+    folder.mkdir()
+    for name in NAMES:
+        for ext in (".py", ".ipynb"):
+            shutil.copy(NOTEBOOKS / f"{name}{ext}", folder)
+    assert check(folder) == []
+    edit(folder)
+    assert check(folder) != []
+    proc = subprocess.run([sys.executable, str(ROOT / "tools" / "check_notebooks.py"),
+                           str(folder)], capture_output=True, text=True)
+    assert proc.returncode == 1 and "jupytext --sync" in proc.stderr
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_first_code_cell_is_parameters(name: str) -> None:
+    nb = nbformat.read(NOTEBOOKS / f"{name}.ipynb", as_version=4)
+    first = next(c for c in nb.cells if c.cell_type == "code")
+    assert first.metadata.get("tags") == ["parameters"]
+    assert "PROFILE = None" in first.source and "RESULTS = None" in first.source
+    assert all(not c.get("outputs") for c in nb.cells if c.cell_type == "code")
+    # the experiments package is being reorganised: notebooks read the files instead
+    assert not any("redlearn.experiments" in c.source for c in nb.cells)
+
+
+def test_notebook_runs_on_results_in_the_documented_format(tmp_path: Path) -> None:
+    project = _fake_project(tmp_path)
     out = tmp_path / "out.ipynb"
     # Standalone use: RESULTS left None, found from the cwd (a folder below the root).
-    proc = subprocess.run(
-        [sys.executable, "-m", "papermill", str(NOTEBOOK), str(out), "-k", "python3",
-         "-p", "PROFILE", "quick"],
-        cwd=project / "notebooks", capture_output=True, text=True, timeout=600,
-    )
+    proc = _run(NOTEBOOK, out, project / "notebooks")
     assert proc.returncode == 0, proc.stderr[-3000:]
     nb = nbformat.read(out, as_version=4)
     images = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs
               if "image/png" in o.get("data", {})]
     assert len(images) >= 5 + 3  # the five pipeline figures and three re-plots
-    text = "".join(o.get("text", "") for c in nb.cells if c.cell_type == "code"
-                   for o in c.outputs)
+    text = _text(out)
     assert str(project / "results" / "quick") in text
 
 
@@ -56,23 +125,28 @@ def test_chapter_notebook_is_parameterised_and_says_what_is_missing(tmp_path: Pa
                                                                     figure: str) -> None:
     """On a project whose chapter 5 or 6 stages have not run, the notebook still runs and
     names each missing output instead of failing."""
-    notebook = ROOT / "notebooks" / name
+    notebook = NOTEBOOKS / name
     nb = nbformat.read(notebook, as_version=4)
     first = next(c for c in nb.cells if c.cell_type == "code")
     assert first.metadata.get("tags") == ["parameters"] and 'PROFILE = None' in first.source
-    (tmp_path / "project").mkdir()
-    project = make_project(tmp_path / "project", ALL_PASS, {})
-    (project / "notebooks").mkdir()
+    project = _fake_project(tmp_path)
     out = tmp_path / "out.ipynb"
-    proc = subprocess.run(
-        [sys.executable, "-m", "papermill", str(notebook), str(out), "-k", "python3",
-         "-p", "PROFILE", "quick"],
-        cwd=project / "notebooks", capture_output=True, text=True, timeout=600,
-    )
+    proc = _run(notebook, out, project / "notebooks")
     assert proc.returncode == 0, proc.stderr[-3000:]
-    text = "".join(o.get("text", "") for c in nbformat.read(out, as_version=4).cells
-                   if c.cell_type == "code" for o in c.outputs)
+    text = _text(out)
     assert "missing:" in text and figure in text
+
+
+def _find_results_cell(name: str) -> str:
+    """The cell of a notebook that finds the project and results/<PROFILE>/."""
+    nb = nbformat.read(NOTEBOOKS / f"{name}.ipynb", as_version=4)
+    cells = [c.source for c in nb.cells if "def project_root(" in c.source]
+    assert len(cells) == 1
+    return cells[0]
+
+
+def test_every_notebook_finds_the_results_alike() -> None:
+    assert len({_find_results_cell(name) for name in NAMES}) == 1
 
 
 @pytest.mark.parametrize("finished, expected", [([], "quick"), (["quick"], "quick"),
@@ -82,11 +156,6 @@ def test_first_cells_find_the_results_or_say_what_to_run(tmp_path: Path, capsys,
                                                           expected: str) -> None:
     """PROFILE = None takes the full run if it has finished, else the quick one; with no
     finished run the cell says which command makes one."""
-    sys.path.insert(0, str(ROOT / "notebooks"))
-    try:
-        from build_notebooks import FIND_RESULTS
-    finally:
-        sys.path.pop(0)
     (tmp_path / "Snakefile").write_text("")
     for profile in finished:
         (tmp_path / "results" / profile).mkdir(parents=True)
@@ -96,7 +165,7 @@ def test_first_cells_find_the_results_or_say_what_to_run(tmp_path: Path, capsys,
     here = os.getcwd()
     os.chdir(tmp_path / "notebooks")
     try:
-        exec(FIND_RESULTS, scope)
+        exec(_find_results_cell(NAMES[0]), scope)
     finally:
         os.chdir(here)
     assert scope["PROFILE"] == expected

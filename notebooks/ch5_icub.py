@@ -1,0 +1,245 @@
+# ---
+# jupyter:
+#   jupytext:
+#     notebook_metadata_filter: -jupytext.text_representation.jupytext_version
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#       format_version: '1.3'
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Chapter 5 — the left arm of iCub (Salaün 2010)
+#
+# This notebook reads what the pipeline produced for chapter 5 of *Learning models to control
+# redundancy in robotics*: the 4-joint left arm of iCub (shoulder pitch, roll, yaw, elbow) in
+# 3-D, simulated in PyBullet with Pinocchio as the analytic model (KDL's part in the thesis),
+# driven by two joint-level backends (`simulator`: stiff torque PIDs with gravity compensation,
+# as the thesis's ODE simulator; `robot`: an emulated iCub with velocity PIDs, torque limits,
+# encoders and latency). This version holds §5.2 (the LWPR models of the fingertip and the elbow,
+# the tuning of init_D and the two readings of the unit of q) and §5.3 (Fig 5.2, two
+# incompatible tasks; Fig 5.4, the numpad; Fig 5.6-5.7, the circle; on both backends), then, not
+# in the thesis, XCSF beside LWPR, the refinement on the robot and a stiffness sweep. A stage
+# not run in this profile is reported as missing.
+#
+# Run the pipeline first (`make reproduce PROFILE=quick`), or execute this notebook with
+# `papermill notebooks/ch5_icub.ipynb out.ipynb -p PROFILE quick`.
+
+# %% tags=["parameters"]
+PROFILE = None  # which results/<PROFILE>/ to read; None: full if it has run, else quick
+RESULTS = None  # folder of the results; None -> results/<PROFILE> under the project root
+
+# %%
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import pandas as pd
+from IPython.display import Image, display
+
+# %%
+# the project and its results/<PROFILE>/ (the same cell in every notebook)
+def project_root(start=None):
+    """Nearest folder at or above the current one holding the Snakefile."""
+    here = Path(start or Path.cwd()).resolve()
+    for folder in (here, *here.parents):
+        if (folder / "Snakefile").is_file():
+            return folder
+    raise FileNotFoundError("run this notebook inside the redlearn project")
+
+
+ROOT = project_root()
+if PROFILE is None:  # the full profile's results if they exist, else the quick one's
+    ran = [p for p in ("full", "quick") if (ROOT / "results" / p / "claims.csv").is_file()]
+    PROFILE = ran[0] if ran else "quick"
+RESULTS = ROOT / "results" / PROFILE if RESULTS is None else Path(RESULTS)
+if not RESULTS.is_absolute():
+    RESULTS = ROOT / RESULTS
+if not (RESULTS / "claims.csv").is_file():
+    print(f"no finished {PROFILE} run under {RESULTS}: in {ROOT}, run `make reproduce "
+          f"PROFILE={PROFILE}` (quick, ~10 min) or `make reproduce` (full), then rerun this cell")
+
+# %%
+CH5 = RESULTS / "ch5"
+if not CH5.is_dir():
+    print(f"no chapter 5 results under {RESULTS}: run `make reproduce PROFILE={PROFILE}` "
+          f"(or `redlearn run --profile {PROFILE} --chapter 5`) first")
+
+
+def show(path):
+    """Display a figure the pipeline made, or say that its stage has not run."""
+    path = Path(path)
+    if path.is_file():
+        print(path.relative_to(ROOT) if path.is_relative_to(ROOT) else path)
+        display(Image(filename=str(path)))
+    else:
+        print(f"missing: {path} (its stage has not run in this profile)")
+
+
+def table(path, **kw):
+    """A stored table, or None (and a note) if its stage has not run."""
+    path = Path(path)
+    if not path.is_file():
+        print(f"missing: {path}")
+        return None
+    return pd.read_csv(path, **kw)
+
+
+print("results:", RESULTS)
+
+# %% [markdown]
+# ## §5.2 — initialising the LWPR models
+#
+# > the $norm_{in}$ parameter is set to the range of motion of each joint (measured in
+# > degrees): $norm_{in} = [105.5, 160.8, 117, 111.5]$. $init_D$ is tuned experimentally [...]
+# > which corresponds to $init_D = 150$. While evaluating different $init_D$ values, the
+# > $update_D$ parameter [...] must be null [...] We consider being precise enough in the
+# > prediction with 5.10^4 training samples for the hand kinematic model and 3.10^4 training
+# > samples for the elbow kinematic model.
+#
+# The thesis gives the ranges in degrees but not the unit of q: `degrees` (q / norm_in spans the
+# unit cube) and `radians` (q in radians over ranges in degrees) are both swept. The bootstraps
+# run the thesis's setting (`lwpr`: update_D on after the sweep) and, not in the thesis, the
+# sweep's update_D off kept (`lwpr_fixed_D`).
+
+# %%
+show(CH5 / "init/fig5_init.png")
+sweep = table(CH5 / "init/sweep_summary.csv")
+if sweep is not None:
+    display(sweep.pivot_table(index="init_D", columns=["point", "reading"],
+                              values="vel_nmse_mean"))
+    # re-plot from the stored table: receptive fields against init_D (update_D off)
+    fig, ax = plt.subplots(figsize=(5.5, 3.2))
+    for (point, reading), g in sweep.groupby(["point", "reading"]):
+        ax.plot(g.init_D, g.n_rfs_mean, marker="o", ls="-" if reading == "degrees" else ":",
+                label=f"{point}, {reading}")
+    ax.set(xscale="log", yscale="log", xlabel="init_D", ylabel="receptive fields per output")
+    ax.legend(fontsize=7)
+    plt.show()
+boot = table(CH5 / "init/bootstrap_summary.csv")
+if boot is not None:
+    display(boot.groupby(["model", "point"]).tail(1))  # the end of each bootstrap
+
+# %% [markdown]
+# ## §5.3, Fig 5.2 — two incompatible tasks, simulator and robot
+#
+# > The first task in the hierarchy converges sooner than the second one. In simulation, the
+# > achievement of the second task induces a transient error in the first task. [...] the
+# > operational controller gains have to be lowered for the real robot. [...] high gains
+# > amplify the coupling more than low gains.
+#
+# The fingertip (task 1) and the elbow (task 2) are sent to the same point; the `simulator`
+# backend is stiff and gravity compensated, the `robot` one a velocity PID with limited torque,
+# encoders and latency. The table gives each run's scores (mean over seeds).
+
+# %%
+import json
+
+show(CH5 / "tasks/fig5_2.png")
+show(CH5 / "tasks/fig5_2_arm.png")  # the arm in 3-D at the start and the end
+rows = []
+for path in sorted(CH5.glob("tasks/*/*/seed*/metrics.json")):
+    run = json.loads(path.read_text())
+    backend = run["case"].removeprefix("tasks_")
+    for metric_id, m in run["metrics"].items():
+        rows.append({"backend": backend, "model": run["model"], "seed": run["seed"],
+                     "metric": metric_id.split(".")[-1], "value": m["value"]})
+if rows:
+    scores = pd.DataFrame(rows).pivot_table(index=["backend", "model"], columns="metric",
+                                            values="value", aggfunc="mean")
+    display(scores)
+    # re-plot from the stored time series: task 1's error, first seed, both backends
+    fig, ax = plt.subplots(figsize=(5.5, 3.2))
+    for path in sorted(CH5.glob("tasks/*/*/seed0/timeseries.parquet")):
+        ts = pd.read_parquet(path)
+        ax.plot(ts.t, ts.err1, label=f"{path.parts[-4]}, {path.parts[-3]}")
+    ax.set(xlabel="t (s)", ylabel="fingertip error (m)", yscale="log")
+    ax.legend(fontsize=7)
+    plt.show()
+else:
+    print(f"missing: {CH5 / 'tasks'} (its stage has not run in this profile)")
+
+# %% [markdown]
+# ## §5.3.1-5.3.2 — the numpad and the circle on the board
+#
+# > on the real platform, the sequence is well performed with the model learnt in simulation but
+# > the obtained trajectories are still far from the straight lines [...] as we get in
+# > simulation. [...] in simulation we get a nearly perfect circle whereas the circle obtained
+# > with the robot is noisy. [...] the scale of the error is in centimetres in the (x_0, z_0)
+# > plane whereas it is in millimetres in [depth].
+#
+# The board is a contact surface in front of the robot; the table gives each run's scores (mean
+# over seeds): keys pressed, the movements' largest deviation from a straight line, and for the
+# circle its roundness, in-plane error and depth.
+
+# %%
+show(CH5 / "numpad/fig5_4.png")
+show(CH5 / "circle/fig5_6.png")
+show(CH5 / "circle/fig5_7.png")
+for exp in ("numpad", "circle"):
+    rows = []
+    for path in sorted(CH5.glob(f"{exp}/*/*/seed*/metrics.json")):
+        run = json.loads(path.read_text())
+        for metric_id, m in run["metrics"].items():
+            rows.append({"backend": run["case"].removeprefix(exp + "_"), "model": run["model"],
+                         "metric": metric_id.split(".")[-1], "value": m["value"]})
+    if rows:
+        display(pd.DataFrame(rows).pivot_table(index=["backend", "model"], columns="metric",
+                                               values="value", aggfunc="mean"))
+    else:
+        print(f"missing: {CH5 / exp} (its stage has not run in this profile)")
+# re-plot from the stored time series: the circle's drawn radius over time, first seed,
+# about the board's centre of this profile's config
+import yaml
+
+cfg_path = ROOT / "workflow/config" / f"{PROFILE}.yaml"
+board = yaml.safe_load(cfg_path.read_text()).get("ch5", {}).get("board", {}) if cfg_path.is_file() else {}
+cy, cz = board.get("centre_yz", [-0.15, 0.05])
+fig, ax = plt.subplots(figsize=(5.5, 3.2))
+for path in sorted(CH5.glob("circle/*/*/seed0/timeseries.parquet")):
+    ts = pd.read_parquet(path)
+    r = ((ts.y - cy) ** 2 + (ts.z - cz) ** 2) ** 0.5
+    ax.plot(ts.t, r, lw=0.8, label=f"{path.parts[-4]}, {path.parts[-3]}")
+ax.set(xlabel="t (s)", ylabel="drawn radius (m)")
+ax.legend(fontsize=7)
+plt.show()
+
+# %% [markdown]
+# ## Beyond the thesis — XCSF on iCub, refinement on the robot, stiffness
+#
+# XCSF's velocity kinematics beside LWPR's (simulator backend), the simulator-learnt models
+# refined on the robot (§5.3.1's finding), and the circle on the robot with stiffer or softer
+# joint-level controllers (§5.4's argument).
+
+# %%
+xcsf = RESULTS / "ch5/xcsf_comparison.md"
+print(xcsf.read_text() if xcsf.is_file() else f"missing: {xcsf}")
+show(CH5 / "stiffness/stiffness.png")
+sweep = table(CH5 / "stiffness/sweep.csv")
+if sweep is not None:
+    display(sweep[["gain_scale", "torque_scale", "roundness", "plane_err_rms", "depth_err_max",
+                   "contact_force_max"]])
+rows = []
+for path in sorted(CH5.glob("refine/*/seed*/metrics.json")):
+    run = json.loads(path.read_text())
+    for metric_id, m in run["metrics"].items():
+        rows.append({"model": run["model"], "metric": metric_id.split(".")[-1],
+                     "value": m["value"]})
+if rows:
+    display(pd.DataFrame(rows).pivot_table(index="metric", columns="model", values="value"))
+
+# %% [markdown]
+# ## The claims ledger, chapter 5
+#
+# Every quantitative statement of chapter 5 run so far is a row of `claims.csv`, with the
+# criterion our reading of the thesis's words gives and the verdict; the notes are in
+# `workflow/config/claims.yaml`.
+
+# %%
+ledger = table(RESULTS / "claims.csv")
+if ledger is not None:
+    display(ledger[ledger.chapter == 5][["claim_id", "model", "thesis_value", "reproduced_mean",
+                                         "reproduced_std", "n_runs", "verdict"]])
