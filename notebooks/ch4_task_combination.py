@@ -23,6 +23,8 @@
 # them — once for each reading of Table 4.1's input normalisation (`lwpr`: norm_in = 2π as
 # printed; `lwpr_raw`: norm_in = 1, init_D acting on raw radians). Each section quotes the thesis, shows the figures made here, the measured
 # numbers per model and one plot rebuilt from the stored tables that you can change.
+# The last section reads the runs directly: the time series of one seed, one ledger number
+# recomputed from the per-run values (and checked), and LWPR beside XCSF.
 #
 # Run the pipeline first (`make reproduce PROFILE=quick`), or execute this notebook with
 # `papermill notebooks/ch4_task_combination.ipynb out.ipynb -p PROFILE quick`.
@@ -31,6 +33,7 @@
 PROFILE = None  # which results/<PROFILE>/ to read; None: full if it has run, else quick
 RESULTS = None  # folder of the results; None -> results/<PROFILE> under the project root
 MODELS = None  # kinematic models to show; None -> every model the pipeline ran
+SEED = 0  # the run whose time series the analyses at the end plot
 
 # %%
 import json
@@ -362,6 +365,192 @@ if (cdir / "comparison.csv").is_file():
     display(Markdown((cdir / "comparison.md").read_text()))
 else:
     print("this profile ran no comparison (it needs both lwpr and xcsf)")
+
+# %% [markdown]
+# ## Reading the runs yourself: one seed, one ledger number, two learners
+#
+# Every number above is read from files you can open. Each run folder
+# `ch4/<model>/<case>/seed<k>/` holds `timeseries.parquet` (one row per 10 ms step and method:
+# t, q, q̇, τ, the elbow, wrist and end-effector positions, the goals and the task errors `err1`,
+# `err2`) and its `metrics.json`; the pipeline gathers the metrics of every run in
+# `metrics_runs.csv` (one row per metric and seed), from which `claims.csv` is computed. Below:
+# the time series of seed `SEED` (first cell), one ledger row recomputed from the runs, and the
+# learners side by side. A file the profile did not make is named as missing.
+
+# %%
+runs_csv = RESULTS / "metrics_runs.csv"
+if runs_csv.is_file():  # empty value cells are runs that could not measure the metric (NaN)
+    per_run = pd.read_csv(runs_csv, keep_default_na=False, na_values={"value": [""]},
+                          dtype={"metric_id": str, "model": str, "value": float})
+    ch4_runs = per_run[per_run.chapter == 4]
+    print(f"{runs_csv.name}: {len(ch4_runs)} values of chapter 4 ({ch4_runs.metric_id.nunique()} "
+          f"metrics); seeds per model: {ch4_runs.groupby('model').seed.nunique().to_dict()}")
+else:
+    per_run = None
+    print(f"missing: {runs_csv} (the pipeline's aggregate_metrics step has not run)")
+ledger_all = pd.read_csv(RESULTS / "claims.csv") if (RESULTS / "claims.csv").is_file() else None
+
+# %%
+# Seed SEED's time series in every case: the end-effector path (under-constrained), and the
+# task errors of the fully and over-constrained cases (projection method), one line per model.
+fig, axes = plt.subplots(1, 3, figsize=(12, 3.6))
+for model in MODELS:
+    for ax, case in zip(axes, ("under", "full", "over")):
+        path = CH4 / model / case / f"seed{SEED}" / "timeseries.parquet"
+        if not path.is_file():
+            if (CH4 / model / case).is_dir():
+                print(f"missing: {path} (seeds of {model}, {case}: "
+                      f"{[d.name for d in seed_dirs(case, model)]})")
+            continue
+        ts = pd.read_parquet(path)
+        ts = ts[ts["method"] == ts["method"].iloc[0]]  # rmrc, or projection
+        if case == "under":
+            ax.plot(ts.ee_x, ts.ee_y, lw=0.8, label=model)
+        else:
+            line, = ax.plot(ts.t, ts.err1, lw=0.8, label=f"{model}, task 1")
+            ax.plot(ts.t, ts.err2, lw=0.8, ls="--", color=line.get_color(), label=f"{model}, task 2")
+axes[0].set(xlabel="x (m)", ylabel="y (m)", title=f"under: end-effector path, seed {SEED}")
+for ax, case in zip(axes[1:], ("full", "over")):
+    ax.axhline(PRECISION, color="k", ls=":", lw=0.8)
+    ax.set(xlabel="t (s)", ylabel="error (m)", yscale="log", title=f"{case}: task errors, seed {SEED}")
+for ax in axes:
+    ax.legend(fontsize=6)
+fig.tight_layout()
+plt.show()
+
+# %% [markdown]
+# ### One ledger number, recomputed
+#
+# `claims.csv` gives, per claim and model, the mean and the sample standard deviation (ddof=1;
+# 0 for a single run) over seeds of the claim's metric (its template is in
+# `workflow/config/claims.yaml`), the number of runs, and the verdict of the claim's criterion
+# applied to each run (`reproduced` if it holds on all, `partly` on some, `not_reproduced` on
+# none). The cells below take the §4.3.3 claim *"The controller maintains the distance [...]
+# under 0.01m"* (`ch4.over.task1_err_after_1s`, the largest task-1 error after 1 s) for the
+# first LWPR reading, recompute each run's value from its time series, then the ledger's row
+# from the runs, and check both. Change `CLAIM` and `CLAIM_MODEL` to check another row.
+
+# %%
+import math
+
+import numpy as np
+import yaml
+
+CLAIM = "ch4.over.task1_err_after_1s"
+CLAIM_MODEL = (READINGS or ["analytic"])[0]  # lwpr where it ran
+
+
+def criterion_holds(crit, x):
+    """A claim's criterion (claims.yaml) on one run's value; NaN never meets it."""
+    if math.isnan(x):
+        return False
+    if crit["op"] == "between":
+        return crit["low"] <= x <= crit["high"]
+    if crit["op"] == "abs<=":
+        return abs(x) <= crit["value"]
+    ops = {"<=": x <= crit["value"], ">=": x >= crit["value"], "<": x < crit["value"],
+           ">": x > crit["value"]}
+    return ops[crit["op"]]
+
+
+def recompute(claim_id, model):
+    """A ledger row from the per-run values: (metric id, its runs, mean, std, n, verdict)."""
+    claims = yaml.safe_load((ROOT / "workflow/config/claims.yaml").read_text(encoding="utf-8"))
+    claim = next(c for c in claims if c["id"] == claim_id)
+    metric = claim["metric"].format(model=model)
+    runs = per_run[per_run.metric_id == metric].sort_values("seed")
+    values = runs["value"].to_numpy(float)
+    n = len(values)
+    mean = float(np.mean(values)) if n else math.nan
+    std = float(np.std(values, ddof=1)) if n > 1 else 0.0
+    if claim.get("thesis_value") is None or claim.get("criterion") is None:
+        verdict = "no_thesis_value"
+    else:
+        holds = [criterion_holds(claim["criterion"], v) for v in values]
+        verdict = "reproduced" if all(holds) else "partly" if any(holds) else "not_reproduced"
+    return metric, runs, mean, std, n, verdict
+
+
+def same(a, b):
+    """The same number to 12 digits (NaN, a run that could not measure, equals NaN)."""
+    a, b = float(a), float(b)
+    return (math.isnan(a) and math.isnan(b)) or math.isclose(a, b, rel_tol=1e-12, abs_tol=0.0)
+
+
+def check_ledger_row(claim_id, model):
+    """Recompute a ledger row, assert it equals claims.csv's, and say so."""
+    if per_run is None or ledger_all is None:
+        print("missing: metrics_runs.csv or claims.csv (the pipeline has not finished)")
+        return
+    row = ledger_all[(ledger_all.claim_id == claim_id) & (ledger_all.model == model)]
+    if row.empty or row.verdict.iloc[0] == "not_run":
+        print(f"missing: no runs of {claim_id} for {model} in this profile")
+        return
+    led = row.iloc[0]
+    metric, runs, mean, std, n, verdict = recompute(claim_id, model)
+    display(runs[["metric_id", "seed", "value", "unit"]])
+    where = f"{claim_id} ({model})"
+    assert n == led.n_runs, f"{where}: {n} runs in metrics_runs.csv, the ledger has {led.n_runs}"
+    assert same(mean, led.reproduced_mean), \
+        f"{where}: mean {mean!r} recomputed, the ledger has {led.reproduced_mean!r}"
+    assert same(std, led.reproduced_std), \
+        f"{where}: std {std!r} recomputed, the ledger has {led.reproduced_std!r}"
+    assert verdict == led.verdict, f"{where}: verdict {verdict} recomputed, the ledger has {led.verdict}"
+    print(f"{where}: {metric} over {n} run(s): mean {mean:.6g}, std {std:.3g}, verdict {verdict} "
+          f"-- matches the ledger (claims.csv: {led.reproduced_mean:.6g} ± "
+          f"{led.reproduced_std:.3g}, n={led.n_runs}, {led.verdict})")
+
+# %%
+# Each run's value from its time series: the largest task-1 error at t ≥ 1 s (the settling
+# time of §4.3.3), against the value the run wrote to metrics.json / metrics_runs.csv.
+if per_run is not None and (CH4 / CLAIM_MODEL / "over").is_dir():
+    for d in seed_dirs("over", CLAIM_MODEL):
+        ts = pd.read_parquet(d / "timeseries.parquet")
+        from_series = float(ts.loc[ts.t >= SETTLE - 1e-9, "err1"].max())
+        stored = per_run.loc[(per_run.metric_id == f"ch4.over.{CLAIM_MODEL}.task1_err_after_1s")
+                             & (per_run.seed == int(d.name[4:])), "value"]
+        assert len(stored) == 1 and same(from_series, stored.iloc[0]), (d, from_series, stored)
+        print(f"{CLAIM_MODEL}, {d.name}: max err1 after {SETTLE:g} s = {from_series:.6g} m, "
+              "as in metrics_runs.csv")
+else:
+    print(f"missing: {CH4 / CLAIM_MODEL / 'over'} or metrics_runs.csv")
+
+# %%
+check_ledger_row(CLAIM, CLAIM_MODEL)
+
+# %% [markdown]
+# ### LWPR and XCSF side by side (§4.3.1 and §4.4, the point-to-point task)
+#
+# Both learners drive the same under-constrained reaching task: LWPR from a 2000-sample random
+# bootstrap, XCSF from an empty population. Per seed, from `metrics_runs.csv`: the largest
+# error at the goals, the final straightness (path length over straight distance, 1 is a
+# straight line) and the final deviation from the straight segment; then seed `SEED`'s paths.
+
+# %%
+LEARNERS = [m for m in ("analytic", "lwpr", "lwpr_raw", "xcsf") if m in case_models("under")]
+if per_run is not None:
+    under = per_run[(per_run.chapter == 4) & (per_run.case == "under")
+                    & per_run.model.isin(LEARNERS)].copy()
+    under["metric"] = [m.rsplit(".", 1)[1] for m in under.metric_id]
+    keep = ["reach_err_max", "straightness_final", "deviation_final"]
+    side = under[under.metric.isin(keep)].pivot_table(index=["model", "seed"], columns="metric",
+                                                     values="value")
+    display(side)
+    display(side.groupby("model").agg(["mean", "std"]))
+fig, axes = plt.subplots(1, len(LEARNERS), figsize=(3.2 * len(LEARNERS), 3.2), squeeze=False,
+                         sharex=True, sharey=True)
+for ax, model in zip(axes[0], LEARNERS):
+    path = CH4 / model / "under" / f"seed{SEED}" / "timeseries.parquet"
+    if path.is_file():
+        ts = pd.read_parquet(path)
+        ax.plot(ts.ee_x, ts.ee_y, lw=0.7)
+        ax.plot(ts.goal1_x, ts.goal1_y, "k+", ms=8)
+    else:
+        print(f"missing: {path}")
+    ax.set(title=f"{model}, seed {SEED}", xlabel="x (m)")
+axes[0][0].set_ylabel("y (m)")
+fig.tight_layout()
+plt.show()
 
 # %% [markdown]
 # ## Changing things

@@ -24,7 +24,9 @@
 # the tuning of init_D and the two readings of the unit of q) and §5.3 (Fig 5.2, two
 # incompatible tasks; Fig 5.4, the numpad; Fig 5.6-5.7, the circle; on both backends), then, not
 # in the thesis, XCSF beside LWPR, the refinement on the robot and a stiffness sweep. A stage
-# not run in this profile is reported as missing.
+# not run in this profile is reported as missing. The last section reads the runs directly: one
+# seed's time series on both backends, their scores side by side, and one ledger number
+# recomputed from the per-run values (and checked).
 #
 # Run the pipeline first (`make reproduce PROFILE=quick`), or execute this notebook with
 # `papermill notebooks/ch5_icub.ipynb out.ipynb -p PROFILE quick`.
@@ -32,6 +34,7 @@
 # %% tags=["parameters"]
 PROFILE = None  # which results/<PROFILE>/ to read; None: full if it has run, else quick
 RESULTS = None  # folder of the results; None -> results/<PROFILE> under the project root
+SEED = 0  # the run whose time series the last section plots
 
 # %%
 from pathlib import Path
@@ -243,3 +246,155 @@ ledger = table(RESULTS / "claims.csv")
 if ledger is not None:
     display(ledger[ledger.chapter == 5][["claim_id", "model", "thesis_value", "reproduced_mean",
                                          "reproduced_std", "n_runs", "verdict"]])
+
+# %% [markdown]
+# ## Reading the runs yourself: one seed, the two backends, one ledger number
+#
+# Each run folder `ch5/<experiment>/<backend>/<model>/seed<k>/` (experiment `tasks`, `numpad`
+# or `circle`) holds `timeseries.parquet` (one row per control step: t, q, the commanded and
+# measured q̇, the controlled points, and the task errors `err1`, `err2` for Fig 5.2, or the
+# fingertip as measured `x, y, z` and as it is `true_x, ...` with the goal and the contact
+# force on the board) and its `metrics.json`; the pipeline gathers every run's metrics in
+# `metrics_runs.csv`, from which `claims.csv` is computed. Below: seed `SEED` (first cell) on
+# both backends, the per-run scores of the backends side by side, and one ledger row recomputed.
+
+# %%
+import math
+
+import numpy as np
+import yaml
+
+CHAPTER = 5
+runs_csv = RESULTS / "metrics_runs.csv"
+if runs_csv.is_file():  # empty value cells are runs that could not measure the metric (NaN)
+    per_run = pd.read_csv(runs_csv, keep_default_na=False, na_values={"value": [""]},
+                          dtype={"metric_id": str, "model": str, "value": float})
+    chapter_runs = per_run[per_run.chapter == CHAPTER]
+    print(f"{runs_csv.name}: {len(chapter_runs)} values of chapter {CHAPTER} "
+          f"({chapter_runs.metric_id.nunique()} metrics); seeds per model: "
+          f"{chapter_runs.groupby('model').seed.nunique().to_dict()}")
+else:
+    per_run = chapter_runs = None
+    print(f"missing: {runs_csv} (the pipeline's aggregate_metrics step has not run)")
+ledger_all = pd.read_csv(RESULTS / "claims.csv") if (RESULTS / "claims.csv").is_file() else None
+
+
+def criterion_holds(crit, x):
+    """A claim's criterion (claims.yaml) on one run's value; NaN never meets it."""
+    if math.isnan(x):
+        return False
+    if crit["op"] == "between":
+        return crit["low"] <= x <= crit["high"]
+    if crit["op"] == "abs<=":
+        return abs(x) <= crit["value"]
+    ops = {"<=": x <= crit["value"], ">=": x >= crit["value"], "<": x < crit["value"],
+           ">": x > crit["value"]}
+    return ops[crit["op"]]
+
+
+def recompute(claim_id, model):
+    """A ledger row from the per-run values: (metric id, its runs, mean, std, n, verdict)."""
+    claims = yaml.safe_load((ROOT / "workflow/config/claims.yaml").read_text(encoding="utf-8"))
+    claim = next(c for c in claims if c["id"] == claim_id)
+    metric = claim["metric"].format(model=model)
+    runs = per_run[per_run.metric_id == metric].sort_values("seed")
+    values = runs["value"].to_numpy(float)
+    n = len(values)
+    mean = float(np.mean(values)) if n else math.nan
+    std = float(np.std(values, ddof=1)) if n > 1 else 0.0
+    if claim.get("thesis_value") is None or claim.get("criterion") is None:
+        verdict = "no_thesis_value"
+    else:
+        holds = [criterion_holds(claim["criterion"], v) for v in values]
+        verdict = "reproduced" if all(holds) else "partly" if any(holds) else "not_reproduced"
+    return metric, runs, mean, std, n, verdict
+
+
+def same(a, b):
+    """The same number to 12 digits (NaN, a run that could not measure, equals NaN)."""
+    a, b = float(a), float(b)
+    return (math.isnan(a) and math.isnan(b)) or math.isclose(a, b, rel_tol=1e-12, abs_tol=0.0)
+
+
+def check_ledger_row(claim_id, model):
+    """Recompute a ledger row, assert it equals claims.csv's, and say so."""
+    if per_run is None or ledger_all is None:
+        print("missing: metrics_runs.csv or claims.csv (the pipeline has not finished)")
+        return
+    row = ledger_all[(ledger_all.claim_id == claim_id) & (ledger_all.model == model)]
+    if row.empty or row.verdict.iloc[0] == "not_run":
+        print(f"missing: no runs of {claim_id} for {model} in this profile")
+        return
+    led = row.iloc[0]
+    metric, runs, mean, std, n, verdict = recompute(claim_id, model)
+    display(runs[["metric_id", "seed", "value", "unit"]])
+    where = f"{claim_id} ({model})"
+    assert n == led.n_runs, f"{where}: {n} runs in metrics_runs.csv, the ledger has {led.n_runs}"
+    assert same(mean, led.reproduced_mean), \
+        f"{where}: mean {mean!r} recomputed, the ledger has {led.reproduced_mean!r}"
+    assert same(std, led.reproduced_std), \
+        f"{where}: std {std!r} recomputed, the ledger has {led.reproduced_std!r}"
+    assert verdict == led.verdict, f"{where}: verdict {verdict} recomputed, the ledger has {led.verdict}"
+    print(f"{where}: {metric} over {n} run(s): mean {mean:.6g}, std {std:.3g}, verdict {verdict} "
+          f"-- matches the ledger (claims.csv: {led.reproduced_mean:.6g} ± "
+          f"{led.reproduced_std:.3g}, n={led.n_runs}, {led.verdict})")
+
+# %%
+# Seed SEED's Fig 5.2 run on each backend: the fingertip (task 1, solid) and elbow (task 2,
+# dashed) errors of every model.
+BACKENDS = ("simulator", "robot")
+fig, axes = plt.subplots(1, 2, figsize=(11, 3.5), sharey=True)
+for ax, backend in zip(axes, BACKENDS):
+    paths = sorted(CH5.glob(f"tasks/{backend}/*/seed{SEED}/timeseries.parquet"))
+    if not paths:
+        print(f"missing: {CH5 / 'tasks' / backend / '*' / f'seed{SEED}'} (no run of seed {SEED})")
+    for path in paths:
+        ts = pd.read_parquet(path)
+        line, = ax.plot(ts.t, ts.err1, lw=0.9, label=f"{path.parts[-3]}, task 1")
+        ax.plot(ts.t, ts.err2, lw=0.9, ls="--", color=line.get_color(), label="task 2")
+    ax.set(xlabel="t (s)", yscale="log", title=f"Fig 5.2, {backend}, seed {SEED}")
+    ax.legend(fontsize=6, ncol=2)
+axes[0].set_ylabel("error (m)")
+fig.tight_layout()
+plt.show()
+
+# %%
+# The circle of seed SEED drawn on the board (the fingertip as it is, in the board's plane),
+# simulator beside robot, and every circle run's scores from metrics_runs.csv.
+fig, axes = plt.subplots(1, 2, figsize=(9, 4), sharex=True, sharey=True)
+for ax, backend in zip(axes, BACKENDS):
+    paths = sorted(CH5.glob(f"circle/{backend}/*/seed{SEED}/timeseries.parquet"))
+    if not paths:
+        print(f"missing: {CH5 / 'circle' / backend / '*' / f'seed{SEED}'} (no run of seed {SEED})")
+    for path in paths:
+        ts = pd.read_parquet(path)
+        ax.plot(ts.true_y, ts.true_z, lw=0.8, label=path.parts[-3])
+    ax.set(xlabel="y (m)", title=f"circle, {backend}, seed {SEED}", aspect="equal")
+    ax.legend(fontsize=7)
+axes[0].set_ylabel("z (m)")
+fig.tight_layout()
+plt.show()
+if chapter_runs is not None and chapter_runs.case.str.startswith("circle_").any():
+    circle = chapter_runs[chapter_runs.case.str.startswith("circle_")].copy()
+    circle["backend"] = circle.case.str.removeprefix("circle_")
+    circle["metric"] = [m.rsplit(".", 1)[1] for m in circle.metric_id]
+    display(circle[circle.metric.isin(["roundness", "plane_err_rms", "depth_err_max"])]
+            .pivot_table(index=["model", "seed"], columns=["metric", "backend"], values="value"))
+else:
+    print("missing: no circle runs in metrics_runs.csv (the stage has not run in this profile)")
+
+# %% [markdown]
+# ### One ledger number, recomputed
+#
+# `claims.csv` gives, per claim and model, the mean and the sample standard deviation (ddof=1;
+# 0 for a single run) over seeds of the claim's metric (its template is in
+# `workflow/config/claims.yaml`), the number of runs, and the verdict of the claim's criterion
+# applied to each run (`reproduced` if it holds on all, `partly` on some, `not_reproduced` on
+# none). The cell recomputes §5.3.2's *"the scale of the error is in centimetres in the (x_0,
+# z_0) plane"* on the robot (`ch5.circle.robot.plane_cm`, the RMS in-plane error) for LWPR
+# from `metrics_runs.csv` and checks it against the ledger; change `CLAIM` and `CLAIM_MODEL`
+# to check another row.
+
+# %%
+CLAIM, CLAIM_MODEL = "ch5.circle.robot.plane_cm", "lwpr"
+check_ledger_row(CLAIM, CLAIM_MODEL)

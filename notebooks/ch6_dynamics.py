@@ -23,7 +23,9 @@
 # 6.6), the 2-DOF arm adapting to an unknown 30 N force and its after-effects (§6.2, Fig 6.7-6.8,
 # Algorithm 6) with LWPR and XCSF, the kinematics and dynamics learnt at once (§6.3) and the
 # models' sizes. Each section quotes the thesis, shows the figures made here and the measured
-# numbers; the ledger rows close. A stage not run in this profile is reported as missing.
+# numbers; the ledger rows close. A stage not run in this profile is reported as missing. The
+# last section reads the runs directly: one seed's time series with each learner, their scores
+# side by side, and one ledger number recomputed from the per-run values (and checked).
 #
 # Run the pipeline first (`make reproduce PROFILE=quick`), or execute this notebook with
 # `papermill notebooks/ch6_dynamics.ipynb out.ipynb -p PROFILE quick`.
@@ -31,6 +33,7 @@
 # %% tags=["parameters"]
 PROFILE = None  # which results/<PROFILE>/ to read; None: full if it has run, else quick
 RESULTS = None  # folder of the results; None -> results/<PROFILE> under the project root
+SEED = 0  # the run whose time series the last section plots
 
 # %%
 from pathlib import Path
@@ -305,3 +308,176 @@ if ledger is not None:
     ch6 = ledger[ledger.chapter == 6]
     display(ch6[["claim_id", "model", "thesis_value", "reproduced_mean", "reproduced_std",
                  "n_runs", "verdict"]])
+
+# %% [markdown]
+# ## Reading the runs yourself: one seed, the learners side by side, one ledger number
+#
+# The time series are parquet files: the Fig 6.2-6.4 test of each inverse dynamics model in
+# `ch6/tasks/seed<k>/<model>.parquet` (analytic and LWPR; SSGPR and the semiparametric model in
+# `ch6/tasks/<model>/seed<k>/<model>.parquet`: t, q, τ, the wrist and end-effector positions,
+# the wrist's goal and the task errors `err1`, `err2`), and the §6.2 runs under the force in
+# `ch6/perturbation/<learner>/seed<k>/on.parquet` (learning on; `off.parquet` learning off: t, q,
+# q̇, τ, the end-effector, the goal and whether the force acts). Every run's metrics are gathered
+# in `metrics_runs.csv`, from which `claims.csv` is computed. Below: seed `SEED` (first cell)
+# with each learner, the learners' per-run scores side by side, and one ledger row recomputed.
+
+# %%
+import math
+
+import numpy as np
+import yaml
+
+CHAPTER = 6
+runs_csv = RESULTS / "metrics_runs.csv"
+if runs_csv.is_file():  # empty value cells are runs that could not measure the metric (NaN)
+    per_run = pd.read_csv(runs_csv, keep_default_na=False, na_values={"value": [""]},
+                          dtype={"metric_id": str, "model": str, "value": float})
+    chapter_runs = per_run[per_run.chapter == CHAPTER]
+    print(f"{runs_csv.name}: {len(chapter_runs)} values of chapter {CHAPTER} "
+          f"({chapter_runs.metric_id.nunique()} metrics); seeds per model: "
+          f"{chapter_runs.groupby('model').seed.nunique().to_dict()}")
+else:
+    per_run = chapter_runs = None
+    print(f"missing: {runs_csv} (the pipeline's aggregate_metrics step has not run)")
+ledger_all = pd.read_csv(RESULTS / "claims.csv") if (RESULTS / "claims.csv").is_file() else None
+
+
+def criterion_holds(crit, x):
+    """A claim's criterion (claims.yaml) on one run's value; NaN never meets it."""
+    if math.isnan(x):
+        return False
+    if crit["op"] == "between":
+        return crit["low"] <= x <= crit["high"]
+    if crit["op"] == "abs<=":
+        return abs(x) <= crit["value"]
+    ops = {"<=": x <= crit["value"], ">=": x >= crit["value"], "<": x < crit["value"],
+           ">": x > crit["value"]}
+    return ops[crit["op"]]
+
+
+def recompute(claim_id, model):
+    """A ledger row from the per-run values: (metric id, its runs, mean, std, n, verdict)."""
+    claims = yaml.safe_load((ROOT / "workflow/config/claims.yaml").read_text(encoding="utf-8"))
+    claim = next(c for c in claims if c["id"] == claim_id)
+    metric = claim["metric"].format(model=model)
+    runs = per_run[per_run.metric_id == metric].sort_values("seed")
+    values = runs["value"].to_numpy(float)
+    n = len(values)
+    mean = float(np.mean(values)) if n else math.nan
+    std = float(np.std(values, ddof=1)) if n > 1 else 0.0
+    if claim.get("thesis_value") is None or claim.get("criterion") is None:
+        verdict = "no_thesis_value"
+    else:
+        holds = [criterion_holds(claim["criterion"], v) for v in values]
+        verdict = "reproduced" if all(holds) else "partly" if any(holds) else "not_reproduced"
+    return metric, runs, mean, std, n, verdict
+
+
+def same(a, b):
+    """The same number to 12 digits (NaN, a run that could not measure, equals NaN)."""
+    a, b = float(a), float(b)
+    return (math.isnan(a) and math.isnan(b)) or math.isclose(a, b, rel_tol=1e-12, abs_tol=0.0)
+
+
+def check_ledger_row(claim_id, model):
+    """Recompute a ledger row, assert it equals claims.csv's, and say so."""
+    if per_run is None or ledger_all is None:
+        print("missing: metrics_runs.csv or claims.csv (the pipeline has not finished)")
+        return
+    row = ledger_all[(ledger_all.claim_id == claim_id) & (ledger_all.model == model)]
+    if row.empty or row.verdict.iloc[0] == "not_run":
+        print(f"missing: no runs of {claim_id} for {model} in this profile")
+        return
+    led = row.iloc[0]
+    metric, runs, mean, std, n, verdict = recompute(claim_id, model)
+    display(runs[["metric_id", "seed", "value", "unit"]])
+    where = f"{claim_id} ({model})"
+    assert n == led.n_runs, f"{where}: {n} runs in metrics_runs.csv, the ledger has {led.n_runs}"
+    assert same(mean, led.reproduced_mean), \
+        f"{where}: mean {mean!r} recomputed, the ledger has {led.reproduced_mean!r}"
+    assert same(std, led.reproduced_std), \
+        f"{where}: std {std!r} recomputed, the ledger has {led.reproduced_std!r}"
+    assert verdict == led.verdict, f"{where}: verdict {verdict} recomputed, the ledger has {led.verdict}"
+    print(f"{where}: {metric} over {n} run(s): mean {mean:.6g}, std {std:.3g}, verdict {verdict} "
+          f"-- matches the ledger (claims.csv: {led.reproduced_mean:.6g} ± "
+          f"{led.reproduced_std:.3g}, n={led.n_runs}, {led.verdict})")
+
+# %%
+# Seed SEED's Fig 6.2-6.4 test with each inverse dynamics: the end-effector error (task 1,
+# held on its goal) against the thesis's 0.015 m, and the wrist's error (task 2, moving).
+ID_MODELS = {"analytic": CH6 / "tasks" / f"seed{SEED}" / "analytic.parquet",
+             "lwpr": CH6 / "tasks" / f"seed{SEED}" / "lwpr.parquet",
+             "ssgpr": CH6 / "tasks" / "ssgpr" / f"seed{SEED}" / "ssgpr.parquet",
+             "semiparametric": CH6 / "tasks" / "semiparametric" / f"seed{SEED}" /
+             "semiparametric.parquet"}
+fig, axes = plt.subplots(1, 2, figsize=(11, 3.6), sharey=True)
+for model, path in ID_MODELS.items():
+    if not path.is_file():
+        print(f"missing: {path} (its stage has not run in this profile)")
+        continue
+    ts = pd.read_parquet(path)
+    axes[0].plot(ts.t, ts.err1, lw=0.8, label=model)
+    axes[1].plot(ts.t, ts.err2, lw=0.8, label=model)
+    if ts.err1.max() > 0.2:
+        print(f"{model}: the end-effector strays up to {ts.err1.max():.2f} m from its goal "
+              "(the arm is lost)")
+axes[0].axhline(0.015, color="k", ls=":", lw=0.8, label="0.015 m (§6.1.1)")
+axes[0].set(ylabel="error (m)", yscale="log", title=f"task 1 (end-effector), seed {SEED}")
+axes[1].set(title=f"task 2 (wrist), seed {SEED}")
+for ax in axes:
+    ax.set_xlabel("t (s)")
+    ax.legend(fontsize=7)
+fig.tight_layout()
+plt.show()
+if chapter_runs is not None:
+    tasks = chapter_runs[(chapter_runs.case == "tasks")
+                         & chapter_runs.model.isin(list(ID_MODELS))].copy()
+    tasks["metric"] = [m.rsplit(".", 1)[1] for m in tasks.metric_id]
+    tasks = tasks[tasks.metric.isin(["ee_err_max", "ee_err_mean"])]
+    if len(tasks):
+        display(tasks.pivot_table(index=["model", "seed"], columns="metric", values="value"))
+
+# %%
+# Seed SEED under the unknown force (§6.2, learning on): each learner's end-effector path, the
+# samples where the force acts in colour, and the per-run deviations from metrics_runs.csv.
+LEARNERS = ("lwpr", "xcsf", "ssgpr", "semiparametric")
+paths = {m: CH6 / "perturbation" / m / f"seed{SEED}" / "on.parquet" for m in LEARNERS}
+ran = {m: p for m, p in paths.items() if p.is_file()}
+for m in set(paths) - set(ran):
+    print(f"missing: {paths[m]} (its stage has not run in this profile)")
+if ran:
+    fig, axes = plt.subplots(1, len(ran), figsize=(3.2 * len(ran), 3.2), squeeze=False)
+    for ax, (model, path) in zip(axes[0], ran.items()):
+        ts = pd.read_parquet(path)
+        ax.plot(ts.ee_x, ts.ee_y, color="0.6", lw=0.6, label="no force")
+        on = ts[ts.force_on.astype(bool)]
+        ax.plot(on.ee_x, on.ee_y, ".", ms=1, label="force on")
+        ax.set(title=f"{model}, seed {SEED}", xlabel="x (m)")
+    axes[0][0].set_ylabel("y (m)")
+    axes[0][0].legend(fontsize=7, markerscale=6)
+    fig.tight_layout()
+    plt.show()
+if chapter_runs is not None:
+    pert = chapter_runs[(chapter_runs.case == "perturb") & chapter_runs.model.isin(LEARNERS)].copy()
+    pert["metric"] = [m.rsplit(".", 1)[1] for m in pert.metric_id]
+    pert = pert[pert.metric.isin(["off_dev_last", "on_dev_fifth", "after_dev_first"])]
+    if len(pert):
+        display(pert.pivot_table(index=["model", "seed"], columns="metric", values="value"))
+    else:
+        print("missing: no §6.2 runs of the learners in metrics_runs.csv")
+
+# %% [markdown]
+# ### One ledger number, recomputed
+#
+# `claims.csv` gives, per claim and model, the mean and the sample standard deviation (ddof=1;
+# 0 for a single run) over seeds of the claim's metric (its template is in
+# `workflow/config/claims.yaml`), the number of runs, and the verdict of the claim's criterion
+# applied to each run (`reproduced` if it holds on all, `partly` on some, `not_reproduced` on
+# none). The cell recomputes Fig 6.1's *"the normalized error is stabilized approximatively to
+# 0.4"* (`ch6.id_bootstrap.nmae_tau1`, the NMAE of τ1 at the end of the random bootstrap) for
+# LWPR from `metrics_runs.csv` and checks it against the ledger; change `CLAIM` and
+# `CLAIM_MODEL` to check another row.
+
+# %%
+CLAIM, CLAIM_MODEL = "ch6.id_bootstrap.nmae_tau1", "lwpr"
+check_ledger_row(CLAIM, CLAIM_MODEL)

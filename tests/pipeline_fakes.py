@@ -85,7 +85,12 @@ def write_ch4_results(results: Path, model: str = "analytic", seeds: tuple[int, 
             vals = values or {name: float(rng.uniform(0, 0.02)) for name in METRICS[case]}
             doc = run_metrics(case, model, seed, {k: vals[k] for k in METRICS[case]})
             (run / "metrics.json").write_text(json.dumps(doc))
-            _timeseries(case, rng).to_parquet(run / "timeseries.parquet", index=False)
+            ts = _timeseries(case, rng)
+            if case == "over":  # the run's metric as the time series gives it (notebook check)
+                late, top = ts.t >= 1.0 - 1e-9, vals["task1_err_after_1s"]
+                ts.loc[late, "err1"] *= 0.5 * top / ts.loc[late, "err1"].max()
+                ts.loc[ts.index[late][0], "err1"] = top
+            ts.to_parquet(run / "timeseries.parquet", index=False)
             if case == "under":
                 _reaches(rng).to_csv(run / "reaches.csv", index=False)
             for stem in FIGURES[case]:

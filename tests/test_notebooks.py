@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 import nbformat
+import pandas as pd
 import pytest
 from pipeline_fakes import ALL_PASS, make_project
 
@@ -16,6 +17,8 @@ ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = ROOT / "notebooks"
 NOTEBOOK = NOTEBOOKS / "ch4_task_combination.ipynb"
 NAMES = ["ch4_task_combination", "ch5_icub", "ch6_dynamics"]
+#: the line the ledger-recomputation cell prints when its number equals the ledger's
+MATCH = "matches the ledger"
 
 sys.path.insert(0, str(ROOT / "tools"))
 from check_notebooks import check  # noqa: E402
@@ -100,6 +103,7 @@ def test_first_code_cell_is_parameters(name: str) -> None:
     first = next(c for c in nb.cells if c.cell_type == "code")
     assert first.metadata.get("tags") == ["parameters"]
     assert "PROFILE = None" in first.source and "RESULTS = None" in first.source
+    assert "SEED = 0" in first.source
     assert all(not c.get("outputs") for c in nb.cells if c.cell_type == "code")
     # the experiments package is being reorganised: notebooks read the files instead
     assert not any("redlearn.experiments" in c.source for c in nb.cells)
@@ -114,9 +118,43 @@ def test_notebook_runs_on_results_in_the_documented_format(tmp_path: Path) -> No
     nb = nbformat.read(out, as_version=4)
     images = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs
               if "image/png" in o.get("data", {})]
-    assert len(images) >= 5 + 3  # the five pipeline figures and three re-plots
+    # the five pipeline figures, three re-plots, the seed's time series and the learners'
+    # side by side (one model in the fake project)
+    assert len(images) >= 5 + 3 + 2
     text = _text(out)
     assert str(project / "results" / "quick") in text
+    assert MATCH in text  # the fake project's ledger, recomputed from its metrics_runs.csv
+
+
+def test_ledger_recomputation_really_compares(tmp_path: Path) -> None:
+    """The cell that recomputes a ledger number fails when the ledger disagrees with the runs."""
+    project = _fake_project(tmp_path)
+    claims = project / "results" / "quick" / "claims.csv"
+    ledger = pd.read_csv(claims)
+    row = (ledger.claim_id == "ch4.over.task1_err_after_1s") & (ledger.model == "analytic")
+    assert row.sum() == 1
+    ledger.loc[row, "reproduced_mean"] *= 1.5
+    ledger.to_csv(claims, index=False, float_format="%.17g")
+    out = tmp_path / "out.ipynb"
+    proc = _run(NOTEBOOK, out, project / "notebooks")
+    assert proc.returncode != 0
+    assert "AssertionError" in proc.stderr and "ch4.over.task1_err_after_1s" in proc.stderr
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_recomputed_ledger_number_matches_on_the_quick_run(tmp_path: Path, name: str) -> None:
+    """On this checkout's quick results (or those of $REDLEARN_NOTEBOOK_RESULTS; skipped before
+    `make reproduce PROFILE=quick`), each notebook runs clean and prints that its recomputed
+    ledger number equals the ledger's."""
+    results = Path(os.environ.get("REDLEARN_NOTEBOOK_RESULTS", ROOT / "results" / "quick"))
+    if not (results / "claims.csv").is_file():
+        pytest.skip(f"no finished quick run in {results}")
+    if not (results / name[:3]).is_dir():
+        pytest.skip(f"no {name[:3]} results in {results}")
+    out = tmp_path / "out.ipynb"
+    proc = _run(NOTEBOOKS / f"{name}.ipynb", out, ROOT, "RESULTS", str(results))
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert MATCH in _text(out)
 
 
 @pytest.mark.parametrize("name, figure", [("ch5_icub.ipynb", "fig5_init.png"),
