@@ -21,8 +21,9 @@
 # redundancy-resolution methods (Fig 4.4-4.5) and the over-constrained case (Fig 4.6-4.7), each
 # with the exact (`analytic`) Jacobians and with the models learnt by LWPR, as the thesis ran
 # them — once for each reading of Table 4.1's input normalisation (`lwpr`: norm_in = 2π as
-# printed; `lwpr_raw`: norm_in = 1, init_D acting on raw radians). Each section quotes the thesis, shows the figures made here, the measured
-# numbers per model and one plot rebuilt from the stored tables that you can change.
+# printed; `lwpr_raw`: norm_in = 1, init_D acting on raw radians). Each section quotes the
+# thesis, shows the figures made here, the measured numbers per model and one plot rebuilt from
+# the stored tables that you can change.
 # The last section reads the runs directly: the time series of one seed, one ledger number
 # recomputed from the per-run values (and checked), and LWPR beside XCSF.
 #
@@ -378,19 +379,6 @@ else:
 # learners side by side. A file the profile did not make is named as missing.
 
 # %%
-runs_csv = RESULTS / "metrics_runs.csv"
-if runs_csv.is_file():  # empty value cells are runs that could not measure the metric (NaN)
-    per_run = pd.read_csv(runs_csv, keep_default_na=False, na_values={"value": [""]},
-                          dtype={"metric_id": str, "model": str, "value": float})
-    ch4_runs = per_run[per_run.chapter == 4]
-    print(f"{runs_csv.name}: {len(ch4_runs)} values of chapter 4 ({ch4_runs.metric_id.nunique()} "
-          f"metrics); seeds per model: {ch4_runs.groupby('model').seed.nunique().to_dict()}")
-else:
-    per_run = None
-    print(f"missing: {runs_csv} (the pipeline's aggregate_metrics step has not run)")
-ledger_all = pd.read_csv(RESULTS / "claims.csv") if (RESULTS / "claims.csv").is_file() else None
-
-# %%
 # Seed SEED's time series in every case: the end-effector path (under-constrained), and the
 # task errors of the fully and over-constrained cases (projection method), one line per model.
 fig, axes = plt.subplots(1, 3, figsize=(12, 3.6))
@@ -408,11 +396,13 @@ for model in MODELS:
             ax.plot(ts.ee_x, ts.ee_y, lw=0.8, label=model)
         else:
             line, = ax.plot(ts.t, ts.err1, lw=0.8, label=f"{model}, task 1")
-            ax.plot(ts.t, ts.err2, lw=0.8, ls="--", color=line.get_color(), label=f"{model}, task 2")
+            ax.plot(ts.t, ts.err2, lw=0.8, ls="--", color=line.get_color(),
+                    label=f"{model}, task 2")
 axes[0].set(xlabel="x (m)", ylabel="y (m)", title=f"under: end-effector path, seed {SEED}")
 for ax, case in zip(axes[1:], ("full", "over")):
     ax.axhline(PRECISION, color="k", ls=":", lw=0.8)
-    ax.set(xlabel="t (s)", ylabel="error (m)", yscale="log", title=f"{case}: task errors, seed {SEED}")
+    ax.set(xlabel="t (s)", ylabel="error (m)", yscale="log",
+           title=f"{case}: task errors, seed {SEED}")
 for ax in axes:
     ax.legend(fontsize=6)
 fig.tight_layout()
@@ -436,8 +426,19 @@ import math
 import numpy as np
 import yaml
 
-CLAIM = "ch4.over.task1_err_after_1s"
-CLAIM_MODEL = (READINGS or ["analytic"])[0]  # lwpr where it ran
+CHAPTER = 4
+runs_csv = RESULTS / "metrics_runs.csv"
+if runs_csv.is_file():  # empty value cells are runs that could not measure the metric (NaN)
+    per_run = pd.read_csv(runs_csv, keep_default_na=False, na_values={"value": [""]},
+                          dtype={"metric_id": str, "model": str, "value": float})
+    chapter_runs = per_run[per_run.chapter == CHAPTER]
+    print(f"{runs_csv.name}: {len(chapter_runs)} values of chapter {CHAPTER} "
+          f"({chapter_runs.metric_id.nunique()} metrics); seeds per model: "
+          f"{chapter_runs.groupby('model').seed.nunique().to_dict()}")
+else:
+    per_run = chapter_runs = None
+    print(f"missing: {runs_csv} (the pipeline's aggregate_metrics step has not run)")
+ledger_all = pd.read_csv(RESULTS / "claims.csv") if (RESULTS / "claims.csv").is_file() else None
 
 
 def criterion_holds(crit, x):
@@ -495,10 +496,15 @@ def check_ledger_row(claim_id, model):
         f"{where}: mean {mean!r} recomputed, the ledger has {led.reproduced_mean!r}"
     assert same(std, led.reproduced_std), \
         f"{where}: std {std!r} recomputed, the ledger has {led.reproduced_std!r}"
-    assert verdict == led.verdict, f"{where}: verdict {verdict} recomputed, the ledger has {led.verdict}"
+    assert verdict == led.verdict, \
+        f"{where}: verdict {verdict} recomputed, the ledger has {led.verdict}"
     print(f"{where}: {metric} over {n} run(s): mean {mean:.6g}, std {std:.3g}, verdict {verdict} "
           f"-- matches the ledger (claims.csv: {led.reproduced_mean:.6g} ± "
           f"{led.reproduced_std:.3g}, n={led.n_runs}, {led.verdict})")
+
+# %%
+CLAIM = "ch4.over.task1_err_after_1s"
+CLAIM_MODEL = (READINGS or ["analytic"])[0]  # lwpr where it ran
 
 # %%
 # Each run's value from its time series: the largest task-1 error at t ≥ 1 s (the settling

@@ -43,6 +43,7 @@ import matplotlib.pyplot as plt
 import pandas as pd
 from IPython.display import Image, display
 
+
 # %%
 # the project and its results/<PROFILE>/ (the same cell in every notebook)
 def project_root(start=None):
@@ -199,7 +200,8 @@ for exp in ("numpad", "circle"):
 import yaml
 
 cfg_path = ROOT / "workflow/config" / f"{PROFILE}.yaml"
-board = yaml.safe_load(cfg_path.read_text()).get("ch5", {}).get("board", {}) if cfg_path.is_file() else {}
+config = yaml.safe_load(cfg_path.read_text()) if cfg_path.is_file() else {}
+board = config.get("ch5", {}).get("board", {})
 cy, cz = board.get("centre_yz", [-0.15, 0.05])
 fig, ax = plt.subplots(figsize=(5.5, 3.2))
 for path in sorted(CH5.glob("circle/*/*/seed0/timeseries.parquet")):
@@ -334,7 +336,8 @@ def check_ledger_row(claim_id, model):
         f"{where}: mean {mean!r} recomputed, the ledger has {led.reproduced_mean!r}"
     assert same(std, led.reproduced_std), \
         f"{where}: std {std!r} recomputed, the ledger has {led.reproduced_std!r}"
-    assert verdict == led.verdict, f"{where}: verdict {verdict} recomputed, the ledger has {led.verdict}"
+    assert verdict == led.verdict, \
+        f"{where}: verdict {verdict} recomputed, the ledger has {led.verdict}"
     print(f"{where}: {metric} over {n} run(s): mean {mean:.6g}, std {std:.3g}, verdict {verdict} "
           f"-- matches the ledger (claims.csv: {led.reproduced_mean:.6g} ± "
           f"{led.reproduced_std:.3g}, n={led.n_runs}, {led.verdict})")

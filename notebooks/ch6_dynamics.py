@@ -42,6 +42,7 @@ import matplotlib.pyplot as plt
 import pandas as pd
 from IPython.display import Image, display
 
+
 # %%
 # the project and its results/<PROFILE>/ (the same cell in every notebook)
 def project_root(start=None):
@@ -232,7 +233,12 @@ def stability_runs(pattern):
     out = {}
     for path in sorted(CH6.glob(pattern)):
         rel = path.relative_to(CH6).parts
-        name = rel[1] if rel[0] == "tasks" and rel[1] != path.parent.name else             (path.stem.split("_", 1)[1] if rel[0] == "tasks" else rel[1])
+        if rel[0] != "tasks":
+            name = rel[1]
+        elif rel[1] != path.parent.name:
+            name = rel[1]
+        else:
+            name = path.stem.split("_", 1)[1]
         f = pd.read_parquet(path)
         if "refine_movements" in f:
             f = f[f.refine_movements == f.refine_movements.max()]
@@ -397,7 +403,8 @@ def check_ledger_row(claim_id, model):
         f"{where}: mean {mean!r} recomputed, the ledger has {led.reproduced_mean!r}"
     assert same(std, led.reproduced_std), \
         f"{where}: std {std!r} recomputed, the ledger has {led.reproduced_std!r}"
-    assert verdict == led.verdict, f"{where}: verdict {verdict} recomputed, the ledger has {led.verdict}"
+    assert verdict == led.verdict, \
+        f"{where}: verdict {verdict} recomputed, the ledger has {led.verdict}"
     print(f"{where}: {metric} over {n} run(s): mean {mean:.6g}, std {std:.3g}, verdict {verdict} "
           f"-- matches the ledger (claims.csv: {led.reproduced_mean:.6g} ± "
           f"{led.reproduced_std:.3g}, n={led.n_runs}, {led.verdict})")

@@ -187,6 +187,18 @@ def test_every_notebook_finds_the_results_alike() -> None:
     assert len({_find_results_cell(name) for name in NAMES}) == 1
 
 
+def test_every_notebook_recomputes_the_ledger_alike() -> None:
+    """The cell that loads metrics_runs.csv and recomputes a ledger row is one text, but for
+    its chapter number."""
+    cells = set()
+    for i, name in enumerate(NAMES, start=4):
+        nb = nbformat.read(NOTEBOOKS / f"{name}.ipynb", as_version=4)
+        found = [c.source for c in nb.cells if "def check_ledger_row(" in c.source]
+        assert len(found) == 1 and f"CHAPTER = {i}\n" in found[0]
+        cells.add(found[0].replace(f"CHAPTER = {i}\n", "CHAPTER = ?\n"))
+    assert len(cells) == 1
+
+
 @pytest.mark.parametrize("finished, expected", [([], "quick"), (["quick"], "quick"),
                                                 (["quick", "full"], "full")])
 def test_first_cells_find_the_results_or_say_what_to_run(tmp_path: Path, capsys,
