@@ -8,7 +8,8 @@ The source of a notebook is ``notebooks/<name>.py`` (jupytext percent format); t
 jupytext gives the notebook's cells (type, source, metadata such as the ``parameters`` tag) in
 order, and the .ipynb holds no outputs. Editing one file only, or committing an executed
 notebook, fails; ``jupytext --sync notebooks/*.py`` (after editing the script) or
-``jupytext --sync notebooks/*.ipynb`` (after editing in Jupyter, then clear the outputs) fixes it.
+``jupytext --sync notebooks/*.ipynb`` (after editing in Jupyter; then ``jupyter nbconvert
+--clear-output --inplace notebooks/*.ipynb``) fixes it.
 """
 
 from __future__ import annotations
@@ -45,7 +46,8 @@ def check_pair(script: Path) -> list[str]:
     executed = [i for i, c in enumerate(committed.cells) if c.cell_type == "code"
                 and (c.get("outputs") or c.get("execution_count") is not None)]
     if executed:
-        problems.append(f"{notebook.name}: cells {executed} hold outputs (clear them)")
+        problems.append(f"{notebook.name}: cells {executed} hold outputs (clear them: "
+                        f"jupyter nbconvert --clear-output --inplace {notebook})")
     return problems
 
 
