@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from numba import njit
-from tqdm.auto import tqdm
+from tqdm import tqdm
 
 from redlearn.control import linalg
 from redlearn.control.models import DynamicsModel, StepSample, TaskModel

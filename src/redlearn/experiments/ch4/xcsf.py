@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
-from tqdm.auto import tqdm
+from tqdm import tqdm
 
 from redlearn.control import ControlLoop, RandomGoals, Task, TaskController
 from redlearn.control.models import AnalyticDynamics, AnalyticTaskModel

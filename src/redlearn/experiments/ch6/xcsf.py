@@ -57,7 +57,7 @@ def run_learning_curve(
     ``take_errors``, ``skipped`` and ``learner``: :class:`OnlineErrors`); its size columns are
     those of :func:`redlearn.experiments.ch6.readings.model_size`; ``reading`` its simulator.
     """
-    from tqdm.auto import tqdm
+    from tqdm import tqdm
 
     from redlearn.experiments.ch6.readings import PRINTED, model_size
 
