@@ -90,6 +90,7 @@ from redlearn.experiments.ch4.lwpr import (  # noqa: E402
     lwpr_factory,
     make_lwpr,
 )
+from redlearn.experiments.ch6 import states as ch6_states
 from redlearn.experiments.common.sampling import random_configurations, train_rng  # noqa: E402
 from redlearn.robots import AnalyticArm, PlanarArm, thesis_arm  # noqa: E402
 from redlearn.sim import PyBulletArm  # noqa: E402
@@ -254,8 +255,8 @@ def ch6_loops(args: argparse.Namespace, arm: PlanarArm, analytic: AnalyticArm) -
     q0 = ch6_tasks.start_posture(analytic, CH6_TASKS["ee_goal"], CH6_TASKS["wrist_goals"][-1],
                                  CH6_TASKS["start_guess"])
     rng = np.random.default_rng([args.seed, 62])
-    X, T = ch6_id.id_dataset(analytic, *ch6_id.random_states(rng, args.id_bootstrap, 3, 10.0,
-                                                             200.0))
+    X, T = ch6_states.id_dataset(
+        analytic, *ch6_states.random_states(rng, args.id_bootstrap, 3, 10.0, 200.0))
     lwpr_id = ch6_id.make_lwpr(ch6_id.id_params(TABLE_6_1, 3), n_in=9, n_out=3).partial_fit(X, T)
     xcsf_id = make_xcsf_id(XCSF_6_1_2, 3, 10.0, args.seed)
     xcsf_id.partial_fit(np.hstack([wrap_joint(X[:, :3]), X[:, 3:6]]),

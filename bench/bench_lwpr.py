@@ -473,6 +473,7 @@ def ch6_streams(args: argparse.Namespace) -> dict:
     from redlearn.control import AnalyticDynamics
     from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
     from redlearn.experiments.ch6 import perturb as ch6_perturb
+    from redlearn.experiments.ch6 import states as ch6_states
     from redlearn.experiments.ch6 import tasks as ch6_tasks
     from redlearn.experiments.common.setup import Setup
     from redlearn.learners.dynamics_models import LWPRDynamicsModel
@@ -484,10 +485,11 @@ def ch6_streams(args: argparse.Namespace) -> dict:
     # Fig 6.1 i.i.d. stream and the refinement's bootstrap (3 DOF)
     an3 = AnalyticArm(thesis_arm(3))
     rng = np.random.default_rng([args.seed, 62])
-    out["iid"] = ch6_id.id_dataset(an3, *ch6_id.random_states(rng, args.id_samples, 3, 10.0,
+    out["iid"] = ch6_states.id_dataset(an3, *ch6_states.random_states(rng, args.id_samples, 3, 10.0,
                                                               200.0))
-    Xb, Tb = ch6_id.id_dataset(an3, *ch6_id.random_states(np.random.default_rng([args.seed, 63]),
-                                                          30_000, 3, 10.0, 200.0))
+    Xb, Tb = ch6_states.id_dataset(
+        an3, *ch6_states.random_states(np.random.default_rng([args.seed, 63]), 30_000, 3,
+                                       10.0, 200.0))
     boot3 = ch6_id.make_lwpr(ch6_id.id_params(TABLE_6_1, 3), n_in=9, n_out=3).partial_fit(Xb, Tb)
     boot3.set_init_D(5.0)
     tasks = {"ee_goal": [0.0, 0.5], "wrist_goals": [-0.15, 0.15], "precision": 0.001,

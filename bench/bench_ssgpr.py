@@ -1,7 +1,7 @@
 """Benchmark: SSGPR (I-SSGPR) on chapter 6's inverse dynamics, against LWPR on the same stream.
 
 Workload: Fig 6.1's protocol for the thesis 3-DOF arm (lengths 0.5, 0.4, 0.2 m, masses 1.0,
-0.8, 0.2 kg, g = 9.81): ``ch6_id.trial_states(analytic, seed, 15000, 1000, 10, 200)``, i.e.
+0.8, 0.2 kg, g = 9.81): ``ch6_states.trial_states(analytic, seed, 15000, 1000, 10, 200)``, i.e.
 15,000 i.i.d. training states x = (q ∈ [0, 2π]³, q̇ ∈ ±10³, q̈ ∈ ±200³) → τ (3 torques, RNEA)
 and 1,000 held-out states. Accuracy: held-out NMSE per torque (MSE / variance of τ_j on the
 held-out set). One core (OMP/OpenBLAS/numba threads set to 1 before numpy loads); numba is
@@ -64,12 +64,12 @@ DEFAULT_D = SSGPR(9, 3).n_features
 
 
 def stream(seed: int, n: int, n_test: int):
-    from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
+    from redlearn.experiments.ch6 import states as ch6_states
     from redlearn.robots.analytic import AnalyticArm
     from redlearn.robots.planar_arm import PlanarArm
 
     arm = PlanarArm((0.5, 0.4, 0.2), (1.0, 0.8, 0.2), 9.81)
-    return ch6_id.trial_states(AnalyticArm(arm), seed, n, n_test, 10.0, 200.0)
+    return ch6_states.trial_states(AnalyticArm(arm), seed, n, n_test, 10.0, 200.0)
 
 
 def nmse(pred: np.ndarray, target: np.ndarray) -> np.ndarray:

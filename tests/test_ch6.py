@@ -7,6 +7,7 @@ import pandas as pd
 import pytest
 
 from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
+from redlearn.experiments.ch6 import states as ch6_states
 from redlearn.robots import AnalyticArm, thesis_arm
 
 TABLE_6_1 = {"norm_in": [2 * np.pi, 10.0, 200.0], "init_D": 0.1, "update_D": True,
@@ -20,7 +21,7 @@ def analytic() -> AnalyticArm:
 
 def test_batch_inverse_dynamics_equal_the_single_calls(analytic):
     rng = np.random.default_rng(0)
-    Q, Qd, Qdd = ch6_id.random_states(rng, 300, 3, 10.0, 200.0)
+    Q, Qd, Qdd = ch6_states.random_states(rng, 300, 3, 10.0, 200.0)
     tau = analytic.inverse_dynamics_batch(Q, Qd, Qdd)
     for i in (0, 1, 150, 299):
         np.testing.assert_array_equal(tau[i], analytic.inverse_dynamics(Q[i], Qd[i], Qdd[i]))
@@ -32,7 +33,7 @@ def test_batch_inverse_dynamics_equal_the_single_calls(analytic):
 
 
 def test_random_states_lie_in_the_thesis_ranges():
-    Q, Qd, Qdd = ch6_id.random_states(np.random.default_rng(1), 5000, 3, 10.0, 200.0)
+    Q, Qd, Qdd = ch6_states.random_states(np.random.default_rng(1), 5000, 3, 10.0, 200.0)
     assert Q.min() >= 0 and Q.max() < 2 * np.pi
     assert np.abs(Qd).max() <= 10.0 and np.abs(Qdd).max() <= 200.0
     # the ranges are used, not a corner of them
@@ -64,11 +65,11 @@ def test_the_bootstrap_learns_the_inverse_dynamics(analytic):
     assert list(curve.n_samples) == [500, 1000, 1500, 2000, 2500, 3000]
     for j in (1, 2, 3):
         assert np.all(np.diff(curve[f"rfs_out{j}"]) >= 0)
-    X, T = ch6_id.id_dataset(analytic, *ch6_id.random_states(
-        np.random.default_rng([3, 61]), 400, 3, 10.0, 200.0))
+    X, T = ch6_states.id_dataset(
+        analytic, *ch6_states.random_states( np.random.default_rng([3, 61]), 400, 3, 10.0, 200.0))
     model = ch6_id.make_lwpr(ch6_id.id_params(TABLE_6_1, 3), n_in=9, n_out=3)
-    Xtr, Ttr = ch6_id.id_dataset(analytic, *ch6_id.random_states(
-        np.random.default_rng([3, 60]), 3000, 3, 10.0, 200.0))
+    Xtr, Ttr = ch6_states.id_dataset(
+        analytic, *ch6_states.random_states( np.random.default_rng([3, 60]), 3000, 3, 10.0, 200.0))
     model.partial_fit(Xtr, Ttr)
     mae = np.mean(np.abs(model.predict(X) - T), axis=0)
     mae_const = np.mean(np.abs(T - np.median(Ttr, axis=0)), axis=0)
@@ -147,9 +148,9 @@ def test_algorithm_5_loop_tolerates_inertia_errors_below_twice(analytic):
 def test_lwpr_dynamics_model_is_eq_6_1(analytic):
     """Torques are the LWPR prediction at [q mod 2π, q̇, q̈]; observe learns the applied τ
     against the acceleration the step produced."""
-    model = ch6_tasks.ch6_id.make_lwpr(ch6_id.id_params(TABLE_6_1, 3), n_in=9, n_out=3)
-    X, T = ch6_id.id_dataset(analytic, *ch6_id.random_states(np.random.default_rng(7), 500, 3,
-                                                             10.0, 200.0))
+    model = ch6_id.make_lwpr(ch6_id.id_params(TABLE_6_1, 3), n_in=9, n_out=3)
+    X, T = ch6_states.id_dataset(
+        analytic, *ch6_states.random_states(np.random.default_rng(7), 500, 3, 10.0, 200.0))
     model.partial_fit(X, T)
     dyn = LWPRDynamicsModel(model)
     q, qd, qdd = np.array([7.0, -1.0, 0.5]), np.array([0.1, 0.2, -0.3]), np.array([1.0, 2.0, 3.0])
@@ -165,7 +166,7 @@ def test_lwpr_dynamics_model_is_eq_6_1(analytic):
     frozen.observe(StepSample(0.0, q, qd, qdd, tau, {}))
     assert model.n_data == n
     with pytest.raises(ValueError, match="3·n inputs"):
-        LWPRDynamicsModel(ch6_tasks.ch6_id.make_lwpr({}, n_in=3, n_out=2))
+        LWPRDynamicsModel(ch6_id.make_lwpr({}, n_in=3, n_out=2))
 
 
 def test_refine_and_test_plumbing():

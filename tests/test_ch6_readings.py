@@ -21,6 +21,7 @@ from redlearn.control.stability import StabilityMonitor, iteration_matrix, spect
 from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
 from redlearn.experiments.ch6 import perturb as ch6_perturb
 from redlearn.experiments.ch6 import readings as ch6_readings
+from redlearn.experiments.ch6 import states as ch6_states
 from redlearn.experiments.ch6 import tasks as ch6_tasks
 from redlearn.experiments.ch6.readings import ExcitedDynamics, Reading, readings_table
 from redlearn.experiments.common.setup import Setup
@@ -136,8 +137,8 @@ def test_monitor_without_a_finite_inertia_reads_no_margin(analytic):
 
 def test_lwpr_inertia_is_the_q_dd_slope_of_its_prediction(analytic):
     model = ch6_id.make_lwpr(ch6_id.id_params(TABLE_6_1, 3), n_in=9, n_out=3)
-    X, T = ch6_id.id_dataset(analytic, *ch6_id.random_states(np.random.default_rng(3), 800, 3,
-                                                             10.0, 200.0))
+    X, T = ch6_states.id_dataset(
+        analytic, *ch6_states.random_states(np.random.default_rng(3), 800, 3, 10.0, 200.0))
     model.partial_fit(X, T)
     dyn = LWPRDynamicsModel(model)
     q, qd, qdd = np.array([1.0, 2.0, 3.0]), np.array([0.2, -0.1, 0.4]), np.array([5.0, 1.0, -2.0])
@@ -245,8 +246,8 @@ def test_reading_validation_and_stages():
 def test_set_w_gen_equals_the_constructor_value(analytic):
     """A model switched to w_gen 0.9 learns a stream as one built with it (bit for bit), and
     creates more fields than with 0.5."""
-    X, T = ch6_id.id_dataset(analytic, *ch6_id.random_states(np.random.default_rng(5), 600, 3,
-                                                             10.0, 200.0))
+    X, T = ch6_states.id_dataset(
+        analytic, *ch6_states.random_states(np.random.default_rng(5), 600, 3, 10.0, 200.0))
     a = ch6_id.make_lwpr(ch6_id.id_params(TABLE_6_1, 3), n_in=9, n_out=3)
     a.set_w_gen(0.9)
     b = ch6_id.make_lwpr(ch6_id.id_params({**TABLE_6_1, "w_gen": 0.9}, 3), n_in=9, n_out=3)

@@ -98,6 +98,15 @@ def test_timings_sum_the_jobs_of_each_stage(tmp_path, capsys) -> None:
     assert ["ch4/lwpr/bootstrap_trialN", "2", "6", "81.2", "4.0"] in lines
     assert ["ch5/stiffness_gN_tN", "1", "1", "12.5", "1.0"] in lines
     assert "4 jobs, 8 job-seconds" in out
+    before = tmp_path / "before" / "benchmarks" / "ch4" / "lwpr"
+    before.mkdir(parents=True)
+    (before / "bootstrap_trial0.tsv").write_text(f"{header}13.0\t0:00:13\t10\n")
+    assert cli.main(["timings", "--profile", "quick", "--root", str(tmp_path),
+                     "--against", str(tmp_path / "before")]) == 0
+    lines = [ln.split() for ln in capsys.readouterr().out.splitlines()]
+    assert ["ch4", "1", "13", "2", "6", "0.50"] in lines
+    assert ["ledger", "0", "0", "1", "0", "-"] in lines  # claims.tsv: 0.5 s
+    assert ["total", "1", "13", "4", "8", "0.62"] in lines
     (bench / "bad.tsv").write_text("not a benchmark\n")
     with pytest.raises(ValueError, match="bad.tsv"):
         cli.main(["timings", "--profile", "quick", "--root", str(tmp_path)])

@@ -194,7 +194,7 @@ def test_ch6_learners_learn_the_same_from_the_file(tmp_path) -> None:
     from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
     from redlearn.experiments.ch6 import joint as ch6_joint
     from redlearn.experiments.ch6 import perturb as ch6_perturb
-    from redlearn.experiments.ch6 import tasks as ch6_tasks
+    from redlearn.experiments.ch6 import states as ch6_states
 
     setup, data = _ch6_file(tmp_path, "id", {**CH6_RANGES, "n_samples": 600, "n_test": 80}, 3)
     an3 = AnalyticArm(setup.arm())
@@ -206,7 +206,7 @@ def test_ch6_learners_learn_the_same_from_the_file(tmp_path) -> None:
 
     _, data = _ch6_file(tmp_path, "tasks", {**CH6_RANGES, "n_samples": 400}, 1)
     for x, y in zip(data.states("train", 400, 3),
-                    ch6_tasks.bootstrap_states(an3, 400, 10.0, 200.0, 1), strict=True):
+                    ch6_states.tasks_bootstrap(an3, 400, 10.0, 200.0, 1), strict=True):
         np.testing.assert_array_equal(x, y)
 
     spec = {**CH6_RANGES, "kin_samples": 300, "id_samples": 400}

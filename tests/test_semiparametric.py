@@ -9,7 +9,7 @@ import copy
 import numpy as np
 import pytest
 
-from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
+from redlearn.experiments.ch6 import states as ch6_states
 from redlearn.learners.semiparametric import SemiparametricID
 from redlearn.robots import AnalyticArm, thesis_arm
 
@@ -21,7 +21,7 @@ def analytic() -> AnalyticArm:
 
 @pytest.fixture(scope="module")
 def stream(analytic):
-    (X, T), (Xt, Tt) = ch6_id.trial_states(analytic, 0, 1200, 200, 10.0, 200.0)
+    (X, T), (Xt, Tt) = ch6_states.trial_states(analytic, 0, 1200, 200, 10.0, 200.0)
     return X, T, Xt, Tt
 
 

@@ -43,12 +43,12 @@ def data() -> tuple[np.ndarray, np.ndarray]:
 @pytest.fixture(scope="module")
 def arm2() -> tuple[tuple[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]:
     """The 2-DOF arm's inverse dynamics, x = (q, q̇, q̈) → τ (chapter 6's protocol)."""
-    from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
+    from redlearn.experiments.ch6 import states as ch6_states
     from redlearn.robots.analytic import AnalyticArm
     from redlearn.robots.planar_arm import PlanarArm
 
     arm = PlanarArm((0.5, 0.4, 0.2), (1.0, 0.8, 0.2), 9.81).two_link()
-    return ch6_id.trial_states(AnalyticArm(arm), 0, 3000, 500, 10.0, 200.0)
+    return ch6_states.trial_states(AnalyticArm(arm), 0, 3000, 500, 10.0, 200.0)
 
 
 def nmse(pred: np.ndarray, target: np.ndarray) -> np.ndarray:
@@ -371,12 +371,12 @@ def test_the_defaults_learn_the_3dof_inverse_dynamics_of_fig_6_1() -> None:
     (q, q̇, q̈) → τ of Fig 6.1's protocol (the thesis's 3-DOF arm), reaches at 15,000 samples
     an NMSE ≤ 0.05 on τ1 and τ2 and ≤ 0.5 on τ3 (measured: 0.003 / 0.006 / 0.03; Table 6.1's
     LWPR on the same stream 0.27 / 0.62 / 1.0)."""
-    from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
+    from redlearn.experiments.ch6 import states as ch6_states
     from redlearn.robots.analytic import AnalyticArm
     from redlearn.robots.planar_arm import PlanarArm
 
     arm = AnalyticArm(PlanarArm((0.5, 0.4, 0.2), (1.0, 0.8, 0.2), 9.81))
-    (X, T), (Xt, Tt) = ch6_id.trial_states(arm, 0, 15000, 1000, 10.0, 200.0)
+    (X, T), (Xt, Tt) = ch6_states.trial_states(arm, 0, 15000, 1000, 10.0, 200.0)
     m = SSGPR(9, 3)
     m.partial_fit(X, T)
     err = nmse(m.predict(Xt), Tt)

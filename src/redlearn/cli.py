@@ -5,7 +5,7 @@
     redlearn claims [--profile full] [--all-columns]
     redlearn report [--profile full]
     redlearn check [--profile full] [--root DIR]
-    redlearn timings [--profile full] [--top N]
+    redlearn timings [--profile full] [--top N] [--against RESULTS]
 
 Every command works from anywhere inside the project: the root is the nearest folder above the
 current one that holds the ``Snakefile``. ``run`` first removes a stale Snakemake lock (a killed
@@ -32,7 +32,7 @@ from redlearn.paths import (
     results_path,
 )
 from redlearn.texttable import format_table
-from redlearn.timings import stage_times
+from redlearn.timings import by_chapter, stage_times
 
 __all__ = ["main", "snakemake_command"]
 
@@ -139,6 +139,20 @@ def _timings(args: argparse.Namespace, extra: list[str]) -> int:
     jobs = sum(t.jobs for t in times)
     print(f"\n{jobs} jobs, {total:.0f} job-seconds ({total / 60:.1f} min of one core, at least "
           f"{total / 120:.1f} min of wall time on 2 cores), from {results / 'benchmarks'}")
+    if args.against:
+        other = by_chapter(stage_times(args.against))
+        here = by_chapter(times)
+        rows = []
+        for key in sorted(set(here) | set(other)):
+            (j1, s1), (j0, s0) = here.get(key, (0, 0.0)), other.get(key, (0, 0.0))
+            rows.append([key, j0, f"{s0:.0f}", j1, f"{s1:.0f}",
+                         f"{s1 / s0:.2f}" if s0 else "-"])
+        s0, s1 = sum(v[1] for v in other.values()), sum(v[1] for v in here.values())
+        rows.append(["total", sum(v[0] for v in other.values()), f"{s0:.0f}", jobs,
+                     f"{s1:.0f}", f"{s1 / s0:.2f}" if s0 else "-"])
+        print(f"\nper chapter, against {Path(args.against) / 'benchmarks'} (before) :")
+        print(format_table(["chapter", "jobs before", "job-s before", "jobs", "job-s",
+                            "ratio"], rows, max_width=80))
     return 0
 
 
@@ -176,6 +190,8 @@ def _parser() -> argparse.ArgumentParser:
 
     timings = add("timings", "job-seconds per stage of a finished run (its benchmark files)")
     timings.add_argument("--top", type=int, default=0, help="only the N costliest stages")
+    timings.add_argument("--against", default=None, metavar="RESULTS",
+                         help="another run's results folder: job-seconds per chapter beside it")
     timings.set_defaults(func=_timings)
     return parser
 

@@ -9,7 +9,7 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["StageTime", "stage_times"]
+__all__ = ["StageTime", "by_chapter", "stage_times"]
 
 #: a wildcard value in a benchmark path (a seed, trial, gain), not the chapter of "ch4"
 _NUMBER = re.compile(r"(?<!ch)\d+(\.\d+)?")
@@ -44,3 +44,15 @@ def stage_times(results: str | Path) -> list[StageTime]:
         groups.setdefault(stage, []).append(_seconds(path))
     out = [StageTime(k, len(v), sum(v), max(v)) for k, v in groups.items()]
     return sorted(out, key=lambda s: (-s.seconds, s.stage))
+
+
+def by_chapter(times: list[StageTime]) -> dict[str, tuple[int, float]]:
+    """{chapter folder (``ch4``, ``ch5``, ``ch6``; ``ledger`` for the rest): (jobs, job-seconds)}
+    of :func:`stage_times`' stages."""
+    out: dict[str, tuple[int, float]] = {}
+    for s in times:
+        head = s.stage.split("/", 1)[0]
+        key = head if "/" in s.stage and head.startswith("ch") else "ledger"
+        jobs, seconds = out.get(key, (0, 0.0))
+        out[key] = (jobs + s.jobs, seconds + s.seconds)
+    return dict(sorted(out.items()))

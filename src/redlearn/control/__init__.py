@@ -1,33 +1,19 @@
-"""Task controllers, SVD pseudo-inverses and projectors, redundancy resolution, control loops."""
+"""Task controllers, SVD pseudo-inverses and projectors, redundancy resolution, control loops.
 
-from redlearn.control.linalg import (
-    extended,
-    local_optimization,
-    nullspace_projector,
-    pinv,
-    prioritized,
-    prioritized_stack,
-)
-from redlearn.control.loop import ControlLoop, ExternalForce, Record, Task
-from redlearn.control.models import (
-    AnalyticDynamics,
-    AnalyticTaskModel,
-    DynamicsModel,
-    StepSample,
-    TaskModel,
-)
-from redlearn.control.task_controllers import (
-    FixedGoal,
-    GoalSequence,
-    MovingReference,
-    RandomGoals,
-    TaskController,
-    circle_reference,
-)
+The names below are imported lazily (:mod:`redlearn.lazy`): ``from redlearn.control import
+ControlLoop`` loads the loop, ``import redlearn.control.ik`` loads the pseudo-inverse only."""
 
-__all__ = [
-    "AnalyticDynamics", "AnalyticTaskModel", "ControlLoop", "DynamicsModel", "ExternalForce",
-    "FixedGoal", "GoalSequence", "MovingReference", "RandomGoals", "Record", "StepSample", "Task",
-    "TaskController", "TaskModel", "circle_reference", "extended", "local_optimization",
-    "nullspace_projector", "pinv", "prioritized", "prioritized_stack",
-]
+from redlearn.lazy import lazy_attributes
+
+_LAZY = {
+    **dict.fromkeys(("extended", "local_optimization", "nullspace_projector", "pinv",
+                     "prioritized", "prioritized_stack"), "redlearn.control.linalg"),
+    **dict.fromkeys(("ControlLoop", "ExternalForce", "Record", "Task"),
+                    "redlearn.control.loop"),
+    **dict.fromkeys(("AnalyticDynamics", "AnalyticTaskModel", "DynamicsModel", "StepSample",
+                     "TaskModel"), "redlearn.control.models"),
+    **dict.fromkeys(("FixedGoal", "GoalSequence", "MovingReference", "RandomGoals",
+                     "TaskController", "circle_reference"), "redlearn.control.task_controllers"),
+}
+__all__ = sorted(_LAZY)
+__getattr__, __dir__ = lazy_attributes(__name__, _LAZY)

@@ -11,7 +11,7 @@ a package (:mod:`redlearn.learners.lwpr`, :mod:`redlearn.learners.xcsf`,
 learner loads its compiled kernels.
 """
 
-from importlib import import_module
+from redlearn.lazy import lazy_attributes
 
 _LAZY = {
     "LWPR": "redlearn.learners.lwpr",
@@ -23,15 +23,5 @@ _LAZY = {
     "LWPRDynamicsModel": "redlearn.learners.dynamics_models",
     "XCSFDynamicsModel": "redlearn.learners.dynamics_models",
 }
-
 __all__ = sorted(_LAZY)
-
-
-def __getattr__(name: str):
-    if name in _LAZY:
-        return getattr(import_module(_LAZY[name]), name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_LAZY))
+__getattr__, __dir__ = lazy_attributes(__name__, _LAZY)

@@ -1,6 +1,9 @@
-"""Simulation backends: PyBullet (torque-driven) and kinematic (velocity-driven)."""
+"""Simulation backends: PyBullet (torque-driven) and kinematic (velocity-driven), imported
+lazily (:mod:`redlearn.lazy`)."""
 
-from redlearn.sim.kinematic_backend import KinematicBackend
-from redlearn.sim.pybullet_backend import PyBulletArm
+from redlearn.lazy import lazy_attributes
 
-__all__ = ["KinematicBackend", "PyBulletArm"]
+_LAZY = {"KinematicBackend": "redlearn.sim.kinematic_backend",
+         "PyBulletArm": "redlearn.sim.pybullet_backend"}
+__all__ = sorted(_LAZY)
+__getattr__, __dir__ = lazy_attributes(__name__, _LAZY)

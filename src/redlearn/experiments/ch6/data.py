@@ -23,10 +23,7 @@ from typing import Any
 
 import numpy as np
 
-from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
-from redlearn.experiments.ch6 import joint as ch6_joint
-from redlearn.experiments.ch6 import perturb as ch6_perturb
-from redlearn.experiments.ch6 import tasks as ch6_tasks
+from redlearn.experiments.ch6 import states as ch6_states
 from redlearn.experiments.common import seeded_data
 from redlearn.experiments.common.seeded_data import SeededData, as_json, robot_of
 from redlearn.robots.analytic import AnalyticArm
@@ -65,23 +62,25 @@ def make_states(stream: str, arm: PlanarArm, spec: dict[str, Any], seed: int) ->
         params = dict(spec["perturbation"])
         n = int(params["bootstrap_samples"])
         if stream == "perturb":
-            X, T = ch6_perturb.bootstrap_states(analytic, dict(spec["bootstrap"]), n, seed)
+            X, T = ch6_states.perturb_bootstrap(analytic, dict(spec["bootstrap"]), n, seed)
         else:
+            from redlearn.experiments.ch6 import perturb as ch6_perturb  # its IK: the loop
+
             X, T = ch6_perturb.task_region_states(analytic, params, params["task_reading"], n,
                                                   seed)
         return _stream(stream, seed, spec, arm, train={"X": X, "T": T})
     analytic = AnalyticArm(arm)
     qd_max, qdd_max = float(spec["qd_max"]), float(spec["qdd_max"])
     if stream == "id":
-        (X, T), (Xt, Tt) = ch6_id.trial_states(analytic, seed, int(spec["n_samples"]),
+        (X, T), (Xt, Tt) = ch6_states.trial_states(analytic, seed, int(spec["n_samples"]),
                                                int(spec["n_test"]), qd_max, qdd_max)
         return _stream(stream, seed, spec, arm, train={"X": X, "T": T},
                        test={"X": Xt, "T": Tt})
     if stream == "tasks":
-        X, T = ch6_tasks.bootstrap_states(analytic, int(spec["n_samples"]), qd_max, qdd_max,
+        X, T = ch6_states.tasks_bootstrap(analytic, int(spec["n_samples"]), qd_max, qdd_max,
                                           seed)
         return _stream(stream, seed, spec, arm, train={"X": X, "T": T})
-    Q, positions, X, T = ch6_joint.bootstrap_data(analytic, int(spec["kin_samples"]),
+    Q, positions, X, T = ch6_states.joint_bootstrap(analytic, int(spec["kin_samples"]),
                                                   int(spec["id_samples"]), qd_max, qdd_max,
                                                   seed)
     kin = {"q": Q, **{f"x_{f}": x for f, x in positions.items()}}

@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from redlearn.experiments.ch6.states import trial_states
 from redlearn.experiments.common.learners import make_lwpr
 from redlearn.metrics import mean_std_by
 from redlearn.robots.analytic import AnalyticArm
@@ -51,23 +52,6 @@ def id_params(params: dict[str, Any], dof: int) -> dict[str, Any]:
     return out
 
 
-def random_states(
-    rng: np.random.Generator, n: int, dof: int, qd_max: float, qdd_max: float
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """i.i.d. states (q, q̇, q̈) in the §6.1.1 ranges: q ~ U[0, 2π], q̇ ~ U[-qd_max, qd_max],
-    q̈ ~ U[-qdd_max, qdd_max] on every joint, drawn in that order."""
-    Q = rng.uniform(0.0, TWO_PI, (n, dof))
-    Qd = rng.uniform(-qd_max, qd_max, (n, dof))
-    Qdd = rng.uniform(-qdd_max, qdd_max, (n, dof))
-    return Q, Qd, Qdd
-
-
-def id_dataset(analytic: AnalyticArm, Q: np.ndarray, Qd: np.ndarray, Qdd: np.ndarray
-               ) -> tuple[np.ndarray, np.ndarray]:
-    """LWPR inputs [q, q̇, q̈] (t, 3·dof) and analytic torques τ = ID(q, q̇, q̈) (t, dof)."""
-    return np.hstack([Q, Qd, Qdd]), analytic.inverse_dynamics_batch(Q, Qd, Qdd)
-
-
 def nmae(tau_hat: np.ndarray, tau: np.ndarray) -> np.ndarray:
     """§6.1.1's NMAE per joint: mean |τ̂ − τ| over the points, divided by the largest predicted
     |τ̂| (NaN where the model predicts 0 everywhere)."""
@@ -77,21 +61,6 @@ def nmae(tau_hat: np.ndarray, tau: np.ndarray) -> np.ndarray:
     out = np.full(mae.shape, np.nan)
     np.divide(mae, scale, out=out, where=scale > 0)
     return out
-
-
-def trial_states(
-    analytic: AnalyticArm, seed: int, n_samples: int, n_test: int, qd_max: float,
-    qdd_max: float,
-) -> tuple[tuple[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]:
-    """Fig 6.1's data of one trial: the random bootstrap (inputs, torques) and the held-out
-    states, each from its own generator of the seed (:mod:`redlearn.experiments.ch6.data`
-    writes them to ``data/<profile>/ch6/id/``)."""
-    dof = analytic.n
-    train = id_dataset(analytic, *random_states(np.random.default_rng([int(seed), 60]),
-                                                n_samples, dof, qd_max, qdd_max))
-    test = id_dataset(analytic, *random_states(np.random.default_rng([int(seed), 61]),
-                                               n_test, dof, qd_max, qdd_max))
-    return train, test
 
 
 def bootstrap_curve(

@@ -26,32 +26,18 @@ from typing import Any
 import numpy as np
 
 from redlearn.control import AnalyticDynamics
-from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
 from redlearn.experiments.ch6 import tasks as ch6_tasks
 from redlearn.experiments.ch6.readings import PRINTED, Reading, model_size
-from redlearn.experiments.common.learners import kinematics_dataset, make_lwpr
-from redlearn.experiments.common.sampling import random_configurations, train_rng
+from redlearn.experiments.ch6.states import KIN_FRAMES, joint_bootstrap
+from redlearn.experiments.common.learners import make_lwpr
 from redlearn.experiments.common.setup import Setup
 from redlearn.learners.dynamics_models import LWPRDynamicsModel, RegressionDynamicsModel
 from redlearn.learners.kinematic_models import LWPRTaskModel
 from redlearn.robots.analytic import AnalyticArm
 
 SCHEDULES = ("simultaneous", "sequential")
-FRAMES = ("ee", "wrist")
+FRAMES = KIN_FRAMES
 
-
-def bootstrap_data(analytic: AnalyticArm, n_kin: int, n_id: int, qd_max: float,
-                   qdd_max: float, seed: int):
-    """The short random bootstraps' data: ``n_kin`` random configurations (chapter 4's
-    stream of the seed) with the positions of each frame, and ``n_id`` random states with
-    their torques (:mod:`redlearn.experiments.ch6.data` writes them to
-    ``data/<profile>/ch6/joint/``). Returns (Q, frame -> positions, X, T)."""
-    Q = random_configurations(train_rng(seed), int(n_kin))
-    positions = {f: kinematics_dataset(analytic, f, Q)[0] for f in FRAMES}
-    rng = np.random.default_rng([int(seed), 63])
-    X, T = ch6_id.id_dataset(analytic, *ch6_id.random_states(
-        rng, int(n_id), analytic.n, qd_max, qdd_max))
-    return Q, positions, X, T
 
 
 def bootstrap_models(analytic: AnalyticArm, params: dict[str, Any], kin_params: dict[str, Any],
@@ -62,7 +48,7 @@ def bootstrap_models(analytic: AnalyticArm, params: dict[str, Any], kin_params: 
     ``joint``) or, without it, from :func:`bootstrap_data` (the same numbers)."""
     n_kin, n_id = int(params["kin_samples"]), int(params["id_samples"])
     if data is None:
-        Q, positions, X, T = bootstrap_data(analytic, n_kin, n_id, float(boot["qd_max"]),
+        Q, positions, X, T = joint_bootstrap(analytic, n_kin, n_id, float(boot["qd_max"]),
                                             float(boot["qdd_max"]), seed)
     else:
         Q, positions = data.configurations("kin", n_kin, analytic.n, FRAMES)

@@ -49,6 +49,7 @@ from redlearn.control.stability import StabilityMonitor
 from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
 from redlearn.experiments.ch6.readings import PRINTED, Reading, merge_params
 from redlearn.experiments.ch6.readings import model_size as reading_model_size
+from redlearn.experiments.ch6.states import perturb_bootstrap
 from redlearn.experiments.common.setup import Setup
 from redlearn.learners.dynamics_models import (
     LWPRDynamicsModel,
@@ -102,14 +103,6 @@ def force_vector(params: dict[str, Any]) -> np.ndarray:
 
 
 # ---------------------------------------------------------------------------- models
-def bootstrap_states(analytic: AnalyticArm, boot: dict[str, Any], n: int, seed: int
-                     ) -> tuple[np.ndarray, np.ndarray]:
-    """The random bootstrap without the force: ``n`` i.i.d. states in Fig 6.1's ranges,
-    labelled by the analytic inverse dynamics (the seed's stream, shared by both learners)."""
-    rng = np.random.default_rng([int(seed), 67])
-    return ch6_id.id_dataset(analytic, *ch6_id.random_states(
-        rng, int(n), analytic.n, float(boot["qd_max"]), float(boot["qdd_max"])))
-
 
 def task_joint_box(analytic: AnalyticArm, params: dict[str, Any], margin: float,
                    points: int) -> tuple[np.ndarray, np.ndarray]:
@@ -170,7 +163,7 @@ def make_model(learner: str, analytic: AnalyticArm, params: dict[str, Any],
     elif task:
         X, T = task_region_states(analytic, params, params["task_reading"], n, seed)
     else:
-        X, T = bootstrap_states(analytic, boot, n, seed)
+        X, T = perturb_bootstrap(analytic, boot, n, seed)
     if learner == "xcsf":
         from redlearn.experiments.ch6.xcsf import make_xcsf_id
 
@@ -199,7 +192,7 @@ def _make_reading_model(reading: Reading, analytic: AnalyticArm, params: dict[st
                              f"stream, the file holds {data.stream!r}")
         X, T = data.states("train", int(n), dof)
     else:
-        X, T = bootstrap_states(analytic, boot, n, seed)
+        X, T = perturb_bootstrap(analytic, boot, n, seed)
     if reading.learner == "lwpr":
         base = {**boot["params"], **params["lwpr"]}
     else:

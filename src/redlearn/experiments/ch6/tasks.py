@@ -34,8 +34,8 @@ from redlearn.control import (
 )
 from redlearn.control.ik import solve_ik
 from redlearn.control.stability import StabilityMonitor
-from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
 from redlearn.experiments.ch6.readings import PRINTED, ExcitedDynamics, Reading, model_size
+from redlearn.experiments.ch6.states import tasks_bootstrap
 from redlearn.experiments.common.setup import Setup
 from redlearn.learners.dynamics_models import LWPRDynamicsModel, RegressionDynamicsModel
 from redlearn.robots.analytic import AnalyticArm
@@ -117,13 +117,6 @@ def run_test(setup: Setup, analytic: AnalyticArm, q0: np.ndarray, params: dict[s
     return ts, scores
 
 
-def bootstrap_states(analytic: AnalyticArm, n: int, qd_max: float, qdd_max: float, seed: int
-                     ) -> tuple[np.ndarray, np.ndarray]:
-    """The LWPR ID's random bootstrap of Fig 6.2-6.4 (inputs, torques), from the seed's own
-    generator (:mod:`redlearn.experiments.ch6.data` writes it to ``data/<profile>/ch6/tasks/``)."""
-    return ch6_id.id_dataset(analytic, *ch6_id.random_states(
-        np.random.default_rng([int(seed), 62]), int(n), analytic.n, qd_max, qdd_max))
-
 
 def refine_and_test(
     setup: Setup, params: dict[str, Any], boot: dict[str, Any], seed: int,
@@ -158,7 +151,7 @@ def refine_and_test(
                                    else learner_params, seed)
     if not refine.get("fresh", False):
         if data is None:
-            X, T = bootstrap_states(analytic, int(boot["n_samples"]), float(boot["qd_max"]),
+            X, T = tasks_bootstrap(analytic, int(boot["n_samples"]), float(boot["qd_max"]),
                                     float(boot["qdd_max"]), seed)
         else:
             X, T = data.states("train", int(boot["n_samples"]), dof)
