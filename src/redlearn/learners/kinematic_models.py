@@ -13,9 +13,12 @@ the measured velocity, of their point at each step).
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
-from redlearn.control.models import StepSample
+if TYPE_CHECKING:  # annotations only: the control loop's models load Pinocchio
+    from redlearn.control.models import StepSample
 
 TWO_PI = 2.0 * np.pi
 

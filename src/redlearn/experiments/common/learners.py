@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from redlearn.robots import AnalyticArm
+if TYPE_CHECKING:  # annotations only: AnalyticArm loads Pinocchio
+    from redlearn.robots import AnalyticArm
 
 TWO_PI = 2.0 * np.pi
 XCSF_DOF = 3

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
-from redlearn.robots import AnalyticArm
+if TYPE_CHECKING:  # annotations only: AnalyticArm loads Pinocchio
+    from redlearn.robots import AnalyticArm
 
 TWO_PI = 2.0 * np.pi
 
