@@ -11,8 +11,10 @@ import pytest
 from redlearn.control.models import StepSample
 from redlearn.experiments.ch4 import cases as ch4
 from redlearn.experiments.ch4 import compare as ch4_compare
+from redlearn.experiments.ch4 import compare_figures as ch4_compare_fig
 from redlearn.experiments.ch4 import lwpr as ch4_lwpr
 from redlearn.experiments.ch4 import xcsf as ch4_xcsf
+from redlearn.experiments.ch4 import xcsf_figures as ch4_xcsf_fig
 from redlearn.learners.kinematic_models import LWPRTaskModel, XCSFTaskModel
 from redlearn.robots import AnalyticArm, thesis_arm
 
@@ -132,7 +134,7 @@ def test_random_reaching_from_scratch(setup):
     assert scaled[scaled.kp == 10.0].t_end.tolist() == att[att.kp == 10.0].t_end.tolist()
     assert "ch4.xcsf_kp.xcsf.goal_success_rate_gain_timeout" in km2
     # every attempt is classified; the one still pursued at the end is listed, not scored
-    assert set(att2["class"]) <= {*ch4_xcsf.ATTEMPT_CLASSES, "unfinished"}
+    assert set(att2["class"]) <= {*ch4_xcsf_fig.ATTEMPT_CLASSES, "unfinished"}
     assert (att2.groupby(["protocol", "kp"]).finished.apply(lambda f: (~f).sum()) == 1).all()
     fin = att[att.finished]
     assert km["ch4.xcsf_kp.xcsf.goals_attempted"]["value"] == len(fin)
@@ -181,18 +183,18 @@ def test_match_counts_see_the_learnt_region(analytic, cfg):
 def test_path_novelty_on_the_torus():
     rng = np.random.default_rng(0)
     seen = rng.uniform(0, 2 * np.pi, (200, 3))
-    assert ch4_xcsf.path_novelty(seen, seen[:10]) == 0.0
-    assert ch4_xcsf.path_novelty(seen, seen[:10] + 2 * np.pi) == pytest.approx(0.0, abs=1e-9)
-    far = ch4_xcsf.path_novelty(seen[:1], seen[:1] + np.array([[0.3, 0.0, 0.0]]))
+    assert ch4_xcsf_fig.path_novelty(seen, seen[:10]) == 0.0
+    assert ch4_xcsf_fig.path_novelty(seen, seen[:10] + 2 * np.pi) == pytest.approx(0.0, abs=1e-9)
+    far = ch4_xcsf_fig.path_novelty(seen[:1], seen[:1] + np.array([[0.3, 0.0, 0.0]]))
     assert far == pytest.approx(0.3)
-    assert ch4_xcsf.path_novelty(np.zeros((0, 3)), seen) == float("inf")
+    assert ch4_xcsf_fig.path_novelty(np.zeros((0, 3)), seen) == float("inf")
 
 
 def test_posture_drift_sees_self_motion_only():
     t = np.arange(6) * 1.0
     a, b = np.array([0.1, 0.2, 0.3]), np.array([1.0, 1.0, 1.0])
     q = np.array([a, b, a, b, a + [0.0, 0.0, 2 * np.pi], b + [0.0, 0.3, -0.3]])
-    drift = ch4_xcsf.posture_drift(t, q, t)
+    drift = ch4_xcsf_fig.posture_drift(t, q, t)
     assert np.isnan(drift[:2]).all()
     np.testing.assert_allclose(drift[2:], [0.0, 0.0, 0.0, np.hypot(0.3, 0.3)], atol=1e-12)
 
@@ -204,7 +206,7 @@ def test_under_seed_table_flags_straight_runs():
     ts = pd.DataFrame({"t": t, "q1": t, "q2": 0 * t, "q3": 0 * t, "ee_x": x, "ee_y": bow})
     reaches = pd.DataFrame({"reach": [0, 1], "t_start": [0.0, 1.0], "t_end": [1.0, 1.99],
                             "duration": [1.0, 0.99], "max_deviation": [0.0, 0.05]})
-    table = ch4_xcsf.under_seed_table({3: (ts, reaches), 4: (ts, reaches.iloc[:1])}, 0.01)
+    table = ch4_xcsf_fig.under_seed_table({3: (ts, reaches), 4: (ts, reaches.iloc[:1])}, 0.01)
     assert table.straight.tolist() == [False, True]
     assert table.n_reaches.tolist() == [2, 1]
     assert table.novelty_last.iloc[0] > 0  # the return reach visits new q1
@@ -233,8 +235,8 @@ def test_comparison_scores_every_learner_in_velocity_space(setup, cfg):
     assert set(curves.learner) == {"lwpr_pos", "xcsf_vel_50", "xcsf_pos_50"}
     assert set(curves.data) == {"random", "reaching"}
     assert curves.groupby(["data", "learner"]).size().eq(2).all()
-    table = ch4_compare.summary_table(curves)
-    lines = ch4_compare.verdict_lines(table)
+    table = ch4_compare_fig.summary_table(curves)
+    lines = ch4_compare_fig.verdict_lines(table)
     for line in lines:  # each verdict names the learner with the lowest NMSE of its row set
         data = line.split("trained on the ")[1].split(" stream")[0]
         test = line.split("held-out ")[1].split(" data")[0]

@@ -3,14 +3,14 @@
 
 import pandas as pd
 
-from redlearn.experiments.ch4 import lwpr as ch4_lwpr
+from redlearn.experiments.ch4 import lwpr_figures as ch4_lwpr_fig
 from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
-    summary = ch4_lwpr.summarise_trials([pd.read_csv(p) for p in smk.input])
+    summary = ch4_lwpr_fig.summarise_trials([pd.read_csv(p) for p in smk.input])
     summary.to_csv(smk.output.summary, index=False)
-    save_figure(ch4_lwpr.fig_bootstrap(summary, smk.params.label),
+    save_figure(ch4_lwpr_fig.fig_bootstrap(summary, smk.params.label),
                 smk.output.png[: -len(".png")])
     print(summary.to_string())

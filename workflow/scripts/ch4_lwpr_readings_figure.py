@@ -3,7 +3,7 @@
 
 import pandas as pd
 
-from redlearn.experiments.ch4 import lwpr as ch4_lwpr
+from redlearn.experiments.ch4 import lwpr_figures as ch4_lwpr_fig
 from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
@@ -13,7 +13,7 @@ with logged(smk.log[0]):
         f"{smk.params.labels[m]} ({m})": pd.read_csv(path)
         for m, path in zip(smk.params.models, smk.input, strict=True)
     }
-    save_figure(ch4_lwpr.fig_bootstrap_readings(summaries), smk.output.png[: -len(".png")])
+    save_figure(ch4_lwpr_fig.fig_bootstrap_readings(summaries), smk.output.png[: -len(".png")])
     for label, summary in summaries.items():
         last = summary.iloc[-1]
         print(f"{label}: {int(last.n_samples)} samples, NMSE {last.nmse_vel_mean:.4g}, "

@@ -2,7 +2,7 @@
 
 import pandas as pd
 
-from redlearn.experiments.ch4 import xcsf as ch4_xcsf
+from redlearn.experiments.ch4 import xcsf_figures as ch4_xcsf_fig
 from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
@@ -11,9 +11,9 @@ with logged(smk.log[0]):
     att = pd.concat([pd.read_csv(p).assign(seed=s)
                      for s, p in zip(smk.params.seeds, smk.input.goals, strict=True)],
                     ignore_index=True)
-    table = ch4_xcsf.miss_table(att)
+    table = ch4_xcsf_fig.miss_table(att)
     table.to_csv(smk.output.table, index=False)
-    save_figure(ch4_xcsf.fig_kp_misses(att, smk.params.precision),
+    save_figure(ch4_xcsf_fig.fig_kp_misses(att, smk.params.precision),
                 smk.output.fig[: -len(".png")])
     print(table.to_string())
     print(att[att.finished & ~att.reached].to_string())

@@ -2,7 +2,7 @@
 
 import pandas as pd
 
-from redlearn.experiments.ch4 import xcsf as ch4_xcsf
+from redlearn.experiments.ch4 import xcsf_figures as ch4_xcsf_fig
 from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
@@ -14,8 +14,8 @@ with logged(smk.log[0]):
     summary = g.mean(numeric_only=True).drop(columns="seed").add_suffix("_mean").join(
         g.std(ddof=1, numeric_only=True).drop(columns="seed").add_suffix("_std"))
     summary.reset_index().to_csv(smk.output.summary, index=False)
-    save_figure(ch4_xcsf.fig_learning_curve(curves, smk.params.compaction_start),
+    save_figure(ch4_xcsf_fig.fig_learning_curve(curves, smk.params.compaction_start),
                 smk.output.fig4_8[: -len(".png")])
-    save_figure(ch4_xcsf.fig_kp(pd.read_parquet(smk.input.kp), smk.params.precision),
+    save_figure(ch4_xcsf_fig.fig_kp(pd.read_parquet(smk.input.kp), smk.params.precision),
                 smk.output.fig4_9[: -len(".png")])
     print(summary.to_string())

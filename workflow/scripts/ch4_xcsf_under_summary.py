@@ -2,7 +2,7 @@
 
 import pandas as pd
 
-from redlearn.experiments.ch4 import xcsf as ch4_xcsf
+from redlearn.experiments.ch4 import xcsf_figures as ch4_xcsf_fig
 from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
@@ -14,11 +14,11 @@ with logged(smk.log[0]):
                             strict=True)
     }
     precision = float(smk.params.precision)
-    table = ch4_xcsf.under_seed_table(runs, precision, smk.params.windows[-1])
+    table = ch4_xcsf_fig.under_seed_table(runs, precision, smk.params.windows[-1])
     table.to_csv(smk.output.table, index=False)
-    save_figure(ch4_xcsf.fig_under_seeds(runs, table, smk.params.points, precision),
+    save_figure(ch4_xcsf_fig.fig_under_seeds(runs, table, smk.params.points, precision),
                 smk.output.fig_seeds[: -len(".png")])
-    save_figure(ch4_xcsf.fig_under_deviation(runs, table, precision),
+    save_figure(ch4_xcsf_fig.fig_under_deviation(runs, table, precision),
                 smk.output.fig_deviation[: -len(".png")])
     print(table.to_string())
     if table.straight.notna().any():

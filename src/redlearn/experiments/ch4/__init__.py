@@ -5,4 +5,7 @@
 :mod:`.compare` (LWPR and XCSF on identical data, §4.5), :mod:`.ssgpr` (SSGPR models, not in the
 thesis), :mod:`.data` and :mod:`.xcsf_data` (the seeded data files), :mod:`.figures`,
 :mod:`.geometry` (the geometric answers that judge the controllers).
+
+The summary and figure jobs import :mod:`.lwpr_figures`, :mod:`.xcsf_figures` and
+:mod:`.compare_figures`, which load no learner, simulator or control loop.
 """
