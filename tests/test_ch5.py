@@ -104,6 +104,7 @@ def test_model_metrics_are_named_by_variant_and_flag_a_model_getting_worse() -> 
 # ----------------------------------------------------------------------------- §5.3, Fig 5.2
 from redlearn.control import ControlLoop, FixedGoal, Task, TaskController  # noqa: E402
 from redlearn.experiments.ch5 import tasks as ch5_tasks  # noqa: E402
+from redlearn.experiments.ch5 import tasks_figures as ch5_tasks_fig  # noqa: E402
 from redlearn.learners.kinematic_models import ScaledLWPRTaskModel  # noqa: E402
 from redlearn.sim.icub_backend import ICubPyBullet  # noqa: E402
 
@@ -117,10 +118,10 @@ def test_settling_time_and_transient_on_known_curves() -> None:
     err = 0.1 * np.exp(-t)  # 10 % of the drop: 0.01 m, reached at t = ln 10
     assert ch5_tasks.settling_time(t, err) == pytest.approx(np.log(10.0), abs=0.011)
     bump = err + 0.008 * np.exp(-((t - 6.0) ** 2))  # within 5 mm at ~3 s, 8.25 mm at 6 s
-    assert ch5_tasks.transient(bump, 0.005) == pytest.approx(
+    assert ch5_tasks_fig.transient(bump, 0.005) == pytest.approx(
         0.008 + 0.1 * np.exp(-6.0) - 0.005, abs=1e-4)
-    assert ch5_tasks.transient(err, 0.005) == 0.0
-    assert np.isnan(ch5_tasks.transient(err + 1.0, 0.005))
+    assert ch5_tasks_fig.transient(err, 0.005) == 0.0
+    assert np.isnan(ch5_tasks_fig.transient(err + 1.0, 0.005))
 
 
 def test_scaled_task_model_gives_the_jacobian_per_radian(arm) -> None:
@@ -151,7 +152,7 @@ def test_incompatible_tasks_respect_the_hierarchy(arm, cfg) -> None:
     forearm_hand = np.linalg.norm(arm.position(np.zeros(4)) - arm.position(np.zeros(4), "elbow"))
     assert both.err2.min() > 0.9 * forearm_hand
     q0 = np.deg2rad(TASKS["initial_posture_deg"])
-    goal = ch5_tasks.goal_position(arm, q0, TASKS)
+    goal = ch5_tasks_fig.goal_position(arm, q0, TASKS)
     with ICubPyBullet(arm, "simulator", ch5["backends"]["simulator"], ch5["dt"], q0) as sim:
         alone = ControlLoop(sim, [Task("fingertip", models[0], FixedGoal(goal),
                                        TaskController(3, kp=3.0), components=(0, 1, 2))],
@@ -164,13 +165,14 @@ def test_waist_frame_goal_is_out_of_reach(arm) -> None:
     """The printed coordinates read in root_link: no configuration within the limits puts the
     fingertip within 5 cm of them (why ch5.tasks.goal_frame defaults to start_fingertip)."""
     q0 = np.deg2rad(TASKS["initial_posture_deg"])
-    goal = ch5_tasks.goal_position(arm, q0, {**TASKS, "goal_frame": "root_link"})
+    goal = ch5_tasks_fig.goal_position(arm, q0, {**TASKS, "goal_frame": "root_link"})
     Q = arm.random_configurations(np.random.default_rng(0), 20000)
     assert np.linalg.norm(arm.positions_batch(Q) - goal, axis=1).min() > 0.05
 
 
 # ----------------------------------------------------------------------------- §5.3.1-5.3.2
 from redlearn.experiments.ch5 import board as ch5_board  # noqa: E402
+from redlearn.experiments.ch5 import board_figures as ch5_board_fig  # noqa: E402
 
 BOARD = {"plane_x": -0.28, "centre_yz": [-0.15, 0.05], "size_yz": [0.3, 0.3], "spacing": 0.05,
          "friction": 0.3}
@@ -180,15 +182,15 @@ NUMPAD = {"board": BOARD, "sequence": [1, 5, 9, 3], "press_tol": [0.01, 0.001, 0
 
 
 def test_keypad_layout_as_the_robot_sees_it() -> None:
-    keys = ch5_board.key_positions(BOARD)
-    b = {k: ch5_board.to_board(v, BOARD) for k, v in keys.items()}
+    keys = ch5_board_fig.key_positions(BOARD)
+    b = {k: ch5_board_fig.to_board(v, BOARD) for k, v in keys.items()}
     assert np.allclose(b[5], [-0.15, 0.0, 0.05])  # the centre, on the board (depth 0)
     assert b[7][2] > b[4][2] > b[1][2] and b[1][0] < b[2][0] < b[3][0]  # 7 on top, 1 left
     assert np.allclose(np.linalg.norm(b[9] - b[8]), 0.05)
 
 
 def test_a_key_is_pressed_only_within_the_depth_tolerance() -> None:
-    keys = ch5_board.key_positions(BOARD)
+    keys = ch5_board_fig.key_positions(BOARD)
     seq = ch5_board.KeySequence(keys, [1, 5], [0.01, 0.001, 0.01], BOARD)
     near = keys[1] + np.array([0.002, 0.008, -0.008])  # 2 mm off the board: not pressed
     assert np.allclose(seq.reference(near, 0.0).position, keys[1]) and not seq.pressed
@@ -198,7 +200,7 @@ def test_a_key_is_pressed_only_within_the_depth_tolerance() -> None:
 
 
 def test_segment_deviation_of_a_straight_and_a_bent_path() -> None:
-    keys = ch5_board.key_positions(BOARD)
+    keys = ch5_board_fig.key_positions(BOARD)
     t = np.linspace(0.0, 1.0, 101)
     a, b = keys[1], keys[9]
     path = a + t[:, None] * (b - a)
@@ -221,7 +223,7 @@ def test_numpad_with_exact_kinematics_presses_the_sequence_on_the_board(arm, cfg
                                        ch5["dt"], NUMPAD, model)
     assert [k for _, k in pressed] == [1, 5, 9, 3]
     assert max(ch5_board.segment_deviation(ts, pressed, BOARD)) < 0.002
-    depth = ch5_board.to_board(ts[["true_x", "true_y", "true_z"]].to_numpy(), BOARD)[:, 1]
+    depth = ch5_board_fig.to_board(ts[["true_x", "true_y", "true_z"]].to_numpy(), BOARD)[:, 1]
     assert depth.min() > -0.002  # the sphere's centre stays in front of the board's face
 
 
@@ -232,11 +234,11 @@ def test_stiffness_scaling_and_its_metrics() -> None:
     assert s["kv"] == [1.0, 1.0, 0.3, 0.3] and s["ki"] == [40.0, 40.0, 16.0, 10.0]
     assert s["torque_limit"] == [20.0, 20.0, 10.0, 6.0] and s["latency"] == 0.005
     assert robot["kv"] == [0.5, 0.5, 0.15, 0.15]  # the config is not changed
-    table = ch5_board.stiffness_table([
+    table = ch5_board_fig.stiffness_table([
         {"gain_scale": g, "torque_scale": t, "roundness": r, "plane_err_rms": 0.03,
          "depth_err_max": 0.001}
         for g, t, r in ((1.0, 1.0, 0.02), (4.0, 1.0, 0.01), (4.0, 4.0, 0.005), (1.0, 4.0, 0.02))])
-    m = ch5_board.stiffness_metrics(table, "analytic")
+    m = ch5_board_fig.stiffness_metrics(table, "analytic")
     assert m["ch5.stiffness.analytic.roundness_stiffest_over_default"]["value"] == 0.25
     assert m["ch5.stiffness.analytic.depth_err_max_stiffest_over_default"]["value"] == 1.0
 

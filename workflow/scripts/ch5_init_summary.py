@@ -2,7 +2,7 @@
 
 import pandas as pd
 
-from redlearn.experiments.ch5 import init as ch5_init
+from redlearn.experiments.ch5 import init_figures as ch5_init_fig
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
@@ -19,6 +19,6 @@ with logged(smk.log[0]):
     boot.columns = [f"{a}_{b}" for a, b in boot.columns]
     boot.reset_index().to_csv(smk.output.bootstrap, index=False)
     print(boot.to_string())
-    fig = ch5_init.figure(sweeps, curves, float(smk.params.thesis_init_D))
+    fig = ch5_init_fig.figure(sweeps, curves, float(smk.params.thesis_init_D))
     fig.savefig(smk.output.png, dpi=150)
     fig.savefig(smk.output.pdf)
