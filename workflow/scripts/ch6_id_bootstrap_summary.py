@@ -2,13 +2,13 @@
 
 import pandas as pd
 
-from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
+from redlearn.experiments.ch6 import id_figures as ch6_id_fig
 from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
-    summary = ch6_id.summarise_trials([pd.read_csv(p) for p in smk.input])
+    summary = ch6_id_fig.summarise_trials([pd.read_csv(p) for p in smk.input])
     summary.to_csv(smk.output.summary, index=False)
-    save_figure(ch6_id.fig_id_bootstrap(summary), smk.output.png[: -len(".png")])
+    save_figure(ch6_id_fig.fig_id_bootstrap(summary), smk.output.png[: -len(".png")])
     print(summary.iloc[:: max(1, len(summary) // 20)].to_string())

@@ -3,7 +3,7 @@
 import json
 import math
 
-from redlearn.experiments.ch6 import perturb as ch6_perturb
+from redlearn.experiments.ch6 import perturb_figures as ch6_perturb_fig
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
@@ -13,6 +13,6 @@ with logged(smk.log[0]):
         with open(getattr(smk.input, name)) as fh:
             runs[name] = {k: {**v, "value": math.nan if v["value"] is None else v["value"]}
                           for k, v in json.load(fh)["metrics"].items()}
-    metrics = ch6_perturb.compare_metrics(runs["lwpr"], runs["xcsf"])
+    metrics = ch6_perturb_fig.compare_metrics(runs["lwpr"], runs["xcsf"])
     write_run_metrics(smk.output.metrics, 6, "perturb_compare", "xcsf", int(smk.params.seed),
                       metrics)

@@ -2,7 +2,7 @@
 
 import pandas as pd
 
-from redlearn.experiments.ch6 import perturb as ch6_perturb
+from redlearn.experiments.ch6 import perturb_figures as ch6_perturb_fig
 from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
@@ -15,8 +15,8 @@ with logged(smk.log[0]):
     reaches = [pd.read_csv(f) for f in smk.input.reaches]
     table = pd.concat(reaches, ignore_index=True)
     table.to_csv(smk.output.reaches, index=False)
-    save_figure(ch6_perturb.fig_perturbation_runs(on, off, reaches, p, learner),
+    save_figure(ch6_perturb_fig.fig_perturbation_runs(on, off, reaches, p, learner),
                 smk.output.fig67[: -len(".png")])
-    save_figure(ch6_perturb.fig_after_effects_runs(on, reaches, p, learner),
+    save_figure(ch6_perturb_fig.fig_after_effects_runs(on, reaches, p, learner),
                 smk.output.fig68[: -len(".png")])
     print(table.groupby(["run", "phase"]).v_dev.describe().to_string())

@@ -3,6 +3,7 @@ task with the torques of its online-learnt model, learning on."""
 
 from redlearn.control.stability import StabilityMonitor
 from redlearn.experiments.ch6 import xcsf as ch6_xcsf
+from redlearn.experiments.ch6 import xcsf_figures as ch6_xcsf_fig
 from redlearn.experiments.ch6.readings import Reading
 from redlearn.experiments.common.plotting import save_figure
 from redlearn.experiments.common.setup import Setup
@@ -24,8 +25,8 @@ with logged(smk.log[0]):
                                               monitor=monitor)
     ts.to_parquet(smk.output.series, index=False)
     monitor.frame().to_parquet(smk.output.stability, index=False)
-    fig = ch6_xcsf.fig_point_to_point(ts, p["windows"], p["goal"], p["start"],
-                                      float(p["precision"]))
+    fig = ch6_xcsf_fig.fig_point_to_point(ts, p["windows"], p["goal"], p["start"],
+                                          float(p["precision"]))
     fig.suptitle(f"Fig 6.6 with the {reading.name} inverse dynamics (learning on)", fontsize=10)
     save_figure(fig, smk.output.png[: -len(".png")])
     write_run_metrics(smk.output.metrics, 6, "xcsf_p2p", reading.name, int(smk.params.seed),

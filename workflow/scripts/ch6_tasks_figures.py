@@ -2,7 +2,7 @@
 
 import pandas as pd
 
-from redlearn.experiments.ch6 import tasks as ch6_tasks
+from redlearn.experiments.ch6 import tasks_figures as ch6_tasks_fig
 from redlearn.experiments.common.plotting import save_figure
 from redlearn.experiments.common.setup import Setup
 from redlearn.robots.analytic import AnalyticArm
@@ -19,10 +19,10 @@ with logged(smk.log[0]):
     for i, reading in enumerate(smk.params.readings):
         runs[f"kin_{reading}"] = [pd.read_parquet(f) for f in kin[i * n:(i + 1) * n]]
     first = {name: r[0] for name, r in runs.items() if r}
-    save_figure(ch6_tasks.fig_stroboscope(first, AnalyticArm(setup.arm()),
-                                          float(p["strobe_every"]), float(p["strobe_duration"]),
-                                          p["ee_goal"]),
+    save_figure(ch6_tasks_fig.fig_stroboscope(first, AnalyticArm(setup.arm()),
+                                              float(p["strobe_every"]), float(p["strobe_duration"]),
+                                              p["ee_goal"]),
                 smk.output.fig63[: -len(".png")])
-    save_figure(ch6_tasks.fig_errors_over_seeds(runs), smk.output.fig64[: -len(".png")])
+    save_figure(ch6_tasks_fig.fig_errors_over_seeds(runs), smk.output.fig64[: -len(".png")])
     for name, r in runs.items():
         print(name, len(r), "runs")

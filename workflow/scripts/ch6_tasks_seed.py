@@ -7,6 +7,7 @@ import pandas as pd
 
 from redlearn.experiments.ch6 import data as ch6_data
 from redlearn.experiments.ch6 import tasks as ch6_tasks
+from redlearn.experiments.ch6 import tasks_figures as ch6_tasks_fig
 from redlearn.experiments.common.plotting import save_figure
 from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged
@@ -26,7 +27,7 @@ with logged(smk.log[0]):
     table.to_csv(smk.output.table, index=False)
     series["analytic"].to_parquet(smk.output.analytic, index=False)
     series["lwpr"].to_parquet(smk.output.lwpr, index=False)
-    save_figure(ch6_tasks.fig_errors(series), smk.output.png[: -len(".png")])
+    save_figure(ch6_tasks_fig.fig_errors(series), smk.output.png[: -len(".png")])
     for model, out in (("analytic", smk.output.metrics_analytic),
                        ("lwpr", smk.output.metrics_lwpr)):
         for m in metrics[model].values():  # not measurable (never as accurate): null, NaN

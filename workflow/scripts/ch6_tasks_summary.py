@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pandas as pd
 
-from redlearn.experiments.ch6 import tasks as ch6_tasks
+from redlearn.experiments.ch6 import tasks_figures as ch6_tasks_fig
 from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
@@ -15,6 +15,6 @@ with logged(smk.log[0]):
     table.to_csv(smk.output.table, index=False)
     analytic = [json.load(open(p))["metrics"]["ch6.tasks.analytic.ee_err_max"]["value"]
                 for p in smk.input.metrics_analytic]
-    save_figure(ch6_tasks.fig_refinement(table, float(np.mean(analytic))),
+    save_figure(ch6_tasks_fig.fig_refinement(table, float(np.mean(analytic))),
                 smk.output.png[: -len(".png")])
     print(table.to_string())

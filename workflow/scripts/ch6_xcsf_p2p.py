@@ -5,6 +5,7 @@ import math
 
 from redlearn.control.stability import StabilityMonitor
 from redlearn.experiments.ch6 import xcsf as ch6_xcsf
+from redlearn.experiments.ch6 import xcsf_figures as ch6_xcsf_fig
 from redlearn.experiments.common.plotting import save_figure
 from redlearn.experiments.common.setup import Setup
 from redlearn.learners.xcsf import XCSF
@@ -22,8 +23,8 @@ with logged(smk.log[0]):
                                               float(smk.params.qd_max), monitor=monitor)
     ts.to_parquet(smk.output.series, index=False)
     monitor.frame().to_parquet(smk.output.stability, index=False)
-    save_figure(ch6_xcsf.fig_point_to_point(ts, p["windows"], p["goal"], p["start"],
-                                            float(p["precision"])),
+    save_figure(ch6_xcsf_fig.fig_point_to_point(ts, p["windows"], p["goal"], p["start"],
+                                                float(p["precision"])),
                 smk.output.png[: -len(".png")])
     for m in metrics.values():  # not measurable (no reach completed): null, kept as NaN
         if isinstance(m["value"], float) and math.isnan(m["value"]):

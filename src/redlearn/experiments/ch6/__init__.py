@@ -4,4 +4,8 @@
 :mod:`.sizes` (§6.3), :mod:`.readings`, :mod:`.readings_figures` and :mod:`.stability` (the
 readings of the thesis's setup and why a learnt model loses the arm), :mod:`.data` (the seeded
 data files).
+
+The summary and figure jobs import :mod:`.id_figures`, :mod:`.tasks_figures`,
+:mod:`.xcsf_figures`, :mod:`.perturb_figures`, :mod:`.joint_figures` and
+:mod:`.readings_figures`, which load no learner, simulator or control loop.
 """

@@ -27,6 +27,7 @@ import numpy as np
 
 from redlearn.control import AnalyticDynamics
 from redlearn.experiments.ch6 import tasks as ch6_tasks
+from redlearn.experiments.ch6.joint_figures import SCHEDULES
 from redlearn.experiments.ch6.readings import PRINTED, Reading, model_size
 from redlearn.experiments.ch6.states import KIN_FRAMES, joint_bootstrap
 from redlearn.experiments.common.learners import make_lwpr
@@ -35,9 +36,7 @@ from redlearn.learners.dynamics_models import LWPRDynamicsModel, RegressionDynam
 from redlearn.learners.kinematic_models import LWPRTaskModel
 from redlearn.robots.analytic import AnalyticArm
 
-SCHEDULES = ("simultaneous", "sequential")
 FRAMES = KIN_FRAMES
-
 
 
 def bootstrap_models(analytic: AnalyticArm, params: dict[str, Any], kin_params: dict[str, Any],
@@ -153,23 +152,3 @@ def run_seed(setup: Setup, tasks: dict[str, Any], params: dict[str, Any],
     for k, v in sizes.items():
         metrics[f"{pre}.{k}"] = {"value": float(v), "unit": "1"}
     return series, metrics
-
-
-def fig_schedules(series: dict[str, list], bound: float = 0.015):
-    """The end-effector error of each schedule over time (median over seeds, band between the
-    smallest and largest seed)."""
-    from redlearn.experiments.common.plotting import plt
-
-    fig, ax = plt.subplots(figsize=(6.8, 3.6))
-    for name, runs in series.items():
-        ch6_tasks.median_band(ax, runs, name)
-    ax.axhline(bound, color="0.4", ls=":", lw=1, label=f"thesis (Fig 6.4): < {bound} m")
-    ax.set_yscale("log")
-    ax.set_xlabel("t (s)")
-    ax.set_ylabel("end-effector error (m)")
-    ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=7)
-    ax.set_title("§6.3: kinematics and dynamics learnt at once or one after the other",
-                 fontsize=9)
-    fig.tight_layout()
-    return fig

@@ -8,7 +8,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from redlearn.experiments.ch6.tasks import median_band
+from redlearn.experiments.ch6.tasks_figures import median_band
 from redlearn.metrics import mean_std_by
 
 
