@@ -4,6 +4,8 @@ chapter importing another (what they share is in ``experiments.common``)."""
 from __future__ import annotations
 
 import ast
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -67,3 +69,26 @@ def test_the_import_check_sees_a_cross_chapter_import() -> None:
     assert "redlearn.experiments.ch4.lwpr" in mods
     assert "redlearn.experiments.ch4.cases.run_full" in mods
     assert {chapter_of(m) for m in mods} == {"ch4"}
+
+
+#: what the summary and figure jobs import (workflow/scripts/*_summary.py, *_figure(s).py, ...)
+FIGURE_MODULES = [
+    f"redlearn.experiments.{m}" for m in (
+        "ch4.compare_figures", "ch4.lwpr_figures", "ch4.xcsf_figures", "ch5.board_figures",
+        "ch5.init_figures", "ch5.tasks_figures", "ch5.xcsf_table", "ch6.id_figures",
+        "ch6.joint_figures", "ch6.perturb_figures", "ch6.readings_figures", "ch6.tasks_figures",
+        "ch6.xcsf_figures",
+    )
+]
+#: what they must not load: the learners' kernels, the robot models, the simulator, the loop's
+HEAVY = ("numba", "pinocchio", "pybullet", "scipy", "tqdm")
+
+
+def test_the_figure_modules_load_no_learner_robot_or_simulator() -> None:
+    """A summary or figure job imports its chapter's figure modules only: about a second of
+    numba, Pinocchio, PyBullet and scipy saved in every such job (one process each)."""
+    code = "import sys\n" + "".join(f"import {m}\n" for m in FIGURE_MODULES) + (
+        f"print(' '.join(sorted({{m.split('.')[0] for m in sys.modules}} & {set(HEAVY)!r})))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout
+    assert out.strip() == "", f"the figure modules load {out.strip()}"
