@@ -92,3 +92,20 @@ def test_the_figure_modules_load_no_learner_robot_or_simulator() -> None:
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout
     assert out.strip() == "", f"the figure modules load {out.strip()}"
+
+
+def test_the_lazy_packages_resolve_every_name_in_a_fresh_interpreter() -> None:
+    """Each name a lazy package offers (redlearn.lazy) resolves, and loading the modules
+    behind them does not rebind a package's own functions (``robots.planar_arm`` stays the
+    config helper after ``robots.analytic`` and ``robots.planar_arm`` load)."""
+    code = """
+import redlearn.control, redlearn.learners, redlearn.robots, redlearn.sim
+for pkg in (redlearn.control, redlearn.learners, redlearn.robots, redlearn.sim):
+    for name in pkg.__all__:
+        assert getattr(pkg, name) is not None, (pkg.__name__, name)
+from redlearn.robots import analytic_arm, planar_arm
+robot = {"lengths": [0.5, 0.4, 0.2], "masses": [1.0, 0.8, 0.2], "gravity": 9.81}
+assert analytic_arm(robot).n == 3 and planar_arm(robot).lengths == (0.5, 0.4, 0.2)
+"""
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr[-2000:]

@@ -1,5 +1,5 @@
-"""Robot descriptions and their analytic (Pinocchio) models; the classes are imported lazily
-(:mod:`redlearn.lazy`: a job that needs the arm's description does not load Pinocchio)."""
+"""Robot descriptions and their analytic (Pinocchio) models; the Pinocchio model is imported
+lazily (:mod:`redlearn.lazy`: a job that needs the arm's description does not load Pinocchio)."""
 
 from __future__ import annotations
 
@@ -7,19 +7,19 @@ from typing import TYPE_CHECKING
 
 from redlearn.lazy import lazy_attributes
 
+# imported first, so that the function planar_arm below replaces the submodule's name (a
+# submodule imported later would replace the function: it is bound on the package when loaded)
+from redlearn.robots.planar_arm import PlanarArm, thesis_arm
+
 if TYPE_CHECKING:
     from redlearn.robots.analytic import AnalyticArm
-    from redlearn.robots.planar_arm import PlanarArm
 
-_LAZY = {"AnalyticArm": "redlearn.robots.analytic", "PlanarArm": "redlearn.robots.planar_arm",
-         "thesis_arm": "redlearn.robots.planar_arm"}
+_LAZY = {"AnalyticArm": "redlearn.robots.analytic"}
 __getattr__, _dir = lazy_attributes(__name__, _LAZY)
 
 
 def planar_arm(robot: dict) -> PlanarArm:
     """The arm a config's ``robot`` section describes."""
-    from redlearn.robots.planar_arm import PlanarArm
-
     return PlanarArm(tuple(robot["lengths"]), tuple(robot["masses"]), float(robot["gravity"]))
 
 
