@@ -63,7 +63,20 @@ bootstrapped model (the same updates the run made), single predict() calls/s on 
 (3) refinement and perturbation replays >= 20,000 samples/s (an update <= 50 µs, leaving a
 3,000 steps/s loop room) and single predict() >= 20,000 calls/s on their final models.
 
-    .venv/bin/python bench/bench_lwpr.py [--workload thesis raw ch6] [--samples 50000]
+Workload ``ch5`` (issue 27 §1): the Fig 5.2 models (iCub's left arm, q in degrees, the
+pipeline's ``ch5.lwpr.params``: init_D 150, w_gen 0.2; 4 inputs, 3 outputs), built as the
+pipeline builds them (``ch5_init.learn_model``, ``--ch5-samples`` random configurations of the
+fingertip), then timed on the next ``--ch5-updates`` configurations: ns per field update = the
+time of those updates (one ``partial_fit`` call) / the RF updates performed (the RFs with
+w > 0.001, summed over the samples and outputs, counted on a copy of the model fed the same
+samples one at a time). With ``--old-src DIR`` (the ``src`` of a checkout of the kernel to
+compare with, e.g. a worktree of 8355c67) the same is measured with that kernel in a
+subprocess, alternating runs, and the ratio printed. Targets, chosen before measuring (issue
+27): ≤ 40 ns per field update; also, with the other workloads, the thesis stream ≥ 10x the
+reference (≈ 50,000 updates/s), id2_traj_prune ≥ 5x its file's figure, and
+``bench_control.py --chapters 5``'s robot loop with ``lwpr`` ≥ 2,000 steps/s.
+
+    .venv/bin/python bench/bench_lwpr.py [--workload thesis raw ch6 ch5] [--samples 50000]
         [--calls 20000] [--raw-calls 2000] [--repeat 3] [--id-samples 20000]
         [--refine-steps 4000] [--perturb-steps 6000]
 
@@ -145,18 +158,18 @@ def numpy_predict_J(model: LWPR, x: np.ndarray) -> tuple[float, np.ndarray]:
     """Plain-numpy vectorised predict_J of output 0 (same maths as the compiled kernel)."""
     o, n = model._layout, model.n_in
     k = model.n_rfs[0]
-    G = model._G[0, :k]
+    S = model._S[0, :, :k]  # the scan table: the RFs' entries, one row per value
     ni = np.asarray(model.params["norm_in"])
     no = model.params["norm_out"][0]
     xn = x / ni
-    c = G[:, o.g_c:o.g_c + n]
-    D = G[:, o.g_D:o.g_D + n * n].reshape(k, n, n)
+    c = S[o.s_c:o.s_c + n].T
+    D = S[o.s_D:o.s_D + n * n].T.reshape(k, n, n)
     dx = xn - c
     Ddx = np.einsum("kij,kj->ki", D, dx)
     q = np.einsum("ki,ki->k", dx, Ddx)
-    w = np.exp(-0.5 * q) * (G[:, o.g_trust] != 0)
-    slope = G[:, o.g_slope:o.g_slope + n]
-    yk = G[:, o.g_beta0] + np.einsum("ki,ki->k", slope, xn - G[:, o.g_mean_x:o.g_mean_x + n])
+    w = np.exp(-0.5 * q) * (S[o.s_trust] != 0)
+    slope = S[o.s_slope:o.s_slope + n].T
+    yk = S[o.s_beta0] + np.einsum("ki,ki->k", slope, xn - S[o.s_mean_x:o.s_mean_x + n].T)
     dw = -w[:, None] * Ddx
     sw = w.sum()
     y = (w @ yk) / sw
@@ -168,10 +181,10 @@ def numpy_scan(model: LWPR, x: np.ndarray) -> tuple[int, float]:
     """Plain-numpy activation scan of output 0: what every update starts with."""
     o, n = model._layout, model.n_in
     k = model.n_rfs[0]
-    G = model._G[0, :k]
+    S = model._S[0, :, :k]  # the scan table: the RFs' entries, one row per value
     xn = x / np.asarray(model.params["norm_in"])
-    dx = xn - G[:, o.g_c:o.g_c + n]
-    q = np.einsum("ki,kij,kj->k", dx, G[:, o.g_D:o.g_D + n * n].reshape(k, n, n), dx)
+    dx = xn - S[o.s_c:o.s_c + n].T
+    q = np.einsum("ki,kij,kj->k", dx, S[o.s_D:o.s_D + n * n].T.reshape(k, n, n), dx)
     w = np.exp(-0.5 * q)
     i = int(np.argmax(w))
     return i, float(w[i])
@@ -603,10 +616,117 @@ def run_ch6(args: argparse.Namespace) -> None:
           f"{TARGET_CH6_STREAM:.0f} samples/s and predict() calls/s: {'met' if t3 else 'NOT met'}")
 
 
+CH5_TARGET_NS_PER_FIELD = 40.0  # issue 27 §1, chosen before measuring
+CH5_TARGET_THESIS_LEAD = 10.0  # x the reference's updates/s on the thesis stream
+CH5_TARGET_ID2_LEAD = 5.0  # x id2_traj_prune's samples/s
+
+
+def ch5_model(args: argparse.Namespace):
+    """The Fig 5.2 fingertip model (the pipeline's bootstrap) and the timing stream."""
+    import yaml
+
+    from redlearn.config import validate_config
+    from redlearn.experiments import ch5_init
+    from redlearn.experiments.ch5_data import make_icub_data
+    from redlearn.robots.icub import ICubArm, ICubArmSpec
+
+    root = Path(__file__).resolve().parents[1]
+    cfg = validate_config(yaml.safe_load((root / "workflow/config/full.yaml").read_text()),
+                          root / "workflow/schemas/config.schema.yaml")["ch5"]
+    arm = ICubArm(ICubArmSpec.from_config(cfg["arm"]))
+    n, u = args.ch5_samples, args.ch5_updates
+    data = make_icub_data(arm, args.seed, {"fingertip": n + u}, 10)
+    _, model = ch5_init.learn_model(arm, cfg["lwpr"]["params"], "fingertip", "degrees", n, [n],
+                                    10, args.seed, data=data)
+    Q, Y = data.positions("fingertip", n + u)
+    s = ch5_init.input_scale("degrees")
+    return model, np.ascontiguousarray(Q[n:] * s), np.ascontiguousarray(Y[n:])
+
+
+def rf_updates(model: LWPR, Q: np.ndarray, Y: np.ndarray) -> int:
+    """The RF updates (w > 0.001) that learning ``Q``, ``Y`` in order makes (on ``model``)."""
+    from redlearn.learners.lwpr.kernels import W_UPDATE_MIN
+
+    o, n = model._layout, model.n_in
+    ni = model._par[15:15 + n]
+    total = 0
+    for t in range(Q.shape[0]):
+        G = model._G
+        if G.ndim == 4:  # blocked records (issue 27)
+            G = np.ascontiguousarray(G.transpose(0, 1, 3, 2)).reshape(G.shape[0], -1, G.shape[2])
+        xn = Q[t] / ni
+        for d in range(model.n_out):
+            g = G[d, :model.n_rfs[d]]
+            u = xn - g[:, o.g_c:o.g_c + n]
+            D = g[:, o.g_D:o.g_D + n * n].reshape(-1, n, n)
+            q = np.einsum("ki,kij,kj->k", u, D, u)
+            total += int(np.count_nonzero(np.exp(-0.5 * q) > W_UPDATE_MIN))
+        model.update(Q[t].copy(), Y[t].copy())
+    return total
+
+
+def measure_ch5(args: argparse.Namespace) -> dict:
+    """One kernel's ch5 figures: the best of --repeat timings of the stream."""
+    import copy
+
+    model, Q, Y = ch5_model(args)
+    count = rf_updates(copy.deepcopy(model), Q, Y)
+    best = np.inf
+    for _ in range(args.repeat):
+        m = copy.deepcopy(model)
+        t0 = time.perf_counter()
+        m.partial_fit(Q, Y)
+        best = min(best, time.perf_counter() - t0)
+    return {"rfs": list(model.n_rfs), "updates": count, "seconds": best,
+            "ns_per_field": best / count * 1e9, "per_sample": count / Q.shape[0] / model.n_out}
+
+
+def run_ch5(args: argparse.Namespace) -> None:
+    import subprocess
+    import sys
+
+    load0 = os.getloadavg()
+    runs = {"new": [], "old": []}
+    for _ in range(2 if args.old_src else 1):  # alternating processes
+        for which in (("new", "old") if args.old_src else ("new",)):
+            env = dict(os.environ)
+            if which == "old":
+                env["PYTHONPATH"] = args.old_src
+            out = subprocess.run([sys.executable, __file__, "--workload", "ch5-measure",
+                                  "--ch5-samples", str(args.ch5_samples), "--ch5-updates",
+                                  str(args.ch5_updates), "--repeat", str(args.repeat),
+                                  "--seed", str(args.seed)],
+                                 env=env, check=True, capture_output=True, text=True).stdout
+            runs[which].append(json.loads(out.strip().splitlines()[-1]))
+    new = min(runs["new"], key=lambda r: r["ns_per_field"])
+    print(f"ch5: Fig 5.2 fingertip model ({args.ch5_samples} samples, RFs per output "
+          f"{new['rfs']}), {args.ch5_updates} updates timed, {new['per_sample']:.0f} RF "
+          f"updates per sample and output")
+    print(f"  this kernel: {new['ns_per_field']:.1f} ns per field update "
+          f"({args.ch5_updates / new['seconds']:.0f} updates/s)")
+    if runs["old"]:
+        old = min(runs["old"], key=lambda r: r["ns_per_field"])
+        assert old["updates"] == new["updates"], "the two kernels did not make the same updates"
+        print(f"  kernel of {args.old_src}: {old['ns_per_field']:.1f} ns per field update "
+              f"({args.ch5_updates / old['seconds']:.0f} updates/s); ratio "
+              f"{old['ns_per_field'] / new['ns_per_field']:.2f}x")
+    ok = new["ns_per_field"] <= CH5_TARGET_NS_PER_FIELD
+    print(f"  target: <= {CH5_TARGET_NS_PER_FIELD:.0f} ns per field update: "
+          f"{'met' if ok else 'NOT met'}")
+    print_load(2 * args.repeat, load0)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--workload", nargs="+", choices=("thesis", "raw", "ch6"),
-                    default=["thesis", "raw", "ch6"], help="workloads to run, in order")
+    ap.add_argument("--workload", nargs="+", choices=("thesis", "raw", "ch6", "ch5",
+                                                      "ch5-measure"),
+                    default=["thesis", "raw", "ch6", "ch5"], help="workloads to run, in order")
+    ap.add_argument("--ch5-samples", type=int, default=50_000,
+                    help="bootstrap samples of the ch5 workload's model (Fig 5.2: 50,000)")
+    ap.add_argument("--ch5-updates", type=int, default=2_000,
+                    help="updates timed in the ch5 workload")
+    ap.add_argument("--old-src", default="",
+                    help="src directory of another checkout: its kernel is timed beside (ch5)")
     ap.add_argument("--id-samples", type=int, default=20_000,
                     help="i.i.d. Table 6.1 states of the ch6 workload")
     ap.add_argument("--refine-steps", type=int, default=4_000,
@@ -623,7 +743,10 @@ def main() -> None:
     for i, w in enumerate(args.workload):
         if i:
             print()
-        {"thesis": run_thesis, "raw": run_raw, "ch6": run_ch6}[w](args)
+        if w == "ch5-measure":  # one kernel's figures as JSON (run_ch5's subprocess)
+            print(json.dumps(measure_ch5(args)))
+            continue
+        {"thesis": run_thesis, "raw": run_raw, "ch6": run_ch6, "ch5": run_ch5}[w](args)
 
 
 if __name__ == "__main__":
