@@ -626,8 +626,8 @@ def ch5_model(args: argparse.Namespace):
     import yaml
 
     from redlearn.config import validate_config
-    from redlearn.experiments import ch5_init
-    from redlearn.experiments.ch5_data import make_icub_data
+    from redlearn.experiments.ch5 import init as ch5_init
+    from redlearn.experiments.ch5.data import make_icub_data
     from redlearn.robots.icub import ICubArm, ICubArmSpec
 
     root = Path(__file__).resolve().parents[1]
