@@ -15,7 +15,7 @@ if TYPE_CHECKING:
     from redlearn.robots.analytic import AnalyticArm
 
 _LAZY = {"AnalyticArm": "redlearn.robots.analytic"}
-__getattr__, _dir = lazy_attributes(__name__, _LAZY)
+__getattr__ = lazy_attributes(__name__, _LAZY)[0]  # __dir__ below lists the helpers too
 
 
 def planar_arm(robot: dict) -> PlanarArm:

@@ -28,7 +28,6 @@ from redlearn.experiments.ch6.states import trial_states
 from redlearn.experiments.common.learners import make_lwpr
 from redlearn.robots.analytic import AnalyticArm
 
-TWO_PI = 2.0 * np.pi
 #: Table 6.1's per-joint-kind normalisation (q, q̇, q̈)
 KINDS = ("q", "qd", "qdd")
 

@@ -10,10 +10,9 @@ from typing import Any
 import numpy as np
 
 from redlearn.experiments.common.learners import kinematics_dataset
-from redlearn.experiments.common.sampling import random_configurations, train_rng
+from redlearn.experiments.common.sampling import TWO_PI, random_configurations, train_rng
 from redlearn.robots.analytic import AnalyticArm
 
-TWO_PI = 2.0 * np.pi
 #: the frames whose positions the kinematic bootstrap of :func:`joint_bootstrap` records
 KIN_FRAMES = ("ee", "wrist")
 

@@ -6,10 +6,11 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from redlearn.experiments.common.sampling import TWO_PI
+
 if TYPE_CHECKING:  # annotations only: AnalyticArm loads Pinocchio
     from redlearn.robots import AnalyticArm
 
-TWO_PI = 2.0 * np.pi
 XCSF_DOF = 3
 """XCSF's models are those of the 3-link arm (§4.4): z = q mod 2π, x = q̇, three joints."""
 
