@@ -15,9 +15,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from redlearn import tagged_npz
+from redlearn import numba_cache, tagged_npz
 from redlearn.learners import SSGPR as SSGPRExported
-from redlearn.learners import numba_cache
 from redlearn.learners.lwpr import LWPR
 from redlearn.learners.ssgpr import SSGPR
 from redlearn.learners.ssgpr import io as ssgpr_io

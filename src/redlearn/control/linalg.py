@@ -18,6 +18,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
+
 DEFAULT_TOL = 1.0e-6
 
 

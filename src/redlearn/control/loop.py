@@ -24,6 +24,7 @@ import numpy as np
 from numba import njit
 from tqdm import tqdm
 
+from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
 from redlearn.control import linalg
 from redlearn.control.models import DynamicsModel, StepSample, TaskModel
 from redlearn.control.task_controllers import TaskController

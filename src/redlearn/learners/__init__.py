@@ -7,7 +7,7 @@ The learners learn incrementally (``update`` one sample, ``partial_fit`` a strea
 predict (``predict``) and give Jacobians (``predict_J``), and save/load without pickle. Each is
 a package (:mod:`redlearn.learners.lwpr`, :mod:`redlearn.learners.xcsf`,
 :mod:`redlearn.learners.ssgpr`) whose numba kernels share one on-disk cache stamp mechanism
-(:mod:`redlearn.learners.numba_cache`). The names below are imported lazily: importing a
+(:mod:`redlearn.numba_cache`). The names below are imported lazily: importing a
 learner loads its compiled kernels.
 """
 

@@ -35,6 +35,7 @@ import numpy as np
 import pinocchio as pin
 from numba import njit
 
+from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
 from redlearn.robots.analytic import AnalyticArm
 from redlearn.robots.planar_arm import PlanarArm
 

@@ -8,6 +8,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
+
 
 @njit(cache=True)
 def torque_pid(q, qd, cmd, q_ref, integral, kp, kd, ki, g, sim_dt, tau) -> None:

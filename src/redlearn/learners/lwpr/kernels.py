@@ -59,7 +59,7 @@ import functools
 import numpy as np
 from numba import carray, njit
 
-from redlearn.learners import numba_cache  # noqa: F401  (grouped cache stamp, first)
+from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
 from redlearn.learners.lwpr.layout import (
     C_N_PRUNED,
     C_N_RFS,

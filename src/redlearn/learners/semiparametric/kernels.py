@@ -16,7 +16,7 @@ import math
 import numpy as np
 from numba import njit
 
-from redlearn.learners import numba_cache  # noqa: F401  (the cache stamps of the kernels)
+from redlearn import numba_cache  # noqa: F401  (the cache stamps of the kernels)
 
 
 @njit(cache=True)

@@ -42,7 +42,7 @@ import math
 
 from numba import njit
 
-from redlearn.learners import numba_cache  # noqa: F401  (grouped cache stamp, first)
+from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
 
 # par entries
 P_AMP = 0  # σ_f / sqrt(m): the feature amplitude

@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from redlearn.learners import numba_cache  # noqa: F401  (grouped cache stamp, first)
+from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
 from redlearn.learners.xcsf.conditions import dist2
 from redlearn.learners.xcsf.params import COMP_TYPE, RLS_SCALE, THETA_SUB
 from redlearn.learners.xcsf.population import (

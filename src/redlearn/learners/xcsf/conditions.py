@@ -22,7 +22,7 @@ import math
 import numpy as np
 from numba import njit
 
-from redlearn.learners import numba_cache  # noqa: F401  (grouped cache stamp, first)
+from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
 from redlearn.learners.xcsf.population import (
     D2,
     N_MACRO,

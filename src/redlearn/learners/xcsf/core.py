@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from redlearn.learners import numba_cache  # noqa: F401  (grouped cache stamp, first)
+from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
 from redlearn.learners.xcsf.compaction import reset_all_gains, start_compaction
 from redlearn.learners.xcsf.conditions import (
     all_dist2,

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from redlearn.learners import numba_cache  # noqa: F401  (grouped cache stamp, first)
+from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
 from redlearn.learners.xcsf.params import DELTA, THETA_DEL
 from redlearn.learners.xcsf.population import (
     EXP,

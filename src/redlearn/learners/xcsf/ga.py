@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from redlearn.learners import numba_cache  # noqa: F401  (grouped cache stamp, first)
+from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
 from redlearn.learners.xcsf.conditions import (
     crossover_conditions,
     dist2,

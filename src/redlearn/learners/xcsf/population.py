@@ -25,7 +25,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from redlearn.learners import numba_cache  # noqa: F401  (grouped cache stamp, first)
+from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
 
 # cnt entries
 N_MACRO = 0

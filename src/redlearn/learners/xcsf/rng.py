@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from redlearn.learners import numba_cache  # noqa: F401  (grouped cache stamp, first)
+from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
 
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 _MIX1 = np.uint64(0xBF58476D1CE4E5B9)

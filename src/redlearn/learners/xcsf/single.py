@@ -28,7 +28,7 @@ import numpy as np
 from numba import carray, njit, types
 from numba.extending import intrinsic
 
-from redlearn.learners import numba_cache  # noqa: F401  (grouped cache stamp, first)
+from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
 from redlearn.learners.xcsf.core import jacobian_sample, learn_step, predict_sample
 from redlearn.learners.xcsf.population import Pop, Work, init_work, pop_spec, work_spec
 
