@@ -31,7 +31,7 @@ venv: $(STAMP)
 ## reproduce: run the pipeline of PROFILE (cores from profiles/default), then its report.
 reproduce: $(NB_STAMP)
 	$(BIN)/python -m redlearn.locks   # a killed run's stale lock is removed; a live run's kept
-	$(BIN)/snakemake --configfile workflow/config/$(PROFILE).yaml
+	$(BIN)/python -m redlearn.warm $(BIN)/snakemake --configfile workflow/config/$(PROFILE).yaml
 	$(BIN)/snakemake --configfile workflow/config/$(PROFILE).yaml --report $(RESULTS)/report.html
 	@echo "report: $(RESULTS)/report.html   ledger: $(RESULTS)/claims.md"
 	@echo "notebooks: $(BIN)/jupyter lab notebooks/"

@@ -42,7 +42,9 @@ def test_run_without_options_keeps_the_target_out_of_configfile(calls, monkeypat
     monkeypatch.chdir(ROOT)
     assert cli.main(["run", "--profile", "quick", "--chapter", "4"]) == 0
     cmd, _ = calls[0]
-    assert cmd[3:] == ["ch4", "--configfile", "workflow/config/quick.yaml"]
+    # a real run starts its jobs warm (redlearn.warm runs Snakemake with its server)
+    assert cmd[:6] == [sys.executable, "-m", "redlearn.warm", sys.executable, "-m", "snakemake"]
+    assert cmd[6:] == ["ch4", "--configfile", "workflow/config/quick.yaml"]
 
 
 def test_report_path_follows_profile(calls, monkeypatch) -> None:
@@ -79,7 +81,7 @@ def test_run_targets_come_before_configfile(calls, monkeypatch) -> None:
     target = "results/quick/ch6/lwpr/id_bootstrap/trial1/metrics.json"
     assert cli.main(["run", "--profile", "quick", "--chapter", "5", "--target", target]) == 0
     cmd, _ = calls[0]
-    assert cmd[3:] == ["ch5", target, "--configfile", "workflow/config/quick.yaml"]
+    assert cmd[6:] == ["ch5", target, "--configfile", "workflow/config/quick.yaml"]
 
 
 def test_timings_sum_the_jobs_of_each_stage(tmp_path, capsys) -> None:

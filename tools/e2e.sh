@@ -29,6 +29,7 @@ tree_archive "$root" | tar -C "$tmp" -x
 cd "$tmp"
 # redlearn is imported from the venv (this tree's editable install): its numba caches are reused
 echo "e2e: profile $profile in $tmp"
-"$bin/snakemake" --configfile "workflow/config/$profile.yaml"
+# the jobs start warm: redlearn.warm runs Snakemake with a server that has imported the libraries
+"$bin/python" -m redlearn.warm "$bin/snakemake" --configfile "workflow/config/$profile.yaml"
 "$bin/redlearn" report --profile "$profile" --root "$tmp"
 "$bin/redlearn" check --profile "$profile" --root "$tmp"

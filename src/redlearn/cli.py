@@ -69,6 +69,8 @@ def _run(args: argparse.Namespace, extra: list[str]) -> int:
         return 3
     cmd = snakemake_command(args.profile, *opts, *extra, targets=targets)
     print("+", " ".join(cmd[1:]), flush=True)
+    if not args.dry_run:  # the jobs start warm (redlearn.warm; REDLEARN_WARM=off: they do not)
+        cmd = [sys.executable, "-m", "redlearn.warm", *cmd]
     return subprocess.call(cmd, cwd=root)
 
 

@@ -1,5 +1,8 @@
 """Snakemake script: per-run metrics files -> metrics.json and metrics_runs.csv."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
 
 from redlearn.aggregate import write_aggregate
 from redlearn.smk import logged

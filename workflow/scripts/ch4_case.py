@@ -1,5 +1,9 @@
 """Snakemake script: one §4.3 case for one (model, seed). All logic is in redlearn."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from pathlib import Path
 
 import pandas as pd

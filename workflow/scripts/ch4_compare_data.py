@@ -1,5 +1,9 @@
 """Snakemake script: the streams of the comparison stage for one seed (§4.5, §7.2.1)."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.experiments.ch4 import compare as ch4_compare
 from redlearn.experiments.ch4 import data as ch4_data
 from redlearn.experiments.common.setup import Setup

@@ -1,5 +1,9 @@
 """Snakemake script: LWPR and XCSF on identical data for one seed (§4.5, §7.2.1)."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 
 from redlearn.experiments.ch4 import compare as ch4_compare

@@ -1,5 +1,9 @@
 """Snakemake script: the LWPR / XCSF comparison over seeds: table, figure, verdicts."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import pandas as pd
 
 from redlearn.experiments.ch4 import compare_figures as ch4_compare_fig

@@ -1,6 +1,10 @@
 """Snakemake script: §4.3.2 or §4.3.3 with one reading's models and one seed, under every
 setting of the ablation (bootstrap length, feedback, learning during control)."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import dataclasses
 from pathlib import Path
 

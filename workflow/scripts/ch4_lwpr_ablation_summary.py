@@ -1,5 +1,9 @@
 """Snakemake script: the §4.3.2-4.3.3 ablation table (which setting reproduces which claim)."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 
 import pandas as pd

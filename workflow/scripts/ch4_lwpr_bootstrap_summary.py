@@ -1,5 +1,8 @@
 """Snakemake script: Fig 4.2 over all trials (mean ± std), one reading of Table 4.1."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
 
 import pandas as pd
 

@@ -1,5 +1,9 @@
 """Snakemake script: one trial of Fig 4.2 (§4.2.2)."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 
 from redlearn.experiments.ch4 import data as ch4_data

@@ -1,6 +1,9 @@
 """Snakemake script: the LWPR forward-kinematics models of one point (§3.1.1) after each
 bootstrap length of the profile, from one random stream, each saved."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
 
 from redlearn.experiments.ch4 import data as ch4_data
 from redlearn.experiments.ch4 import lwpr as ch4_lwpr

@@ -1,5 +1,8 @@
 """Snakemake script: Fig 4.2 with every reading of Table 4.1's normalisation."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
 
 import pandas as pd
 

@@ -1,5 +1,9 @@
 """Snakemake script: one stage of the LWPR tuning of §4.2.1."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 
 from redlearn.experiments.ch4 import data as ch4_data

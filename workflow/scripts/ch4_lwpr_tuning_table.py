@@ -1,5 +1,9 @@
 """Snakemake script: Table 4.1, the swept LWPR parameters next to the thesis's."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 
 from redlearn.experiments.ch4 import data as ch4_data

@@ -1,5 +1,9 @@
 """Snakemake script: seed k's random bootstrap and test set of chapter 4 (§3.1.1, §4.2)."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.experiments.ch4 import data as ch4_data
 from redlearn.robots import analytic_arm
 from redlearn.smk import logged

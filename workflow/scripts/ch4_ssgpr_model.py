@@ -2,6 +2,10 @@
 after each bootstrap length of §4.3, from one random stream, each saved; the log gives the
 fitted scales and, where the seed's file holds a test set, the relative Jacobian error."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.experiments.ch4 import data as ch4_data
 from redlearn.experiments.ch4 import ssgpr as ch4_ssgpr
 from redlearn.robots import analytic_arm

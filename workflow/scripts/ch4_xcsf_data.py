@@ -1,5 +1,9 @@
 """Snakemake script: chapter 4's XCSF evaluation set or i.i.d. stream, one seed."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.experiments.ch4 import xcsf_data as ch4_xcsf_data
 from redlearn.robots import planar_arm
 from redlearn.smk import logged

@@ -1,5 +1,9 @@
 """Snakemake script: one run of Fig 4.8's learner on i.i.d. random samples (the Java protocol)."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 
 from redlearn.experiments.ch4 import xcsf as ch4_xcsf

@@ -1,5 +1,9 @@
 """Snakemake script: Fig 4.9 for one run, the compacted XCSF model with several gains."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 
 from redlearn.experiments.ch4 import xcsf as ch4_xcsf

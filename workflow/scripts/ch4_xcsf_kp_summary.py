@@ -1,5 +1,9 @@
 """Snakemake script: why goals of Fig 4.9 are missed, over every run (table and figure)."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import pandas as pd
 
 from redlearn.experiments.ch4 import xcsf_figures as ch4_xcsf_fig

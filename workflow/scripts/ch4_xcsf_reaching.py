@@ -1,5 +1,9 @@
 """Snakemake script: one run of Fig 4.8 (§4.4), XCSF learning while reaching random goals."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 
 from redlearn.experiments.ch4 import xcsf as ch4_xcsf

@@ -1,5 +1,9 @@
 """Snakemake script: Fig 5.4 (numpad) or Fig 5.6-5.7 (circle), the first seed of each model."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.experiments.ch5 import board_figures as ch5_board_fig
 from redlearn.experiments.ch5 import tasks_figures as ch5_tasks_fig
 from redlearn.smk import logged

@@ -1,6 +1,10 @@
 """Snakemake script: the numpad (Fig 5.4) or the circle (Fig 5.6-5.7), one backend, task model
 and seed (§5.3.1-5.3.2)."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 
 from redlearn.experiments.ch5 import board as ch5_board

@@ -1,5 +1,9 @@
 """Snakemake script: §5.2 over the seeds, the sweep and bootstrap figure and tables."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import pandas as pd
 
 from redlearn.experiments.ch5 import init_figures as ch5_init_fig

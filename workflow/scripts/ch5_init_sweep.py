@@ -1,5 +1,9 @@
 """Snakemake script: §5.2's init_D sweep (update_D off), one seed."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.experiments.ch5 import data as ch5_data
 from redlearn.experiments.ch5 import init as ch5_init
 from redlearn.robots.icub import ICubArm, ICubArmSpec

@@ -1,6 +1,10 @@
 """Snakemake script: §5.3.1, refining the simulator-learnt models on the robot, one model and
 seed."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.experiments.ch5 import board as ch5_board
 from redlearn.experiments.ch5 import data as ch5_data
 from redlearn.experiments.ch5 import tasks as ch5_tasks

@@ -1,6 +1,10 @@
 """Snakemake script: the circle on the robot backend with scaled velocity-PID gains and
 torque limits (§5.4's argument, not a thesis figure), one setting."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.experiments.ch5 import board as ch5_board
 from redlearn.experiments.ch5 import tasks as ch5_tasks
 from redlearn.robots.icub import ICubArm, ICubArmSpec

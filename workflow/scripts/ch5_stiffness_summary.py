@@ -1,5 +1,9 @@
 """Snakemake script: the stiffness sweep's table, figure and ledger metrics."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 
 from redlearn.experiments.ch5 import board_figures as ch5_board_fig

@@ -1,5 +1,9 @@
 """Snakemake script: Fig 5.2 over the seeds, and the robot-against-simulator coupling per seed."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import numpy as np
 
 from redlearn.experiments.ch5 import tasks_figures as ch5_tasks_fig

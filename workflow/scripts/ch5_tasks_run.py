@@ -1,5 +1,9 @@
 """Snakemake script: Fig 5.2 (§5.3), one backend, task model and seed."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.experiments.ch5 import tasks as ch5_tasks
 from redlearn.smk import logged, write_run_metrics
 

@@ -1,6 +1,10 @@
 """Snakemake script: XCSF's model of one iCub point from i.i.d. random samples, one seed (not in
 the thesis; beside §5.2's LWPR models)."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.experiments.ch5 import data as ch5_data
 from redlearn.experiments.ch5 import xcsf as ch5_xcsf
 from redlearn.robots.icub import ICubArm, ICubArmSpec

@@ -1,5 +1,9 @@
 """Snakemake script: LWPR against XCSF on iCub (simulator), one table."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.aggregate import runs_table
 from redlearn.experiments.ch5 import xcsf_table as ch5_xcsf_table
 from redlearn.smk import logged

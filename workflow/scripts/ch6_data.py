@@ -1,5 +1,9 @@
 """Snakemake script: one stream of chapter 6's random states, one seed."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.experiments.ch6 import data as ch6_data
 from redlearn.robots import planar_arm
 from redlearn.smk import logged

@@ -1,5 +1,9 @@
 """Snakemake script: Fig 6.1 over all trials (mean ± std)."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import pandas as pd
 
 from redlearn.experiments.ch6 import id_figures as ch6_id_fig

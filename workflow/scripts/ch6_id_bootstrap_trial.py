@@ -1,5 +1,9 @@
 """Snakemake script: one trial of Fig 6.1 (§6.1.1), the LWPR inverse-dynamics bootstrap."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 
 from redlearn.experiments.ch6 import data as ch6_data

@@ -1,5 +1,9 @@
 """Snakemake script: §6.3's two schedules over seeds."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import pandas as pd
 
 from redlearn.experiments.ch6 import joint_figures as ch6_joint_fig

@@ -1,6 +1,10 @@
 """Snakemake script: §6.3, kinematics and dynamics learnt at once or one after the other (the
 LWPR ID of Table 6.1, or the inverse dynamics of a reading of ch6.readings)."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.experiments.ch6 import data as ch6_data
 from redlearn.experiments.ch6 import joint as ch6_joint
 from redlearn.experiments.ch6.readings import PRINTED, Reading

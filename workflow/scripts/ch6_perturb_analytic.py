@@ -1,5 +1,9 @@
 """Snakemake script: the analytic ID on the §6.2 task, without and with the force."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.experiments.ch6 import perturb as ch6_perturb
 from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged, write_run_metrics

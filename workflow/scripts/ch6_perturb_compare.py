@@ -1,5 +1,9 @@
 """Snakemake script: §6.2.2, XCSF's adaptation and recovery times over LWPR's, one seed."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 import math
 

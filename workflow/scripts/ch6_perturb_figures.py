@@ -1,5 +1,9 @@
 """Snakemake script: Fig 6.7 and Fig 6.8 of one learner over its seeds."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import pandas as pd
 
 from redlearn.experiments.ch6 import perturb_figures as ch6_perturb_fig

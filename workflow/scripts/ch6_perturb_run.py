@@ -1,6 +1,10 @@
 """Snakemake script: Fig 6.7-6.8 (§6.2), one learner (or reading of ch6.readings) and seed
 under the unknown force, with the stability margin of both runs."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.experiments.ch6 import data as ch6_data
 from redlearn.experiments.ch6 import perturb as ch6_perturb
 from redlearn.experiments.ch6.readings import Reading

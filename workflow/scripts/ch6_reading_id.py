@@ -1,6 +1,10 @@
 """Snakemake script: Fig 6.1 for one reading of ch6.readings and trial (its learner along the
 random bootstrap of Table 6.1's LWPR)."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.experiments.ch6 import data as ch6_data
 from redlearn.experiments.ch6 import inverse_dynamics as ch6_id
 from redlearn.experiments.ch6.readings import Reading

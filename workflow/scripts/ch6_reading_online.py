@@ -1,6 +1,10 @@
 """Snakemake script: Fig 6.5 for a reading's learner (not XCSF), one seed: it learns the inverse
 dynamics from scratch while the arm reaches random goals with the analytic models."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.experiments.ch6 import online as ch6_online
 from redlearn.experiments.ch6.readings import Reading
 from redlearn.experiments.common.setup import Setup

@@ -1,6 +1,10 @@
 """Snakemake script: Fig 6.6 for a reading's learner (not XCSF), one seed: the point-to-point
 task with the torques of its online-learnt model, learning on."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.control.stability import StabilityMonitor
 from redlearn.experiments.ch6 import xcsf as ch6_xcsf
 from redlearn.experiments.ch6 import xcsf_figures as ch6_xcsf_fig

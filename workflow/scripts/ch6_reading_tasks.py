@@ -1,6 +1,10 @@
 """Snakemake script: Fig 6.2-6.4 for one reading of ch6.readings and seed, with the stability
 margin of every test run."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import pandas as pd
 
 from redlearn.experiments.ch6 import data as ch6_data

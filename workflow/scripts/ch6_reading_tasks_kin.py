@@ -1,6 +1,10 @@
 """Snakemake script: Fig 6.3-6.4's learnt-kinematics condition for a reading's inverse dynamics
 (a learner other than LWPR), one chapter 4 reading and seed."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 
 from redlearn.control.stability import StabilityMonitor

@@ -1,5 +1,9 @@
 """Snakemake script: Fig 6.5-6.6 with every learner beside XCSF."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import pandas as pd
 
 from redlearn.experiments.ch6 import readings_figures as rf

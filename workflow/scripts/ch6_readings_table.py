@@ -1,6 +1,10 @@
 """Snakemake script: the table of chapter 6's readings and learners (results/<profile>/ch6/
 readings.csv and .md), from the runs' metrics."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 
 from redlearn.experiments.ch6.readings import readings_table

@@ -1,5 +1,9 @@
 """Snakemake script: Fig 6.2 and 6.4 with every reading and learner."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 
 import pandas as pd

@@ -1,5 +1,9 @@
 """Snakemake script: §6.3's model sizes and accuracies, from the chapter 6 runs' metrics."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 from redlearn.aggregate import aggregate, runs_table
 from redlearn.experiments.ch6 import sizes as ch6_sizes
 from redlearn.smk import logged, write_run_metrics

@@ -1,6 +1,10 @@
 """Snakemake script: the stability margin of every chapter 6 task and perturbation run
 (redlearn.experiments.ch6.stability)."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import pandas as pd
 
 from redlearn.experiments.ch6 import stability as st

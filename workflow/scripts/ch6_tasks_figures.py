@@ -1,5 +1,9 @@
 """Snakemake script: Fig 6.3 (first seed) and Fig 6.4 over seeds, every condition."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import pandas as pd
 
 from redlearn.experiments.ch6 import tasks_figures as ch6_tasks_fig

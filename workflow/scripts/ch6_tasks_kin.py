@@ -1,5 +1,9 @@
 """Snakemake script: Fig 6.3-6.4's learnt-kinematics condition, one reading and seed."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 
 from redlearn.experiments.ch6 import tasks as ch6_tasks

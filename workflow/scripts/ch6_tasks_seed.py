@@ -1,5 +1,9 @@
 """Snakemake script: Fig 6.2-6.4 for one seed (§6.1.1, Algorithm 5)."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 import math
 

@@ -1,5 +1,9 @@
 """Snakemake script: Fig 6.2 over seeds (the learnt ID's error against refining movements)."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 
 import numpy as np

@@ -1,5 +1,9 @@
 """Snakemake script: one run of Fig 6.5 (§6.1.2), XCSF learning the inverse dynamics."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 
 from redlearn.experiments.ch6 import xcsf as ch6_xcsf

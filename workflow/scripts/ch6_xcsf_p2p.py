@@ -1,5 +1,9 @@
 """Snakemake script: one run of Fig 6.6 (§6.1.2), point to point with XCSF's torques."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
+
 import json
 import math
 

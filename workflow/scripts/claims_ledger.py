@@ -1,5 +1,8 @@
 """Snakemake script: claims.yaml + per-run values -> claims.csv and claims.md."""
 
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821 (injected by Snakemake); runs warm if it can
 
 from redlearn.aggregate import read_runs
 from redlearn.claims import evaluate, load_claims, write_ledger

@@ -1,0 +1,176 @@
+"""Warm starts (:mod:`redlearn.warm`): a job run by the server's fork writes what it writes in its
+own process, reports its exit status and output through the job's process, and dies with it."""
+
+from __future__ import annotations
+
+import ast
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from redlearn import warm
+
+ROOT = Path(__file__).resolve().parents[1]
+
+SCRIPT = '''"""A workflow-like script."""
+
+from redlearn.warm import forward
+
+forward(snakemake, __file__)  # noqa: F821
+
+import os, sys, time
+smk = snakemake  # noqa: F821
+with open(smk.output[0], "w") as fh:
+    fh.write(f"{smk.params['value']} {os.getcwd()} {os.environ.get('JOB_VAR')} {os.getpid()}")
+print("to stdout", smk.params["value"])
+print("to stderr", file=sys.stderr)
+if smk.params["mode"] == "raise":
+    raise RuntimeError("the job failed")
+if smk.params["mode"] == "exit":
+    sys.exit(3)
+if smk.params["mode"] == "sleep":
+    time.sleep(60)
+'''
+
+CLIENT = """
+import sys, types
+script, out, value, mode = sys.argv[1:]
+snakemake = types.SimpleNamespace(output=[out], params={"value": value, "mode": mode})
+__file__ = script
+exec(compile(open(script).read(), script, "exec"))
+"""
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory: pytest.TempPathFactory):
+    """A warm server (without the preload: the mechanism, not the speed) on a socket."""
+    sock = str(tmp_path_factory.mktemp("warm") / "s.sock")
+    env = {**os.environ, "REDLEARN_WARM_PRELOAD": "none"}
+    proc = subprocess.Popen([sys.executable, "-m", "redlearn.warm", "--serve", sock,
+                             str(os.getpid())], env=env)
+    for _ in range(300):
+        if os.path.exists(sock):
+            break
+        time.sleep(0.05)
+    assert os.path.exists(sock), "the server did not start"
+    yield sock
+    proc.terminate()
+    proc.wait(timeout=10)
+    assert not os.path.exists(sock)
+
+
+def _job(tmp_path: Path, sock: str | None, mode: str = "ok", wait: bool = True):
+    script = tmp_path / "job.py"
+    script.write_text(SCRIPT)
+    out = tmp_path / "out.txt"
+    env = {k: v for k, v in os.environ.items() if k != warm.ENV_SOCKET}
+    env.update(JOB_VAR="from-the-job", PYTHONUNBUFFERED="1")
+    if sock is not None:
+        env[warm.ENV_SOCKET] = sock
+    work = tmp_path / "cwd"
+    work.mkdir(exist_ok=True)
+    cmd = [sys.executable, "-c", CLIENT, str(script), str(out), "42", mode]
+    proc = subprocess.Popen(cmd, env=env, cwd=work, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    if not wait:
+        return proc, out
+    stdout, stderr = proc.communicate(timeout=60)
+    return proc.returncode, stdout, stderr, out, proc.pid
+
+
+def test_a_warm_job_runs_in_a_child_with_the_jobs_folder_environment_and_streams(
+        server: str, tmp_path: Path) -> None:
+    rc, stdout, stderr, out, client_pid = _job(tmp_path, server)
+    assert rc == 0, stderr
+    value, cwd, var, pid = out.read_text().split()
+    assert (value, cwd, var) == ("42", str(tmp_path / "cwd"), "from-the-job")
+    assert int(pid) != client_pid  # it ran in the server's child, not in the job's process
+    assert "to stdout 42" in stdout and "to stderr" in stderr
+
+
+def test_without_a_server_the_job_runs_in_its_own_process(tmp_path: Path) -> None:
+    for sock in (None, "off", str(tmp_path / "nobody-listens.sock")):
+        rc, stdout, _, out, client_pid = _job(tmp_path, sock)
+        assert rc == 0
+        assert int(out.read_text().split()[3]) == client_pid
+        assert "to stdout 42" in stdout
+
+
+@pytest.mark.parametrize(("mode", "status", "message"),
+                         [("raise", 1, "RuntimeError: the job failed"), ("exit", 3, "")])
+def test_the_jobs_exit_status_and_traceback_come_back(server: str, tmp_path: Path, mode: str,
+                                                      status: int, message: str) -> None:
+    rc, _, stderr, _, _ = _job(tmp_path, server, mode)
+    assert rc == status
+    assert message in stderr
+
+
+def test_killing_the_jobs_process_kills_its_child(server: str, tmp_path: Path) -> None:
+    proc, out = _job(tmp_path, server, "sleep", wait=False)
+    for _ in range(200):
+        if out.exists() and out.read_text():
+            break
+        time.sleep(0.05)
+    child = int(out.read_text().split()[3])
+    assert child != proc.pid
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    for _ in range(100):
+        try:
+            os.kill(child, 0)
+        except ProcessLookupError:
+            break
+        time.sleep(0.05)
+    else:
+        os.kill(child, signal.SIGKILL)
+        pytest.fail("the job's child outlived the job's process")
+
+
+def test_a_job_the_server_refuses_runs_in_its_own_process(tmp_path: Path) -> None:
+    sock = str(tmp_path / "full.sock")
+    env = {**os.environ, "REDLEARN_WARM_PRELOAD": "none", "REDLEARN_WARM_MAX_JOBS": "0"}
+    srv = subprocess.Popen([sys.executable, "-m", "redlearn.warm", "--serve", sock,
+                            str(os.getpid())], env=env)
+    try:
+        for _ in range(300):
+            if os.path.exists(sock):
+                break
+            time.sleep(0.05)
+        rc, stdout, _, out, client_pid = _job(tmp_path, sock)
+        assert rc == 0
+        assert int(out.read_text().split()[3]) == client_pid
+        assert "to stdout 42" in stdout
+    finally:
+        srv.terminate()
+        srv.wait(timeout=10)
+
+
+def test_the_server_stops_with_its_parent(tmp_path: Path) -> None:
+    """``python -m redlearn.warm COMMAND`` stops its server when the command ends; a server
+    whose parent is gone stops by itself."""
+    sock = tmp_path / "orphan.sock"
+    parent = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(30)"])
+    env = {**os.environ, "REDLEARN_WARM_PRELOAD": "none"}
+    srv = subprocess.Popen([sys.executable, "-m", "redlearn.warm", "--serve", str(sock),
+                            str(parent.pid)], env=env)
+    # the server's parent is this process, not ``parent``: it stops at once
+    assert srv.wait(timeout=20) == 0
+    parent.kill()
+    parent.wait()
+    rc = subprocess.call([sys.executable, "-m", "redlearn.warm", sys.executable, "-c",
+                          f"import os; assert os.environ['{warm.ENV_SOCKET}']"], env=env)
+    assert rc == 0
+
+
+def test_every_workflow_script_starts_by_forwarding() -> None:
+    """The hook is each script's first statement: a script importing its libraries first
+    would pay their import in the job's process."""
+    for path in sorted((ROOT / "workflow" / "scripts").glob("*.py")):
+        body = ast.parse(path.read_text()).body
+        assert ast.unparse(body[1]) == "from redlearn.warm import forward", path
+        assert ast.unparse(body[2]) == "forward(snakemake, __file__)", path
