@@ -35,6 +35,14 @@ if smk.params["mode"] == "exit":
     sys.exit(3)
 if smk.params["mode"] == "sleep":
     time.sleep(60)
+if smk.params["mode"] == "gil":  # a C call that holds the GIL, as a compiled kernel does
+    import ctypes
+    ctypes.PyDLL(None).sleep(60)
+if smk.params["mode"] == "os_exit":
+    os._exit(7)
+if smk.params["mode"] == "segv":
+    import signal
+    os.kill(os.getpid(), signal.SIGSEGV)
 '''
 
 CLIENT = """
@@ -102,7 +110,8 @@ def test_without_a_server_the_job_runs_in_its_own_process(tmp_path: Path) -> Non
 
 
 @pytest.mark.parametrize(("mode", "status", "message"),
-                         [("raise", 1, "RuntimeError: the job failed"), ("exit", 3, "")])
+                         [("raise", 1, "RuntimeError: the job failed"), ("exit", 3, ""),
+                          ("os_exit", 7, ""), ("segv", 128 + signal.SIGSEGV, "")])
 def test_the_jobs_exit_status_and_traceback_come_back(server: str, tmp_path: Path, mode: str,
                                                       status: int, message: str) -> None:
     rc, _, stderr, _, _ = _job(tmp_path, server, mode)
@@ -110,8 +119,10 @@ def test_the_jobs_exit_status_and_traceback_come_back(server: str, tmp_path: Pat
     assert message in stderr
 
 
-def test_killing_the_jobs_process_kills_its_child(server: str, tmp_path: Path) -> None:
-    proc, out = _job(tmp_path, server, "sleep", wait=False)
+@pytest.mark.parametrize("mode", ["sleep", "gil"])
+def test_killing_the_jobs_process_kills_its_child(server: str, tmp_path: Path,
+                                                 mode: str) -> None:
+    proc, out = _job(tmp_path, server, mode, wait=False)
     for _ in range(200):
         if out.exists() and out.read_text():
             break
@@ -120,13 +131,7 @@ def test_killing_the_jobs_process_kills_its_child(server: str, tmp_path: Path) -
     assert child != proc.pid
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait()
-    for _ in range(100):
-        try:
-            os.kill(child, 0)
-        except ProcessLookupError:
-            break
-        time.sleep(0.05)
-    else:
+    if not _wait_gone(child, 5.0):
         os.kill(child, signal.SIGKILL)
         pytest.fail("the job's child outlived the job's process")
 
@@ -150,21 +155,75 @@ def test_a_job_the_server_refuses_runs_in_its_own_process(tmp_path: Path) -> Non
         srv.wait(timeout=10)
 
 
-def test_the_server_stops_with_its_parent(tmp_path: Path) -> None:
-    """``python -m redlearn.warm COMMAND`` stops its server when the command ends; a server
-    whose parent is gone stops by itself."""
+def _wait_gone(pid: int, seconds: float = 10.0) -> bool:
+    for _ in range(int(seconds / 0.05)):
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            return True
+        time.sleep(0.05)
+    return False
+
+
+def test_the_server_stops_when_its_parent_dies(tmp_path: Path) -> None:
+    """A server whose parent (``python -m redlearn.warm``) is killed stops by itself, and a
+    command run by ``python -m redlearn.warm`` is told the socket (a job started before the
+    server accepts runs cold)."""
     sock = tmp_path / "orphan.sock"
-    parent = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(30)"])
-    env = {**os.environ, "REDLEARN_WARM_PRELOAD": "none"}
-    srv = subprocess.Popen([sys.executable, "-m", "redlearn.warm", "--serve", str(sock),
-                            str(parent.pid)], env=env)
-    # the server's parent is this process, not ``parent``: it stops at once
-    assert srv.wait(timeout=20) == 0
+    pidfile = tmp_path / "server.pid"
+    parent = subprocess.Popen([sys.executable, "-c", (
+        "import os, subprocess, sys, time\n"
+        f"p = subprocess.Popen([sys.executable, '-m', 'redlearn.warm', '--serve', {str(sock)!r},"
+        " str(os.getpid())])\n"
+        f"open({str(pidfile)!r}, 'w').write(str(p.pid))\n"
+        "time.sleep(60)\n")], env={**os.environ, "REDLEARN_WARM_PRELOAD": "none"})
+    for _ in range(300):
+        if sock.exists() and pidfile.exists() and pidfile.read_text():
+            break
+        time.sleep(0.05)
+    assert sock.exists(), "the server did not start"
+    server_pid = int(pidfile.read_text())
     parent.kill()
     parent.wait()
+    gone = _wait_gone(server_pid)
+    if not gone:
+        os.kill(server_pid, signal.SIGKILL)
+    assert gone, "the server outlived its parent"
+    assert not sock.exists()
     rc = subprocess.call([sys.executable, "-m", "redlearn.warm", sys.executable, "-c",
-                          f"import os; assert os.environ['{warm.ENV_SOCKET}']"], env=env)
+                          f"import os; assert os.environ['{warm.ENV_SOCKET}'].endswith('.sock')"],
+                         env={**os.environ, "REDLEARN_WARM_PRELOAD": "none"})
     assert rc == 0
+
+
+def test_an_edited_package_is_not_served(tmp_path: Path) -> None:
+    """Once a module of the package changes on disk, the server's preloaded code is out of
+    date: the job runs in its own process, on the code on disk."""
+    import shutil
+
+    pkg = tmp_path / "pkg"
+    shutil.copytree(Path(warm.__file__).resolve().parent, pkg / "redlearn",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    env = {**os.environ, "REDLEARN_WARM_PRELOAD": "none", "PYTHONPATH": str(pkg)}
+    sock = str(tmp_path / "s.sock")
+    srv = subprocess.Popen([sys.executable, "-m", "redlearn.warm", "--serve", sock,
+                            str(os.getpid())], env=env, cwd=pkg)
+    try:
+        for _ in range(300):
+            if os.path.exists(sock):
+                break
+            time.sleep(0.05)
+        rc, _, stderr, out, client_pid = _job(tmp_path, sock)
+        assert rc == 0, stderr
+        assert int(out.read_text().split()[3]) != client_pid  # served
+        edited = pkg / "redlearn" / "metrics.py"
+        edited.write_text(edited.read_text() + "\n# an edit during the run\n")
+        rc, _, stderr, out, client_pid = _job(tmp_path, sock)
+        assert rc == 0, stderr
+        assert int(out.read_text().split()[3]) == client_pid  # refused: run on its own
+    finally:
+        srv.terminate()
+        srv.wait(timeout=10)
 
 
 def test_every_workflow_script_starts_by_forwarding() -> None:

@@ -15,7 +15,7 @@ that group's kernels (the other groups' stay).
 fresh clone (and every copy of the tree) compiled all the kernels again: about 3 CPU-minutes
 on the development machine, half of a cold ``make unit``. The kernels of a group are instead
 cached in a folder named after the group's content hash and numba's version,
-``<root>/<group>-<hash>-numba<version>/<folder of the file>``, where the root is
+``<root>/<group>-<hash>-<numba, llvmlite, numpy versions>/<folder of the file>``, where the root is
 ``$REDLEARN_NUMBA_CACHE`` or else ``$XDG_CACHE_HOME/redlearn/numba`` (``~/.cache/redlearn/numba``):
 two clones of the same kernel sources share their compiled kernels, and an edit moves its group
 to a new folder (the old one is left for the other clones; delete the root to reclaim the space,
@@ -100,8 +100,13 @@ def shared_root() -> Path | None:
 
 
 def shared_folder(group: str, root: Path) -> Path:
-    """The folder of ``group``'s kernels under ``root``: named after its content and numba."""
-    return root / f"{group}-{stamp(group).hex()[:16]}-numba{numba.__version__}"
+    """The folder of ``group``'s kernels under ``root``: named after its content and the
+    versions of numba, llvmlite and numpy."""
+    import llvmlite
+    import numpy
+
+    versions = f"numba{numba.__version__}-llvmlite{llvmlite.__version__}-numpy{numpy.__version__}"
+    return root / f"{group}-{stamp(group).hex()[:16]}-{versions}"
 
 
 class _GroupStampMixin:

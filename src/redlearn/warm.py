@@ -27,6 +27,7 @@ server (``REDLEARN_WARM=off``) to measure a job's memory.
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import os
 import pickle
@@ -38,7 +39,6 @@ import struct
 import subprocess
 import sys
 import tempfile
-import threading
 import traceback
 from pathlib import Path
 
@@ -117,22 +117,51 @@ def forward(smk: object, script: str) -> None:
     sys.exit(_STATUS.unpack(status)[0])
 
 
-def _watch(conn: socket.socket) -> None:
-    """In a job's child: exit when the job's process (the other end of ``conn``) is gone."""
-    try:
-        while conn.recv(1):
-            pass
-    except OSError:
-        pass
-    os._exit(1)
+def _sources_stamp() -> tuple:
+    """The stat of every module of the ``redlearn`` package: the server takes no job once it
+    changes (an edit during a run), so that no job runs code older than what is on disk."""
+    root = Path(__file__).resolve().parent
+    return tuple((str(p), st.st_mtime_ns, st.st_size)
+                 for p in sorted(root.rglob("*.py")) for st in (p.stat(),))
 
 
-def _run_job(conn: socket.socket) -> int:
-    """In a forked child: take the job from ``conn`` and run its script; the exit status."""
-    global _in_child
-    _in_child = True
+def _receive(conn: socket.socket) -> tuple[dict, list[int]]:
+    """A job sent by :func:`forward`: its description and its stdin, stdout, stderr."""
+    conn.settimeout(10.0)
     head, fds, _, _ = socket.recv_fds(conn, _HEADER.size, 3)
     job = pickle.loads(_recv_exact(conn, _HEADER.unpack(head)[0]))
+    conn.settimeout(None)
+    if len(fds) != 3:
+        raise OSError(f"expected 3 file descriptors, got {len(fds)}")
+    return job, fds
+
+
+def _exit_child(status: int) -> None:
+    """End a job's child as an interpreter ends (atexit handlers, a collection, the Python and C
+    streams flushed), but without the server's own teardown."""
+    import atexit
+    import ctypes
+    import gc
+
+    try:
+        atexit._run_exitfuncs()
+        gc.collect()
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (OSError, ValueError):
+                pass
+        ctypes.CDLL(None).fflush(None)
+    finally:
+        os._exit(status)
+
+
+def _run_job(job: dict, fds: list[int]) -> int:
+    """In a forked child: run the job's script with its streams, folder and environment."""
+    global _in_child
+    _in_child = True
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    signal.signal(signal.SIGINT, signal.default_int_handler)  # Ctrl-C as in a cold job
     for fd, target in zip(fds, (0, 1, 2), strict=True):
         os.dup2(fd, target)
         os.close(fd)
@@ -142,8 +171,10 @@ def _run_job(conn: socket.socket) -> int:
     os.environ.pop(ENV_SOCKET, None)  # the script's own forward() runs it here
     sys.path[:] = job["path"]
     sys.argv = [job["script"]]
-    threading.Thread(target=_watch, args=(conn,), daemon=True).start()
-    conn.sendall(_STARTED)
+    # buffered as a new interpreter's streams would be over these descriptors
+    unbuffered = bool(os.environ.get("PYTHONUNBUFFERED"))
+    sys.stdout.reconfigure(line_buffering=os.isatty(1), write_through=unbuffered)
+    sys.stderr.reconfigure(line_buffering=True, write_through=unbuffered)
     try:
         runpy.run_path(job["script"], init_globals={"snakemake": job["snakemake"]},
                        run_name="__main__")
@@ -158,58 +189,96 @@ def _run_job(conn: socket.socket) -> int:
         return 1
 
 
+def _status(wait_status: int) -> int:
+    """A process's exit status as a shell reports it (128 + N for a death by signal N)."""
+    if os.WIFSIGNALED(wait_status):
+        return 128 + os.WTERMSIG(wait_status)
+    return os.WEXITSTATUS(wait_status)
+
+
 def serve(path: str, parent: int) -> None:
-    """Import :data:`PRELOAD`, then fork a child per connection on the socket ``path`` until the
-    process ``parent`` is gone or a SIGTERM comes."""
+    """Import :data:`PRELOAD`, then fork a child per job sent on the socket ``path`` until the
+    process ``parent`` is gone or a SIGTERM comes. The server keeps each job's connection: it
+    sends the child's exit status when the child ends, and kills the child when the job's
+    process is gone (the connection closed), even if the child is inside a compiled kernel."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is for Snakemake and the jobs
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))
     if os.environ.get(ENV_PRELOAD, "").strip().lower() != "none":
         for name in PRELOAD:
             try:
                 importlib.import_module(name)
-            except ImportError:
-                pass
+            except Exception as e:  # noqa: BLE001 - a job imports it itself, as without us
+                print(f"redlearn.warm: not preloaded: {name} ({e})", file=sys.stderr)
         from numba.core.registry import cpu_target
 
         cpu_target.target_context  # noqa: B018 - numba's registries, loaded once here
-    signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))
     max_jobs = int(os.environ.get("REDLEARN_WARM_MAX_JOBS", MAX_JOBS))
-    children: set[int] = set()
+    stamp = _sources_stamp()
+    jobs: dict[int, socket.socket] = {}  # child pid -> the job's connection
     server = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
-    server.bind(path + ".tmp")
+    try:
+        server.bind(path + ".tmp")
+    except OSError as e:
+        print(f"redlearn.warm: no server ({e}); the jobs start cold", file=sys.stderr)
+        return
     server.listen(64)
     os.replace(path + ".tmp", path)  # jobs see the socket only when it accepts
     try:
         while os.getppid() == parent:
-            children -= {pid for pid in children if os.waitpid(pid, os.WNOHANG)[0]}
-            if not select.select([server], [], [], 1.0)[0]:
-                continue
-            conn, _ = server.accept()
-            if len(children) >= max_jobs:
-                conn.close()  # the job runs in its own process
-                continue
-            for stream in (sys.stdout, sys.stderr):
-                stream.flush()
-            pid = os.fork()
-            if pid == 0:
-                status = 1
-                try:
-                    server.close()
-                    signal.signal(signal.SIGTERM, signal.SIG_DFL)
-                    status = _run_job(conn)
-                finally:
-                    for stream in (sys.stdout, sys.stderr):
-                        try:
-                            stream.flush()
-                        except (OSError, ValueError):
-                            pass
+            for pid in list(jobs):  # ended children: their status to their job
+                done, wait_status = os.waitpid(pid, os.WNOHANG)
+                if done:
+                    conn = jobs.pop(pid)
                     try:
-                        conn.sendall(_STATUS.pack(status))
+                        conn.sendall(_STATUS.pack(_status(wait_status)))
+                    except OSError:
+                        pass
+                    conn.close()
+            pids = {conn: pid for pid, conn in jobs.items()}
+            ready = select.select([server, *pids], [], [], 0.2)[0]
+            for conn in ready:
+                if conn is not server:  # the job's process is gone: so is its child
+                    with contextlib.suppress(ProcessLookupError):
+                        os.kill(pids[conn], signal.SIGKILL)
+                    continue
+                conn, _ = server.accept()
+                try:
+                    job, fds = _receive(conn)
+                except (OSError, EOFError, pickle.UnpicklingError, struct.error):
+                    conn.close()
+                    continue
+                if len(jobs) >= max_jobs or _sources_stamp() != stamp:
+                    for fd in fds:
+                        os.close(fd)
+                    conn.close()  # refused: the job runs in its own process
+                    continue
+                for stream in (sys.stdout, sys.stderr):
+                    stream.flush()
+                pid = os.fork()
+                if pid == 0:
+                    status = 1
+                    try:
+                        server.close()
+                        for other in jobs.values():
+                            other.close()
+                        conn.close()
+                        status = _run_job(job, fds)
                     finally:
-                        os._exit(status)
-            children.add(pid)
-            conn.close()
+                        _exit_child(status)
+                for fd in fds:
+                    os.close(fd)
+                jobs[pid] = conn
+                try:
+                    conn.sendall(_STARTED)
+                except OSError:
+                    with contextlib.suppress(ProcessLookupError):
+                        os.kill(pid, signal.SIGKILL)
     finally:
         server.close()
         Path(path).unlink(missing_ok=True)
+        for pid in jobs:
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGKILL)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -231,15 +300,15 @@ def main(argv: list[str] | None = None) -> int:
         server = subprocess.Popen([sys.executable, "-m", "redlearn.warm", "--serve", path,
                                    str(os.getpid())], stdin=subprocess.DEVNULL,
                                   stdout=subprocess.DEVNULL)
-        # Ctrl-C reaches the command itself (same process group), which stops its jobs; a
-        # SIGTERM to this process is passed on to it
-        sigint = signal.signal(signal.SIGINT, signal.SIG_IGN)
         try:
             proc = subprocess.Popen(argv, env={**os.environ, ENV_SOCKET: path})
+            # Ctrl-C reaches the command itself (same process group), which stops its jobs; a
+            # SIGTERM to this process is passed on to it
+            signal.signal(signal.SIGINT, signal.SIG_IGN)
             signal.signal(signal.SIGTERM, lambda *_: proc.send_signal(signal.SIGTERM))
-            return proc.wait()
+            rc = proc.wait()
+            return 128 - rc if rc < 0 else rc
         finally:
-            signal.signal(signal.SIGINT, sigint)
             server.terminate()
             try:
                 server.wait(timeout=10)
