@@ -233,3 +233,14 @@ def test_every_workflow_script_starts_by_forwarding() -> None:
         body = ast.parse(path.read_text()).body
         assert ast.unparse(body[1]) == "from redlearn.warm import forward", path
         assert ast.unparse(body[2]) == "forward(snakemake, __file__)", path
+
+
+def test_the_command_and_the_jobs_get_ctrl_c() -> None:
+    """Ctrl-C is for Snakemake (which stops its jobs) and the jobs: the command run by
+    ``python -m redlearn.warm`` does not inherit an ignored SIGINT."""
+    out = subprocess.run(
+        [sys.executable, "-m", "redlearn.warm", sys.executable, "-c",
+         "import signal; print(signal.getsignal(signal.SIGINT) is signal.default_int_handler)"],
+        env={**os.environ, "REDLEARN_WARM_PRELOAD": "none"}, capture_output=True, text=True,
+        check=True)
+    assert out.stdout.strip() == "True"
