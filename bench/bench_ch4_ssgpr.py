@@ -117,7 +117,7 @@ def loop_rates(args, cfg: dict, params: dict, D: int) -> dict:
     sys.path.insert(0, str(Path(__file__).parent))
     from bench_control import timed_loop  # the over-constrained loop of bench_control.py
 
-    from redlearn.experiments.ch4 import _task1_start
+    from redlearn.experiments.ch4.cases import _task1_start
 
     arm, analytic = planar_arm(cfg["robot"]), analytic_arm(cfg["robot"])
     _, q0 = _task1_start(analytic, cfg["ch4"]["over"])

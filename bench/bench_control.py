@@ -85,12 +85,9 @@ from redlearn.control import (  # noqa: E402
     TaskController,
     linalg,
 )
-from redlearn.experiments.ch4.lwpr import (  # noqa: E402
-    kinematics_dataset,
-    lwpr_factory,
-    make_lwpr,
-)
-from redlearn.experiments.ch6 import states as ch6_states
+from redlearn.experiments.ch4.lwpr import lwpr_factory  # noqa: E402
+from redlearn.experiments.ch6 import states as ch6_states  # noqa: E402
+from redlearn.experiments.common.learners import kinematics_dataset, make_lwpr  # noqa: E402
 from redlearn.experiments.common.sampling import random_configurations, train_rng  # noqa: E402
 from redlearn.robots import AnalyticArm, PlanarArm, thesis_arm  # noqa: E402
 from redlearn.sim import PyBulletArm  # noqa: E402
