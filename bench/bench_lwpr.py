@@ -237,6 +237,10 @@ def print_load(n_runs: int, load0: tuple[float, float, float]) -> None:
           f"{' '.join(f'{v:.2f}' for v in os.getloadavg())} (2 cores; other jobs slow this)")
 
 
+ISSUE27: dict[str, tuple[str, bool]] = {}
+"""Issue 27 §1's targets, filled by the workloads that measure them: name -> (figure, met)."""
+
+
 def run_thesis(args: argparse.Namespace) -> None:
     params = thesis_params()
     Q, Qt = streams(args)
@@ -293,6 +297,10 @@ def run_thesis(args: argparse.Namespace) -> None:
           f"{best['upd_single'] / EXTERNAL_UPDATES_PER_S:.2f}x update(); predict_J "
           f"{best['pj_single'] / EXTERNAL_PREDICT_J_PER_S:.2f}x single call, "
           f"{best['pj_batch'] / EXTERNAL_PREDICT_J_PER_S:.2f}x batch")
+    lead = best["ups"] / EXTERNAL_UPDATES_PER_S
+    ISSUE27["thesis"] = (f"the thesis's stream (Table 4.1 as printed) >= "
+                         f"{CH5_TARGET_THESIS_LEAD:.0f}x the reference's updates/s (SPEC.md's "
+                         f"figure, not run here): {lead:.2f}x", lead >= CH5_TARGET_THESIS_LEAD)
     print(f"targets: {TARGET_UPDATES_PER_S:.0f} updates/s: "
           f"{'met' if best['ups'] >= TARGET_UPDATES_PER_S else 'NOT met'}; "
           f"{TARGET_PREDICT_J_PER_S:.0f} predict_J/s: "
@@ -446,6 +454,7 @@ def run_raw(args: argparse.Namespace) -> None:
     t1 = 2 * best["sps2"] >= TARGET_RAW_LEAD * EXTERNAL_RAW_MODEL_UPDATES_20K
     t2 = 5000 < n and best["sps2_5000"] >= TARGET_RAW_LEAD * ext_sps
     t3 = best["pj2_single"] >= TARGET_RAW_PREDICT_J_PER_S
+    ISSUE27["raw"] = ("the raw reading's leads kept (this workload's targets 1 and 2)", t1 and t2)
     print(f"targets: (1) 2-output model-updates/s over {n} >= {TARGET_RAW_LEAD:.0f}x "
           f"{EXTERNAL_RAW_MODEL_UPDATES_20K:.0f} = "
           f"{TARGET_RAW_LEAD * EXTERNAL_RAW_MODEL_UPDATES_20K:.0f}: {'met' if t1 else 'NOT met'};"
@@ -606,6 +615,14 @@ def run_ch6(args: argparse.Namespace) -> None:
               f"{'/'.join(map(str, after))}")
     t1 = all(best[f"{n}_sps"] >= TARGET_CH6_LEAD * ref["sps"] for n, ref in refs.items()
              if n == "id3_table61")
+    if "id2_traj_prune" in refs:
+        lead = best["id2_traj_prune_sps"] / refs["id2_traj_prune"]["sps"]
+        ISSUE27["id2"] = (f"id2_traj_prune >= {CH5_TARGET_ID2_LEAD:.0f}x the reference's samples/s "
+                          f"(its file): {lead:.2f}x", lead >= CH5_TARGET_ID2_LEAD)
+    if "id3_table61" in refs:
+        lead = best["id3_table61_sps"] / refs["id3_table61"]["sps"]
+        ISSUE27["table61"] = (f"Table 6.1's lead kept (id3_table61 >= {TARGET_CH6_LEAD:.0f}x the "
+                              f"reference): {lead:.1f}x", lead >= TARGET_CH6_LEAD)
     t2 = best["iid_mups"] >= TARGET_CH6_LEAD * EXTERNAL_ID3_IID_MODEL_UPDATES
     t3 = all(best[f"{k}_{v}"] >= TARGET_CH6_STREAM for k in ("refine", "perturb")
              for v in ("sps", "pred"))
@@ -711,6 +728,8 @@ def run_ch5(args: argparse.Namespace) -> None:
               f"({args.ch5_updates / old['seconds']:.0f} updates/s); ratio "
               f"{old['ns_per_field'] / new['ns_per_field']:.2f}x")
     ok = new["ns_per_field"] <= CH5_TARGET_NS_PER_FIELD
+    ISSUE27["ch5"] = (f"chapter 5 (Fig 5.2 models) <= {CH5_TARGET_NS_PER_FIELD:.0f} ns per field "
+                      f"update: {new['ns_per_field']:.1f} ns", ok)
     print(f"  target: <= {CH5_TARGET_NS_PER_FIELD:.0f} ns per field update: "
           f"{'met' if ok else 'NOT met'}")
     print_load(2 * args.repeat, load0)
@@ -747,6 +766,13 @@ def main() -> None:
             print(json.dumps(measure_ch5(args)))
             continue
         {"thesis": run_thesis, "raw": run_raw, "ch6": run_ch6, "ch5": run_ch5}[w](args)
+    if ISSUE27:
+        print("\nissue 27 §1 targets (chosen before measuring; the chapter 5 robot loop's "
+              ">= 2,000 steps/s is bench_control.py --chapters 5's):")
+        for key in ("ch5", "thesis", "id2", "raw", "table61"):
+            if key in ISSUE27:
+                text, ok = ISSUE27[key]
+                print(f"  {text}: {'met' if ok else 'NOT met'}")
 
 
 if __name__ == "__main__":

@@ -47,8 +47,8 @@ _DIR = Path(__file__).resolve().parent
 #: per group of kernels, the files (relative to the ``redlearn`` package) that define them or
 #: the constants and intrinsics they compile in; this module is in each group
 GROUPS: dict[str, tuple[str, ...]] = {
-    "lwpr": ("numba_cache.py", "learners/stack_arrays.py", "learners/lwpr/layout.py",
-             "learners/lwpr/kernels.py"),
+    "lwpr": ("numba_cache.py", "learners/stack_arrays.py", "learners/prefetch.py",
+             "learners/lwpr/layout.py", "learners/lwpr/kernels.py"),
     "xcsf": ("numba_cache.py",) + tuple(
         f"learners/xcsf/{m}.py" for m in ("rng", "params", "population", "conditions", "rls",
                                           "deletion", "ga", "compaction", "core", "single")

@@ -36,6 +36,16 @@ number unchanged, bit for bit; ``bench/bench_lwpr.py`` measures the speed):
   An RF update divides ~30 times (means, PLS loadings and coefficients, the leave-one-out
   gradient), ~1.5 ns each on this machine, and the divisions stay divisions (``a / b``, not
   ``a * (1 / b)``), as in the reference.
+* The update kernels of 4 inputs or more are compiled with numba's SLP vectoriser (off by
+  default in numba; :func:`slp_vectorizer`, :data:`SLP_MIN_INPUTS`): a scalar division takes
+  ~1 ns here and an RF update of the chapter 5 models spends ~20 of its ~57 ns dividing, so
+  packing the independent ones (the n means, the n loadings of a PLS direction, the n input
+  variances) into vector divisions makes it ~8 % faster. Divisions that depend on each other, or sit in the loops over the R projections
+  (which stop at R), stay scalar.
+* The update walks the list of active RFs, jumping between records that the hardware
+  prefetcher cannot guess: the records of the RF :data:`PREFETCH_AHEAD` places down the list
+  are requested at the start of each update (:mod:`redlearn.learners.prefetch`; ~2 % on a
+  quiet machine, ~5 % with two such jobs sharing the caches).
 * What only predictions read — the scan-table copies of slope, mean_x, beta0 and the
   trustworthy flag, and the cached slope of the local model — is refreshed once per stream for
   the RFs an update touched (:func:`_refresh_scan`), not after each of their updates.
@@ -54,10 +64,12 @@ number unchanged, bit for bit; ``bench/bench_lwpr.py`` measures the speed):
 
 from __future__ import annotations
 
+import contextlib
 import functools
 
+import numba
 import numpy as np
-from numba import carray, njit
+from numba import carray, njit, types
 
 from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
 from redlearn.learners.lwpr.layout import (
@@ -83,7 +95,11 @@ from redlearn.learners.lwpr.layout import (
     S_PAD,
     layout_nb,
 )
+from redlearn.learners.prefetch import prefetch
 from redlearn.learners.stack_arrays import stack_f64
+
+PREFETCH_AHEAD = 2
+"""The update of an RF prefetches the records of the RF this many places down the list."""
 
 W_UPDATE_MIN = 0.001
 """An RF takes part in an update only if its activation exceeds this (SPEC §Update 1)."""
@@ -362,6 +378,7 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
         tau = par[P_TAU_LAMBDA]
         lam_f = par[P_FINAL_LAMBDA] * (1.0 - tau)
         two_n = 2.0 * n
+        f_read = o.size if meta else o.b  # the part of an F record an update reads
         # scratch of the size of the RF arrays: views of the caller's work arrays (see
         # update_work_sizes)
         qs = fw[0:cap]  # distances of all RFs
@@ -450,6 +467,15 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
                     nu += w > W_UPDATE_MIN
                 for iu in range(nu):
                     k = act[iu]
+                    # the records of an RF further down the list, on their way to the cache
+                    # while this one is updated (the list jumps between records; without it,
+                    # each update begins waiting for its record)
+                    if iu + PREFETCH_AHEAD < nu:
+                        kp = act[iu + PREFETCH_AHEAD]
+                        for c in range(0, o.g_size + 7, 8):
+                            prefetch(G, d, kp, min(c, o.g_size - 1))
+                        for c in range(0, f_read + 7, 8):
+                            prefetch(F, d, kp, min(c, f_read - 1))
                     w = wu[0, iu]
                     dwdq = wu[1, iu]
                     ddwdqdq = wu[2, iu]
@@ -836,7 +862,39 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
             f"_o{int(diag_only)}_m{int(meta)}")
     update_stream.__qualname__ = name
     update_stream.__name__ = name
-    return njit(cache=True, error_model="numpy")(update_stream)
+    compiled = njit(cache=True, error_model="numpy")(update_stream)
+    with slp_vectorizer() if n >= SLP_MIN_INPUTS else contextlib.nullcontext():
+        compiled.compile(UPDATE_SIGNATURE)  # or loaded from the cache
+    return compiled
+
+
+SLP_MIN_INPUTS = 4
+"""Update kernels for this many inputs or more are compiled with the SLP vectoriser: measured
+(20,000-sample random streams, 2 outputs, alternating runs) +4-9 % at n_in 4, +5 % at 6, +11 %
+at 9; at 2 and 3 no gain (−3 % to +3 %, the thesis stream −3 %), so those keep numba's default."""
+
+
+_f8_1, _f8_2, _f8_3 = types.float64[::1], types.float64[:, ::1], types.float64[:, :, ::1]
+UPDATE_SIGNATURE = (_f8_3, _f8_3, _f8_3, types.int64[:, ::1], _f8_1, _f8_1, _f8_2, _f8_2, _f8_2,
+                    types.int64, _f8_1, types.int64[::1])
+"""The argument types of an update kernel, as :class:`~redlearn.learners.lwpr.LWPR` calls it
+(C-contiguous arrays): compiled for them when the kernel is made, with the SLP vectoriser."""
+
+
+@contextlib.contextmanager
+def slp_vectorizer():
+    """numba's SLP vectoriser on for the compilations inside the block (it is off by default,
+    ``NUMBA_SLP_VECTORIZE``): it packs the independent operations of straight-line code into
+    vector instructions, e.g. the n divisions of an RF's means, ``(swl·m_i + w·x_i) / (swl + w)``,
+    into one ``vdivpd`` (a scalar division takes ~1 ns here, the vector one ~0.15 ns per value).
+    Vector instructions round each value as the scalar ones do, so the numbers are the same bit
+    for bit (``tools/lwpr_bits.py``)."""
+    old = numba.config.SLP_VECTORIZE
+    numba.config.SLP_VECTORIZE = 1
+    try:
+        yield
+    finally:
+        numba.config.SLP_VECTORIZE = old
 
 
 @njit(cache=True)
