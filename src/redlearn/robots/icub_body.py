@@ -1,0 +1,190 @@
+"""iCub beyond the left arm (issue 28, §7.2.2): the torso, both arms with their wrists and the
+neck of the iCub v1 of example-robot-data, as one reduced Pinocchio model of 4 to 20 joints.
+
+The thesis stops at 4 joints and names the limit: "going beyond 10 degrees of freedom, within a
+reasonable amount of time, is still out of reach with the current methods" (§7.2.2). The bodies
+of :data:`BODIES` grow from chapter 5's arm to the upper body:
+
+====  =====================================================================================
+dof   joints
+====  =====================================================================================
+4     left shoulder (3) + elbow: chapter 5's arm
+7     + the left wrist (3)
+10    torso (3) + left arm (7)
+17    torso + both arms
+20    torso + both arms + neck (3)
+====  =====================================================================================
+
+Every other joint is locked at 0 (the URDF's neutral posture: legs straight, the hands' joints
+are not in this URDF). Joint limits are the URDF's. Like chapter 5's :class:`~redlearn.robots.
+icub.ICubArm`, everything is in ``root_link`` (x backward, y to the robot's right, z up).
+
+Points: each hand's fingertip (chapter 5's, on the ``l_hand`` frame; the right one mirrored,
+which the same joint angles mirror to 1e-6 m: the URDF's numbers are rounded). Frames, for the
+models learnt by sub-chain (:mod:`redlearn.control.composition`): each shoulder's base (the
+placement of the first shoulder joint, fixed to the chest: it moves with the torso only) and the
+head (the gaze: its forward axis).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from redlearn.robots.icub import icub_urdf_path
+
+CHAINS: dict[str, tuple[str, ...]] = {
+    "torso": ("torso_pitch", "torso_roll", "torso_yaw"),
+    "left_arm": ("l_shoulder_pitch", "l_shoulder_roll", "l_shoulder_yaw", "l_elbow",
+                 "l_wrist_prosup", "l_wrist_pitch", "l_wrist_yaw"),
+    "right_arm": ("r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow",
+                  "r_wrist_prosup", "r_wrist_pitch", "r_wrist_yaw"),
+    "neck": ("neck_pitch", "neck_roll", "neck_yaw"),
+}
+"""The sub-chains, each from its base outwards."""
+
+BODIES: dict[int, tuple[str, ...]] = {
+    4: CHAINS["left_arm"][:4],
+    7: CHAINS["left_arm"],
+    10: CHAINS["torso"] + CHAINS["left_arm"],
+    17: CHAINS["torso"] + CHAINS["left_arm"] + CHAINS["right_arm"],
+    20: CHAINS["torso"] + CHAINS["left_arm"] + CHAINS["right_arm"] + CHAINS["neck"],
+}
+"""The controlled joints of each body, by its number of degrees of freedom."""
+
+POINTS: dict[str, tuple[str, str, tuple[float, float, float]]] = {
+    "left_hand": ("left_arm", "l_hand", (0.0625, 0.0, -0.016)),  # chapter 5's fingertip
+    "right_hand": ("right_arm", "r_hand", (0.0625, 0.0, 0.016)),  # its mirror image
+}
+"""The controlled points: (the chain that moves it, link, offset in that link's frame, m); a
+body has the points of the chains it moves."""
+
+BASE_FRAMES: dict[str, str] = {
+    "left_arm": "l_shoulder_pitch",
+    "right_arm": "r_shoulder_pitch",
+    "neck": "neck_pitch",
+}
+"""The base frame of a sub-chain: the placement of its first joint in the parent link (fixed to
+the chest), named ``<chain>_base``. Its pose depends on the torso's joints only."""
+
+_LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+
+
+@dataclass(frozen=True)
+class Pose:
+    """A frame's position (3) and orientation (3×3) in ``root_link``."""
+
+    position: np.ndarray
+    rotation: np.ndarray
+
+
+class ICubBody:
+    """The reduced Pinocchio model of a body of :data:`BODIES` (the analytic truth).
+
+    Positions and 3×n Jacobians of the points, poses and 6×n Jacobians (linear velocity of the
+    origin, angular velocity, both in ``root_link`` axes) of the frames, in ``root_link``.
+    """
+
+    def __init__(self, dof: int = 17) -> None:
+        if dof not in BODIES:
+            raise ValueError(f"dof must be one of {sorted(BODIES)}, got {dof!r}")
+        self.dof = dof
+        self.joints = BODIES[dof]
+        full = pin.buildModelFromUrdf(str(icub_urdf_path()))
+        lock = [full.getJointId(n) for n in full.names[1:] if n not in self.joints]
+        model = pin.buildReducedModel(full, lock, pin.neutral(full))
+        order = tuple(model.names[1:])
+        if sorted(order) != sorted(self.joints):
+            raise RuntimeError(f"unexpected reduced joints {order}")
+        #: column of each joint of :attr:`joints` in Pinocchio's order (its tree order)
+        self._col = np.array([order.index(j) for j in self.joints])
+        self.model = model
+        self.model.gravity.linear = np.array([0.0, 0.0, -9.81])
+        self.frame_ids: dict[str, int] = {}
+        for name, (chain, link, offset) in POINTS.items():
+            if CHAINS[chain][0] not in self.joints:
+                continue  # the other arm is not in this body
+            parent = self.model.getFrameId(link)
+            f = self.model.frames[parent]
+            placement = f.placement * pin.SE3(np.eye(3), np.asarray(offset, dtype=float))
+            self.frame_ids[name] = self.model.addFrame(
+                pin.Frame(name, f.parentJoint, parent, placement, pin.FrameType.OP_FRAME))
+        for chain, joint in BASE_FRAMES.items():
+            if joint not in self.joints:
+                continue
+            j = self.model.getJointId(joint)
+            parent_joint = self.model.parents[j]
+            placement = self.model.jointPlacements[j]
+            self.frame_ids[f"{chain}_base"] = self.model.addFrame(
+                pin.Frame(f"{chain}_base", parent_joint, 0, placement, pin.FrameType.OP_FRAME))
+        if "neck_yaw" in self.joints:
+            self.frame_ids["head"] = self.model.getFrameId("head")
+        self.data = self.model.createData()
+        self.n = self.model.nv
+        lo, hi = self.model.lowerPositionLimit, self.model.upperPositionLimit
+        self.lower = np.asarray(lo)[self._col].copy()
+        self.upper = np.asarray(hi)[self._col].copy()
+        self.points = tuple(p for p in POINTS if p in self.frame_ids)
+
+    # -- joint order: callers use the order of :attr:`joints`, Pinocchio its tree order -------
+    def _pin_q(self, q: np.ndarray) -> np.ndarray:
+        q = np.asarray(q, dtype=float)
+        if q.shape != (self.n,):
+            raise ValueError(f"q must have shape ({self.n},), got {q.shape}")
+        out = np.empty(self.n)
+        out[self._col] = q
+        return out
+
+    def columns(self, chain: str) -> np.ndarray:
+        """Indices (in :attr:`joints`) of the joints of a sub-chain of :data:`CHAINS`."""
+        return np.array([self.joints.index(j) for j in CHAINS[chain] if j in self.joints])
+
+    def _fid(self, name: str) -> int:
+        if name not in self.frame_ids:
+            raise ValueError(f"the {self.dof}-DOF body has no point or frame {name!r}; it has "
+                             f"{sorted(self.frame_ids)}")
+        return self.frame_ids[name]
+
+    def _kinematics(self, q: np.ndarray) -> None:
+        pin.computeJointJacobians(self.model, self.data, self._pin_q(q))
+        pin.updateFramePlacements(self.model, self.data)
+
+    def position(self, q: np.ndarray, point: str) -> np.ndarray:
+        """Position (3) of a point or a frame's origin."""
+        self._kinematics(q)
+        return self.data.oMf[self._fid(point)].translation.copy()
+
+    def pose(self, q: np.ndarray, frame: str) -> Pose:
+        """Position and orientation of a frame (or a point: the frame it is on, moved)."""
+        self._kinematics(q)
+        M = self.data.oMf[self._fid(frame)]
+        return Pose(M.translation.copy(), M.rotation.copy())
+
+    def frame_jacobian(self, q: np.ndarray, frame: str) -> np.ndarray:
+        """6×n Jacobian of a frame: rows 0-2 its origin's velocity, 3-5 its angular velocity
+        (``root_link`` axes); columns in the order of :attr:`joints`."""
+        self._kinematics(q)
+        J = pin.getFrameJacobian(self.model, self.data, self._fid(frame), _LWA)
+        return J[:, self._col]
+
+    def jacobian(self, q: np.ndarray, point: str) -> np.ndarray:
+        """3×n Jacobian of a point's position."""
+        return self.frame_jacobian(q, point)[:3]
+
+    def gaze(self, q: np.ndarray) -> np.ndarray:
+        """The gaze task's value: the lateral and vertical components (y, z of ``root_link``)
+        of the head's forward axis (the head frame's -x; straight ahead is -x of
+        ``root_link``, where both are 0)."""
+        return -self.pose(q, "head").rotation[1:, 0]
+
+    def gaze_jacobian(self, q: np.ndarray) -> np.ndarray:
+        """2×n Jacobian of :meth:`gaze`: the forward axis d turns as ḋ = ω × d."""
+        d = -self.pose(q, "head").rotation[:, 0]
+        omega = self.frame_jacobian(q, "head")[3:]
+        return np.cross(omega.T, d).T[1:]
+
+    def random_configurations(self, rng: np.random.Generator, n: int) -> np.ndarray:
+        """``n`` configurations drawn uniformly in the joint limits, shape (n, dof)."""
+        return rng.uniform(self.lower, self.upper, size=(n, self.n))

@@ -1,0 +1,112 @@
+"""iCub's upper body (issue 28): the bodies of 4 to 20 joints, the k-task projection on them
+(Eq. 1.34 applied recursively) and the hand's Jacobian composed from sub-chain models."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from redlearn.control.composition import compose_position_jacobian
+from redlearn.control.linalg import prioritized_stack
+from redlearn.robots.icub import ICubArm
+from redlearn.robots.icub_body import BODIES, CHAINS, ICubBody
+
+
+@pytest.fixture(scope="module")
+def bodies() -> dict[int, ICubBody]:
+    return {dof: ICubBody(dof) for dof in BODIES}
+
+
+def test_each_body_has_its_joints_and_the_urdf_limits(bodies) -> None:
+    for dof, body in bodies.items():
+        assert body.n == dof == len(set(body.joints))
+        assert np.all(body.upper > body.lower)
+    assert bodies[20].points == ("left_hand", "right_hand")
+    assert bodies[10].points == ("left_hand",)
+    with pytest.raises(ValueError, match="dof must be one of"):
+        ICubBody(12)
+    with pytest.raises(ValueError, match="no point or frame 'right_hand'"):
+        bodies[10].position(np.zeros(10), "right_hand")
+
+
+def test_the_4_dof_body_is_chapter_5s_arm(bodies) -> None:
+    """Its left hand is chapter 5's fingertip (the same URDF, joints, point; other limits)."""
+    arm, body = ICubArm(), bodies[4]
+    for q in ICubArm().random_configurations(np.random.default_rng(0), 20):
+        np.testing.assert_allclose(body.position(q, "left_hand"), arm.position(q), atol=1e-12)
+        np.testing.assert_allclose(body.jacobian(q, "left_hand"),
+                                   arm.jacobian(q), atol=1e-12)
+
+
+@pytest.mark.parametrize("dof", [10, 20])
+def test_jacobians_are_the_derivatives(bodies, dof: int) -> None:
+    body, h = bodies[dof], 1e-6
+    q = body.random_configurations(np.random.default_rng(dof), 1)[0]
+    E = np.eye(dof)
+    for point in body.points:
+        J = body.jacobian(q, point)
+        Jn = np.stack([(body.position(q + h * e, point) - body.position(q - h * e, point))
+                       / (2 * h) for e in E], axis=1)
+        np.testing.assert_allclose(J, Jn, atol=1e-8)
+    if dof == 20:
+        Jn = np.stack([(body.gaze(q + h * e) - body.gaze(q - h * e)) / (2 * h) for e in E], 1)
+        np.testing.assert_allclose(body.gaze_jacobian(q), Jn, atol=1e-8)
+
+
+def test_the_same_angles_mirror_the_hands(bodies) -> None:
+    body = bodies[17]
+    left, right = body.columns("left_arm"), body.columns("right_arm")
+    for q in body.random_configurations(np.random.default_rng(1), 10):
+        q[body.columns("torso")] = 0.0
+        q[right] = q[left]
+        pl, pr = body.position(q, "left_hand"), body.position(q, "right_hand")
+        np.testing.assert_allclose(pr, pl * np.array([1.0, -1.0, 1.0]), atol=1e-5)
+
+
+def test_the_hand_jacobian_composed_from_exact_sub_chains_is_the_whole_chains(bodies) -> None:
+    """The 17-joint body's left-hand Jacobian equals the composition of two other models: the
+    shoulder base frame's pose and Jacobian from the 10-joint body (a function of the torso),
+    and the hand in the shoulder frame from the 7-joint arm (the torso locked at 0)."""
+    whole, torso_model, arm_model = bodies[17], bodies[10], bodies[7]
+    rest = arm_model.pose(np.zeros(7), "left_arm_base")  # the arm's base, torso at 0
+    t, la, ra = (whole.columns(c) for c in ("torso", "left_arm", "right_arm"))
+    for q in whole.random_configurations(np.random.default_rng(2), 20):
+        q10 = q[np.concatenate([t, la])]
+        base = torso_model.pose(q10, "left_arm_base")
+        J_base6 = torso_model.frame_jacobian(q10, "left_arm_base")[:, :3]
+        assert np.abs(torso_model.frame_jacobian(q10, "left_arm_base")[:, 3:]).max() == 0.0
+        a = rest.rotation.T @ (arm_model.position(q[la], "left_hand") - rest.position)
+        J_a = rest.rotation.T @ arm_model.jacobian(q[la], "left_hand")
+        Jb, Jc = compose_position_jacobian(base.rotation, J_base6, a, J_a)
+        J = whole.jacobian(q, "left_hand")
+        np.testing.assert_allclose(Jb, J[:, t], atol=1e-12)
+        np.testing.assert_allclose(Jc, J[:, la], atol=1e-12)
+        assert np.abs(J[:, ra]).max() == 0.0
+        np.testing.assert_allclose(base.position + base.rotation @ a,
+                                   whole.position(q, "left_hand"), atol=1e-12)
+
+
+def test_the_k_task_projection_keeps_each_higher_priority_task(bodies) -> None:
+    """Left hand (3), right hand (3), gaze (2), a conflicting second left-hand goal (3) and a
+    posture task (20) in the last null space: each task's velocity is the one the tasks above
+    it alone produce, to 1e-10, and the feasible ones are met."""
+    body = bodies[20]
+    rng = np.random.default_rng(3)
+    for q in body.random_configurations(rng, 10):
+        Js = [body.jacobian(q, "left_hand"), body.jacobian(q, "right_hand"),
+              body.gaze_jacobian(q), body.jacobian(q, "left_hand"), np.eye(20)]
+        nus = [rng.normal(size=J.shape[0]) for J in Js]
+        dims = np.array([J.shape[0] for J in Js])
+        J, nu = np.vstack(Js), np.concatenate(nus)
+        qd = prioritized_stack(J, nu, dims)
+        stop = 0
+        for k in range(1, len(Js)):
+            stop += dims[k - 1]
+            qd_k = prioritized_stack(J[:stop], nu[:stop], dims[:k])
+            np.testing.assert_allclose(J[:stop] @ qd, J[:stop] @ qd_k, atol=1e-10)
+        np.testing.assert_allclose(J[:8] @ qd, nu[:8], atol=1e-10)  # 8 rows of 20 joints
+        assert np.abs(J[8:11] @ qd - nu[8:11]).max() > 1e-3  # the conflict is real
+
+
+def test_chains_partition_the_20_joints() -> None:
+    assert sorted(sum(CHAINS.values(), ())) == sorted(BODIES[20])
