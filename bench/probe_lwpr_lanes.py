@@ -120,7 +120,8 @@ def scalar(F, act, W, xn, y, out):
 
 
 
-def make_lane(L):
+def make_lane(L, compute=True):
+    """The update across L fields; with ``compute`` False, its gather and scatter alone."""
     A1, A2, A3, A4 = SIZE * L, n * n * L, n * L, 8 * L
     def lane(F, act, W, xn, y, out):
         na = act.shape[0]
@@ -139,100 +140,82 @@ def make_lane(L):
                 for f in range(SIZE):
                     S[f, l] = F[k, f]
                 tmp[0, l] = W[g0 + min(l, m - 1)]
-            for l in range(L):
-                w = tmp[0, l]
-                swl = S[SW, l] * S[LAM, l]
-                tmp[1, l] = swl
-                tmp[2, l] = swl + w
-            for i in range(n):
+            if compute:
                 for l in range(L):
-                    mx = (tmp[1, l] * S[MX + i, l] + tmp[0, l] * xn[i]) / tmp[2, l]
-                    S[MX + i, l] = mx
-                    xmz[i, l] = xn[i] - mx
-                    xres[i, l] = xn[i] - mx
-            for l in range(L):
-                beta0 = (tmp[1, l] * S[B0, l] + tmp[0, l] * y) / tmp[2, l]
-                S[B0, l] = beta0
-                tmp[3, l] = y - beta0
-            for j in range(n):
-                for l in range(L):
-                    sj = 0.0
-                    for i in range(n):
-                        sj += S[U + j * n + i, l] * xres[j * n + i, l]
-                    sold[j, l] = sj
-                if j + 1 < n:
-                    for i in range(n):
-                        for l in range(L):
-                            xres[(j + 1) * n + i, l] = (xres[j * n + i, l]
-                                                 - S[P + j * n + i, l] * sold[j, l])
-            for l in range(L):
-                yres = 0.0
-                ymz = tmp[3, l]
-                for j in range(n):
-                    yres += S[BETA + j, l] * sold[j, l]
-                    ecv[j, l] = ymz - yres
-                yt[0, l] = ymz
-                for j in range(1, n):
-                    yt[j, l] = ecv[j - 1, l]
-            for j in range(n):
-                for l in range(L):
-                    act_j = j < S[NREG, l]
                     w = tmp[0, l]
-                    lam = S[LAM + j, l]
-                    sw = S[SW + j, l] * lam + w
-                    S[SW + j, l] = sw if act_j else S[SW + j, l]
-                    lam_slow = 0.9 + 0.1 * lam
-                    tj = yt[j, l]
-                    sj = sold[j, l]
-                    nrm = 0.0
-                    for i in range(n):
-                        v = lam_slow * S[SXY + j * n + i, l] + w * tj * xres[j * n + i, l]
-                        nrm += v * v
-                        S[SXY + j * n + i, l] = v if act_j else S[SXY + j * n + i, l]
-                    inv = 1.0 / np.sqrt(nrm)
-                    upd = act_j and nrm > 1e-24
-                    for i in range(n):
-                        u = S[SXY + j * n + i, l] * inv
-                        S[U + j * n + i, l] = u if upd else S[U + j * n + i, l]
-                    ss2 = lam * S[SS2 + j, l] + w * sj * sj
-                    S[SS2 + j, l] = ss2 if act_j else S[SS2 + j, l]
-                    ssy = lam * S[SSY + j, l] + w * tj * sj
-                    S[SSY + j, l] = ssy if act_j else S[SSY + j, l]
-                    for i in range(n):
-                        v = lam * S[SSX + j * n + i, l] + w * sj * xres[j * n + i, l]
-                        p = v / ss2
-                        S[SSX + j * n + i, l] = v if act_j else S[SSX + j * n + i, l]
-                        S[P + j * n + i, l] = p if act_j else S[P + j * n + i, l]
-                    b = ssy / ss2
-                    S[BETA + j, l] = b if act_j else S[BETA + j, l]
+                    swl = S[SW, l] * S[LAM, l]
+                    tmp[1, l] = swl
+                    tmp[2, l] = swl + w
+                for i in range(n):
+                    for l in range(L):
+                        mx = (tmp[1, l] * S[MX + i, l] + tmp[0, l] * xn[i]) / tmp[2, l]
+                        S[MX + i, l] = mx
+                        xmz[i, l] = xn[i] - mx
+                        xres[i, l] = xn[i] - mx
+                for l in range(L):
+                    beta0 = (tmp[1, l] * S[B0, l] + tmp[0, l] * y) / tmp[2, l]
+                    S[B0, l] = beta0
+                    tmp[3, l] = y - beta0
+                for j in range(n):
+                    for l in range(L):
+                        sj = 0.0
+                        for i in range(n):
+                            sj += S[U + j * n + i, l] * xres[j * n + i, l]
+                        sold[j, l] = sj
+                    if j + 1 < n:
+                        for i in range(n):
+                            for l in range(L):
+                                xres[(j + 1) * n + i, l] = (xres[j * n + i, l]
+                                                     - S[P + j * n + i, l] * sold[j, l])
+                for l in range(L):
+                    yres = 0.0
+                    ymz = tmp[3, l]
+                    for j in range(n):
+                        yres += S[BETA + j, l] * sold[j, l]
+                        ecv[j, l] = ymz - yres
+                    yt[0, l] = ymz
+                    for j in range(1, n):
+                        yt[j, l] = ecv[j - 1, l]
+                for j in range(n):
+                    for l in range(L):
+                        act_j = j < S[NREG, l]
+                        w = tmp[0, l]
+                        lam = S[LAM + j, l]
+                        sw = S[SW + j, l] * lam + w
+                        S[SW + j, l] = sw if act_j else S[SW + j, l]
+                        lam_slow = 0.9 + 0.1 * lam
+                        tj = yt[j, l]
+                        sj = sold[j, l]
+                        nrm = 0.0
+                        for i in range(n):
+                            v = lam_slow * S[SXY + j * n + i, l] + w * tj * xres[j * n + i, l]
+                            nrm += v * v
+                            S[SXY + j * n + i, l] = v if act_j else S[SXY + j * n + i, l]
+                        inv = 1.0 / np.sqrt(nrm)
+                        upd = act_j and nrm > 1e-24
+                        for i in range(n):
+                            u = S[SXY + j * n + i, l] * inv
+                            S[U + j * n + i, l] = u if upd else S[U + j * n + i, l]
+                        ss2 = lam * S[SS2 + j, l] + w * sj * sj
+                        S[SS2 + j, l] = ss2 if act_j else S[SS2 + j, l]
+                        ssy = lam * S[SSY + j, l] + w * tj * sj
+                        S[SSY + j, l] = ssy if act_j else S[SSY + j, l]
+                        for i in range(n):
+                            v = lam * S[SSX + j * n + i, l] + w * sj * xres[j * n + i, l]
+                            p = v / ss2
+                            S[SSX + j * n + i, l] = v if act_j else S[SSX + j * n + i, l]
+                            S[P + j * n + i, l] = p if act_j else S[P + j * n + i, l]
+                        b = ssy / ss2
+                        S[BETA + j, l] = b if act_j else S[BETA + j, l]
+            else:  # the records moved in and out with one value touched
+                for l in range(L):
+                    S[0, l] += 1e-300
             for l in range(m):
                 k = act[g0 + l]
                 for f in range(SIZE):
                     F[k, f] = S[f, l]
                 out[g0 + l] = tmp[3, l]
     return lane
-
-
-
-def make_gs(L):
-    A1 = SIZE * L
-    def gs(F, act, W, xn, y, out):
-        na = act.shape[0]
-        S = carray(stack_f64(A1), (SIZE, L))
-        for g0 in range(0, na, L):
-            m = min(L, na - g0)
-            for l in range(L):
-                k = act[g0 + min(l, m - 1)]
-                for f in range(SIZE):
-                    S[f, l] = F[k, f]
-            for l in range(L):
-                S[0, l] += 1e-300
-            for l in range(m):
-                k = act[g0 + l]
-                for f in range(SIZE):
-                    F[k, f] = S[f, l]
-    return gs
-
 
 
 def compiled(fn):
@@ -271,7 +254,7 @@ def main() -> None:
     print(f"  scalar, one RF after the other:     {ns:6.1f} ns per RF")
     for L in (4, 8):
         ns_l, Fl, outl = timed(compiled(make_lane(L)), F0, act, W, xn, 0.3)
-        ns_g, _, _ = timed(compiled(make_gs(L)), F0, act, W, xn, 0.3)
+        ns_g, _, _ = timed(compiled(make_lane(L, compute=False)), F0, act, W, xn, 0.3)
         same = np.array_equal(Fs.view(np.uint64), Fl.view(np.uint64)) and np.array_equal(
             outs.view(np.uint64), outl.view(np.uint64))
         print(f"  across {L} fields (gathered):       {ns_l:6.1f} ns per RF, of which the "
