@@ -1,8 +1,7 @@
 """Why LWPR's update is not run across receptive fields (issue 27 §1): a probe.
 
-The means and the incremental PLS of one RF update (SPEC §Update 1.a-1.b, thesis Eq. 2.7
-the
-chapter 5 shape: n_in 4, R 2-4 projections), on 488 of 1,017 records (the share of the Fig 5.2
+The means and the incremental PLS of one RF update (SPEC §Update 1.a-1.b, thesis Eq. 2.7;
+the chapter 5 shape: n_in 4, R 2-4 projections), on 488 of 1,017 records (the share of the Fig 5.2
 models' fields an update touches), written three ways and compiled with the SLP vectoriser:
 
 * ``scalar``: one RF after the other, as ``redlearn.learners.lwpr.kernels`` does;
@@ -42,8 +41,6 @@ SSY = SS2 + n
 BETA = SSY + n
 NREG = BETA + n
 SIZE = NREG + 1
-
-
 
 
 def scalar(F, act, W, xn, y, out):
@@ -117,7 +114,6 @@ def scalar(F, act, W, xn, y, out):
                 F[k, P + j * n + i] = v / ss2
             F[k, BETA + j] = F[k, SSY + j] / ss2
         out[ia] = ymz
-
 
 
 def make_lane(L, compute=True):
@@ -218,9 +214,14 @@ def make_lane(L, compute=True):
     return lane
 
 
+SIGNATURE = "void(f8[:, ::1], i8[::1], f8[::1], f8[::1], f8, f8[::1])"
+
+
 def compiled(fn):
+    """``fn`` compiled now (for :data:`SIGNATURE`), with the SLP vectoriser, as the LWPR update
+    kernels of 4 inputs are."""
     with slp_vectorizer():
-        return njit(error_model="numpy")(fn)
+        return njit(SIGNATURE, error_model="numpy")(fn)
 
 
 def timed(fn, F0, act, W, xn, y, reps: int = 200) -> tuple[float, np.ndarray, np.ndarray]:

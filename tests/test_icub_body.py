@@ -63,27 +63,73 @@ def test_the_same_angles_mirror_the_hands(bodies) -> None:
         np.testing.assert_allclose(pr, pl * np.array([1.0, -1.0, 1.0]), atol=1e-5)
 
 
-def test_the_hand_jacobian_composed_from_exact_sub_chains_is_the_whole_chains(bodies) -> None:
-    """The 17-joint body's left-hand Jacobian equals the composition of two other models: the
-    shoulder base frame's pose and Jacobian from the 10-joint body (a function of the torso),
-    and the hand in the shoulder frame from the 7-joint arm (the torso locked at 0)."""
-    whole, torso_model, arm_model = bodies[17], bodies[10], bodies[7]
-    rest = arm_model.pose(np.zeros(7), "left_arm_base")  # the arm's base, torso at 0
-    t, la, ra = (whole.columns(c) for c in ("torso", "left_arm", "right_arm"))
+@pytest.mark.parametrize("side", ["left", "right"])
+def test_the_hand_jacobian_composed_from_exact_sub_chains_is_the_whole_chains(
+        bodies, side: str) -> None:
+    """The 20-joint body's hand Jacobian equals the composition of two smaller models: the
+    shoulder base frame's pose and 6×3 Jacobian from a torso model (the 10- or 17-joint body,
+    where it depends on the torso only), and the hand in the shoulder frame from an arm model
+    with the torso locked at 0 (the 7-joint left arm; the 17-joint body with the torso at 0
+    for the right arm)."""
+    whole = bodies[20]
+    hand, base_name, chain = f"{side}_hand", f"{side}_arm_base", f"{side}_arm"
+    torso_model = bodies[10] if side == "left" else bodies[17]
+    arm_model = bodies[7] if side == "left" else bodies[17]
+    t, c = whole.columns("torso"), whole.columns(chain)
+    tt, tc = torso_model.columns("torso"), torso_model.columns(chain)
+    ac = arm_model.columns(chain)
+    rest = arm_model.pose(np.zeros(arm_model.n), base_name)  # the arm's base, torso at 0
     for q in whole.random_configurations(np.random.default_rng(2), 20):
-        q10 = q[np.concatenate([t, la])]
-        base = torso_model.pose(q10, "left_arm_base")
-        J_base6 = torso_model.frame_jacobian(q10, "left_arm_base")[:, :3]
-        assert np.abs(torso_model.frame_jacobian(q10, "left_arm_base")[:, 3:]).max() == 0.0
-        a = rest.rotation.T @ (arm_model.position(q[la], "left_hand") - rest.position)
-        J_a = rest.rotation.T @ arm_model.jacobian(q[la], "left_hand")
-        Jb, Jc = compose_position_jacobian(base.rotation, J_base6, a, J_a)
-        J = whole.jacobian(q, "left_hand")
+        qt = np.zeros(torso_model.n)
+        qt[tt], qt[tc] = q[t], q[c]
+        base = torso_model.pose(qt, base_name)
+        Jb6 = torso_model.frame_jacobian(qt, base_name)
+        assert np.abs(np.delete(Jb6, tt, axis=1)).max() == 0.0  # the torso moves it, alone
+        qa = np.zeros(arm_model.n)
+        qa[ac] = q[c]
+        a = rest.rotation.T @ (arm_model.position(qa, hand) - rest.position)
+        J_a = rest.rotation.T @ arm_model.jacobian(qa, hand)[:, ac]
+        Jb, Jc = compose_position_jacobian(base.rotation, Jb6[:, tt], a, J_a)
+        J = whole.jacobian(q, hand)
         np.testing.assert_allclose(Jb, J[:, t], atol=1e-12)
-        np.testing.assert_allclose(Jc, J[:, la], atol=1e-12)
-        assert np.abs(J[:, ra]).max() == 0.0
-        np.testing.assert_allclose(base.position + base.rotation @ a,
-                                   whole.position(q, "left_hand"), atol=1e-12)
+        np.testing.assert_allclose(Jc, J[:, c], atol=1e-12)
+        assert np.abs(np.delete(J, np.concatenate([t, c]), axis=1)).max() == 0.0
+        np.testing.assert_allclose(base.position + base.rotation @ a, whole.position(q, hand),
+                                   atol=1e-12)
+
+
+def test_a_base_frame_is_at_its_chains_first_joint(bodies) -> None:
+    import pinocchio as pin
+
+    body = bodies[20]
+    q = body.random_configurations(np.random.default_rng(4), 1)[0]
+    pin.forwardKinematics(body.model, body.data, body._pin_q(q))
+    for chain, joint in (("left_arm", "l_shoulder_pitch"), ("right_arm", "r_shoulder_pitch"),
+                         ("neck", "neck_pitch")):
+        j = body.model.getJointId(joint)
+        # the joint's placement in its parent, before the joint's own rotation
+        M = body.data.oMi[body.model.parents[j]] * body.model.jointPlacements[j]
+        pose = body.pose(q, f"{chain}_base")
+        np.testing.assert_allclose(pose.position, M.translation, atol=1e-14)
+        np.testing.assert_allclose(pose.rotation, M.rotation, atol=1e-14)
+        np.testing.assert_allclose(pose.position, body.data.oMi[j].translation, atol=1e-14)
+
+
+def test_the_20_joint_jacobians_touch_only_their_chains(bodies) -> None:
+    """Pinocchio orders the 20 joints torso, left arm, neck, right arm; the body's columns
+    are torso, left arm, right arm, neck: each task's Jacobian is zero on the others' joints."""
+    body = bodies[20]
+    q = body.random_configurations(np.random.default_rng(5), 1)[0]
+    cols = {c: body.columns(c) for c in ("torso", "left_arm", "right_arm", "neck")}
+    assert list(cols["neck"]) == [17, 18, 19] and list(cols["right_arm"]) == list(range(10, 17))
+    for task, free in (("left_hand", ("right_arm", "neck")), ("right_hand", ("left_arm", "neck"))):
+        J = body.jacobian(q, task)
+        for chain in free:
+            assert np.abs(J[:, cols[chain]]).max() == 0.0
+        assert np.abs(J[:, cols["torso"]]).max() > 0.01  # the torso moves both hands
+    G = body.gaze_jacobian(q)
+    assert np.abs(G[:, np.concatenate([cols["left_arm"], cols["right_arm"]])]).max() == 0.0
+    assert np.abs(G[:, cols["neck"]]).max() > 0.1
 
 
 def test_the_k_task_projection_keeps_each_higher_priority_task(bodies) -> None:

@@ -8,6 +8,7 @@ import platform
 import subprocess
 import sys
 
+import llvmlite.binding as llvm
 import numba
 import numpy as np
 import pytest
@@ -24,7 +25,14 @@ def test_the_model_calls_the_kernel_compiled_for_its_signature() -> None:
     m.partial_fit(rng.random((300, 4)), rng.random((300, 3)))  # grows the RF arrays
     m.update(rng.random(4), rng.random(3))
     m.update(list(rng.random(4)), list(rng.random(3)))
-    assert len(update_stream_kernel(*m._kernel_key).signatures) == 1
+    X, Y = rng.random((20, 4)), rng.random((20, 3))
+    X.flags.writeable = Y.flags.writeable = False
+    m.partial_fit(X, Y)  # read-only samples
+    kernel = update_stream_kernel(*m._kernel_key)
+    assert len(kernel.signatures) == 1
+    with pytest.raises(TypeError):  # any other types: an error, not a second compilation
+        kernel(m._G, m._F, m._S, m._cnt, m._par, m._stats, np.asfortranarray(X), Y,
+               np.empty((20, 3)), 0, m._uw_f, m._uw_i)
 
 
 def test_slp_vectorizer_restores_numba_s_setting() -> None:
@@ -42,20 +50,22 @@ PROBE = """
 import re, numpy as np
 from redlearn.learners.lwpr.kernels import update_stream_kernel, UPDATE_SIGNATURE
 asm = update_stream_kernel(4).inspect_asm(UPDATE_SIGNATURE)
-print(len(re.findall(r"\\bvdivpd\\s+%[yz]mm", asm)), len(re.findall(r"\\bvdivsd\\b", asm)),
+print(len(re.findall(r"\\bvdivpd\\b[^\\n]*%[xyz]mm", asm)),
       len(re.findall(r"\\bprefetcht0\\b", asm)))
 """
 
 
-@pytest.mark.skipif(platform.machine() not in ("x86_64", "AMD64"), reason="x86-64 assembly")
+@pytest.mark.skipif(platform.machine() not in ("x86_64", "AMD64")
+                    or not llvm.get_host_cpu_features().get("avx", False),
+                    reason="x86-64 assembly with AVX")
 def test_the_update_kernel_divides_in_vector_instructions(tmp_path) -> None:
     """Compiled afresh (a kernel loaded from the cache has no assembly to inspect): the
     packed divisions are there (x86-64 with AVX; the chapter 5 kernel, n_in 4)."""
     env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path), "REDLEARN_NUMBA_CACHE": "off"}
     out = subprocess.run([sys.executable, "-c", PROBE], env=env, capture_output=True,
                          text=True, check=True).stdout.split()
-    packed, scalar, prefetches = map(int, out)
-    assert packed >= 4, (packed, scalar)
+    packed, prefetches = map(int, out)
+    assert packed >= 4, packed
     assert prefetches >= 1  # the next records requested during an update
 
 

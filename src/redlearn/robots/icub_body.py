@@ -20,7 +20,7 @@ are not in this URDF). Joint limits are the URDF's. Like chapter 5's :class:`~re
 icub.ICubArm`, everything is in ``root_link`` (x backward, y to the robot's right, z up).
 
 Points: each hand's fingertip (chapter 5's, on the ``l_hand`` frame; the right one mirrored,
-which the same joint angles mirror to 1e-6 m: the URDF's numbers are rounded). Frames, for the
+which the same joint angles mirror to ~1e-6 m: the URDF's numbers are rounded). Frames, for the
 models learnt by sub-chain (:mod:`redlearn.control.composition`): each shoulder's base (the
 placement of the first shoulder joint, fixed to the chest: it moves with the torso only) and the
 head (the gaze: its forward axis).
@@ -96,8 +96,9 @@ class ICubBody:
         lock = [full.getJointId(n) for n in full.names[1:] if n not in self.joints]
         model = pin.buildReducedModel(full, lock, pin.neutral(full))
         order = tuple(model.names[1:])
-        if sorted(order) != sorted(self.joints):
-            raise RuntimeError(f"unexpected reduced joints {order}")
+        if sorted(order) != sorted(self.joints) or model.nq != model.nv:
+            raise RuntimeError(f"unexpected reduced joints {order} (nq {model.nq}, nv "
+                               f"{model.nv})")
         #: column of each joint of :attr:`joints` in Pinocchio's order (its tree order)
         self._col = np.array([order.index(j) for j in self.joints])
         self.model = model
@@ -116,9 +117,11 @@ class ICubBody:
                 continue
             j = self.model.getJointId(joint)
             parent_joint = self.model.parents[j]
+            parent_frame = (self.model.getFrameId(self.model.names[parent_joint])
+                            if parent_joint else 0)  # the parent joint's frame, or the world's
             placement = self.model.jointPlacements[j]
-            self.frame_ids[f"{chain}_base"] = self.model.addFrame(
-                pin.Frame(f"{chain}_base", parent_joint, 0, placement, pin.FrameType.OP_FRAME))
+            self.frame_ids[f"{chain}_base"] = self.model.addFrame(pin.Frame(
+                f"{chain}_base", parent_joint, parent_frame, placement, pin.FrameType.OP_FRAME))
         if "neck_yaw" in self.joints:
             self.frame_ids["head"] = self.model.getFrameId("head")
         self.data = self.model.createData()

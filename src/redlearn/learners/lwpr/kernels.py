@@ -33,15 +33,16 @@ number unchanged, bit for bit; ``bench/bench_lwpr.py`` measures the speed):
   :data:`STACK_SCRATCH_MAX_N` inputs, then on the heap) and indexed by
   constants only (loops to n with a break, not to a variable bound), so they live in registers.
   The most used fields come first in the F record (one-byte offsets in the instructions).
-  An RF update divides ~30 times (means, PLS loadings and coefficients, the leave-one-out
-  gradient), ~1.5 ns each on this machine, and the divisions stay divisions (``a / b``, not
+  An RF update divides 15 + 9R times or so (means, PLS loadings and coefficients, the
+  leave-one-out gradient; R the number of projections, 2 for most of chapter 5's fields), ~1 ns
+  each for a scalar division on this machine, and the divisions stay divisions (``a / b``, not
   ``a * (1 / b)``), as in the reference.
 * The update kernels of 4 inputs or more are compiled with numba's SLP vectoriser (off by
-  default in numba; :func:`slp_vectorizer`, :data:`SLP_MIN_INPUTS`): a scalar division takes
-  ~1 ns here and an RF update of the chapter 5 models spends ~20 of its ~57 ns dividing, so
-  packing the independent ones (the n means, the n loadings of a PLS direction, the n input
-  variances) into vector divisions makes it ~8 % faster. Divisions that depend on each other, or sit in the loops over the R projections
-  (which stop at R), stay scalar.
+  default in numba; :func:`slp_vectorizer`, :data:`SLP_MIN_INPUTS`): an RF update of the
+  chapter 5 models spends ~20 of its ~57 ns dividing, and packing the independent divisions
+  (the n means, the n loadings of a PLS direction, the n input variances) into vector
+  divisions makes it ~8 % faster. Divisions that depend on each other, or sit in the loops
+  over the R projections (which stop at R), stay scalar.
 * The update walks the list of active RFs, jumping between records that the hardware
   prefetcher cannot guess: the records of the RF :data:`PREFETCH_AHEAD` places down the list
   are requested at the start of each update (:mod:`redlearn.learners.prefetch`; ~2 % on a
@@ -70,6 +71,7 @@ import functools
 import numba
 import numpy as np
 from numba import carray, njit, types
+from numba.core.compiler_lock import global_compiler_lock
 
 from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
 from redlearn.learners.lwpr.layout import (
@@ -316,6 +318,39 @@ def _refresh_scan(G, F, S, stale, stale_rf, ns: int, o, n: int) -> None:
             S[d, o.s_mean_x + i, k] = G[d, k, o.g_mean_x + i]
         S[d, o.s_beta0, k] = G[d, k, o.g_beta0]
         S[d, o.s_trust, k] = G[d, k, o.g_trust]
+
+
+SLP_MIN_INPUTS = 4
+"""Update kernels for this many inputs or more are compiled with the SLP vectoriser: measured
+(20,000-sample random streams, 2 outputs, alternating runs) +4-9 % at n_in 4, +5 % at 6, +11 %
+at 9; at 2 and 3 no gain (−3 % to +3 %, the thesis stream −3 %), so those keep numba's default."""
+
+
+_f8_1, _f8_2, _f8_3 = types.float64[::1], types.float64[:, ::1], types.float64[:, :, ::1]
+_f8_2_in = types.Array(types.float64, 2, "C", readonly=True)
+UPDATE_SIGNATURE = (_f8_3, _f8_3, _f8_3, types.int64[:, ::1], _f8_1, _f8_1, _f8_2_in, _f8_2_in,
+                    _f8_2, types.int64, _f8_1, types.int64[::1])
+"""The argument types of an update kernel (C-contiguous arrays; the samples ``X``, ``Y`` read
+only, so that writable and read-only ones both convert to it): the one overload compiled, when
+the kernel is made (:func:`update_stream_kernel`); other types are an error, not a second
+compilation without the options of the first."""
+
+
+@contextlib.contextmanager
+def slp_vectorizer():
+    """numba's SLP vectoriser on for the compilations inside the block (it is off by default,
+    ``NUMBA_SLP_VECTORIZE``): it packs the independent operations of straight-line code into
+    vector instructions, e.g. the n divisions of an RF's means, ``(swl·m_i + w·x_i) / (swl + w)``,
+    into one ``vdivpd`` (a scalar division takes ~1 ns here, the vector one ~0.15 ns per value).
+    Vector instructions round each value as the scalar ones do, so the numbers are the same bit
+    for bit (``tools/lwpr_bits.py``)."""
+    with global_compiler_lock:  # no other thread compiles meanwhile (the lock is re-entrant)
+        old = numba.config.SLP_VECTORIZE
+        numba.config.SLP_VECTORIZE = 1
+        try:
+            yield
+        finally:
+            numba.config.SLP_VECTORIZE = old
 
 
 @functools.cache
@@ -865,36 +900,9 @@ def update_stream_kernel(n_in: int, kernel: int = KERNEL_GAUSSIAN, diag_d: bool 
     compiled = njit(cache=True, error_model="numpy")(update_stream)
     with slp_vectorizer() if n >= SLP_MIN_INPUTS else contextlib.nullcontext():
         compiled.compile(UPDATE_SIGNATURE)  # or loaded from the cache
+    compiled.disable_compile()
     return compiled
 
-
-SLP_MIN_INPUTS = 4
-"""Update kernels for this many inputs or more are compiled with the SLP vectoriser: measured
-(20,000-sample random streams, 2 outputs, alternating runs) +4-9 % at n_in 4, +5 % at 6, +11 %
-at 9; at 2 and 3 no gain (−3 % to +3 %, the thesis stream −3 %), so those keep numba's default."""
-
-
-_f8_1, _f8_2, _f8_3 = types.float64[::1], types.float64[:, ::1], types.float64[:, :, ::1]
-UPDATE_SIGNATURE = (_f8_3, _f8_3, _f8_3, types.int64[:, ::1], _f8_1, _f8_1, _f8_2, _f8_2, _f8_2,
-                    types.int64, _f8_1, types.int64[::1])
-"""The argument types of an update kernel, as :class:`~redlearn.learners.lwpr.LWPR` calls it
-(C-contiguous arrays): compiled for them when the kernel is made, with the SLP vectoriser."""
-
-
-@contextlib.contextmanager
-def slp_vectorizer():
-    """numba's SLP vectoriser on for the compilations inside the block (it is off by default,
-    ``NUMBA_SLP_VECTORIZE``): it packs the independent operations of straight-line code into
-    vector instructions, e.g. the n divisions of an RF's means, ``(swl·m_i + w·x_i) / (swl + w)``,
-    into one ``vdivpd`` (a scalar division takes ~1 ns here, the vector one ~0.15 ns per value).
-    Vector instructions round each value as the scalar ones do, so the numbers are the same bit
-    for bit (``tools/lwpr_bits.py``)."""
-    old = numba.config.SLP_VECTORIZE
-    numba.config.SLP_VECTORIZE = 1
-    try:
-        yield
-    finally:
-        numba.config.SLP_VECTORIZE = old
 
 
 @njit(cache=True)
