@@ -1,0 +1,118 @@
+"""Where each learner stops as the robot grows (issue 28 §5): one run of a (body, learner,
+exploration, seed), its models evaluated at growing sample budgets.
+
+At each budget, learning off: each hand's final distance to its goal over held-out goal sets
+(:func:`redlearn.experiments.ch7.reach.reach`, from the middle of the joint ranges), and the
+learnt Jacobians' error on held-out configurations (relative Frobenius norm, the median over
+configurations and hands), a finer measure than the reach, which closes on measured positions
+and forgives a poor model. One row per budget, the columns of ``scaling.csv``.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from redlearn.experiments.ch7.exploration import (
+    BabblingSettings,
+    ProgressGoals,
+    ReachableGoals,
+    goal_babbling,
+    hand_streams,
+    random_bootstrap,
+)
+from redlearn.experiments.ch7.hand_models import make_hand_model
+from redlearn.experiments.ch7.reach import ReachSettings, goal_pairs, hand_columns, reach
+from redlearn.robots.icub_body import ICubBody
+
+EXPLORATIONS = ("random", "babbling", "progress")
+COLUMNS = ("dof", "learner", "exploration", "seed", "samples", "learn_seconds", "model_size",
+           "median_error_m", "p90_error_m", "reached_fraction", "jacobian_error")
+REACHED_M = 0.01
+"""A hand within this distance of its goal at the end of the reach has reached it (1 cm)."""
+
+
+@dataclass(frozen=True)
+class ScalingRun:
+    """What one job runs: the body's degrees of freedom, the learner and its parameters, the
+    exploration, the seed (of the exploration and the learner; the held-out goals and
+    configurations have their own, ``test_seed``), the budgets, the test's size and settings."""
+
+    dof: int
+    learner: str
+    exploration: str
+    seed: int
+    budgets: tuple[int, ...]
+    params: dict[str, Any]
+    n_goals: int = 200
+    n_jacobian: int = 200
+    test_seed: int = 1000
+    reach: ReachSettings = field(default_factory=ReachSettings)
+    babbling: BabblingSettings = field(default_factory=BabblingSettings)
+
+    def __post_init__(self) -> None:
+        if self.exploration not in EXPLORATIONS:
+            raise ValueError(f"unknown exploration {self.exploration!r}; expected one of "
+                             f"{EXPLORATIONS}")
+        if not self.budgets or any(b <= 0 for b in self.budgets) or list(self.budgets) != sorted(
+                set(self.budgets)):
+            raise ValueError(f"budgets must be increasing positive sample counts, got "
+                             f"{self.budgets}")
+
+
+def jacobian_error(body: ICubBody, models, Q: np.ndarray) -> float:
+    """Median over the configurations ``Q`` and the hands of ‖Ĵ − J‖_F / ‖J‖_F."""
+    errs = []
+    for hand, model in models.items():
+        cols = hand_columns(body, hand)
+        for q in Q:
+            J = body.jacobian(q, hand)[:, cols]
+            errs.append(np.linalg.norm(model.jacobian(q[cols]) - J) / np.linalg.norm(J))
+    return float(np.median(errs))
+
+
+def run_scaling(run: ScalingRun) -> pd.DataFrame:
+    """The rows of one run (see the module docstring)."""
+    body = ICubBody(run.dof)
+    rng = np.random.default_rng(run.seed)
+    test_rng = np.random.default_rng(run.test_seed)
+    goals, _ = goal_pairs(body, test_rng, run.n_goals)
+    Q_test = body.random_configurations(test_rng, run.n_jacobian)
+    q0 = 0.5 * (body.lower + body.upper)
+    models = {}
+    for i, hand in enumerate(body.points):
+        cols = hand_columns(body, hand)
+        models[hand] = make_hand_model(run.learner, body.lower[cols], body.upper[cols],
+                                       run.params, 10 * run.seed + i)
+    source = {"babbling": lambda: ReachableGoals(body),
+              "progress": lambda: ProgressGoals(body, rng)}.get(run.exploration)
+    goal_source = source() if source else None
+    rows, done, learning = [], 0, 0.0
+    for budget in run.budgets:
+        n = budget - done
+        if run.exploration == "random":
+            Q, Qd = random_bootstrap(body, rng, n)
+            streams = hand_streams(body, Q, Qd)
+            t0 = time.perf_counter()
+            for hand, stream in streams.items():
+                models[hand].learn(*stream)
+            learning += time.perf_counter() - t0
+        else:  # learning is interleaved with acting: the whole babbling is timed
+            t0 = time.perf_counter()
+            goal_babbling(body, models, goal_source, n, rng, run.babbling)
+            learning += time.perf_counter() - t0
+        done = budget
+        fns = {h: m.jacobian for h, m in models.items()}
+        err = np.array([e for g in goals for e in reach(body, fns, g, q0, run.reach).values()])
+        rows.append({"dof": run.dof, "learner": run.learner, "exploration": run.exploration,
+                     "seed": run.seed, "samples": budget, "learn_seconds": learning,
+                     "model_size": sum(m.size for m in models.values()),
+                     "median_error_m": float(np.median(err)),
+                     "p90_error_m": float(np.percentile(err, 90)),
+                     "reached_fraction": float(np.mean(err < REACHED_M)),
+                     "jacobian_error": jacobian_error(body, models, Q_test)})
+    return pd.DataFrame(rows, columns=list(COLUMNS))
