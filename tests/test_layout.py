@@ -43,7 +43,7 @@ def chapter_of(module: str) -> str | None:
 
 
 def test_the_chapters_are_packages() -> None:
-    assert CHAPTERS == ["ch4", "ch5", "ch6"]
+    assert CHAPTERS == ["ch4", "ch5", "ch6", "ch7"]
     flat = [p.name for p in EXPERIMENTS.glob("*.py") if p.name != "__init__.py"]
     assert flat == [], f"modules outside a chapter package: {flat}"
 

@@ -237,10 +237,14 @@ def test_every_workflow_script_starts_by_forwarding() -> None:
 
 def test_the_command_and_the_jobs_get_ctrl_c() -> None:
     """Ctrl-C is for Snakemake (which stops its jobs) and the jobs: the command run by
-    ``python -m redlearn.warm`` does not inherit an ignored SIGINT."""
+    ``python -m redlearn.warm`` from a caller that takes Ctrl-C does not inherit the server's
+    ignored SIGINT. (The caller's own disposition is set here: under ``nohup`` or in a
+    background job, as CI may run the tests, SIGINT is ignored from the start.)"""
+    import signal
+
     out = subprocess.run(
         [sys.executable, "-m", "redlearn.warm", sys.executable, "-c",
          "import signal; print(signal.getsignal(signal.SIGINT) is signal.default_int_handler)"],
         env={**os.environ, "REDLEARN_WARM_PRELOAD": "none"}, capture_output=True, text=True,
-        check=True)
+        check=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     assert out.stdout.strip() == "True"
