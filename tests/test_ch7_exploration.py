@@ -33,7 +33,7 @@ class ExactHand:
         self.J = exact_models(body)[hand]
         self.seen = 0
 
-    def learn(self, Q, Qd, X, V) -> None:
+    def learn(self, Q, Qd, X, V, base) -> None:
         self.seen += len(Q)
 
     def jacobian(self, q):
@@ -46,11 +46,14 @@ def test_the_random_bootstrap_and_the_hands_streams(body) -> None:
     Q, Qd = random_bootstrap(body, np.random.default_rng(0), 50)
     assert Q.shape == Qd.shape == (50, 10)
     assert np.all((Q >= body.lower) & (Q <= body.upper)) and np.abs(Qd).max() <= 1.0
-    (Qh, Qdh, X, V), = hand_streams(body, Q, Qd).values()
+    (Qh, Qdh, X, V, (P, R)), = hand_streams(body, Q, Qd).values()
     cols = hand_columns(body, "left_hand")
     np.testing.assert_array_equal(Qh, Q[:, cols])
     np.testing.assert_allclose(X[7], body.position(Q[7], "left_hand"), atol=0)
     np.testing.assert_allclose(V[7], body.jacobian(Q[7], "left_hand") @ Qd[7], atol=1e-15)
+    pose = body.pose(Q[7], "left_arm_base")
+    np.testing.assert_array_equal(P[7], pose.position)
+    np.testing.assert_array_equal(R[7], pose.rotation)
 
 
 def test_goal_babbling_with_exact_models_follows_its_paths(body) -> None:
@@ -113,3 +116,84 @@ def test_progress_goals_split_their_regions_and_stay_in_the_box(body) -> None:
 def test_an_unknown_learner_is_an_error(body) -> None:
     with pytest.raises(ValueError, match="unknown learner 'gp'"):
         make_hand_model("gp", body.lower, body.upper, {}, 0)
+
+
+class _Exact:
+    """A sub-model answering predict_J(x) -> (value, Jacobian) from a function of x."""
+
+    def __init__(self, f) -> None:
+        self.f = f
+
+    def predict_J(self, x):
+        return self.f(np.asarray(x, float))
+
+    def partial_fit(self, X, Y) -> None:
+        """Exact already: nothing to learn."""
+
+
+def _exact_sub_models(torso_body: ICubBody, arm_body: ICubBody, hand: str):
+    """The exact sub-chain models of a hand: its arm base frame's position and rotation (and
+    their derivatives) from the torso's joints, the hand in that frame from the arm's."""
+    from redlearn.robots.icub_body import POINTS
+
+    chain = POINTS[hand][0]
+    base = f"{chain}_base"
+    tt = torso_body.columns("torso")
+
+    def q_torso(qt):
+        q = np.zeros(torso_body.n)
+        q[tt] = qt
+        return q
+
+    def position(qt):
+        q = q_torso(qt)
+        return torso_body.pose(q, base).position, torso_body.frame_jacobian(q, base)[:3, tt]
+
+    def rotation(qt):
+        from redlearn.control.composition import skew
+
+        q = q_torso(qt)
+        R = torso_body.pose(q, base).rotation
+        Jw = torso_body.frame_jacobian(q, base)[3:, tt]
+        return R.ravel(), np.stack([(skew(w) @ R).ravel() for w in Jw.T], axis=1)
+
+    ac = arm_body.columns(chain)
+    rest = arm_body.pose(np.zeros(arm_body.n), base)
+
+    def arm(qa):
+        q = np.zeros(arm_body.n)
+        q[ac] = qa
+        a = rest.rotation.T @ (arm_body.position(q, hand) - rest.position)
+        return a, rest.rotation.T @ arm_body.jacobian(q, hand)[:, ac]
+
+    return _Exact(position), _Exact(rotation), _Exact(arm)
+
+
+def test_the_composed_model_with_exact_sub_models_is_the_whole_chain(body) -> None:
+    """Base position, base rotation (the angular Jacobian from ∂R/∂q) and the arm, each exact:
+    the composed hand Jacobian is the 10-joint body's, to 1e-12; and the 7-joint arm alone
+    with its fixed base measured."""
+    from redlearn.experiments.ch7.hand_models import ComposedHand
+
+    arm7 = ICubBody(7)
+    p, r, a = _exact_sub_models(body, arm7, "left_hand")
+    composed = ComposedHand(3, a, p, r)
+    cols = hand_columns(body, "left_hand")
+    for q in body.random_configurations(np.random.default_rng(6), 10):
+        np.testing.assert_allclose(composed.jacobian(q[cols]),
+                                   body.jacobian(q, "left_hand")[:, cols], atol=1e-12)
+    fixed = ComposedHand(0, a)
+    Q, Qd = random_bootstrap(arm7, np.random.default_rng(7), 3)
+    fixed.learn(*hand_streams(arm7, Q, Qd)["left_hand"])  # measures the fixed base
+    for q in arm7.random_configurations(np.random.default_rng(8), 5):
+        np.testing.assert_allclose(fixed.jacobian(q), arm7.jacobian(q, "left_hand"), atol=1e-12)
+
+
+def test_the_composed_lwpr_model_learns_its_sub_chains(body) -> None:
+    cols = hand_columns(body, "left_hand")
+    m = make_hand_model("lwpr_composed", body.lower[cols], body.upper[cols], LWPR, 0, 3)
+    Q, Qd = random_bootstrap(body, np.random.default_rng(9), 500)
+    m.learn(*hand_streams(body, Q, Qd)["left_hand"])
+    assert m.size > 0 and m.base_position.n_in == 3 and m.arm.n_in == 7
+    J = m.jacobian(Q[0, cols])
+    assert J.shape == (3, 10) and np.all(np.isfinite(J))

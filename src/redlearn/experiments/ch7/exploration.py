@@ -11,8 +11,8 @@
   motivation; a SAGG-RIAC-like split of the goal space into regions, goals drawn where the
   competence has been changing most).
 
-A sample is (q, q̇) of the body's joints; each hand's model sees its own joints' part and the
-hand's measured position and velocity (:func:`hand_streams`).
+A sample is (q, q̇) of the body's joints; each hand's model sees its own joints' part, the
+hand's measured position and velocity and its arm base frame's pose (:func:`hand_streams`).
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ import numpy as np
 
 from redlearn.control.linalg import prioritized_stack
 from redlearn.experiments.ch7.hand_models import HandModel
-from redlearn.experiments.ch7.reach import hand_columns
+from redlearn.experiments.ch7.reach import base_frame, hand_columns
 from redlearn.robots.icub_body import ICubBody
 
 
@@ -36,19 +36,22 @@ def random_bootstrap(body: ICubBody, rng: np.random.Generator, n: int,
     return Q, Qd
 
 
-def hand_streams(body: ICubBody, Q: np.ndarray, Qd: np.ndarray
-                 ) -> dict[str, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]:
-    """Per hand: its joints' angles and velocities, its position and velocity (the truth, as
-    the robot measures them) at the samples ``Q``, ``Qd``."""
+def hand_streams(body: ICubBody, Q: np.ndarray, Qd: np.ndarray) -> dict[str, tuple]:
+    """Per hand, what its model learns from at the samples ``Q``, ``Qd``: its joints' angles
+    and velocities, its position and velocity, and its arm base frame's pose (positions,
+    rotations), all the truth, as the robot measures them."""
     out = {}
     for hand in body.points:
         cols = hand_columns(body, hand)
-        X = np.empty((len(Q), 3))
-        V = np.empty((len(Q), 3))
+        base = base_frame(hand)
+        X, V, P = (np.empty((len(Q), 3)) for _ in range(3))
+        R = np.empty((len(Q), 3, 3))
         for t, (q, qd) in enumerate(zip(Q, Qd, strict=True)):
             X[t] = body.position(q, hand)
             V[t] = body.jacobian(q, hand) @ qd
-        out[hand] = (Q[:, cols], Qd[:, cols], X, V)
+            pose = body.pose(q, base)
+            P[t], R[t] = pose.position, pose.rotation
+        out[hand] = (Q[:, cols], Qd[:, cols], X, V, (P, R))
     return out
 
 
@@ -191,7 +194,9 @@ def goal_babbling(body: ICubBody, models: Mapping[str, HandModel], goals, n: int
             for h in hands:
                 x = body.position(q, h)
                 v = body.jacobian(q, h) @ qd
-                models[h].learn(q[None, cols[h]], qd[None, cols[h]], x[None], v[None])
+                pose = body.pose(q, base_frame(h))
+                models[h].learn(q[None, cols[h]], qd[None, cols[h]], x[None], v[None],
+                                (pose.position[None], pose.rotation[None]))
             q = np.clip(q + settings.dt * qd, body.lower, body.upper)
             t += 1
         if not going_home:

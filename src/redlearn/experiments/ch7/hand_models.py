@@ -7,7 +7,12 @@ hand's position x and velocity ν. Each uses what its method needs:
 * :class:`LWPRHand` learns x = FK(q) (thesis §3.1.1; q normalised by the joint spans) and gives
   the Jacobian as the derivative of the learnt model;
 * :class:`XCSFHand` learns ν = J(q) q̇ (Eq. 3.1; condition q within the limits, as chapter 5's
-  XCSF), whose classifiers' linear models are the Jacobian (Eq. 3.2-3.5).
+  XCSF), whose classifiers' linear models are the Jacobian (Eq. 3.2-3.5);
+* :class:`ComposedHand`, the structured learner of §7.2.2's future work ("learning local models
+  of sub-parts of systems and ... how these smaller models are coupled"): one LWPR model per
+  sub-chain, composed by the chain rule. It needs one measurement more, the pose of the arm's
+  base frame (the shoulder: on a robot, a marker on the chest seen by a camera, or the torso's
+  encoders through a model of the torso), which every model is given and the others ignore.
 """
 
 from __future__ import annotations
@@ -16,11 +21,16 @@ from typing import Any, Protocol
 
 import numpy as np
 
+Base = tuple[np.ndarray, np.ndarray]
+"""The measured pose of a hand's arm base frame at each sample: positions (t, 3), rotations
+(t, 3, 3), in ``root_link``."""
+
 
 class HandModel(Protocol):
-    def learn(self, Q: np.ndarray, Qd: np.ndarray, X: np.ndarray, V: np.ndarray) -> None:
+    def learn(self, Q: np.ndarray, Qd: np.ndarray, X: np.ndarray, V: np.ndarray,
+              base: Base) -> None:
         """Learn the samples (rows) in order: joint angles and velocities, the hand's position
-        and velocity."""
+        and velocity, its arm's base frame pose."""
 
     def jacobian(self, q: np.ndarray) -> np.ndarray:
         """The 3 × k Jacobian at the k joint angles ``q``."""
@@ -39,7 +49,8 @@ class LWPRHand:
         self.model = LWPR(len(lower), 3, norm_in=list(np.asarray(upper) - np.asarray(lower)),
                           **params)
 
-    def learn(self, Q: np.ndarray, Qd: np.ndarray, X: np.ndarray, V: np.ndarray) -> None:
+    def learn(self, Q: np.ndarray, Qd: np.ndarray, X: np.ndarray, V: np.ndarray,
+              base: Base) -> None:
         self.model.partial_fit(Q, X)
 
     def jacobian(self, q: np.ndarray) -> np.ndarray:
@@ -62,7 +73,8 @@ class XCSFHand:
         self.model = XCSF(k, k, 3, seed=int(seed), z_low=self.lower, z_high=self.upper,
                           **params)
 
-    def learn(self, Q: np.ndarray, Qd: np.ndarray, X: np.ndarray, V: np.ndarray) -> None:
+    def learn(self, Q: np.ndarray, Qd: np.ndarray, X: np.ndarray, V: np.ndarray,
+              base: Base) -> None:
         self.model.partial_fit(np.clip(Q, self.lower, self.upper), Qd, V)
 
     def jacobian(self, q: np.ndarray) -> np.ndarray:
@@ -73,14 +85,82 @@ class XCSFHand:
         return int(self.model.n_macro)
 
 
-LEARNERS = ("lwpr", "xcsf")
+class ComposedHand:
+    """A model per sub-chain, composed (:mod:`redlearn.control.composition`): the torso's gives
+    the arm base frame's position p_B and rotation R_B (its 9 entries) from the ``n_torso``
+    torso joints, the arm's the hand in that frame, a = R_Bᵀ (x − p_B), from the arm's joints.
+    Each sub-model answers ``predict_J(x) -> (value, Jacobian)`` (LWPR's, :meth:`lwpr`); the
+    torso's angular Jacobian comes from the derivative of R_B: column i is the axial vector of
+    (∂R_B/∂q_i) R_Bᵀ, R_B the rotation nearest to the predicted matrix. Without a torso (the
+    base fixed) the base pose is the last one measured."""
+
+    def __init__(self, n_torso: int, arm, base_position=None, base_rotation=None) -> None:
+        self.n_torso, self.arm = int(n_torso), arm
+        self.base_position, self.base_rotation = base_position, base_rotation
+        self._fixed: Base | None = None
+
+    @classmethod
+    def lwpr(cls, n_torso: int, lower: np.ndarray, upper: np.ndarray,
+             params: dict[str, Any]) -> ComposedHand:
+        from redlearn.learners.lwpr import LWPR
+
+        span = list(np.asarray(upper, float) - np.asarray(lower, float))
+        nt = int(n_torso)
+        arm = LWPR(len(span) - nt, 3, norm_in=span[nt:], **params)
+        if not nt:
+            return cls(0, arm)
+        return cls(nt, arm, LWPR(nt, 3, norm_in=span[:nt], **params),
+                   LWPR(nt, 9, norm_in=span[:nt], **params))
+
+    def learn(self, Q: np.ndarray, Qd: np.ndarray, X: np.ndarray, V: np.ndarray,
+              base: Base) -> None:
+        P, R = (np.asarray(v, dtype=float) for v in base)
+        A = np.einsum("tji,tj->ti", R, X - P)  # R_Bᵀ (x − p_B)
+        nt = self.n_torso
+        self.arm.partial_fit(Q[:, nt:], A)
+        if nt:
+            self.base_position.partial_fit(Q[:, :nt], P)
+            self.base_rotation.partial_fit(Q[:, :nt], R.reshape(len(R), 9))
+        else:
+            self._fixed = (P[-1], R[-1])
+
+    def jacobian(self, q: np.ndarray) -> np.ndarray:
+        from redlearn.control.composition import compose_position_jacobian
+
+        nt = self.n_torso
+        a, Ja = self.arm.predict_J(q[nt:])
+        if not nt:
+            if self._fixed is None:
+                return np.zeros((3, len(q)))
+            return self._fixed[1] @ Ja
+        _, Jp = self.base_position.predict_J(q[:nt])
+        r, Jr = self.base_rotation.predict_J(q[:nt])
+        U, _, Vt = np.linalg.svd(np.asarray(r).reshape(3, 3))
+        R = U @ Vt
+        Jw = np.empty((3, nt))
+        for i in range(nt):
+            W = np.asarray(Jr)[:, i].reshape(3, 3) @ R.T
+            Jw[:, i] = 0.5 * np.array([W[2, 1] - W[1, 2], W[0, 2] - W[2, 0], W[1, 0] - W[0, 1]])
+        Jb, Jc = compose_position_jacobian(R, np.vstack([Jp, Jw]), a, Ja)
+        return np.hstack([Jb, Jc])
+
+    @property
+    def size(self) -> int:
+        models = [self.arm, self.base_position, self.base_rotation]
+        return int(sum(sum(m.n_rfs) for m in models if m is not None))
+
+
+LEARNERS = ("lwpr", "xcsf", "lwpr_composed")
 
 
 def make_hand_model(learner: str, lower: np.ndarray, upper: np.ndarray,
-                    params: dict[str, Any], seed: int) -> HandModel:
-    """A hand model of ``learner`` (:data:`LEARNERS`) for joints of these limits."""
+                    params: dict[str, Any], seed: int, n_torso: int = 0) -> HandModel:
+    """A hand model of ``learner`` (:data:`LEARNERS`) for joints of these limits (the first
+    ``n_torso`` of them the torso's: the composed model splits there)."""
     if learner == "lwpr":
         return LWPRHand(lower, upper, params)
     if learner == "xcsf":
         return XCSFHand(lower, upper, params, seed)
+    if learner == "lwpr_composed":
+        return ComposedHand.lwpr(n_torso, lower, upper, params)
     raise ValueError(f"unknown learner {learner!r}; expected one of {LEARNERS}")

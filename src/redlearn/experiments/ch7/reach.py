@@ -52,6 +52,16 @@ def hand_columns(body: ICubBody, hand: str) -> np.ndarray:
         if CHAINS["torso"][0] in body.joints else body.columns(chain)
 
 
+def base_frame(hand: str) -> str:
+    """The base frame of the arm that moves a hand (``left_arm_base``, ``right_arm_base``)."""
+    return f"{POINTS[hand][0]}_base"
+
+
+def n_torso(body: ICubBody) -> int:
+    """How many of a hand's joints (:func:`hand_columns`) are the torso's: they come first."""
+    return len(body.columns("torso")) if CHAINS["torso"][0] in body.joints else 0
+
+
 def exact_models(body: ICubBody) -> dict[str, JacobianModel]:
     """The analytic hand models (the truth), in the form of a learnt one."""
     out = {}

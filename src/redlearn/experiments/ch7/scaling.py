@@ -26,7 +26,13 @@ from redlearn.experiments.ch7.exploration import (
     random_bootstrap,
 )
 from redlearn.experiments.ch7.hand_models import make_hand_model
-from redlearn.experiments.ch7.reach import ReachSettings, goal_pairs, hand_columns, reach
+from redlearn.experiments.ch7.reach import (
+    ReachSettings,
+    goal_pairs,
+    hand_columns,
+    n_torso,
+    reach,
+)
 from redlearn.robots.icub_body import ICubBody
 
 EXPLORATIONS = ("random", "babbling", "progress")
@@ -87,7 +93,7 @@ def run_scaling(run: ScalingRun) -> pd.DataFrame:
     for i, hand in enumerate(body.points):
         cols = hand_columns(body, hand)
         models[hand] = make_hand_model(run.learner, body.lower[cols], body.upper[cols],
-                                       run.params, 10 * run.seed + i)
+                                       run.params, 10 * run.seed + i, n_torso(body))
     source = {"babbling": lambda: ReachableGoals(body),
               "progress": lambda: ProgressGoals(body, rng)}.get(run.exploration)
     goal_source = source() if source else None
