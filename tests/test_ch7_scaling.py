@@ -3,6 +3,8 @@ learning time."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -44,3 +46,29 @@ def test_bad_runs_are_refused() -> None:
         ScalingRun(4, "lwpr", "curious", 0, (100,), LWPR)
     with pytest.raises(ValueError, match="budgets must be increasing"):
         ScalingRun(4, "lwpr", "random", 0, (300, 100), LWPR)
+
+
+def test_the_stage_job_reads_its_config_section(tmp_path) -> None:
+    """run_from_config takes the config's ch7 section (quick profile's values, two budgets)
+    and summarise writes scaling.csv, the criterion table and the figure."""
+    import yaml
+
+    from redlearn.config import validate_config
+    from redlearn.experiments.ch7.scaling import run_from_config
+    from redlearn.experiments.ch7.scaling_figure import summarise
+
+    root = Path(__file__).resolve().parents[1]
+    cfg = validate_config(yaml.safe_load((root / "workflow/config/quick.yaml").read_text()),
+                          root / "workflow/schemas/config.schema.yaml")["ch7"]
+    cfg = {**cfg, "n_goals": 2, "n_jacobian": 3}
+    paths = []
+    for learner, exploration in (("lwpr", "random"), ("lwpr_composed", "babbling")):
+        rows = run_from_config(4, learner, exploration, 0, cfg)
+        assert list(rows.samples) == cfg["budgets"]
+        paths.append(tmp_path / f"{learner}_{exploration}.csv")
+        rows.to_csv(paths[-1], index=False)
+    out = summarise([str(p) for p in paths], cfg["criterion"], tmp_path / "scaling.csv",
+                    tmp_path / "criterion.csv", tmp_path / "scaling")
+    assert len(out) == 2 * len(cfg["budgets"])
+    assert pd.read_csv(tmp_path / "criterion.csv").shape == (2, 6)
+    assert (tmp_path / "scaling.png").stat().st_size > 1000

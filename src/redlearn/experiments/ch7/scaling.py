@@ -122,3 +122,16 @@ def run_scaling(run: ScalingRun) -> pd.DataFrame:
                      "reached_fraction": float(np.mean(err < REACHED_M)),
                      "jacobian_error": jacobian_error(body, models, Q_test)})
     return pd.DataFrame(rows, columns=list(COLUMNS))
+
+
+def run_from_config(dof: int, learner: str, exploration: str, seed: int,
+                    cfg: dict[str, Any]) -> pd.DataFrame:
+    """One job of the ``ch7`` stage: the run of a (dof, learner, exploration, seed) with the
+    settings of a config's ``ch7`` section."""
+    params = cfg["xcsf"]["params"] if learner == "xcsf" else cfg["lwpr"]["params"]
+    return run_scaling(ScalingRun(
+        dof=int(dof), learner=learner, exploration=exploration, seed=int(seed),
+        budgets=tuple(int(b) for b in cfg["budgets"]), params=dict(params),
+        n_goals=int(cfg["n_goals"]), n_jacobian=int(cfg["n_jacobian"]),
+        test_seed=int(cfg["test_seed"]), reach=ReachSettings(**cfg["reach"]),
+        babbling=BabblingSettings(**cfg["babbling"])))

@@ -45,7 +45,7 @@ def scaling_figure(rows: pd.DataFrame, stem: str | Path, column: str = "median_e
     from redlearn.experiments.common.plotting import plt, save_figure
 
     crit = to_criterion(rows, column, op, threshold)
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharex=True)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharex=True)
     for (learner, exploration), g in crit.groupby(["learner", "exploration"], sort=True):
         stats = g.groupby("dof").agg(samples=("samples", "mean"), seconds=("learn_seconds", "mean"),
                                      met=("samples", "count"), runs=("seed", "count"))
@@ -55,8 +55,24 @@ def scaling_figure(rows: pd.DataFrame, stem: str | Path, column: str = "median_e
     for ax, name in zip(axes, ("samples", "learning time (s)"), strict=True):
         ax.set_yscale("log")
         ax.set_xlabel("degrees of freedom")
-        ax.set_ylabel(f"{name} to {column} {op} {threshold:g}")
+        ax.set_ylabel(name)
         ax.grid(True, which="both", alpha=0.3)
     axes[0].legend(fontsize=7)
-    fig.suptitle("What each learner needs as the robot grows (§7.2.2: beyond 10 DOF)")
+    fig.suptitle(f"What each learner needs as the robot grows (§7.2.2: beyond 10 DOF), to "
+                 f"{column} {op} {threshold:g}")
+    fig.tight_layout()
     return save_figure(fig, stem)
+
+
+def summarise(run_csvs: list[str], criterion: dict, scaling_csv: str | Path,
+              criterion_csv: str | Path, stem: str | Path) -> pd.DataFrame:
+    """The ``ch7`` stage's summary: every run's rows in ``scaling.csv`` (sorted), the samples
+    and learning time to ``criterion`` (``{column, op, threshold}``) per run, and the figure."""
+    rows = pd.concat([pd.read_csv(p) for p in sorted(run_csvs)], ignore_index=True)
+    rows = rows.sort_values(RUN_KEYS + ["samples"], kind="stable").reset_index(drop=True)
+    rows.to_csv(scaling_csv, index=False)
+    crit = to_criterion(rows, criterion["column"], criterion["op"], float(criterion["threshold"]))
+    crit.to_csv(criterion_csv, index=False)
+    scaling_figure(rows, stem, criterion["column"], criterion["op"],
+                   float(criterion["threshold"]))
+    return rows
