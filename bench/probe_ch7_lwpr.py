@@ -45,7 +45,7 @@ def main() -> None:
         Y = {h: np.array([body.position(q, h) for q in Q]) for h in body.points}
     else:
         models = {h: XCSF(len(c), len(c), 3, seed=args.seed, z_low=body.lower[c],
-                          z_high=body.upper[c], max_pop=args.max_pop, eps0=0.1)
+                          z_high=body.upper[c], max_pop=args.max_pop, eps0=0.1, offset=0.0)
                   for h, c in cols.items()}
         Qd = np.random.default_rng(args.seed + 1).uniform(-1.0, 1.0, Q.shape)
         Y = {h: np.array([body.jacobian(q, h) @ qd for q, qd in zip(Q, Qd, strict=True)])

@@ -77,7 +77,7 @@ def test_goal_babbling_with_exact_models_follows_its_paths(body) -> None:
     runs = {}
     for name, model in (("exact", ExactHand(body, "left_hand")), ("zero", Zero(body, "left_hand"))):
         goals = Recording(body)
-        Q, Qd = goal_babbling(body, {"left_hand": model}, goals, 500, np.random.default_rng(1),
+        Q, Qd, _ = goal_babbling(body, {"left_hand": model}, goals, 500, np.random.default_rng(1),
                               settings)
         assert model.seen == 500 and Q.shape == (500, 10)
         assert np.all((Q >= body.lower) & (Q <= body.upper))
@@ -93,7 +93,8 @@ def test_goal_babbling_learns_from_the_first_sample_and_is_reproducible(body) ->
         models = {"left_hand": make_hand_model("lwpr", body.lower[cols], body.upper[cols],
                                                LWPR, 0)}
         rng = np.random.default_rng(2)
-        Q, Qd = goal_babbling(body, models, ProgressGoals(body, rng, box_samples=200), 300, rng)
+        Q, Qd, _ = goal_babbling(body, models, ProgressGoals(body, rng, box_samples=200), 300,
+                                 rng)
         runs.append((Q, Qd, models["left_hand"].size))
     assert runs[0][2] > 0
     np.testing.assert_array_equal(runs[0][0], runs[1][0])
@@ -197,3 +198,26 @@ def test_the_composed_lwpr_model_learns_its_sub_chains(body) -> None:
     assert m.size > 0 and m.base_position.n_in == 3 and m.arm.n_in == 7
     J = m.jacobian(Q[0, cols])
     assert J.shape == (3, 10) and np.all(np.isfinite(J))
+
+
+def test_the_polar_factor_and_its_angular_jacobian() -> None:
+    """A learnt rotation matrix is a rotation times a symmetric distortion, r = R S: the
+    nearest rotation is R and its angular velocity R's, whatever the (fixed) distortion."""
+    import pinocchio as pin
+
+    from redlearn.experiments.ch7.hand_models import polar_rotation_jacobian
+
+    def rot(q):
+        return pin.rpy.rpyToMatrix(np.asarray(q, float))
+
+    rng = np.random.default_rng(10)
+    A = rng.normal(size=(3, 3))
+    for S0 in (np.eye(3), 1.1 * np.eye(3), np.eye(3) + 0.1 * (A + A.T)):
+        q, h = rng.uniform(-1, 1, 3), 1e-6
+        R = rot(q)
+        dR = np.stack([((rot(q + h * e) - rot(q - h * e)) / (2 * h)).ravel() for e in np.eye(3)], 1)
+        omega = np.stack([(d.reshape(3, 3) @ R.T)[[2, 0, 1], [1, 2, 0]] for d in dR.T], 1)
+        dr = np.stack([(d.reshape(3, 3) @ S0).ravel() for d in dR.T], 1)
+        Rp, Jw = polar_rotation_jacobian(R @ S0, dr)
+        np.testing.assert_allclose(Rp, R, atol=1e-12)
+        np.testing.assert_allclose(Jw, omega, atol=1e-8)

@@ -54,7 +54,7 @@ def test_the_stage_job_reads_its_config_section(tmp_path) -> None:
     import yaml
 
     from redlearn.config import validate_config
-    from redlearn.experiments.ch7.scaling import run_from_config
+    from redlearn.experiments.ch7.scaling import run_from_config, run_settings
     from redlearn.experiments.ch7.scaling_figure import summarise
 
     root = Path(__file__).resolve().parents[1]
@@ -63,7 +63,7 @@ def test_the_stage_job_reads_its_config_section(tmp_path) -> None:
     cfg = {**cfg, "n_goals": 2, "n_jacobian": 3}
     paths = []
     for learner, exploration in (("lwpr", "random"), ("lwpr_composed", "babbling")):
-        rows = run_from_config(4, learner, exploration, 0, cfg)
+        rows = run_from_config(4, learner, exploration, 0, run_settings(cfg, learner))
         assert list(rows.samples) == cfg["budgets"]
         paths.append(tmp_path / f"{learner}_{exploration}.csv")
         rows.to_csv(paths[-1], index=False)
@@ -72,3 +72,30 @@ def test_the_stage_job_reads_its_config_section(tmp_path) -> None:
     assert len(out) == 2 * len(cfg["budgets"])
     assert pd.read_csv(tmp_path / "criterion.csv").shape == (2, 6)
     assert (tmp_path / "scaling.png").stat().st_size > 1000
+
+
+@pytest.mark.parametrize("exploration", ["random", "babbling"])
+def test_a_budget_does_not_depend_on_the_other_budgets(exploration: str) -> None:
+    """The models at 300 samples are the same whether the run stops there or goes on (the
+    random samples are drawn first; the babbling is tested on its way)."""
+    short = run_scaling(ScalingRun(4, "lwpr", exploration, 1, (300,), LWPR, n_goals=2,
+                                   n_jacobian=5))
+    long = run_scaling(ScalingRun(4, "lwpr", exploration, 1, (100, 300, 600), LWPR, n_goals=2,
+                                  n_jacobian=5))
+    cols = ["model_size", "median_error_m", "p90_error_m", "reached_fraction", "jacobian_error"]
+    pd.testing.assert_frame_equal(short[cols], long[long.samples == 300][cols].reset_index(
+        drop=True))
+
+
+def test_the_schema_refuses_per_input_lwpr_values() -> None:
+    import yaml
+
+    from redlearn.config import ConfigError, validate_config
+
+    root = Path(__file__).resolve().parents[1]
+    cfg = yaml.safe_load((root / "workflow/config/quick.yaml").read_text())
+    for key, value in (("norm_in", 1.0), ("init_D", [1.0, 2.0])):
+        bad = {**cfg, "ch7": {**cfg["ch7"], "lwpr": {"params": {
+            **cfg["ch7"]["lwpr"]["params"], key: value}}}}
+        with pytest.raises(ConfigError, match="ch7.lwpr.params"):
+            validate_config(bad, root / "workflow/schemas/config.schema.yaml")

@@ -29,6 +29,14 @@ def test_the_first_budget_that_meets_the_criterion() -> None:
     assert crit[crit.dof == 17].samples.isna().all()  # never <= 1 cm within 10,000
     reached = to_criterion(rows(), "reached_fraction", ">=", 0.75)
     assert list(reached[reached.dof == 17].samples) == [10000, 10000]
+    lost = rows()
+    lost.loc[(lost.dof == 10) & (lost.seed == 1) & (lost.samples == 10000), "median_error_m"] = 0.02
+    again = to_criterion(lost)
+    assert np.isnan(again[(again.dof == 10) & (again.seed == 1)].samples).all()  # lost at the end
+    lost.loc[(lost.dof == 10) & (lost.seed == 0) & (lost.samples == 1000), "median_error_m"] = 0.0
+    lost.loc[(lost.dof == 10) & (lost.seed == 0) & (lost.samples == 3000), "median_error_m"] = 0.2
+    again = to_criterion(lost)
+    assert list(again[(again.dof == 10) & (again.seed == 0)].samples) == [10000]  # met, lost, met
     with pytest.raises(ValueError, match="op must be"):
         to_criterion(rows(), op="<")
 

@@ -3,6 +3,8 @@
 # `snakemake ch7` runs the stage (not yet part of the default target, nor of the ledger).
 # Needs from the Snakefile: config, RESULTS.
 
+from redlearn.experiments.ch7.scaling_settings import run_settings
+
 CH7 = config["ch7"]
 CH7_RUNS = [
     f"{RESULTS}/ch7/runs/dof{dof}_{r['learner']}_{r['exploration']}_seed{seed}.csv"
@@ -21,7 +23,8 @@ rule ch7_scaling_run:
         exploration="random|babbling|progress",
         seed=r"\d+",
     params:
-        ch7=CH7,
+        # only what a run reads (a change elsewhere in ch7, e.g. the criterion, reruns nothing)
+        run=lambda wc: run_settings(CH7, wc.learner),
         seed=lambda wc: int(wc.seed),
     log:
         f"{RESULTS}/logs/ch7/dof{{dof}}_{{learner}}_{{exploration}}_seed{{seed}}.log",

@@ -1623,7 +1623,14 @@ properties:
         default: {}
         properties:
           params:
-            $ref: "#/definitions/lwpr_params"
+            description: one value per parameter (the models have 3 to 10 inputs and 3 or 9 outputs); no norm_in or norm_out
+            allOf:
+              - {$ref: "#/definitions/lwpr_params"}
+              - properties:
+                  norm_in: false
+                  norm_out: false
+                  init_D: {$ref: "#/definitions/positive"}
+                  init_alpha: {$ref: "#/definitions/positive"}
             default: {init_D: 2.0, update_D: true, init_alpha: 10000.0, w_gen: 0.2,
                       penalty: 1.0e-6, meta: false}
       xcsf:

@@ -11,6 +11,6 @@ smk = snakemake  # noqa: F821 (injected by Snakemake)
 with logged(smk.log[0]):
     w = smk.wildcards
     rows = run_from_config(int(w.dof), w.learner, w.exploration, smk.params.seed,
-                           smk.params.ch7)
+                           smk.params.run)
     rows.to_csv(smk.output[0], index=False)
     print(rows.to_string(index=False))

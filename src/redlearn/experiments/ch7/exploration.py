@@ -17,7 +17,8 @@ hand's measured position and velocity and its arm base frame's pose (:func:`hand
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import time
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -161,25 +162,31 @@ class BabblingSettings:
 
 
 def goal_babbling(body: ICubBody, models: Mapping[str, HandModel], goals, n: int,
-                  rng: np.random.Generator, settings: BabblingSettings = BabblingSettings()
-                  ) -> tuple[np.ndarray, np.ndarray]:
+                  rng: np.random.Generator, settings: BabblingSettings = BabblingSettings(),
+                  checkpoints: Sequence[int] = (), at_checkpoint=None
+                  ) -> tuple[np.ndarray, np.ndarray, float]:
     """``n`` samples gathered by goal babbling, the ``models`` learning each as it comes; the
-    samples (q, q̇) in order. ``goals`` is a :class:`ReachableGoals` or :class:`ProgressGoals`."""
+    samples (q, q̇) in order and the seconds spent in the models' ``learn``. ``goals`` is a
+    :class:`ReachableGoals` or :class:`ProgressGoals`. After the sample number ``c`` of
+    ``checkpoints`` is learnt, ``at_checkpoint(c, learn_seconds)`` is called (the models can
+    be tested there: the babbling then goes on where it was)."""
     hands = body.points
     cols = {h: hand_columns(body, h) for h in hands}
     home = 0.5 * (body.lower + body.upper)
     dims = np.array([3] * len(hands))
     Q, Qd = np.empty((n, body.n)), np.empty((n, body.n))
     q = home.copy()
-    t = 0
+    t, learning, marks = 0, 0.0, set(int(c) for c in checkpoints)
     while t < n:
         going_home = t > 0 and rng.random() < settings.p_home
         target = ({h: body.position(home, h) for h in hands} if going_home
                   else goals.draw(rng))
         start = {h: body.position(q, h) for h in hands}
+        steps = 0
         for s in range(1, settings.steps_per_goal + 1):
             if t >= n:
                 break
+            steps += 1
             a = s / settings.steps_per_goal
             J = np.zeros((dims.sum(), body.n))
             nu = np.empty(dims.sum())
@@ -195,12 +202,16 @@ def goal_babbling(body: ICubBody, models: Mapping[str, HandModel], goals, n: int
                 x = body.position(q, h)
                 v = body.jacobian(q, h) @ qd
                 pose = body.pose(q, base_frame(h))
+                t0 = time.perf_counter()
                 models[h].learn(q[None, cols[h]], qd[None, cols[h]], x[None], v[None],
                                 (pose.position[None], pose.rotation[None]))
+                learning += time.perf_counter() - t0
             q = np.clip(q + settings.dt * qd, body.lower, body.upper)
             t += 1
-        if not going_home:
+            if t in marks and at_checkpoint is not None:
+                at_checkpoint(t, learning)
+        if not going_home and steps == settings.steps_per_goal:  # a path cut short: not scored
             d0 = sum(float(np.linalg.norm(target[h] - start[h])) for h in hands)
             d1 = sum(float(np.linalg.norm(target[h] - body.position(q, h))) for h in hands)
             goals.report(target, max(-1.0, -d1 / d0) if d0 > 0 else 0.0)
-    return Q, Qd
+    return Q, Qd, learning

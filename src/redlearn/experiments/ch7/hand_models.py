@@ -85,14 +85,34 @@ class XCSFHand:
         return int(self.model.n_macro)
 
 
+def polar_rotation_jacobian(r: np.ndarray, dr: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The polar factor R of a 3×3 matrix ``r`` (the nearest rotation: r = R S, S symmetric;
+    det R = +1) and the angular Jacobian of R, 3 × k, given ``dr`` (9 × k, the derivatives of
+    r's row-major entries): ω_i = R (tr(S) I − S)⁻¹ axial(Rᵀ ∂r_i − ∂r_iᵀ R), from
+    Rᵀ dr − drᵀ R = Ω S + S Ω, Ω = Rᵀ dR = [w]×, and [w]× S + S [w]× = [(tr(S) I − S) w]×."""
+    U, sv, Vt = np.linalg.svd(r)
+    D = np.diag([1.0, 1.0, np.sign(np.linalg.det(U @ Vt))])
+    R = U @ D @ Vt
+    S = Vt.T @ D @ np.diag(sv) @ Vt
+    M = np.trace(S) * np.eye(3) - S
+    J = np.empty((3, dr.shape[1]))
+    for i in range(dr.shape[1]):
+        d = dr[:, i].reshape(3, 3)
+        X = R.T @ d - d.T @ R
+        J[:, i] = R @ np.linalg.solve(M, np.array([X[2, 1], X[0, 2], X[1, 0]]))
+    return R, J
+
+
 class ComposedHand:
     """A model per sub-chain, composed (:mod:`redlearn.control.composition`): the torso's gives
     the arm base frame's position p_B and rotation R_B (its 9 entries) from the ``n_torso``
     torso joints, the arm's the hand in that frame, a = R_Bᵀ (x − p_B), from the arm's joints.
-    Each sub-model answers ``predict_J(x) -> (value, Jacobian)`` (LWPR's, :meth:`lwpr`); the
-    torso's angular Jacobian comes from the derivative of R_B: column i is the axial vector of
-    (∂R_B/∂q_i) R_Bᵀ, R_B the rotation nearest to the predicted matrix. Without a torso (the
-    base fixed) the base pose is the last one measured."""
+    Each sub-model answers ``predict_J(x) -> (value, Jacobian)`` (LWPR's, :meth:`lwpr`). The
+    learnt matrix r̂ is not exactly a rotation: R_B is its polar factor (the nearest rotation,
+    r̂ = R_B S with S symmetric), and the torso's angular Jacobian is that factor's derivative:
+    column i is ω_i = R_B (tr(S) I − S)⁻¹ axial(R_Bᵀ ∂r̂/∂q_i − (∂r̂/∂q_i)ᵀ R_B), which is the
+    exact angular velocity when r̂ is a rotation. Without a torso (the base fixed) the base
+    pose is the last one measured."""
 
     def __init__(self, n_torso: int, arm, base_position=None, base_rotation=None) -> None:
         self.n_torso, self.arm = int(n_torso), arm
@@ -135,12 +155,7 @@ class ComposedHand:
             return self._fixed[1] @ Ja
         _, Jp = self.base_position.predict_J(q[:nt])
         r, Jr = self.base_rotation.predict_J(q[:nt])
-        U, _, Vt = np.linalg.svd(np.asarray(r).reshape(3, 3))
-        R = U @ Vt
-        Jw = np.empty((3, nt))
-        for i in range(nt):
-            W = np.asarray(Jr)[:, i].reshape(3, 3) @ R.T
-            Jw[:, i] = 0.5 * np.array([W[2, 1] - W[1, 2], W[0, 2] - W[2, 0], W[1, 0] - W[0, 1]])
+        R, Jw = polar_rotation_jacobian(np.asarray(r).reshape(3, 3), np.asarray(Jr))
         Jb, Jc = compose_position_jacobian(R, np.vstack([Jp, Jw]), a, Ja)
         return np.hstack([Jb, Jc])
 

@@ -1,7 +1,8 @@
 """Where each learner stops as the robot grows (issue 28 §5): one run of a (body, learner,
 exploration, seed), its models evaluated at growing sample budgets.
 
-At each budget, learning off: each hand's final distance to its goal over held-out goal sets
+At each budget, learning off (``learn_seconds``: the time spent in the models' ``learn``, the
+same for every exploration), each hand's final distance to its goal over held-out goal sets
 (:func:`redlearn.experiments.ch7.reach.reach`, from the middle of the joint ranges), and the
 learnt Jacobians' error on held-out configurations (relative Frobenius norm, the median over
 configurations and hands), a finer measure than the reach, which closes on measured positions
@@ -33,6 +34,7 @@ from redlearn.experiments.ch7.reach import (
     n_torso,
     reach,
 )
+from redlearn.experiments.ch7.scaling_settings import run_settings  # noqa: F401 (re-exported)
 from redlearn.robots.icub_body import ICubBody
 
 EXPLORATIONS = ("random", "babbling", "progress")
@@ -94,24 +96,9 @@ def run_scaling(run: ScalingRun) -> pd.DataFrame:
         cols = hand_columns(body, hand)
         models[hand] = make_hand_model(run.learner, body.lower[cols], body.upper[cols],
                                        run.params, 10 * run.seed + i, n_torso(body))
-    source = {"babbling": lambda: ReachableGoals(body),
-              "progress": lambda: ProgressGoals(body, rng)}.get(run.exploration)
-    goal_source = source() if source else None
-    rows, done, learning = [], 0, 0.0
-    for budget in run.budgets:
-        n = budget - done
-        if run.exploration == "random":
-            Q, Qd = random_bootstrap(body, rng, n)
-            streams = hand_streams(body, Q, Qd)
-            t0 = time.perf_counter()
-            for hand, stream in streams.items():
-                models[hand].learn(*stream)
-            learning += time.perf_counter() - t0
-        else:  # learning is interleaved with acting: the whole babbling is timed
-            t0 = time.perf_counter()
-            goal_babbling(body, models, goal_source, n, rng, run.babbling)
-            learning += time.perf_counter() - t0
-        done = budget
+    rows: list[dict[str, Any]] = []
+
+    def test(budget: int, learning: float) -> None:
         fns = {h: m.jacobian for h, m in models.items()}
         err = np.array([e for g in goals for e in reach(body, fns, g, q0, run.reach).values()])
         rows.append({"dof": run.dof, "learner": run.learner, "exploration": run.exploration,
@@ -121,14 +108,31 @@ def run_scaling(run: ScalingRun) -> pd.DataFrame:
                      "p90_error_m": float(np.percentile(err, 90)),
                      "reached_fraction": float(np.mean(err < REACHED_M)),
                      "jacobian_error": jacobian_error(body, models, Q_test)})
+
+    n = max(run.budgets)
+    if run.exploration == "random":  # all samples drawn first: a budget's models do not
+        streams = hand_streams(body, *random_bootstrap(body, rng, n))  # depend on the others
+        done, learning = 0, 0.0
+        for budget in run.budgets:
+            t0 = time.perf_counter()
+            for hand, (Q, Qd, X, V, (P, R)) in streams.items():
+                sl = slice(done, budget)
+                models[hand].learn(Q[sl], Qd[sl], X[sl], V[sl], (P[sl], R[sl]))
+            learning += time.perf_counter() - t0
+            done = budget
+            test(budget, learning)
+    else:  # one babbling, the models tested at each budget on the way
+        goal_source = ReachableGoals(body) if run.exploration == "babbling" else \
+            ProgressGoals(body, rng)
+        goal_babbling(body, models, goal_source, n, rng, run.babbling, run.budgets, test)
     return pd.DataFrame(rows, columns=list(COLUMNS))
 
 
 def run_from_config(dof: int, learner: str, exploration: str, seed: int,
                     cfg: dict[str, Any]) -> pd.DataFrame:
     """One job of the ``ch7`` stage: the run of a (dof, learner, exploration, seed) with the
-    settings of a config's ``ch7`` section."""
-    params = cfg["xcsf"]["params"] if learner == "xcsf" else cfg["lwpr"]["params"]
+    settings :func:`run_settings` takes from a config's ``ch7`` section."""
+    params = cfg["params"]
     return run_scaling(ScalingRun(
         dof=int(dof), learner=learner, exploration=exploration, seed=int(seed),
         budgets=tuple(int(b) for b in cfg["budgets"]), params=dict(params),

@@ -2,9 +2,10 @@
 reach a criterion, against the number of degrees of freedom.
 
 From the rows of ``scaling.csv`` (:mod:`redlearn.experiments.ch7.scaling`), per run the first
-budget at which the criterion holds (e.g. ``median_error_m <= 0.01``, the issue's; or
-``reached_fraction >= 0.9``) and the learning time spent by then; the figure plots their means
-over seeds against the body's joints, log scale, one line per (learner, exploration).
+budget from which the criterion holds at every larger budget too (e.g. ``median_error_m <=
+0.01``, the issue's; or ``reached_fraction >= 0.9``) and the learning time spent by then; the
+figure plots their means over seeds against the body's joints, log scale, one line per
+(learner, exploration).
 """
 
 from __future__ import annotations
@@ -21,14 +22,16 @@ _OPS = {"<=": operator.le, ">=": operator.ge}
 
 def to_criterion(rows: pd.DataFrame, column: str = "median_error_m", op: str = "<=",
                  threshold: float = 0.01) -> pd.DataFrame:
-    """Per run, the first budget (``samples``) whose ``column op threshold`` holds and its
-    ``learn_seconds``; NaN for a run that never meets it within its budgets."""
+    """Per run, the first budget (``samples``) from which ``column op threshold`` holds at
+    every larger budget too, and its ``learn_seconds``; NaN for a run whose last budget does
+    not meet it (a run that meets it once and loses it again has not met it there)."""
     if op not in _OPS:
         raise ValueError(f"op must be one of {sorted(_OPS)}, got {op!r}")
     out = []
     for key, run in rows.sort_values("samples").groupby(RUN_KEYS, sort=True):
-        met = run[_OPS[op](run[column], threshold)]
-        first = met.iloc[0] if len(met) else None
+        ok = _OPS[op](run[column], threshold).to_numpy()
+        holds = np.flip(np.logical_and.accumulate(np.flip(ok)))  # ok here and at every later
+        first = run.iloc[int(np.argmax(holds))] if holds.any() else None
         out.append(dict(zip(RUN_KEYS, key, strict=True),
                         samples=float(first.samples) if first is not None else np.nan,
                         learn_seconds=float(first.learn_seconds) if first is not None
