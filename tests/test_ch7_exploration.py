@@ -221,3 +221,5 @@ def test_the_polar_factor_and_its_angular_jacobian() -> None:
         Rp, Jw = polar_rotation_jacobian(R @ S0, dr)
         np.testing.assert_allclose(Rp, R, atol=1e-12)
         np.testing.assert_allclose(Jw, omega, atol=1e-8)
+    R0, J0 = polar_rotation_jacobian(np.zeros((3, 3)), np.zeros((9, 3)))  # nothing learnt yet
+    assert np.allclose(R0 @ R0.T, np.eye(3)) and np.all(J0 == 0.0)

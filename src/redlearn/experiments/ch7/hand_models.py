@@ -89,17 +89,20 @@ def polar_rotation_jacobian(r: np.ndarray, dr: np.ndarray) -> tuple[np.ndarray, 
     """The polar factor R of a 3×3 matrix ``r`` (the nearest rotation: r = R S, S symmetric;
     det R = +1) and the angular Jacobian of R, 3 × k, given ``dr`` (9 × k, the derivatives of
     r's row-major entries): ω_i = R (tr(S) I − S)⁻¹ axial(Rᵀ ∂r_i − ∂r_iᵀ R), from
-    Rᵀ dr − drᵀ R = Ω S + S Ω, Ω = Rᵀ dR = [w]×, and [w]× S + S [w]× = [(tr(S) I − S) w]×."""
+    Rᵀ dr − drᵀ R = Ω S + S Ω, Ω = Rᵀ dR = [w]×, and [w]× S + S [w]× = [(tr(S) I − S) w]×
+    (a pseudo-inverse where tr(S) I − S is singular, e.g. r = 0 before any learning)."""
     U, sv, Vt = np.linalg.svd(r)
     D = np.diag([1.0, 1.0, np.sign(np.linalg.det(U @ Vt))])
     R = U @ D @ Vt
     S = Vt.T @ D @ np.diag(sv) @ Vt
-    M = np.trace(S) * np.eye(3) - S
+    # pseudo-inverse: a model that has learnt nothing predicts r = 0, hence S = 0 and no
+    # rotation to differentiate (the angular Jacobian is then 0)
+    Minv = np.linalg.pinv(np.trace(S) * np.eye(3) - S)
     J = np.empty((3, dr.shape[1]))
     for i in range(dr.shape[1]):
         d = dr[:, i].reshape(3, 3)
         X = R.T @ d - d.T @ R
-        J[:, i] = R @ np.linalg.solve(M, np.array([X[2, 1], X[0, 2], X[1, 0]]))
+        J[:, i] = R @ Minv @ np.array([X[2, 1], X[0, 2], X[1, 0]])
     return R, J
 
 
