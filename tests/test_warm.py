@@ -54,18 +54,23 @@ exec(compile(open(script).read(), script, "exec"))
 """
 
 
-@pytest.fixture(scope="module")
-def server(tmp_path_factory: pytest.TempPathFactory):
-    """A warm server (without the preload: the mechanism, not the speed) on a socket."""
-    sock = str(tmp_path_factory.mktemp("warm") / "s.sock")
-    env = {**os.environ, "REDLEARN_WARM_PRELOAD": "none"}
+def _start_server(sock: str, env: dict[str, str], cwd: Path | None = None) -> subprocess.Popen:
+    """A warm server on ``sock``, once its socket exists."""
     proc = subprocess.Popen([sys.executable, "-m", "redlearn.warm", "--serve", sock,
-                             str(os.getpid())], env=env)
+                             str(os.getpid())], env=env, cwd=cwd)
     for _ in range(300):
         if os.path.exists(sock):
             break
         time.sleep(0.05)
     assert os.path.exists(sock), "the server did not start"
+    return proc
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory: pytest.TempPathFactory):
+    """A warm server (without the preload: the mechanism, not the speed) on a socket."""
+    sock = str(tmp_path_factory.mktemp("warm") / "s.sock")
+    proc = _start_server(sock, {**os.environ, "REDLEARN_WARM_PRELOAD": "none"})
     yield sock
     proc.terminate()
     proc.wait(timeout=10)
@@ -139,13 +144,8 @@ def test_killing_the_jobs_process_kills_its_child(server: str, tmp_path: Path,
 def test_a_job_the_server_refuses_runs_in_its_own_process(tmp_path: Path) -> None:
     sock = str(tmp_path / "full.sock")
     env = {**os.environ, "REDLEARN_WARM_PRELOAD": "none", "REDLEARN_WARM_MAX_JOBS": "0"}
-    srv = subprocess.Popen([sys.executable, "-m", "redlearn.warm", "--serve", sock,
-                            str(os.getpid())], env=env)
+    srv = _start_server(sock, env)
     try:
-        for _ in range(300):
-            if os.path.exists(sock):
-                break
-            time.sleep(0.05)
         rc, stdout, _, out, client_pid = _job(tmp_path, sock)
         assert rc == 0
         assert int(out.read_text().split()[3]) == client_pid
@@ -206,13 +206,8 @@ def test_an_edited_package_is_not_served(tmp_path: Path) -> None:
                     ignore=shutil.ignore_patterns("__pycache__"))
     env = {**os.environ, "REDLEARN_WARM_PRELOAD": "none", "PYTHONPATH": str(pkg)}
     sock = str(tmp_path / "s.sock")
-    srv = subprocess.Popen([sys.executable, "-m", "redlearn.warm", "--serve", sock,
-                            str(os.getpid())], env=env, cwd=pkg)
+    srv = _start_server(sock, env, cwd=pkg)
     try:
-        for _ in range(300):
-            if os.path.exists(sock):
-                break
-            time.sleep(0.05)
         rc, _, stderr, out, client_pid = _job(tmp_path, sock)
         assert rc == 0, stderr
         assert int(out.read_text().split()[3]) != client_pid  # served
