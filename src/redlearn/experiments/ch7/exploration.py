@@ -175,6 +175,8 @@ def goal_babbling(body: ICubBody, models: Mapping[str, HandModel], goals, n: int
     home = 0.5 * (body.lower + body.upper)
     dims = np.array([3] * len(hands))
     Q, Qd = np.empty((n, body.n)), np.empty((n, body.n))
+    J = np.zeros((dims.sum(), body.n))  # each hand's rows: zero outside its joints' columns
+    nu = np.empty(dims.sum())
     q = home.copy()
     t, learning, marks = 0, 0.0, set(int(c) for c in checkpoints)
     while t < n:
@@ -188,8 +190,6 @@ def goal_babbling(body: ICubBody, models: Mapping[str, HandModel], goals, n: int
                 break
             steps += 1
             a = s / settings.steps_per_goal
-            J = np.zeros((dims.sum(), body.n))
-            nu = np.empty(dims.sum())
             for i, h in enumerate(hands):
                 J[3 * i:3 * i + 3, cols[h]] = models[h].jacobian(q[cols[h]])
                 path = start[h] + a * (target[h] - start[h])

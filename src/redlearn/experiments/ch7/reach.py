@@ -87,13 +87,15 @@ def reach(body: ICubBody, models: Mapping[str, JacobianModel], goals: Mapping[st
     dims = np.array([3] * len(hands) + [body.n])
     q = np.array(q0, dtype=float)
     steps = int(round(settings.duration / settings.dt))
+    # the stacked task Jacobian: each hand's rows are zero outside its joints' columns, the
+    # posture's rows the identity; only the hands' blocks change from one step to the next
+    J = np.zeros((dims.sum(), body.n))
+    J[3 * len(hands):] = np.eye(body.n)
+    nu = np.empty(dims.sum())
     for _ in range(steps):
-        J = np.zeros((dims.sum(), body.n))
-        nu = np.empty(dims.sum())
         for i, h in enumerate(hands):
             J[3 * i:3 * i + 3, cols[h]] = models[h](q[cols[h]])
             nu[3 * i:3 * i + 3] = settings.gain * (goals[h] - body.position(q, h))
-        J[3 * len(hands):] = np.eye(body.n)
         nu[3 * len(hands):] = settings.posture_gain * (mid - q)
         qd = np.clip(prioritized_stack(J, nu, dims), -settings.max_speed, settings.max_speed)
         q = np.clip(q + settings.dt * qd, body.lower, body.upper)
