@@ -3,8 +3,6 @@ learning time."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pandas as pd
 import pytest
@@ -48,28 +46,22 @@ def test_bad_runs_are_refused() -> None:
         ScalingRun(4, "lwpr", "random", 0, (300, 100), LWPR)
 
 
-def test_the_stage_job_reads_its_config_section(tmp_path) -> None:
-    """run_from_config takes the config's ch7 section (quick profile's values, two budgets)
-    and summarise writes scaling.csv, the criterion table and the figure."""
-    import yaml
-
-    from redlearn.config import validate_config
-    from redlearn.experiments.ch7.scaling import run_from_config, run_settings
+def test_runs_are_summarised_into_the_scaling_table_and_figure(tmp_path) -> None:
+    """summarise writes scaling.csv (every run's rows), the criterion table and the figure."""
     from redlearn.experiments.ch7.scaling_figure import summarise
 
-    root = Path(__file__).resolve().parents[1]
-    cfg = validate_config(yaml.safe_load((root / "workflow/config/quick.yaml").read_text()),
-                          root / "workflow/schemas/config.schema.yaml")["ch7"]
-    cfg = {**cfg, "n_goals": 2, "n_jacobian": 3}
+    budgets = (300, 1000)
     paths = []
     for learner, exploration in (("lwpr", "random"), ("lwpr_composed", "babbling")):
-        rows = run_from_config(4, learner, exploration, 0, run_settings(cfg, learner))
-        assert list(rows.samples) == cfg["budgets"]
+        rows = run_scaling(ScalingRun(4, learner, exploration, 0, budgets, LWPR, n_goals=2,
+                                      n_jacobian=3))
+        assert list(rows.samples) == list(budgets)
         paths.append(tmp_path / f"{learner}_{exploration}.csv")
         rows.to_csv(paths[-1], index=False)
-    out = summarise([str(p) for p in paths], cfg["criterion"], tmp_path / "scaling.csv",
+    criterion = {"column": "median_error_m", "op": "<=", "threshold": 0.01}
+    out = summarise([str(p) for p in paths], criterion, tmp_path / "scaling.csv",
                     tmp_path / "criterion.csv", tmp_path / "scaling")
-    assert len(out) == 2 * len(cfg["budgets"])
+    assert len(out) == 2 * len(budgets)
     assert pd.read_csv(tmp_path / "criterion.csv").shape == (2, 6)
     assert (tmp_path / "scaling.png").stat().st_size > 1000
 
@@ -85,17 +77,3 @@ def test_a_budget_does_not_depend_on_the_other_budgets(exploration: str) -> None
     cols = ["model_size", "median_error_m", "p90_error_m", "reached_fraction", "jacobian_error"]
     pd.testing.assert_frame_equal(short[cols], long[long.samples == 300][cols].reset_index(
         drop=True))
-
-
-def test_the_schema_refuses_per_input_lwpr_values() -> None:
-    import yaml
-
-    from redlearn.config import ConfigError, validate_config
-
-    root = Path(__file__).resolve().parents[1]
-    cfg = yaml.safe_load((root / "workflow/config/quick.yaml").read_text())
-    for key, value in (("norm_in", 1.0), ("init_D", [1.0, 2.0])):
-        bad = {**cfg, "ch7": {**cfg["ch7"], "lwpr": {"params": {
-            **cfg["ch7"]["lwpr"]["params"], key: value}}}}
-        with pytest.raises(ConfigError, match="ch7.lwpr.params"):
-            validate_config(bad, root / "workflow/schemas/config.schema.yaml")

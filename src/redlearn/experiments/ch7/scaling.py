@@ -34,7 +34,6 @@ from redlearn.experiments.ch7.reach import (
     n_torso,
     reach,
 )
-from redlearn.experiments.ch7.scaling_settings import run_settings  # noqa: F401 (re-exported)
 from redlearn.robots.icub_body import ICubBody
 
 EXPLORATIONS = ("random", "babbling", "progress")
@@ -126,16 +125,3 @@ def run_scaling(run: ScalingRun) -> pd.DataFrame:
             ProgressGoals(body, rng)
         goal_babbling(body, models, goal_source, n, rng, run.babbling, run.budgets, test)
     return pd.DataFrame(rows, columns=list(COLUMNS))
-
-
-def run_from_config(dof: int, learner: str, exploration: str, seed: int,
-                    cfg: dict[str, Any]) -> pd.DataFrame:
-    """One job of the ``ch7`` stage: the run of a (dof, learner, exploration, seed) with the
-    settings :func:`run_settings` takes from a config's ``ch7`` section."""
-    params = cfg["params"]
-    return run_scaling(ScalingRun(
-        dof=int(dof), learner=learner, exploration=exploration, seed=int(seed),
-        budgets=tuple(int(b) for b in cfg["budgets"]), params=dict(params),
-        n_goals=int(cfg["n_goals"]), n_jacobian=int(cfg["n_jacobian"]),
-        test_seed=int(cfg["test_seed"]), reach=ReachSettings(**cfg["reach"]),
-        babbling=BabblingSettings(**cfg["babbling"])))
