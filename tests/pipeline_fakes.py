@@ -125,6 +125,19 @@ def write_ch6_results(results: Path, ee_err_max: float = 0.001) -> list[Path]:
     return files
 
 
+def write_ch7_results(results: Path, median_error_m: float = 1e-7) -> list[Path]:
+    """Write the chapter-7 analytic baseline's ledger run (the exact Jacobians' reach), which the
+    must-hold claim ch7.scaling.reach_test_exact reads."""
+    run = results / "ch7" / "ledger" / "analytic" / "seed0"
+    run.mkdir(parents=True, exist_ok=True)
+    doc = {"chapter": 7, "case": "scaling", "model": "analytic", "seed": 0,
+           "metrics": {"ch7.scaling.analytic.median_error_m": {"value": median_error_m,
+                                                               "unit": "m"},
+                       "ch7.scaling.analytic.reached_fraction": {"value": 0.93, "unit": "1"}}}
+    (run / "metrics.json").write_text(json.dumps(doc))
+    return [run / "metrics.json"]
+
+
 #: the learnt inverse dynamics of the must-hold chapter 6 rows
 LEARNT_ID_MUST_HOLD = ("ssgpr", "semiparametric")
 
@@ -156,10 +169,12 @@ def make_project(tmp_path: Path, values: dict[str, float], expected: dict) -> Pa
     (cfg / "claims.yaml").write_text(yaml.safe_dump(_shipped_claims(), allow_unicode=True))
     (cfg / "expected" / "quick.yaml").write_text(yaml.safe_dump(expected))
     results = tmp_path / "results" / "quick"
-    files = write_ch4_results(results, values=values) + write_ch6_results(results)
+    files = (write_ch4_results(results, values=values) + write_ch6_results(results)
+             + write_ch7_results(results))
     write_aggregate(files, results / "metrics.json", results / "metrics_runs.csv")
     ledger = evaluate(load_claims(cfg / "claims.yaml"), read_runs(results / "metrics_runs.csv"),
                       # analytic runs only, and the learnt IDs that must hold
-                      chapter_models={4: ["analytic"], 6: ["analytic", *LEARNT_ID_MUST_HOLD]})
+                      chapter_models={4: ["analytic"], 6: ["analytic", *LEARNT_ID_MUST_HOLD],
+                                      7: ["analytic"]})
     write_ledger(ledger, results / "claims.csv", results / "claims.md")
     return tmp_path

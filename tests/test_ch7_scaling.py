@@ -3,6 +3,8 @@ learning time."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -46,23 +48,33 @@ def test_bad_runs_are_refused() -> None:
         ScalingRun(4, "lwpr", "random", 0, (300, 100), LWPR)
 
 
-def test_runs_are_summarised_into_the_scaling_table_and_figure(tmp_path) -> None:
-    """summarise writes scaling.csv (every run's rows), the criterion table and the figure."""
+def test_the_stage_job_reads_its_config_section(tmp_path) -> None:
+    """run_from_config takes the config's ch7 section (quick profile's values, two budgets)
+    and summarise writes scaling.csv, the criterion table and the figure."""
+    import yaml
+
+    from redlearn.config import validate_config
+    from redlearn.experiments.ch7.scaling import run_from_config, run_settings
     from redlearn.experiments.ch7.scaling_figure import summarise
 
-    budgets = (300, 1000)
+    root = Path(__file__).resolve().parents[1]
+    cfg = validate_config(yaml.safe_load((root / "workflow/config/quick.yaml").read_text()),
+                          root / "workflow/schemas/config.schema.yaml")["ch7"]
+    cfg = {**cfg, "n_goals": 2, "n_jacobian": 3}
     paths = []
     for learner, exploration in (("lwpr", "random"), ("lwpr_composed", "babbling")):
-        rows = run_scaling(ScalingRun(4, learner, exploration, 0, budgets, LWPR, n_goals=2,
-                                      n_jacobian=3))
-        assert list(rows.samples) == list(budgets)
+        rows = run_from_config(4, learner, exploration, 0, run_settings(cfg, learner))
+        assert list(rows.samples) == cfg["budgets"]
         paths.append(tmp_path / f"{learner}_{exploration}.csv")
         rows.to_csv(paths[-1], index=False)
-    criterion = {"column": "median_error_m", "op": "<=", "threshold": 0.01}
-    out = summarise([str(p) for p in paths], criterion, tmp_path / "scaling.csv",
+    rows = run_from_config(4, "analytic", "none", 0, run_settings(cfg, "analytic"))
+    assert list(rows.samples) == [0]
+    paths.append(tmp_path / "analytic_none.csv")
+    rows.to_csv(paths[-1], index=False)
+    out = summarise([str(p) for p in paths], cfg["criterion"], tmp_path / "scaling.csv",
                     tmp_path / "criterion.csv", tmp_path / "scaling")
-    assert len(out) == 2 * len(budgets)
-    assert pd.read_csv(tmp_path / "criterion.csv").shape == (2, 6)
+    assert len(out) == 2 * len(cfg["budgets"]) + 1
+    assert pd.read_csv(tmp_path / "criterion.csv").shape == (3, 6)
     assert (tmp_path / "scaling.png").stat().st_size > 1000
 
 
@@ -77,3 +89,72 @@ def test_a_budget_does_not_depend_on_the_other_budgets(exploration: str) -> None
     cols = ["model_size", "median_error_m", "p90_error_m", "reached_fraction", "jacobian_error"]
     pd.testing.assert_frame_equal(short[cols], long[long.samples == 300][cols].reset_index(
         drop=True))
+
+
+def test_the_schema_refuses_per_input_lwpr_values() -> None:
+    import yaml
+
+    from redlearn.config import ConfigError, validate_config
+
+    root = Path(__file__).resolve().parents[1]
+    cfg = yaml.safe_load((root / "workflow/config/quick.yaml").read_text())
+    for key, value in (("norm_in", 1.0), ("init_D", [1.0, 2.0])):
+        bad = {**cfg, "ch7": {**cfg["ch7"], "lwpr": {"params": {
+            **cfg["ch7"]["lwpr"]["params"], key: value}}}}
+        with pytest.raises(ConfigError, match="ch7.lwpr.params"):
+            validate_config(bad, root / "workflow/schemas/config.schema.yaml")
+
+
+def test_the_analytic_baseline_reaches_with_exact_models_and_learns_nothing() -> None:
+    rows = run_scaling(ScalingRun(10, "analytic", "none", 0, (), {}, n_goals=5, n_jacobian=5))
+    assert len(rows) == 1 and rows.samples.iloc[0] == 0 and rows.model_size.iloc[0] == 0
+    assert rows.jacobian_error.iloc[0] < 1e-15
+    assert rows.median_error_m.iloc[0] < 1e-5
+    with pytest.raises(ValueError, match="explores nothing"):
+        ScalingRun(10, "analytic", "random", 0, (100,), {})
+
+
+def _rows(learner: str, exploration: str, reached: float, jac: float,
+          samples: tuple = (100, 300), seed: int = 0) -> pd.DataFrame:
+    n = len(samples)
+    return pd.DataFrame({"dof": 17, "learner": learner, "exploration": exploration,
+                         "seed": seed, "samples": list(samples), "learn_seconds": 1.0,
+                         "model_size": [10] * n, "median_error_m": [0.1] * (n - 1) + [0.004],
+                         "p90_error_m": 0.2, "reached_fraction": [0.0] * (n - 1) + [reached],
+                         "jacobian_error": [1.0] * (n - 1) + [jac]})
+
+
+def test_ledger_metrics_are_the_last_budget_and_the_comparison_with_the_baseline() -> None:
+    from redlearn.experiments.ch7.ledger import run_metrics
+
+    m = run_metrics("lwpr_composed-babbling", _rows("lwpr_composed", "babbling", 0.7, 0.3),
+                    _rows("lwpr_composed", "random", 0.9, 0.2))
+    key = "ch7.scaling.lwpr_composed-babbling."
+    assert m[key + "median_error_m"] == {"value": 0.004, "unit": "m"}
+    assert m[key + "samples"]["value"] == 300 and m[key + "dof"]["value"] == 17
+    assert m[key + "reached_fraction_minus_baseline"]["value"] == pytest.approx(-0.2)
+    assert m[key + "jacobian_error_over_baseline"]["value"] == pytest.approx(1.5)
+    assert key + "reached_fraction_minus_baseline" not in run_metrics(
+        "lwpr-random", _rows("lwpr", "random", 0.7, 0.3))
+    with pytest.raises(ValueError, match="not at the same budget"):
+        run_metrics("x", _rows("lwpr_composed", "babbling", 0.7, 0.3),
+                    _rows("lwpr_composed", "random", 0.9, 0.2, samples=(100, 1000)))
+    with pytest.raises(ValueError, match="not at the same budget"):
+        run_metrics("x", _rows("lwpr_composed", "babbling", 0.7, 0.3),
+                    _rows("lwpr_composed", "random", 0.9, 0.2, seed=1))
+
+
+def test_the_stage_refuses_a_ledger_body_not_run_and_a_run_without_its_baseline() -> None:
+    from redlearn.experiments.ch7.scaling_settings import stage_errors
+
+    cfg = {"dofs": [4, 10], "ledger_dof": 10, "runs": [
+        {"learner": "lwpr", "exploration": "random"},
+        {"learner": "lwpr_composed", "exploration": "random"},
+        {"learner": "lwpr_composed", "exploration": "babbling"}]}
+    assert stage_errors(cfg) == []
+    assert "not among ch7.dofs" in stage_errors({**cfg, "ledger_dof": 17})[0]
+    errors = stage_errors({**cfg, "runs": cfg["runs"][1:]})
+    assert errors == ["ch7.runs: the ledger compares lwpr_composed-random with lwpr-random; "
+                      "add {learner: lwpr, exploration: random} to ch7.runs"]
+    assert "lwpr_composed-babbling with lwpr_composed-random" in stage_errors(
+        {**cfg, "runs": cfg["runs"][::2]})[0]

@@ -215,7 +215,7 @@ def test_shipped_claims_file() -> None:
         "ch4.tuning.table_4_1": "ch4.tuning.{model}.table_4_1_nmse_ratio",
     }
     assert {k: c.metric for k, c in claims.items()
-            if not k.startswith(("ch4.xcsf.", "ch4.compare.", "ch5.", "ch6."))} == {
+            if not k.startswith(("ch4.xcsf.", "ch4.compare.", "ch5.", "ch6.", "ch7."))} == {
         **expected, **lwpr_only}
     for k in expected:  # the analytic baseline must hold in CI; learnt models are reported
         assert claims[k].must_hold == ("analytic",) and claims[k].statement
@@ -334,6 +334,22 @@ def test_shipped_claims_file() -> None:
     assert bound.must_hold == ("analytic", "ssgpr", "semiparametric")
     assert claims["ch6.joint.simultaneous_possible"].must_hold == ()
     printed_first("ch6.tasks.ee_err_bound", ("analytic", "lwpr", "kin_lwpr", "kin_lwpr_raw"))
+    # chapter 7 (issue 28): every (learner, exploration) of full.yaml's ch7.runs has its rows;
+    # only the exact models' reach must hold, the learnt ones are reported
+    runs = {f"{r['learner']}-{r['exploration']}" for r in full["ch7"]["runs"]}
+    ch7 = {k: c for k, c in claims.items() if k.startswith("ch7.")}
+    assert {k: c.metric for k, c in ch7.items()} == {
+        "ch7.scaling.beyond_10_dof": "ch7.scaling.{model}.median_error_m",
+        "ch7.scaling.reached_fraction": "ch7.scaling.{model}.reached_fraction",
+        "ch7.scaling.sub_models": "ch7.scaling.{model}.jacobian_error_over_baseline",
+        "ch7.scaling.active_exploration": "ch7.scaling.{model}.reached_fraction_minus_baseline",
+        "ch7.scaling.reach_test_exact": "ch7.scaling.{model}.median_error_m"}
+    assert set(ch7["ch7.scaling.beyond_10_dof"].models) == runs
+    assert set(ch7["ch7.scaling.reached_fraction"].models) == runs | {"analytic"}
+    assert ch7["ch7.scaling.beyond_10_dof"].criterion == Criterion(">", 0.01)  # the issue's 1 cm
+    for k, c in ch7.items():
+        assert c.chapter == 7 and set(c.models) <= runs | {"analytic"}
+        assert c.must_hold == (("analytic",) if k == "ch7.scaling.reach_test_exact" else ())
     assert claims["ch4.over.task2_err_vs_optimum"].criterion == Criterion("abs<=", 0.001)
     assert claims["ch4.under.straightness_final"].criterion == Criterion("<=", 1.05)
 
@@ -401,9 +417,9 @@ def test_check_passes_on_good_run(tmp_path: Path, capsys) -> None:
     root = make_project(tmp_path, ALL_PASS, expected)
     assert cli.main(["check", "--profile", "quick", "--root", str(root)]) == 0
     out = capsys.readouterr().out
-    # 12 must-hold rows (7 of ch4; 5 of ch6: 3 analytic, Fig 6.4's for SSGPR and the
-    # semiparametric ID), 1 metric
-    assert "13 passed, 0 failed" in out
+    # 13 must-hold rows (7 of ch4; 5 of ch6: 3 analytic, Fig 6.4's for SSGPR and the
+    # semiparametric ID; 1 of ch7, the exact models' reach), 1 metric
+    assert "14 passed, 0 failed" in out
 
 
 def test_check_catches_metric_out_of_tolerance(tmp_path: Path) -> None:
@@ -456,6 +472,6 @@ def test_claims_command_prints_ledger(tmp_path: Path, capsys) -> None:
     root = make_project(tmp_path, ALL_PASS, {})
     assert cli.main(["claims", "--profile", "quick", "--root", str(root)]) == 0
     out = capsys.readouterr().out
-    # the 12 must-hold rows the fake runs (7 of chapter 4; 3 analytic of chapter 6, and the
-    # Fig 6.4 rows of the two learnt IDs)
-    assert "ch4.over.task2_err_vs_optimum" in out and "reproduced: 12" in out
+    # the 13 must-hold rows the fake runs (7 of chapter 4; 3 analytic of chapter 6, and the
+    # Fig 6.4 rows of the two learnt IDs; chapter 7's exact reach)
+    assert "ch4.over.task2_err_vs_optimum" in out and "reproduced: 13" in out

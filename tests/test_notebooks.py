@@ -16,7 +16,7 @@ from pipeline_fakes import ALL_PASS, make_project
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = ROOT / "notebooks"
 NOTEBOOK = NOTEBOOKS / "ch4_task_combination.ipynb"
-NAMES = ["ch4_task_combination", "ch5_icub", "ch6_dynamics"]
+NAMES = ["ch4_task_combination", "ch5_icub", "ch6_dynamics", "ch7_scaling"]
 #: the line the ledger-recomputation cell prints when its number equals the ledger's
 MATCH = "matches the ledger"
 

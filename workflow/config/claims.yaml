@@ -1331,3 +1331,127 @@
     (0.94): with Table 6.1 as printed our LWPR, like the reference library (≈ 290 per output),
     grows an eighth of the thesis's 2300 per output. Under the force with w_prune 0.9 it is
     the other way (about 5,300 per output against XCSF's 955).
+
+# Chapter 7 (issue 28): beyond 10 degrees of freedom, which the thesis names as its limit and
+# future work (§7.2.2). The runs are on iCub's upper body (redlearn.robots.icub_body); the
+# ledger reads the body of ch7.ledger_dof joints (17 in the full profile: torso and both arms;
+# 10 in the quick one), every run at its largest budget, learning off. Models are
+# learner-exploration pairs (results/<profile>/ch7/scaling.csv has every budget and body).
+
+- id: ch7.scaling.beyond_10_dof
+  chapter: 7
+  section: "7.2.2"
+  figure: null
+  statement: >-
+    preliminary investigations tend to indicate that going beyond 10 degrees of freedom,
+    within a reasonable amount of time, is still out of reach with the current methods
+  thesis_value: "out of reach"
+  unit: m
+  metric: "ch7.scaling.{model}.median_error_m"
+  criterion: {op: ">", value: 0.01}
+  criterion_text: >-
+    out of reach: the median over the held-out goal pairs and both hands of the hand's final
+    distance to its goal, reached by the k-task projection with the learnt Jacobians (learning
+    off) after the largest budget (30,000 samples in the full profile, within the issue's
+    10⁵), at 17 joints, above the issue's 1 cm. A learner at or below 1 cm goes beyond 10
+    joints: its verdict is not reproduced
+  models: [lwpr-random, lwpr_composed-random, lwpr_composed-babbling, lwpr_composed-progress,
+           xcsf-random]
+  must_hold: []
+  note: >-
+    The criterion is the issue's goal, set before the stage ran; the other half of the goal,
+    at most 10 minutes of learning on one core, is the learn_seconds column of scaling.csv
+    (machine time, kept out of the bit-identical ledger; the notebook reads it). The reach
+    closes the loop on measured hand positions, so it forgives a poor model: the reached
+    fraction (ch7.scaling.reached_fraction) and the Jacobian error (scaling.csv) are the
+    finer measures.
+
+- id: ch7.scaling.reached_fraction
+  chapter: 7
+  section: "7.2.2"
+  figure: null
+  statement: >-
+    going beyond 10 degrees of freedom, within a reasonable amount of time, is still out of
+    reach with the current methods
+  thesis_value: null
+  unit: "1"
+  metric: "ch7.scaling.{model}.reached_fraction"
+  criterion: null
+  criterion_text: >-
+    reported, no verdict: the fraction of hands within 1 cm of their goal at the end of the
+    reach over the held-out goal pairs, at 17 joints after the largest budget; the analytic
+    row is what the reach test gives with the exact Jacobians
+  models: [analytic, lwpr-random, lwpr_composed-random, lwpr_composed-babbling,
+           lwpr_composed-progress, xcsf-random]
+  must_hold: []
+  note: >-
+    No threshold: the exact models themselves leave some goal pairs short of 1 cm in the 3 s
+    of a reach from the middle of the joint ranges (joint limits, the posture task), so a
+    learnt model is read against the analytic row rather than against a number.
+
+- id: ch7.scaling.sub_models
+  chapter: 7
+  section: "7.2.2"
+  figure: null
+  statement: >-
+    a different approach to even more complex system ... consists in learning local models of
+    sub-part of systems and finding a way to represent how these smaller models are coupled
+    together
+  thesis_value: "a way to more complex systems (future work)"
+  unit: "1"
+  metric: "ch7.scaling.{model}.jacobian_error_over_baseline"
+  criterion: {op: "<", value: 1.0}
+  criterion_text: >-
+    the Jacobian error (median relative Frobenius error over held-out configurations and both
+    hands) of one LWPR model per sub-chain (torso, arm in its shoulder frame) composed by the
+    chain rule, over that of one LWPR model of the whole chain fed the same random bootstrap
+    (same seed and budget), at 17 joints: below 1
+  models: [lwpr_composed-random]
+  must_hold: []
+  note: >-
+    The composition needs one measurement more than the whole-chain model: the pose of the
+    shoulder frame (redlearn.experiments.ch7.hand_models). With exact sub-models it equals the
+    whole chain's Jacobian to 1e-12 (tests/test_icub_body.py).
+
+- id: ch7.scaling.active_exploration
+  chapter: 7
+  section: "7.2.2"
+  figure: null
+  statement: >-
+    active exploration is probably a more general way to reduce the learning complexity and
+    consequently to facilitate the scaling of our approach to higher dimensions
+  thesis_value: "facilitates the scaling (future work)"
+  unit: "1"
+  metric: "ch7.scaling.{model}.reached_fraction_minus_baseline"
+  criterion: {op: ">", value: 0.0}
+  criterion_text: >-
+    the reached fraction (hands within 1 cm) with the composed LWPR models learnt along goal
+    babbling (Rolf, Steil & Gienger 2010) or with goals chosen by learning progress
+    (SAGG-RIAC-like) minus that of the same learner from the random bootstrap, the same
+    sample budget and seed, at 17 joints: above 0
+  models: [lwpr_composed-babbling, lwpr_composed-progress]
+  must_hold: []
+  note: >-
+    The same budget for each exploration; the learners see only what the exploration visits.
+    The babbling runs act and learn at once, so their samples are the robot's own moves.
+
+- id: ch7.scaling.reach_test_exact
+  chapter: 7
+  section: "7.2.2"
+  figure: null
+  statement: >-
+    the limitations result more from computational limitations of the algorithms than from
+    fundamental flaws in the framework
+  thesis_value: "the framework is not the limit"
+  unit: m
+  metric: "ch7.scaling.{model}.median_error_m"
+  criterion: {op: "<=", value: 1.0e-4}
+  criterion_text: >-
+    the reach test with the exact Jacobians (the k-task projection, Eq. 1.34 applied
+    recursively: left hand, right hand, posture) at 17 joints: median final distance to the
+    goals at most 0.1 mm
+  models: [analytic]
+  must_hold: [analytic]
+  note: >-
+    The baseline the learnt rows are read against: what the reach, the goal pairs and the
+    projection give when the models are the truth.

@@ -383,3 +383,25 @@ ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2)
     kin_time: 20.0               # s, sequential: the kinematics learns with the analytic ID driving
     id_time: 20.0                # s, sequential: then the ID learns along the task, the analytic ID driving
     duration: 20.0                # s, then both learnt models drive; the last duration s of both schedules are scored
+
+ch7:                            # beyond the thesis (issue 28, §7.2.2): iCub's upper body; `snakemake ch7`
+  dofs: [4, 7, 10, 17]          # joints of the bodies run (4: ch5's arm, 7: + wrist, 10: torso + left arm, 17: + right arm)
+  runs:                         # (learner, exploration) pairs, each run for every body and seed
+    - {learner: lwpr, exploration: random}
+    - {learner: lwpr_composed, exploration: random}
+    - {learner: lwpr_composed, exploration: babbling}
+    - {learner: lwpr_composed, exploration: progress}
+    - {learner: xcsf, exploration: random}
+  seeds: [0, 1, 2]
+  budgets: [1000, 3000, 10000, 30000]   # samples at which the models are tested
+  n_goals: 50                   # held-out goal pairs per test
+  n_jacobian: 100               # held-out configurations of the Jacobian error
+  test_seed: 1000
+  lwpr:
+    params: {init_D: 2.0, update_D: true, init_alpha: 10000.0, w_gen: 0.2, penalty: 1.0e-6, meta: false}
+  xcsf:
+    params: {max_pop: 2000, eps0: 0.1, offset: 0.0}   # offset 0 as chapter 5's (ν = J q̇ has no constant term)
+  reach: {gain: 5.0, posture_gain: 0.5, dt: 0.01, duration: 3.0, max_speed: 2.0}
+  babbling: {steps_per_goal: 25, dt: 0.02, gain: 5.0, noise: 0.3, max_speed: 2.0, p_home: 0.1}
+  criterion: {column: median_error_m, op: "<=", threshold: 0.01}   # the issue's: median error <= 1 cm
+  ledger_dof: 17                 # the body whose runs the ledger's ch7 rows read (the largest run)

@@ -368,3 +368,23 @@ ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2)
     kin_time: 3.0               # s, sequential: the kinematics learns with the analytic ID driving
     id_time: 3.0                # s, sequential: then the ID learns along the task, the analytic ID driving
     duration: 3.0                # s, then both learnt models drive; the last duration s of both schedules are scored
+
+ch7:                            # beyond the thesis (issue 28, §7.2.2): iCub's upper body; `snakemake ch7`
+  dofs: [4, 10]
+  runs:
+    - {learner: lwpr, exploration: random}
+    - {learner: lwpr_composed, exploration: random}
+    - {learner: lwpr_composed, exploration: babbling}
+  seeds: [0]
+  budgets: [300, 1000]
+  n_goals: 10
+  n_jacobian: 20
+  test_seed: 1000
+  lwpr:
+    params: {init_D: 2.0, update_D: true, init_alpha: 10000.0, w_gen: 0.2, penalty: 1.0e-6, meta: false}
+  xcsf:
+    params: {max_pop: 2000, eps0: 0.1, offset: 0.0}
+  reach: {gain: 5.0, posture_gain: 0.5, dt: 0.01, duration: 3.0, max_speed: 2.0}
+  babbling: {steps_per_goal: 25, dt: 0.02, gain: 5.0, noise: 0.3, max_speed: 2.0, p_home: 0.1}
+  criterion: {column: median_error_m, op: "<=", threshold: 0.01}
+  ledger_dof: 10

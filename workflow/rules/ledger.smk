@@ -8,7 +8,8 @@ localrules: all, aggregate_metrics, claims
 # chapter number -> executed notebook
 NOTEBOOKS = {4: f"{RESULTS}/notebooks/ch4_task_combination.ipynb",
              5: f"{RESULTS}/notebooks/ch5_icub.ipynb",
-             6: f"{RESULTS}/notebooks/ch6_dynamics.ipynb"}
+             6: f"{RESULTS}/notebooks/ch6_dynamics.ipynb",
+             7: f"{RESULTS}/notebooks/ch7_scaling.ipynb"}
 
 
 rule aggregate_metrics:
@@ -107,6 +108,27 @@ rule notebook_ch6:
         f"{RESULTS}/logs/notebook_ch6.log",
     benchmark:
         f"{RESULTS}/benchmarks/notebook_ch6.tsv"
+    shell:
+        "{params.python:q} -m papermill {input.notebook:q} {output:q} -k python3"
+        " -p PROFILE {params.profile:q} -p RESULTS {params.results:q} > {log:q} 2>&1"
+
+
+rule notebook_ch7:
+    """Execute the chapter 7 reader notebook on this profile's results."""
+    input:
+        notebook="notebooks/ch7_scaling.ipynb",
+        chapter=lambda wc: CHAPTER_TARGETS[7],
+        claims=rules.claims.output.csv,
+    output:
+        NOTEBOOKS[7],
+    params:
+        profile=PROFILE,
+        results=RESULTS,
+        python=PYTHON,
+    log:
+        f"{RESULTS}/logs/notebook_ch7.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/notebook_ch7.tsv"
     shell:
         "{params.python:q} -m papermill {input.notebook:q} {output:q} -k python3"
         " -p PROFILE {params.profile:q} -p RESULTS {params.results:q} > {log:q} 2>&1"

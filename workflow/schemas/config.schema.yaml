@@ -1563,3 +1563,125 @@ properties:
             description: K_v of q̈* = K_v (q̇* − q̇), s⁻¹; null = 1/dt (Algorithm 6)
             oneOf: [{type: "null"}, {$ref: "#/definitions/positive"}]
             default: null
+  ch7:
+    description: beyond the thesis (issue 28, §7.2.2), iCub's upper body of 4-20 joints; `snakemake ch7`
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      dofs:
+        description: the bodies run, by their joints (redlearn.robots.icub_body.BODIES)
+        type: array
+        items: {type: integer, enum: [4, 7, 10, 17, 20]}
+        minItems: 1
+        uniqueItems: true
+        default: [4, 7, 10, 17]
+      runs:
+        description: the (learner, exploration) pairs run for every body and seed
+        type: array
+        minItems: 1
+        items:
+          type: object
+          additionalProperties: false
+          required: [learner, exploration]
+          properties:
+            learner: {type: string, enum: [lwpr, lwpr_composed, xcsf]}
+            exploration: {type: string, enum: [random, babbling, progress]}
+        default:
+          - {learner: lwpr, exploration: random}
+          - {learner: lwpr_composed, exploration: random}
+          - {learner: lwpr_composed, exploration: babbling}
+          - {learner: lwpr_composed, exploration: progress}
+          - {learner: xcsf, exploration: random}
+      seeds: {description: one job per seed, $ref: "#/definitions/seed_list", default: [0, 1, 2]}
+      budgets:
+        description: sample budgets at which the models are tested (increasing)
+        type: array
+        items: {type: integer, minimum: 1}
+        minItems: 1
+        uniqueItems: true
+        default: [1000, 3000, 10000, 30000]
+      n_goals:
+        description: held-out goal pairs of the reach test at each budget
+        type: integer
+        minimum: 1
+        default: 50
+      n_jacobian:
+        description: held-out configurations of the Jacobian error at each budget
+        type: integer
+        minimum: 1
+        default: 100
+      test_seed:
+        description: seed of the held-out goals and configurations (the same for every run)
+        type: integer
+        minimum: 0
+        default: 1000
+      lwpr:
+        description: the LWPR models (whole chain and per sub-chain); norm_in is each joint's span
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          params:
+            description: one value per parameter (the models have 3 to 10 inputs and 3 or 9 outputs); no norm_in or norm_out
+            allOf:
+              - {$ref: "#/definitions/lwpr_params"}
+              - properties:
+                  norm_in: false
+                  norm_out: false
+                  init_D: {$ref: "#/definitions/positive"}
+                  init_alpha: {$ref: "#/definitions/positive"}
+            default: {init_D: 2.0, update_D: true, init_alpha: 10000.0, w_gen: 0.2,
+                      penalty: 1.0e-6, meta: false}
+      xcsf:
+        description: the XCSF models of the hands' velocity kinematics (condition q, input q̇, output ν)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          params:
+            description: XCSF parameters (redlearn.learners.xcsf), the others at the Java defaults
+            type: object
+            default: {max_pop: 2000, eps0: 0.1, offset: 0.0}
+            additionalProperties: false
+            properties:
+              max_pop: {type: integer, minimum: 1}
+              eps0: {$ref: "#/definitions/positive"}
+              offset: {$ref: "#/definitions/nonnegative"}
+      reach:
+        description: the reach test (redlearn.experiments.ch7.reach.ReachSettings)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          gain: {description: task gain, 1/s, $ref: "#/definitions/positive", default: 5.0}
+          posture_gain: {description: posture task gain, 1/s, $ref: "#/definitions/nonnegative", default: 0.5}
+          dt: {description: time step, s, $ref: "#/definitions/control_period", default: 0.01}
+          duration: {description: s per reach, $ref: "#/definitions/positive", default: 3.0}
+          max_speed: {description: joint speed bound, rad/s, $ref: "#/definitions/positive", default: 2.0}
+      babbling:
+        description: goal babbling (redlearn.experiments.ch7.exploration.BabblingSettings)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          steps_per_goal: {description: steps of a straight path to a goal, type: integer, minimum: 1, default: 25}
+          dt: {description: time step, s, $ref: "#/definitions/control_period", default: 0.02}
+          gain: {description: task gain, 1/s, $ref: "#/definitions/positive", default: 5.0}
+          noise: {description: exploratory noise on q̇, rad/s (standard deviation), $ref: "#/definitions/nonnegative", default: 0.3}
+          max_speed: {description: joint speed bound, rad/s, $ref: "#/definitions/positive", default: 2.0}
+          p_home: {description: chance of going home after a goal, type: number, minimum: 0, maximum: 1, default: 0.1}
+      criterion:
+        description: what the scaling figure counts samples and learning time to
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          column: {type: string, enum: [median_error_m, p90_error_m, reached_fraction, jacobian_error], default: median_error_m}
+          op: {type: string, enum: ["<=", ">="], default: "<="}
+          threshold: {type: number, default: 0.01}
+      ledger_dof:
+        description: the body (joints, one of dofs) whose runs the ledger's ch7 rows read
+        type: integer
+        enum: [4, 7, 10, 17, 20]
+        default: 17

@@ -386,3 +386,33 @@ ch6.perturb.analytic.free_reaches:
   rtol: 1.0e-06
   atol: 1.0e-09
   source: "quick run of 9b00bdd + the Fig 6.7-6.8 stage, analytic ID, deterministic (n=1, 1)"
+ch7.scaling.analytic.median_error_m:
+  value: 6.297392685543702e-08
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 01e6917 with the ch7 stage, the exact Jacobians' reach at 10 joints, deterministic (n=1, m)"
+ch7.scaling.analytic.p90_error_m:
+  value: 0.00015956367912158792
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 01e6917 with the ch7 stage, the exact Jacobians' reach at 10 joints, deterministic (n=1, m)"
+ch7.scaling.analytic.reached_fraction:
+  value: 1.0
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of 01e6917 with the ch7 stage, the exact Jacobians' reach at 10 joints, deterministic (n=1, 1)"
+ch7.scaling.lwpr-random.jacobian_error:
+  value: 0.8857448924373728
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 01e6917 with the ch7 stage, learnt models at 10 joints (n=1, 1)"
+ch7.scaling.lwpr_composed-random.jacobian_error:
+  value: 0.5975146839614485
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 01e6917 with the ch7 stage, learnt models at 10 joints (n=1, 1)"
+ch7.scaling.lwpr_composed-babbling.jacobian_error:
+  value: 0.921396055811056
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of 01e6917 with the ch7 stage, learnt models at 10 joints (n=1, 1)"

@@ -29,11 +29,13 @@ from redlearn.experiments.ch7.exploration import (
 from redlearn.experiments.ch7.hand_models import make_hand_model
 from redlearn.experiments.ch7.reach import (
     ReachSettings,
+    exact_models,
     goal_pairs,
     hand_columns,
     n_torso,
     reach,
 )
+from redlearn.experiments.ch7.scaling_settings import ANALYTIC, run_settings  # noqa: F401
 from redlearn.robots.icub_body import ICubBody
 
 EXPLORATIONS = ("random", "babbling", "progress")
@@ -62,6 +64,11 @@ class ScalingRun:
     babbling: BabblingSettings = field(default_factory=BabblingSettings)
 
     def __post_init__(self) -> None:
+        if self.learner == ANALYTIC:
+            if self.exploration != "none":
+                raise ValueError(f"the {ANALYTIC} baseline explores nothing: exploration must "
+                                 f"be 'none', got {self.exploration!r}")
+            return
         if self.exploration not in EXPLORATIONS:
             raise ValueError(f"unknown exploration {self.exploration!r}; expected one of "
                              f"{EXPLORATIONS}")
@@ -82,6 +89,18 @@ def jacobian_error(body: ICubBody, models, Q: np.ndarray) -> float:
     return float(np.median(errs))
 
 
+class ExactHand:
+    """The analytic model of a hand in the form of a learnt one: it learns nothing."""
+
+    size = 0
+
+    def __init__(self, jacobian) -> None:
+        self.jacobian = jacobian
+
+    def learn(self, *samples) -> None:
+        """Nothing to learn (the truth)."""
+
+
 def run_scaling(run: ScalingRun) -> pd.DataFrame:
     """The rows of one run (see the module docstring)."""
     body = ICubBody(run.dof)
@@ -90,11 +109,14 @@ def run_scaling(run: ScalingRun) -> pd.DataFrame:
     goals, _ = goal_pairs(body, test_rng, run.n_goals)
     Q_test = body.random_configurations(test_rng, run.n_jacobian)
     q0 = 0.5 * (body.lower + body.upper)
-    models = {}
-    for i, hand in enumerate(body.points):
-        cols = hand_columns(body, hand)
-        models[hand] = make_hand_model(run.learner, body.lower[cols], body.upper[cols],
-                                       run.params, 10 * run.seed + i, n_torso(body))
+    models: dict = {}
+    if run.learner == ANALYTIC:
+        models = {h: ExactHand(J) for h, J in exact_models(body).items()}
+    else:
+        for i, hand in enumerate(body.points):
+            cols = hand_columns(body, hand)
+            models[hand] = make_hand_model(run.learner, body.lower[cols], body.upper[cols],
+                                           run.params, 10 * run.seed + i, n_torso(body))
     rows: list[dict[str, Any]] = []
 
     def test(budget: int, learning: float) -> None:
@@ -108,8 +130,10 @@ def run_scaling(run: ScalingRun) -> pd.DataFrame:
                      "reached_fraction": float(np.mean(err < REACHED_M)),
                      "jacobian_error": jacobian_error(body, models, Q_test)})
 
-    n = max(run.budgets)
-    if run.exploration == "random":  # all samples drawn first: a budget's models do not
+    n = max(run.budgets, default=0)
+    if run.learner == ANALYTIC:
+        test(0, 0.0)
+    elif run.exploration == "random":  # all samples drawn first: a budget's models do not
         streams = hand_streams(body, *random_bootstrap(body, rng, n))  # depend on the others
         done, learning = 0, 0.0
         for budget in run.budgets:
@@ -125,3 +149,15 @@ def run_scaling(run: ScalingRun) -> pd.DataFrame:
             ProgressGoals(body, rng)
         goal_babbling(body, models, goal_source, n, rng, run.babbling, run.budgets, test)
     return pd.DataFrame(rows, columns=list(COLUMNS))
+
+
+def run_from_config(dof: int, learner: str, exploration: str, seed: int,
+                    cfg: dict[str, Any]) -> pd.DataFrame:
+    """One job of the ``ch7`` stage: the run of a (dof, learner, exploration, seed) with the
+    settings :func:`run_settings` takes from a config's ``ch7`` section."""
+    return run_scaling(ScalingRun(
+        dof=int(dof), learner=learner, exploration=exploration, seed=int(seed),
+        budgets=tuple(int(b) for b in cfg.get("budgets", ())), params=dict(cfg.get("params", {})),
+        n_goals=int(cfg["n_goals"]), n_jacobian=int(cfg["n_jacobian"]),
+        test_seed=int(cfg["test_seed"]), reach=ReachSettings(**cfg["reach"]),
+        babbling=BabblingSettings(**cfg.get("babbling", {}))))

@@ -44,10 +44,10 @@ def scaling_figure(rows: pd.DataFrame, stem: str | Path, column: str = "median_e
     """``stem.png`` and ``stem.pdf``: samples and learning time to the criterion against the
     number of joints, per learner and exploration (mean over the seeds that met it; a run
     that never met it within its budgets leaves its point out, and the legend says how many
-    runs met it out of how many)."""
+    runs met it out of how many; the analytic baseline, which learns nothing, is not drawn)."""
     from redlearn.experiments.common.plotting import plt, save_figure
 
-    crit = to_criterion(rows, column, op, threshold)
+    crit = to_criterion(rows[rows.learner != "analytic"], column, op, threshold)  # 0 samples
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharex=True)
     for (learner, exploration), g in crit.groupby(["learner", "exploration"], sort=True):
         stats = g.groupby("dof").agg(samples=("samples", "mean"), seconds=("learn_seconds", "mean"),

@@ -1,0 +1,60 @@
+"""What a chapter 7 scaling run reads from the config, and the names its ledger rows use (no
+heavy imports: the Snakefile uses it to give each job only its part, so that a change elsewhere
+in ``ch7`` reruns no run)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+RUN_KEYS = ("budgets", "n_goals", "n_jacobian", "test_seed", "reach", "babbling")
+TEST_KEYS = ("n_goals", "n_jacobian", "test_seed", "reach")
+ANALYTIC = "analytic"
+"""The baseline: the exact Jacobians, exploration ``none`` (one run per body, seed 0)."""
+
+
+def run_settings(cfg: dict[str, Any], learner: str) -> dict[str, Any]:
+    """A run's settings from a config's ``ch7`` section: the budgets, the test's size and seed,
+    the reach and babbling settings, and ``params``, the learner's parameters (the analytic
+    baseline reads only the test's)."""
+    if learner == ANALYTIC:
+        return {k: cfg[k] for k in TEST_KEYS}
+    return {**{k: cfg[k] for k in RUN_KEYS},
+            "params": cfg["xcsf" if learner == "xcsf" else "lwpr"]["params"]}
+
+
+def model_name(learner: str, exploration: str) -> str:
+    """A run's model in the ledger: ``learner-exploration`` (``lwpr_composed-babbling``), or
+    ``analytic`` for the baseline."""
+    return ANALYTIC if learner == ANALYTIC else f"{learner}-{exploration}"
+
+
+def ledger_baseline(learner: str, exploration: str) -> tuple[str, str] | None:
+    """The run a run's ledger metrics compare it with, fed what it was fed where both explore
+    at random (the same seed draws the same bootstrap): an exploration other than random is
+    compared with the same learner's random bootstrap (does exploring pay?), the composed
+    learner's random run with the whole-chain LWPR's (do sub-chain models pay?)."""
+    if learner == ANALYTIC:
+        return None
+    if exploration != "random":
+        return (learner, "random")
+    if learner == "lwpr_composed":
+        return ("lwpr", "random")
+    return None
+
+
+def stage_errors(cfg: dict[str, Any]) -> list[str]:
+    """What is wrong with a config's ``ch7`` section for the ledger (the schema checks each
+    value, this the values together): the ledger's body must be run, and every run's baseline
+    too."""
+    errors = []
+    if cfg["ledger_dof"] not in cfg["dofs"]:
+        errors.append(f"ch7.ledger_dof: {cfg['ledger_dof']} is not among ch7.dofs "
+                      f"{cfg['dofs']} (the ledger reads the runs on that body)")
+    pairs = [(r["learner"], r["exploration"]) for r in cfg["runs"]]
+    for pair in pairs:
+        base = ledger_baseline(*pair)
+        if base is not None and base not in pairs:
+            errors.append(f"ch7.runs: the ledger compares {model_name(*pair)} with "
+                          f"{model_name(*base)}; add {{learner: {base[0]}, exploration: "
+                          f"{base[1]}}} to ch7.runs")
+    return errors

@@ -1,0 +1,104 @@
+# Beyond the thesis (issue 28, §7.2.2): iCub's upper body of 4-20 joints, where each learner
+# and exploration stops as the robot grows. One job per (body, learner, exploration, seed), and
+# one per body for the analytic baseline; the summary writes scaling.csv, the figure and the
+# ledger's per-run metrics (the runs at ch7.ledger_dof joints).
+# Needs from the Snakefile: config, RESULTS, RUN_METRICS, CHAPTER_TARGETS, CHAPTER_MODELS.
+
+from redlearn.experiments.ch7.scaling_settings import (
+    ANALYTIC,
+    ledger_baseline,
+    model_name,
+    run_settings,
+    stage_errors,
+)
+
+CH7 = config["ch7"]
+CH7_DIR = f"{RESULTS}/ch7"
+CH7_PAIRS = [(r["learner"], r["exploration"]) for r in CH7["runs"]]
+
+
+def ch7_run_csv(dof, learner, exploration, seed):
+    return f"{CH7_DIR}/runs/dof{dof}_{learner}_{exploration}_seed{seed}.csv"
+
+
+if stage_errors(CH7):
+    raise WorkflowError("; ".join(stage_errors(CH7)))
+
+CH7_RUNS = [ch7_run_csv(dof, learner, exploration, seed)
+            for dof in CH7["dofs"] for learner, exploration in CH7_PAIRS
+            for seed in CH7["seeds"]]
+CH7_RUNS += [ch7_run_csv(dof, ANALYTIC, "none", 0) for dof in CH7["dofs"]]
+# the ledger's runs: (model, seed, its run, its baseline's run or None), on the ledger's body
+CH7_LEDGER = [
+    (model_name(learner, exploration), seed,
+     ch7_run_csv(CH7["ledger_dof"], learner, exploration, seed),
+     None if ledger_baseline(learner, exploration) is None else
+     ch7_run_csv(CH7["ledger_dof"], *ledger_baseline(learner, exploration), seed))
+    for learner, exploration in CH7_PAIRS + [(ANALYTIC, "none")]
+    for seed in (CH7["seeds"] if learner != ANALYTIC else [0])
+]
+CH7_METRICS = [f"{CH7_DIR}/ledger/{model}/seed{seed}/metrics.json"
+               for model, seed, _, _ in CH7_LEDGER]
+
+
+rule ch7_scaling_run:
+    """One run: the body's hand models learnt by one learner from one exploration, tested
+    (reach and Jacobian error, learning off) at each budget of ch7.budgets; or the analytic
+    baseline (exploration none), tested once."""
+    output:
+        ch7_run_csv("{dof}", "{learner}", "{exploration}", "{seed}"),
+    wildcard_constraints:
+        dof=r"\d+",
+        learner="lwpr|lwpr_composed|xcsf|analytic",
+        exploration="random|babbling|progress|none",
+        seed=r"\d+",
+    params:
+        # only what a run reads (a change elsewhere in ch7, e.g. the criterion, reruns nothing)
+        run=lambda wc: run_settings(CH7, wc.learner),
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch7/dof{{dof}}_{{learner}}_{{exploration}}_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch7/dof{{dof}}_{{learner}}_{{exploration}}_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch7_scaling_run.py"
+
+
+rule ch7_scaling_summary:
+    """scaling.csv (every run's rows), the samples and learning time to ch7.criterion per run,
+    scaling.png (them against the number of joints, per learner and exploration), and the
+    ledger's metrics of the runs at ch7.ledger_dof joints."""
+    input:
+        CH7_RUNS,
+    output:
+        csv=f"{CH7_DIR}/scaling.csv",
+        criterion=f"{CH7_DIR}/scaling_criterion.csv",
+        png=report(
+            f"{CH7_DIR}/scaling.png",
+            caption="../report/ch7_scaling.rst",
+            category="Chapter 7",
+            subcategory="7.2.2 Beyond 10 degrees of freedom",
+            labels={"figure": "samples and time to 1 cm against the joints"},
+        ),
+        pdf=f"{CH7_DIR}/scaling.pdf",
+        metrics=CH7_METRICS,
+    params:
+        criterion=CH7["criterion"],
+        ledger=[[model, seed, run, base] for model, seed, run, base in CH7_LEDGER],
+    log:
+        f"{RESULTS}/logs/ch7/scaling_summary.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch7/scaling_summary.tsv"
+    script:
+        "../scripts/ch7_scaling_summary.py"
+
+
+rule ch7:
+    """The chapter 7 stage."""
+    input:
+        rules.ch7_scaling_summary.output,
+
+
+RUN_METRICS += CH7_METRICS
+CHAPTER_TARGETS[7] = list(rules.ch7_scaling_summary.output)
+CHAPTER_MODELS[7] = sorted({model for model, _, _, _ in CH7_LEDGER})
