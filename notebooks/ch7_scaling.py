@@ -24,11 +24,12 @@
 # represent how these smaller models are coupled together", and active exploration, "probably a
 # more general way to reduce the learning complexity". This notebook reads the `ch7` stage: iCub
 # v1's upper body reduced to 4 joints (chapter 5's left arm), 7 (with the wrist), 10 (torso +
-# left arm) and 17 (+ right arm); each hand's velocity kinematics learnt by LWPR (one model of
-# the whole chain), by LWPR per sub-chain composed by the chain rule (`lwpr_composed`) or by
-# XCSF; from the random bootstrap, from goal babbling, or from goals chosen by learning
-# progress; and at each sample budget, learning off, held-out goal pairs for both hands reached
-# by the k-task projection (left hand, right hand, posture) and the learnt Jacobians' error on
+# left arm), 17 (+ right arm) and 20 (+ neck); each task's velocity kinematics (each hand's
+# position, and on 20 joints the head's gaze direction) learnt by LWPR (one model of the whole
+# chain), by LWPR per sub-chain composed by the chain rule (`lwpr_composed`) or by XCSF; from
+# the random bootstrap, from goal babbling, or from goals chosen by learning progress; and at
+# each sample budget, learning off, held-out goal pairs for both hands reached by the k-task
+# projection (left hand, right hand, gaze, posture) and the learnt Jacobians' error on
 # held-out configurations. A stage not run in this profile is reported as missing; the last
 # section reads the runs directly and recomputes one ledger number.
 #
@@ -41,6 +42,7 @@ RESULTS = None  # folder of the results; None -> results/<PROFILE> under the pro
 SEED = 0  # the seed whose runs the last section reads
 
 # %%
+import json
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -94,6 +96,14 @@ def table(path, **kw):
         print(f"missing: {path}")
         return None
     return pd.read_csv(path, **kw)
+
+
+def ledger_body(folder):
+    """The joints of the body the ledger reads (ch7.ledger_dof, in its per-run files)."""
+    for path in sorted(folder.glob("ledger/*/seed*/metrics.json")):
+        metrics = json.loads(path.read_text())["metrics"]
+        return int(next(v["value"] for k, v in metrics.items() if k.endswith(".dof")))
+    return None
 
 
 print("results:", RESULTS)
@@ -150,21 +160,27 @@ if rows is not None:
 # %% [markdown]
 # ## The issue's goal, on the largest body
 #
-# At 17 joints (the largest body of the profile): a median error ≤ 1 cm with ≤ 10⁵ samples and
+# At 17 joints (the ledger's body, `ch7.ledger_dof`): a median error ≤ 1 cm with ≤ 10⁵ samples and
 # ≤ 10 minutes of learning on one core, for at least one learner and exploration. The learning
 # time is the machine's (the `learn_seconds` column: the time in the models' `learn`, and for
 # goal babbling the whole babbling, acting and learning interleaved), so the ledger leaves it
-# out; it is read here.
+# out; it is read here. `arms_contact` is the fraction of reaches in which the two arms came
+# into contact (their capsule axes within twice `ch7.collision_radius`): the controller does
+# not avoid collisions, they are counted (NaN on a body with one arm); `gaze_rad` the gaze's
+# median final angle to its goal on the 20-joint body (NaN without the neck).
 
 # %%
 if rows is not None and not learnt.empty:
-    top = learnt[learnt.dof == learnt.dof.max()]
+    ledger_dof = ledger_body(CH7) or int(learnt.dof.max())
+    top = learnt[learnt.dof == ledger_dof]
     last = top[top.samples == top.groupby(["learner", "exploration", "seed"]).samples
                .transform("max")]
     goal = last.groupby(["learner", "exploration"]).agg(
         dof=("dof", "first"), seeds=("seed", "count"), samples=("samples", "max"),
         median_error_m=("median_error_m", "mean"), reached=("reached_fraction", "mean"),
-        jacobian_error=("jacobian_error", "mean"), learn_seconds_max=("learn_seconds", "max"))
+        jacobian_error=("jacobian_error", "mean"), learn_seconds_max=("learn_seconds", "max"),
+        arms_contact=("arms_contact_fraction", "mean"),
+        gaze_rad=("median_gaze_error_rad", "mean"))
     goal["goal_met"] = ((goal.median_error_m <= 0.01) & (goal.samples <= 1e5)
                         & (goal.learn_seconds_max <= 600))
     display(goal)

@@ -66,3 +66,21 @@ def test_settings_are_checked() -> None:
         ReachSettings(gain=0.0)
     with pytest.raises(ValueError, match="posture_gain"):
         ReachSettings(posture_gain=-1.0)
+
+
+def test_on_20_joints_the_head_looks_at_its_goal_below_the_hands() -> None:
+    """The gaze is the third task (after both hands): with the exact models the hands still
+    reach to a micrometre (the median), and the head turns to look at its goal."""
+    from redlearn.experiments.ch7.reach import final_error
+
+    body = ICubBody(20)
+    assert body.tasks == ("left_hand", "right_hand", "gaze")
+    assert [body.joints[i] for i in hand_columns(body, "gaze")] == [
+        "torso_pitch", "torso_roll", "torso_yaw", "neck_pitch", "neck_roll", "neck_yaw"]
+    goals, _ = goal_pairs(body, np.random.default_rng(3), 6)
+    q0 = 0.5 * (body.lower + body.upper)
+    finals = [reach(body, exact_models(body), g, q0) for g in goals]
+    assert np.median([f[h] for f in finals for h in body.points]) < 1e-6
+    start = [final_error(body, q0, "gaze", g["gaze"]) for g in goals]
+    gaze = [f["gaze"] for f in finals]
+    assert np.median(start) > 0.5 and np.median(gaze) < 0.01, (gaze, start)  # rad

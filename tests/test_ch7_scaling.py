@@ -22,7 +22,10 @@ def test_a_run_gives_one_reproducible_row_per_budget(exploration: str) -> None:
     a, b = run_scaling(run), run_scaling(run)
     assert tuple(a.columns) == COLUMNS and list(a.samples) == [100, 300]
     assert a.model_size.iloc[1] >= a.model_size.iloc[0] > 0
-    assert np.all(np.isfinite(a.drop(columns=["learner", "exploration"]).to_numpy(float)))
+    one_arm = ["arms_contact_fraction", "median_gaze_error_rad"]
+    assert np.all(np.isfinite(a.drop(columns=["learner", "exploration", *one_arm]).to_numpy(
+        float)))
+    assert a[one_arm].isna().all().all()  # one arm, no neck: nothing to collide, no gaze
     pd.testing.assert_frame_equal(a.drop(columns="learn_seconds"),
                                   b.drop(columns="learn_seconds"))
 
@@ -106,10 +109,14 @@ def test_the_schema_refuses_per_input_lwpr_values() -> None:
 
 
 def test_the_analytic_baseline_reaches_with_exact_models_and_learns_nothing() -> None:
-    rows = run_scaling(ScalingRun(10, "analytic", "none", 0, (), {}, n_goals=5, n_jacobian=5))
+    rows = run_scaling(ScalingRun(17, "analytic", "none", 0, (), {}, n_goals=5, n_jacobian=5))
     assert len(rows) == 1 and rows.samples.iloc[0] == 0 and rows.model_size.iloc[0] == 0
     assert rows.jacobian_error.iloc[0] < 1e-15
     assert rows.median_error_m.iloc[0] < 1e-5
+    assert 0 <= rows.arms_contact_fraction.iloc[0] <= 1  # two arms: counted
+    huge = run_scaling(ScalingRun(17, "analytic", "none", 0, (), {}, n_goals=5, n_jacobian=5,
+                                  collision_radius=10.0))
+    assert huge.arms_contact_fraction.iloc[0] == 1.0  # 20 m capsules always touch
     with pytest.raises(ValueError, match="explores nothing"):
         ScalingRun(10, "analytic", "random", 0, (100,), {})
 
@@ -121,7 +128,8 @@ def _rows(learner: str, exploration: str, reached: float, jac: float,
                          "seed": seed, "samples": list(samples), "learn_seconds": 1.0,
                          "model_size": [10] * n, "median_error_m": [0.1] * (n - 1) + [0.004],
                          "p90_error_m": 0.2, "reached_fraction": [0.0] * (n - 1) + [reached],
-                         "jacobian_error": [1.0] * (n - 1) + [jac]})
+                         "jacobian_error": [1.0] * (n - 1) + [jac],
+                         "arms_contact_fraction": 0.1})
 
 
 def test_ledger_metrics_are_the_last_budget_and_the_comparison_with_the_baseline() -> None:
@@ -158,3 +166,49 @@ def test_the_stage_refuses_a_ledger_body_not_run_and_a_run_without_its_baseline(
                       "add {learner: lwpr, exploration: random} to ch7.runs"]
     assert "lwpr_composed-babbling with lwpr_composed-random" in stage_errors(
         {**cfg, "runs": cfg["runs"][::2]})[0]
+
+
+def test_the_composed_gaze_model_equals_the_whole_chains_with_exact_sub_models() -> None:
+    """d = R_B d_B: the neck's direction in its base frame and the torso's rotation of that
+    frame, composed, give the gaze direction's Jacobian (to 1e-12)."""
+    from redlearn.control.composition import skew
+    from redlearn.experiments.ch7.hand_models import ComposedHand
+    from redlearn.experiments.ch7.reach import hand_columns
+
+    body = ICubBody(20)
+    cols = hand_columns(body, "gaze")
+    torso, neck = cols[:3], cols[3:]
+    q = body.random_configurations(np.random.default_rng(4), 1)[0]
+
+    def full(sub, where):
+        x = q.copy()
+        x[where] = sub
+        return x
+
+    class Neck:  # d_B(q_neck) = R_Bᵀ d, exact
+        def predict_J(self, qn):
+            x = full(qn, neck)
+            R = body.pose(x, "neck_base").rotation
+            return R.T @ body.gaze_direction(x), (R.T @ body.gaze_direction_jacobian(x))[:, neck]
+
+    class Rotation:  # R_B(q_torso) and ∂R_B/∂q_i = [ω_i]× R_B, its 9 entries row-major
+        def predict_J(self, qt):
+            x = full(qt, torso)
+            R = body.pose(x, "neck_base").rotation
+            W = body.frame_jacobian(x, "neck_base")[3:, torso]
+            return R.ravel(), np.stack([(skew(w) @ R).ravel() for w in W.T], 1)
+
+    model = ComposedHand(3, Neck(), None, Rotation(), direction=True)
+    np.testing.assert_allclose(model.jacobian(q[cols]),
+                               body.gaze_direction_jacobian(q)[:, cols], atol=1e-12)
+
+
+@pytest.mark.parametrize("learner", ["lwpr", "lwpr_composed", "xcsf"])
+def test_a_20_joint_run_learns_the_gaze_too(learner: str) -> None:
+    params = dict(max_pop=200, eps0=0.1, offset=0.0) if learner == "xcsf" else LWPR
+    rows = run_scaling(ScalingRun(20, learner, "random", 0, (200,), params, n_goals=2,
+                                  n_jacobian=3))
+    assert np.isfinite(rows.median_gaze_error_rad.iloc[0])
+    assert np.isfinite(rows.arms_contact_fraction.iloc[0])
+    exact = run_scaling(ScalingRun(20, "analytic", "none", 0, (), {}, n_goals=2, n_jacobian=3))
+    assert exact.median_gaze_error_rad.iloc[0] < 0.05

@@ -385,7 +385,7 @@ ch6:                            # chapter 6: learnt inverse dynamics (§6.1-6.2)
     duration: 20.0                # s, then both learnt models drive; the last duration s of both schedules are scored
 
 ch7:                            # beyond the thesis (issue 28, §7.2.2): iCub's upper body; `snakemake ch7`
-  dofs: [4, 7, 10, 17]          # joints of the bodies run (4: ch5's arm, 7: + wrist, 10: torso + left arm, 17: + right arm)
+  dofs: [4, 7, 10, 17, 20]      # joints of the bodies run (4: ch5's arm, 7: + wrist, 10: torso + left arm, 17: + right arm, 20: + neck and gaze)
   runs:                         # (learner, exploration) pairs, each run for every body and seed
     - {learner: lwpr, exploration: random}
     - {learner: lwpr_composed, exploration: random}
@@ -397,6 +397,7 @@ ch7:                            # beyond the thesis (issue 28, §7.2.2): iCub's 
   n_goals: 50                   # held-out goal pairs per test
   n_jacobian: 100               # held-out configurations of the Jacobian error
   test_seed: 1000
+  collision_radius: 0.03        # m, of each arm's capsules: the arms touch where their axes come within 2 radii (counted, not avoided)
   lwpr:
     params: {init_D: 2.0, update_D: true, init_alpha: 10000.0, w_gen: 0.2, penalty: 1.0e-6, meta: false}
   xcsf:

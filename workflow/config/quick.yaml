@@ -380,6 +380,7 @@ ch7:                            # beyond the thesis (issue 28, §7.2.2): iCub's 
   n_goals: 10
   n_jacobian: 20
   test_seed: 1000
+  collision_radius: 0.03
   lwpr:
     params: {init_D: 2.0, update_D: true, init_alpha: 10000.0, w_gen: 0.2, penalty: 1.0e-6, meta: false}
   xcsf:

@@ -1575,7 +1575,7 @@ properties:
         items: {type: integer, enum: [4, 7, 10, 17, 20]}
         minItems: 1
         uniqueItems: true
-        default: [4, 7, 10, 17]
+        default: [4, 7, 10, 17, 20]
       runs:
         description: the (learner, exploration) pairs run for every body and seed
         type: array
@@ -1616,6 +1616,10 @@ properties:
         type: integer
         minimum: 0
         default: 1000
+      collision_radius:
+        description: radius (m) of each arm's capsules (shoulder-elbow-wrist-fingertip); the arms are in contact where their axes come within twice it (counted, not avoided)
+        $ref: "#/definitions/positive"
+        default: 0.03
       lwpr:
         description: the LWPR models (whole chain and per sub-chain); norm_in is each joint's span
         type: object

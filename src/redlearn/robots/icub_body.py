@@ -69,6 +69,14 @@ BASE_FRAMES: dict[str, str] = {
 """The base frame of a sub-chain: the placement of its first joint in the parent link (fixed to
 the chest), named ``<chain>_base``. Its pose depends on the torso's joints only."""
 
+GAZE = "gaze"
+"""The gaze task (20 joints): the head's forward axis, its 2 rows :data:`GAZE_ROWS`."""
+GAZE_ROWS = slice(1, 3)
+"""The rows of the gaze direction the gaze task controls (y, z: lateral and vertical)."""
+TASK_CHAINS: dict[str, str] = {"left_hand": "left_arm", "right_hand": "right_arm",
+                               GAZE: "neck"}
+"""The sub-chain that moves each task (with the torso, if the body has it)."""
+
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 
 
@@ -130,6 +138,8 @@ class ICubBody:
         self.lower = np.asarray(lo)[self._col].copy()
         self.upper = np.asarray(hi)[self._col].copy()
         self.points = tuple(p for p in POINTS if p in self.frame_ids)
+        #: the tasks in priority order: the hands, then the gaze if the body moves the neck
+        self.tasks = self.points + ((GAZE,) if "head" in self.frame_ids else ())
 
     # -- joint order: callers use the order of :attr:`joints`, Pinocchio its tree order -------
     def _pin_q(self, q: np.ndarray) -> np.ndarray:
@@ -159,6 +169,21 @@ class ICubBody:
         self._kinematics(q)
         return self.data.oMf[self._fid(point)].translation.copy()
 
+    def frame_index(self, name: str) -> int:
+        """The Pinocchio index of a point, a frame of :attr:`frame_ids` or any frame of the
+        model (a link's or a joint's, e.g. ``l_elbow``), for :meth:`frame_positions`."""
+        if name in self.frame_ids:
+            return self.frame_ids[name]
+        if not self.model.existFrame(name):
+            raise ValueError(f"the {self.dof}-DOF body has no frame {name!r}")
+        return self.model.getFrameId(name)
+
+    def frame_positions(self, q: np.ndarray, frames: np.ndarray) -> np.ndarray:
+        """Positions (k, 3) of the frames of indices ``frames`` (:meth:`frame_index`), from one
+        forward kinematics."""
+        pin.framesForwardKinematics(self.model, self.data, self._pin_q(q))
+        return np.array([self.data.oMf[int(i)].translation for i in frames])
+
     def pose(self, q: np.ndarray, frame: str) -> Pose:
         """Position and orientation of a frame (or a point: the frame it is on, moved)."""
         self._kinematics(q)
@@ -176,17 +201,34 @@ class ICubBody:
         """3×n Jacobian of a point's position."""
         return self.frame_jacobian(q, point)[:3]
 
+    def gaze_direction(self, q: np.ndarray) -> np.ndarray:
+        """The head's forward axis d (a unit vector: the head frame's -x; straight ahead is -x
+        of ``root_link``)."""
+        return -self.pose(q, "head").rotation[:, 0]
+
+    def gaze_direction_jacobian(self, q: np.ndarray) -> np.ndarray:
+        """3×n Jacobian of :meth:`gaze_direction`: the axis turns as ḋ = ω × d."""
+        d = self.gaze_direction(q)
+        omega = self.frame_jacobian(q, "head")[3:]
+        return np.cross(omega.T, d).T
+
     def gaze(self, q: np.ndarray) -> np.ndarray:
         """The gaze task's value: the lateral and vertical components (y, z of ``root_link``)
-        of the head's forward axis (the head frame's -x; straight ahead is -x of
-        ``root_link``, where both are 0)."""
-        return -self.pose(q, "head").rotation[1:, 0]
+        of the head's forward axis (both 0 straight ahead)."""
+        return self.gaze_direction(q)[GAZE_ROWS]
 
     def gaze_jacobian(self, q: np.ndarray) -> np.ndarray:
-        """2×n Jacobian of :meth:`gaze`: the forward axis d turns as ḋ = ω × d."""
-        d = -self.pose(q, "head").rotation[:, 0]
-        omega = self.frame_jacobian(q, "head")[3:]
-        return np.cross(omega.T, d).T[1:]
+        """2×n Jacobian of :meth:`gaze`."""
+        return self.gaze_direction_jacobian(q)[GAZE_ROWS]
+
+    # -- the tasks: each hand's position, the gaze's direction (3-vectors both) ---------------
+    def task_value(self, q: np.ndarray, task: str) -> np.ndarray:
+        """What a task's model learns (3): a hand's position, or the gaze's direction."""
+        return self.gaze_direction(q) if task == GAZE else self.position(q, task)
+
+    def task_jacobian(self, q: np.ndarray, task: str) -> np.ndarray:
+        """3×n Jacobian of :meth:`task_value`."""
+        return self.gaze_direction_jacobian(q) if task == GAZE else self.jacobian(q, task)
 
     def random_configurations(self, rng: np.random.Generator, n: int) -> np.ndarray:
         """``n`` configurations drawn uniformly in the joint limits, shape (n, dof)."""

@@ -25,7 +25,7 @@ import numpy as np
 
 from redlearn.control.linalg import prioritized_stack
 from redlearn.experiments.ch7.hand_models import HandModel
-from redlearn.experiments.ch7.reach import base_frame, hand_columns
+from redlearn.experiments.ch7.reach import base_frame, hand_columns, task_rows
 from redlearn.robots.icub_body import ICubBody
 
 
@@ -38,21 +38,22 @@ def random_bootstrap(body: ICubBody, rng: np.random.Generator, n: int,
 
 
 def hand_streams(body: ICubBody, Q: np.ndarray, Qd: np.ndarray) -> dict[str, tuple]:
-    """Per hand, what its model learns from at the samples ``Q``, ``Qd``: its joints' angles
-    and velocities, its position and velocity, and its arm base frame's pose (positions,
+    """Per task (each hand, and the gaze on the 20-joint body), what its model learns from at
+    the samples ``Q``, ``Qd``: its joints' angles and velocities, its value (a hand's position,
+    the gaze's direction) and velocity, and its sub-chain's base frame pose (positions,
     rotations), all the truth, as the robot measures them."""
     out = {}
-    for hand in body.points:
-        cols = hand_columns(body, hand)
-        base = base_frame(hand)
+    for task in body.tasks:
+        cols = hand_columns(body, task)
+        base = base_frame(task)
         X, V, P = (np.empty((len(Q), 3)) for _ in range(3))
         R = np.empty((len(Q), 3, 3))
         for t, (q, qd) in enumerate(zip(Q, Qd, strict=True)):
-            X[t] = body.position(q, hand)
-            V[t] = body.jacobian(q, hand) @ qd
+            X[t] = body.task_value(q, task)
+            V[t] = body.task_jacobian(q, task) @ qd
             pose = body.pose(q, base)
             P[t], R[t] = pose.position, pose.rotation
-        out[hand] = (Q[:, cols], Qd[:, cols], X, V, (P, R))
+        out[task] = (Q[:, cols], Qd[:, cols], X, V, (P, R))
     return out
 
 
@@ -65,7 +66,7 @@ class ReachableGoals:
 
     def draw(self, rng: np.random.Generator) -> dict[str, np.ndarray]:
         q = self.body.random_configurations(rng, 1)[0]
-        return {h: self.body.position(q, h) for h in self.body.points}
+        return {t: self.body.task_value(q, t) for t in self.body.tasks}
 
     def report(self, goals: Mapping[str, np.ndarray], competence: float) -> None:
         """Nothing to learn from the outcome."""
@@ -82,7 +83,8 @@ class _Region:
 class ProgressGoals:
     """Goals chosen by learning progress (SAGG-RIAC-like, Baranes & Oudeyer 2010).
 
-    The goal space (the hands' positions, concatenated) is the box the hands reach over random
+    The goal space (the tasks' values, concatenated: the hands' positions, the gaze's
+    direction) is the box the hands reach over random
     configurations; it is split into regions, a region in two along its widest axis at the
     median of its goals once it holds ``split_after`` of them. A region's interest is the
     absolute difference between the mean competence of its last ``window`` goals' older and
@@ -96,7 +98,7 @@ class ProgressGoals:
                  window: int = 10, p_random: float = 0.3, box_samples: int = 2000) -> None:
         self.body = body
         Q = body.random_configurations(rng, box_samples)
-        P = np.array([np.concatenate([body.position(q, h) for h in body.points]) for q in Q])
+        P = np.array([np.concatenate([body.task_value(q, t) for t in body.tasks]) for q in Q])
         self.regions = [_Region(P.min(axis=0), P.max(axis=0))]
         self.split_after, self.window, self.p_random = split_after, window, p_random
         self._last: tuple[_Region, np.ndarray] | None = None
@@ -121,7 +123,7 @@ class ProgressGoals:
             region = self.regions[int(rng.choice(len(self.regions), p=p))]
             g = rng.uniform(region.low, region.high)
         self._last = (region, g)
-        return {h: g[3 * i:3 * i + 3] for i, h in enumerate(self.body.points)}
+        return {t: g[3 * i:3 * i + 3] for i, t in enumerate(self.body.tasks)}
 
     def report(self, goals: Mapping[str, np.ndarray], competence: float) -> None:
         if self._last is None:
@@ -170,40 +172,43 @@ def goal_babbling(body: ICubBody, models: Mapping[str, HandModel], goals, n: int
     :class:`ReachableGoals` or :class:`ProgressGoals`. After the sample number ``c`` of
     ``checkpoints`` is learnt, ``at_checkpoint(c, learn_seconds)`` is called (the models can
     be tested there: the babbling then goes on where it was)."""
-    hands = body.points
-    cols = {h: hand_columns(body, h) for h in hands}
+    tasks = body.tasks
+    cols = {k: hand_columns(body, k) for k in tasks}
     home = 0.5 * (body.lower + body.upper)
-    dims = np.array([3] * len(hands))
+    dims = np.array([len(range(3)[task_rows(k)]) for k in tasks])
+    starts = np.concatenate([[0], np.cumsum(dims)])
+    rows = {k: slice(starts[i], starts[i + 1]) for i, k in enumerate(tasks)}
     Q, Qd = np.empty((n, body.n)), np.empty((n, body.n))
-    J = np.zeros((dims.sum(), body.n))  # each hand's rows: zero outside its joints' columns
+    J = np.zeros((dims.sum(), body.n))  # each task's rows: zero outside its joints' columns
     nu = np.empty(dims.sum())
     q = home.copy()
     t, learning, marks = 0, 0.0, set(int(c) for c in checkpoints)
     while t < n:
         going_home = t > 0 and rng.random() < settings.p_home
-        target = ({h: body.position(home, h) for h in hands} if going_home
+        target = ({k: body.task_value(home, k) for k in tasks} if going_home
                   else goals.draw(rng))
-        start = {h: body.position(q, h) for h in hands}
+        start = {k: body.task_value(q, k) for k in tasks}
         steps = 0
         for s in range(1, settings.steps_per_goal + 1):
             if t >= n:
                 break
             steps += 1
             a = s / settings.steps_per_goal
-            for i, h in enumerate(hands):
-                J[3 * i:3 * i + 3, cols[h]] = models[h].jacobian(q[cols[h]])
-                path = start[h] + a * (target[h] - start[h])
-                feed = (target[h] - start[h]) / (settings.steps_per_goal * settings.dt)
-                nu[3 * i:3 * i + 3] = feed + settings.gain * (path - body.position(q, h))
+            for k in tasks:
+                J[rows[k], cols[k]] = models[k].jacobian(q[cols[k]])[task_rows(k)]
+                path = start[k] + a * (target[k] - start[k])
+                feed = (target[k] - start[k]) / (settings.steps_per_goal * settings.dt)
+                nu[rows[k]] = (feed + settings.gain * (path - body.task_value(q, k)))[
+                    task_rows(k)]
             qd = prioritized_stack(J, nu, dims) + settings.noise * rng.normal(size=body.n)
             qd = np.clip(qd, -settings.max_speed, settings.max_speed)
             Q[t], Qd[t] = q, qd
-            for h in hands:
-                x = body.position(q, h)
-                v = body.jacobian(q, h) @ qd
-                pose = body.pose(q, base_frame(h))
+            for k in tasks:
+                x = body.task_value(q, k)
+                v = body.task_jacobian(q, k) @ qd
+                pose = body.pose(q, base_frame(k))
                 t0 = time.perf_counter()
-                models[h].learn(q[None, cols[h]], qd[None, cols[h]], x[None], v[None],
+                models[k].learn(q[None, cols[k]], qd[None, cols[k]], x[None], v[None],
                                 (pose.position[None], pose.rotation[None]))
                 learning += time.perf_counter() - t0
             q = np.clip(q + settings.dt * qd, body.lower, body.upper)
@@ -211,7 +216,7 @@ def goal_babbling(body: ICubBody, models: Mapping[str, HandModel], goals, n: int
             if t in marks and at_checkpoint is not None:
                 at_checkpoint(t, learning)
         if not going_home and steps == settings.steps_per_goal:  # a path cut short: not scored
-            d0 = sum(float(np.linalg.norm(target[h] - start[h])) for h in hands)
-            d1 = sum(float(np.linalg.norm(target[h] - body.position(q, h))) for h in hands)
+            d0 = sum(float(np.linalg.norm(target[k] - start[k])) for k in tasks)
+            d1 = sum(float(np.linalg.norm(target[k] - body.task_value(q, k))) for k in tasks)
             goals.report(target, max(-1.0, -d1 / d0) if d0 > 0 else 0.0)
     return Q, Qd, learning

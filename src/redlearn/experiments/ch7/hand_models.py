@@ -115,34 +115,42 @@ class ComposedHand:
     r̂ = R_B S with S symmetric), and the torso's angular Jacobian is that factor's derivative:
     column i is ω_i = R_B (tr(S) I − S)⁻¹ axial(R_Bᵀ ∂r̂/∂q_i − (∂r̂/∂q_i)ᵀ R_B), which is the
     exact angular velocity when r̂ is a rotation. Without a torso (the base fixed) the base
-    pose is the last one measured."""
+    pose is the last one measured. For a direction (the gaze's axis, d = R_B d_B) the arm's
+    model learns d_B = R_Bᵀ d and there is no base position: the torso's block is
+    −[R_B d_B]× J_ω,B."""
 
-    def __init__(self, n_torso: int, arm, base_position=None, base_rotation=None) -> None:
+    def __init__(self, n_torso: int, arm, base_position=None, base_rotation=None,
+                 direction: bool = False) -> None:
         self.n_torso, self.arm = int(n_torso), arm
         self.base_position, self.base_rotation = base_position, base_rotation
+        self.direction = bool(direction)
         self._fixed: Base | None = None
 
     @classmethod
     def lwpr(cls, n_torso: int, lower: np.ndarray, upper: np.ndarray,
-             params: dict[str, Any]) -> ComposedHand:
+             params: dict[str, Any], direction: bool = False) -> ComposedHand:
+        """The sub-models learnt by LWPR; ``direction``: the task is a direction (the gaze:
+        d = R_B d_B, no base position to learn), not a point."""
         from redlearn.learners.lwpr import LWPR
 
         span = list(np.asarray(upper, float) - np.asarray(lower, float))
         nt = int(n_torso)
         arm = LWPR(len(span) - nt, 3, norm_in=span[nt:], **params)
         if not nt:
-            return cls(0, arm)
-        return cls(nt, arm, LWPR(nt, 3, norm_in=span[:nt], **params),
-                   LWPR(nt, 9, norm_in=span[:nt], **params))
+            return cls(0, arm, direction=direction)
+        position = None if direction else LWPR(nt, 3, norm_in=span[:nt], **params)
+        return cls(nt, arm, position, LWPR(nt, 9, norm_in=span[:nt], **params), direction)
 
     def learn(self, Q: np.ndarray, Qd: np.ndarray, X: np.ndarray, V: np.ndarray,
               base: Base) -> None:
         P, R = (np.asarray(v, dtype=float) for v in base)
-        A = np.einsum("tji,tj->ti", R, X - P)  # R_Bᵀ (x − p_B)
+        # R_Bᵀ (x − p_B) for a point, R_Bᵀ d for a direction
+        A = np.einsum("tji,tj->ti", R, X if self.direction else X - P)
         nt = self.n_torso
         self.arm.partial_fit(Q[:, nt:], A)
         if nt:
-            self.base_position.partial_fit(Q[:, :nt], P)
+            if not self.direction:
+                self.base_position.partial_fit(Q[:, :nt], P)
             self.base_rotation.partial_fit(Q[:, :nt], R.reshape(len(R), 9))
         else:
             self._fixed = (P[-1], R[-1])
@@ -156,7 +164,8 @@ class ComposedHand:
             if self._fixed is None:
                 return np.zeros((3, len(q)))
             return self._fixed[1] @ Ja
-        _, Jp = self.base_position.predict_J(q[:nt])
+        # a direction does not move with the base's origin: no linear part
+        Jp = np.zeros((3, nt)) if self.direction else self.base_position.predict_J(q[:nt])[1]
         r, Jr = self.base_rotation.predict_J(q[:nt])
         R, Jw = polar_rotation_jacobian(np.asarray(r).reshape(3, 3), np.asarray(Jr))
         Jb, Jc = compose_position_jacobian(R, np.vstack([Jp, Jw]), a, Ja)
@@ -172,13 +181,15 @@ LEARNERS = ("lwpr", "xcsf", "lwpr_composed")
 
 
 def make_hand_model(learner: str, lower: np.ndarray, upper: np.ndarray,
-                    params: dict[str, Any], seed: int, n_torso: int = 0) -> HandModel:
-    """A hand model of ``learner`` (:data:`LEARNERS`) for joints of these limits (the first
-    ``n_torso`` of them the torso's: the composed model splits there)."""
+                    params: dict[str, Any], seed: int, n_torso: int = 0,
+                    direction: bool = False) -> HandModel:
+    """A task's model of ``learner`` (:data:`LEARNERS`) for joints of these limits (the first
+    ``n_torso`` of them the torso's: the composed model splits there); ``direction``: the task
+    is the gaze's direction, not a hand's position (only the composed model differs)."""
     if learner == "lwpr":
         return LWPRHand(lower, upper, params)
     if learner == "xcsf":
         return XCSFHand(lower, upper, params, seed)
     if learner == "lwpr_composed":
-        return ComposedHand.lwpr(n_torso, lower, upper, params)
+        return ComposedHand.lwpr(n_torso, lower, upper, params, direction)
     raise ValueError(f"unknown learner {learner!r}; expected one of {LEARNERS}")

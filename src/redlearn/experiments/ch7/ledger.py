@@ -3,9 +3,10 @@ exploration, seed) at the body the ledger reads (``ch7.ledger_dof``: 17 joints i
 profile), from the run's rows at its largest budget.
 
 Each file has the run's final reach and model (``median_error_m``, ``p90_error_m``,
-``reached_fraction``, ``jacobian_error``, ``model_size``, ``samples``, ``dof``) and, where the
-run has a baseline (:func:`redlearn.experiments.ch7.scaling_settings.ledger_baseline`), the
-comparison with it at the same budget and seed: ``reached_fraction_minus_baseline`` and
+``reached_fraction``, ``jacobian_error``, ``arms_contact_fraction`` (NaN with one arm),
+``model_size``, ``samples``, ``dof``) and, where the run has a baseline
+(:func:`redlearn.experiments.ch7.scaling_settings.ledger_baseline`), the comparison with it at
+the same budget and seed: ``reached_fraction_minus_baseline`` and
 ``jacobian_error_over_baseline``. The learning time is left out: it is the machine's, not the
 method's, and the ledger is bit-identical from run to run (it is in ``scaling.csv``).
 """
@@ -15,7 +16,8 @@ from __future__ import annotations
 import pandas as pd
 
 FINAL = {"median_error_m": "m", "p90_error_m": "m", "reached_fraction": "1",
-         "jacobian_error": "1", "model_size": "1", "samples": "1", "dof": "1"}
+         "jacobian_error": "1", "arms_contact_fraction": "1", "model_size": "1",
+         "samples": "1", "dof": "1"}
 
 
 def _final(rows: pd.DataFrame) -> pd.Series:

@@ -6,7 +6,11 @@ same for every exploration), each hand's final distance to its goal over held-ou
 (:func:`redlearn.experiments.ch7.reach.reach`, from the middle of the joint ranges), and the
 learnt Jacobians' error on held-out configurations (relative Frobenius norm, the median over
 configurations and hands), a finer measure than the reach, which closes on measured positions
-and forgives a poor model. One row per budget, the columns of ``scaling.csv``.
+and forgives a poor model; and the fraction of reaches in which the two arms came into
+contact (:mod:`redlearn.experiments.ch7.collisions`: not avoided, counted; NaN for one arm),
+and on the 20-joint body the gaze's median final angle to its goal (NaN without the neck).
+One row per budget, the columns of ``scaling.csv``. The ``analytic`` learner is the baseline
+(the exact Jacobians, exploration ``none``, one row at 0 samples).
 """
 
 from __future__ import annotations
@@ -18,6 +22,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from redlearn.experiments.ch7.collisions import ArmClearance, ClosestApproach, has_two_arms
 from redlearn.experiments.ch7.exploration import (
     BabblingSettings,
     ProgressGoals,
@@ -36,11 +41,12 @@ from redlearn.experiments.ch7.reach import (
     reach,
 )
 from redlearn.experiments.ch7.scaling_settings import ANALYTIC, run_settings  # noqa: F401
-from redlearn.robots.icub_body import ICubBody
+from redlearn.robots.icub_body import GAZE, ICubBody
 
 EXPLORATIONS = ("random", "babbling", "progress")
 COLUMNS = ("dof", "learner", "exploration", "seed", "samples", "learn_seconds", "model_size",
-           "median_error_m", "p90_error_m", "reached_fraction", "jacobian_error")
+           "median_error_m", "p90_error_m", "reached_fraction", "jacobian_error",
+           "arms_contact_fraction", "median_gaze_error_rad")
 REACHED_M = 0.01
 """A hand within this distance of its goal at the end of the reach has reached it (1 cm)."""
 
@@ -60,6 +66,7 @@ class ScalingRun:
     n_goals: int = 200
     n_jacobian: int = 200
     test_seed: int = 1000
+    collision_radius: float = 0.03
     reach: ReachSettings = field(default_factory=ReachSettings)
     babbling: BabblingSettings = field(default_factory=BabblingSettings)
 
@@ -79,10 +86,11 @@ class ScalingRun:
 
 
 def jacobian_error(body: ICubBody, models, Q: np.ndarray) -> float:
-    """Median over the configurations ``Q`` and the hands of ‖Ĵ − J‖_F / ‖J‖_F."""
+    """Median over the configurations ``Q`` and the hands of ‖Ĵ − J‖_F / ‖J‖_F (the gaze's
+    model is judged by the gaze's final error)."""
     errs = []
-    for hand, model in models.items():
-        cols = hand_columns(body, hand)
+    for hand in body.points:
+        model, cols = models[hand], hand_columns(body, hand)
         for q in Q:
             J = body.jacobian(q, hand)[:, cols]
             errs.append(np.linalg.norm(model.jacobian(q[cols]) - J) / np.linalg.norm(J))
@@ -113,22 +121,36 @@ def run_scaling(run: ScalingRun) -> pd.DataFrame:
     if run.learner == ANALYTIC:
         models = {h: ExactHand(J) for h, J in exact_models(body).items()}
     else:
-        for i, hand in enumerate(body.points):
-            cols = hand_columns(body, hand)
-            models[hand] = make_hand_model(run.learner, body.lower[cols], body.upper[cols],
-                                           run.params, 10 * run.seed + i, n_torso(body))
+        for i, task in enumerate(body.tasks):
+            cols = hand_columns(body, task)
+            models[task] = make_hand_model(run.learner, body.lower[cols], body.upper[cols],
+                                           run.params, 10 * run.seed + i, n_torso(body),
+                                           direction=task == GAZE)
     rows: list[dict[str, Any]] = []
+
+    clearance = ArmClearance(body) if has_two_arms(body) else None
 
     def test(budget: int, learning: float) -> None:
         fns = {h: m.jacobian for h, m in models.items()}
-        err = np.array([e for g in goals for e in reach(body, fns, g, q0, run.reach).values()])
+        errs, gaze, contacts = [], [], 0
+        for g in goals:
+            closest = None if clearance is None else ClosestApproach(clearance)
+            final = reach(body, fns, g, q0, run.reach, closest)
+            errs.extend(final[h] for h in body.points)
+            gaze.extend([final[GAZE]] if GAZE in final else [])
+            contacts += closest is not None and closest.value < 2 * run.collision_radius
+        err = np.array(errs)
         rows.append({"dof": run.dof, "learner": run.learner, "exploration": run.exploration,
                      "seed": run.seed, "samples": budget, "learn_seconds": learning,
                      "model_size": sum(m.size for m in models.values()),
                      "median_error_m": float(np.median(err)),
                      "p90_error_m": float(np.percentile(err, 90)),
                      "reached_fraction": float(np.mean(err < REACHED_M)),
-                     "jacobian_error": jacobian_error(body, models, Q_test)})
+                     "jacobian_error": jacobian_error(body, models, Q_test),
+                     # NaN for a body with one arm: nothing to collide
+                     "arms_contact_fraction": contacts / len(goals) if clearance else np.nan,
+                     # NaN for a body without the neck
+                     "median_gaze_error_rad": float(np.median(gaze)) if gaze else np.nan})
 
     n = max(run.budgets, default=0)
     if run.learner == ANALYTIC:
@@ -159,5 +181,6 @@ def run_from_config(dof: int, learner: str, exploration: str, seed: int,
         dof=int(dof), learner=learner, exploration=exploration, seed=int(seed),
         budgets=tuple(int(b) for b in cfg.get("budgets", ())), params=dict(cfg.get("params", {})),
         n_goals=int(cfg["n_goals"]), n_jacobian=int(cfg["n_jacobian"]),
-        test_seed=int(cfg["test_seed"]), reach=ReachSettings(**cfg["reach"]),
+        test_seed=int(cfg["test_seed"]), collision_radius=float(cfg["collision_radius"]),
+        reach=ReachSettings(**cfg["reach"]),
         babbling=BabblingSettings(**cfg.get("babbling", {}))))

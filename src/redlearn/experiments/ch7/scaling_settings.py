@@ -6,8 +6,8 @@ from __future__ import annotations
 
 from typing import Any
 
-RUN_KEYS = ("budgets", "n_goals", "n_jacobian", "test_seed", "reach", "babbling")
-TEST_KEYS = ("n_goals", "n_jacobian", "test_seed", "reach")
+TEST_KEYS = ("n_goals", "n_jacobian", "test_seed", "collision_radius", "reach")
+RUN_KEYS = ("budgets", *TEST_KEYS, "babbling")
 ANALYTIC = "analytic"
 """The baseline: the exact Jacobians, exploration ``none`` (one run per body, seed 0)."""
 
