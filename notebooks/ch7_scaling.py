@@ -188,6 +188,33 @@ if rows is not None and not learnt.empty:
           or "none")
 
 # %% [markdown]
+# ## Chapter 5's numpad and circle on the bigger bodies
+#
+# The numpad (keys 1-5-9-3) pressed with the left hand while the right hand holds where it
+# started (`ch7.board.numpad_dof` joints, 17 in the full profile), and the 2 rad/s circle drawn
+# with the left hand, the torso free (`ch7.board.circle_dof`, 10): chapter 5's board, goals,
+# gain and scores, the models of each `ch7.board.runs` learner learnt to the largest budget,
+# learning off, the loop kinematic (no contact). Seed 0's paths, then every run's scores.
+
+# %%
+show(CH7 / "numpad.png")
+show(CH7 / "circle.png")
+board_rows = []
+for path in sorted([*CH7.glob("numpad/*/seed*/metrics.json"),
+                    *CH7.glob("circle/*/seed*/metrics.json")]):
+    run = json.loads(path.read_text())
+    for metric_id, m in run["metrics"].items():
+        board_rows.append({"experiment": run["case"], "model": run["model"], "seed": run["seed"],
+                           "score": metric_id.rsplit(".", 1)[1], "value": m["value"]})
+if board_rows:
+    scores = pd.DataFrame(board_rows)
+    for experiment, g in scores.groupby("experiment"):
+        print(experiment, "(mean over seeds)")
+        display(g.pivot_table(index="model", columns="score", values="value", aggfunc="mean"))
+else:
+    print(f"missing: no board runs under {CH7}")
+
+# %% [markdown]
 # ## The claims ledger, chapter 7
 #
 # The rows of `claims.csv` for chapter 7, on the body of `ch7.ledger_dof` joints (17 in the full

@@ -405,4 +405,12 @@ ch7:                            # beyond the thesis (issue 28, §7.2.2): iCub's 
   reach: {gain: 5.0, posture_gain: 0.5, dt: 0.01, duration: 3.0, max_speed: 2.0}
   babbling: {steps_per_goal: 25, dt: 0.02, gain: 5.0, noise: 0.3, max_speed: 2.0, p_home: 0.1}
   criterion: {column: median_error_m, op: "<=", threshold: 0.01}   # the issue's: median error <= 1 cm
-  ledger_dof: 17                 # the body whose runs the ledger's ch7 rows read (the largest run)
+  ledger_dof: 17                # the body whose runs the ledger's ch7 rows read (the issue's: torso and both arms)
+  board:                        # chapter 5's numpad and circle (its ch5.board, ch5.numpad, ch5.circle) on the bigger bodies, learnt models
+    runs:                       # (learner, exploration) pairs, each learnt to the largest budget as in its scaling run
+      - {learner: lwpr, exploration: random}
+      - {learner: lwpr_composed, exploration: random}
+      - {learner: xcsf, exploration: random}
+    numpad_dof: 17              # the left hand presses the keys while the right hand holds its start
+    circle_dof: 10              # the left hand draws the circle, the torso free
+    loop: {dt: 0.01, max_speed: 2.0, posture_gain: 0.5}

@@ -389,3 +389,9 @@ ch7:                            # beyond the thesis (issue 28, §7.2.2): iCub's 
   babbling: {steps_per_goal: 25, dt: 0.02, gain: 5.0, noise: 0.3, max_speed: 2.0, p_home: 0.1}
   criterion: {column: median_error_m, op: "<=", threshold: 0.01}
   ledger_dof: 10
+  board:
+    runs:
+      - {learner: lwpr_composed, exploration: random}
+    numpad_dof: 17
+    circle_dof: 10
+    loop: {dt: 0.01, max_speed: 2.0, posture_gain: 0.5}

@@ -6,6 +6,7 @@
 
 from redlearn.experiments.ch7.scaling_settings import (
     ANALYTIC,
+    board_settings,
     ledger_baseline,
     model_name,
     run_settings,
@@ -93,12 +94,87 @@ rule ch7_scaling_summary:
         "../scripts/ch7_scaling_summary.py"
 
 
+# chapter 5's numpad and circle on the bigger bodies: one job per (experiment, learner,
+# exploration, seed), the analytic baseline once per experiment
+CH7_BOARD = CH7["board"]
+CH7_BOARD_DOF = {"numpad": CH7_BOARD["numpad_dof"], "circle": CH7_BOARD["circle_dof"]}
+CH7_BOARD_RUNS = [
+    (exp, learner, exploration, seed)
+    for exp in CH7_BOARD_DOF
+    for learner, exploration in [(r["learner"], r["exploration"]) for r in CH7_BOARD["runs"]]
+    + [(ANALYTIC, "none")]
+    for seed in (CH7["seeds"] if learner != ANALYTIC else [0])
+]
+
+
+def ch7_board_dir(experiment, learner, exploration, seed):
+    return f"{CH7_DIR}/{experiment}/{learner}_{exploration}/seed{seed}"
+
+
+rule ch7_board_run:
+    """One board run: the body's models learnt as in the scaling run (to the largest budget),
+    then chapter 5's numpad or circle with them, learning off."""
+    output:
+        ts=f"{ch7_board_dir('{experiment}', '{learner}', '{exploration}', '{seed}')}/timeseries.parquet",
+        metrics=f"{ch7_board_dir('{experiment}', '{learner}', '{exploration}', '{seed}')}/metrics.json",
+    wildcard_constraints:
+        experiment="numpad|circle",
+        learner="lwpr|lwpr_composed|xcsf|analytic",
+        exploration="random|babbling|progress|none",
+        seed=r"\d+",
+    params:
+        settings=lambda wc: board_settings(CH7, config["ch5"], wc.learner, wc.experiment),
+        dof=lambda wc: CH7_BOARD_DOF[wc.experiment],
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch7/{{experiment}}_{{learner}}_{{exploration}}_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch7/{{experiment}}_{{learner}}_{{exploration}}_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch7_board_run.py"
+
+
+rule ch7_board_figure:
+    """Each board experiment's paths in the board plane, seed 0 of every model."""
+    input:
+        lambda wc: [f"{ch7_board_dir(wc.experiment, l, e, s)}/timeseries.parquet"
+                    for x, l, e, s in CH7_BOARD_RUNS if x == wc.experiment and s == min(
+                        CH7["seeds"] + [0])],
+    output:
+        png=report(
+            f"{CH7_DIR}/{{experiment}}.png",
+            caption="../report/ch7_board.rst",
+            category="Chapter 7",
+            subcategory="7.2.2 Beyond 10 degrees of freedom",
+            labels={"figure": "{experiment} with the learnt models"},
+        ),
+        pdf=f"{CH7_DIR}/{{experiment}}.pdf",
+    wildcard_constraints:
+        experiment="numpad|circle",
+    params:
+        board=config["ch5"]["board"],
+        dof=lambda wc: CH7_BOARD_DOF[wc.experiment],
+    log:
+        f"{RESULTS}/logs/ch7/{{experiment}}_figure.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch7/{{experiment}}_figure.tsv"
+    script:
+        "../scripts/ch7_board_figure.py"
+
+
+CH7_BOARD_METRICS = [f"{ch7_board_dir(*r)}/metrics.json" for r in CH7_BOARD_RUNS]
+
+
 rule ch7:
     """The chapter 7 stage."""
     input:
         rules.ch7_scaling_summary.output,
+        CH7_BOARD_METRICS,
+        [f"{CH7_DIR}/{exp}.png" for exp in CH7_BOARD_DOF],
 
 
-RUN_METRICS += CH7_METRICS
-CHAPTER_TARGETS[7] = list(rules.ch7_scaling_summary.output)
-CHAPTER_MODELS[7] = sorted({model for model, _, _, _ in CH7_LEDGER})
+RUN_METRICS += CH7_METRICS + CH7_BOARD_METRICS
+CHAPTER_TARGETS[7] = (list(rules.ch7_scaling_summary.output) + CH7_BOARD_METRICS
+                      + [f"{CH7_DIR}/{exp}.png" for exp in CH7_BOARD_DOF])
+CHAPTER_MODELS[7] = sorted({model for model, _, _, _ in CH7_LEDGER}
+                           | {model_name(l, e) for _, l, e, _ in CH7_BOARD_RUNS})

@@ -1689,3 +1689,42 @@ properties:
         type: integer
         enum: [4, 7, 10, 17, 20]
         default: 17
+      board:
+        description: chapter 5's numpad and circle (ch5.board, ch5.numpad, ch5.circle) on the bigger bodies, with the learnt models (redlearn.experiments.ch7.board)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          runs:
+            description: the (learner, exploration) pairs run, each learnt to the largest of ch7.budgets as in its scaling run
+            type: array
+            items:
+              type: object
+              additionalProperties: false
+              required: [learner, exploration]
+              properties:
+                learner: {type: string, enum: [lwpr, lwpr_composed, xcsf]}
+                exploration: {type: string, enum: [random, babbling, progress]}
+            default:
+              - {learner: lwpr, exploration: random}
+              - {learner: lwpr_composed, exploration: random}
+              - {learner: xcsf, exploration: random}
+          numpad_dof:
+            description: the body of the numpad (the left hand presses, the right hand, if any, holds)
+            type: integer
+            enum: [4, 7, 10, 17, 20]
+            default: 17
+          circle_dof:
+            description: the body of the circle (the left hand draws it)
+            type: integer
+            enum: [4, 7, 10, 17, 20]
+            default: 10
+          loop:
+            description: the kinematic loop (redlearn.experiments.ch7.board.BoardLoop)
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              dt: {description: time step, s, $ref: "#/definitions/control_period", default: 0.01}
+              max_speed: {description: joint speed bound, rad/s, $ref: "#/definitions/positive", default: 2.0}
+              posture_gain: {description: posture task gain, 1/s, $ref: "#/definitions/nonnegative", default: 0.5}

@@ -30,8 +30,14 @@ import numpy as np
 import pandas as pd
 
 from redlearn.control import ControlLoop, Task, TaskController
-from redlearn.control.task_controllers import Reference, circle_reference
-from redlearn.experiments.ch5.board_figures import key_positions, to_board
+from redlearn.control.task_controllers import circle_reference
+from redlearn.experiments.common.board import (
+    CIRCLE_UNITS,
+    KeySequence,
+    circle_scores,
+    key_positions,
+    segment_deviation,
+)
 from redlearn.robots.icub import ICubArm
 from redlearn.sim.icub_backend import Board, ICubPyBullet
 
@@ -41,33 +47,6 @@ def make_board(board: dict[str, Any], tip_radius: float) -> Board:
                  centre_yz=tuple(float(v) for v in board["centre_yz"]),
                  size_yz=tuple(float(v) for v in board["size_yz"]),
                  friction=float(board["friction"]))
-
-
-class KeySequence:
-    """Goal source of the numpad: the keys of ``sequence`` in turn; a key is pressed when
-    |ξ − key| ≤ ``tol`` along each board axis; after the last key the goal stays on it."""
-
-    def __init__(self, keys: dict[int, np.ndarray], sequence: list[int], tol, board) -> None:
-        self.keys = keys
-        self.sequence = [int(k) for k in sequence]
-        unknown = [k for k in self.sequence if k not in keys]
-        if unknown:
-            raise ValueError(f"unknown keys {unknown}")
-        self.tol = np.asarray(tol, dtype=float)
-        self.board = board
-        self.index = 0
-        self.pressed: list[tuple[float, int]] = []
-        self._zero = np.zeros(3)
-
-    def reference(self, xi: np.ndarray, t: float) -> Reference:
-        if self.index < len(self.sequence):
-            goal = self.keys[self.sequence[self.index]]
-            d = np.abs(to_board(xi, self.board) - to_board(goal, self.board))
-            if np.all(d <= self.tol):
-                self.pressed.append((float(t), self.sequence[self.index]))
-                self.index += 1
-        k = self.sequence[min(self.index, len(self.sequence) - 1)]
-        return Reference(self.keys[k], self._zero, self._zero)
 
 
 def _run(arm: ICubArm, backend: str, backend_params: dict, dt: float, params: dict[str, Any],
@@ -106,29 +85,6 @@ def run_numpad(arm: ICubArm, backend: str, backend_params: dict, dt: float,
     return ts, seq.pressed
 
 
-def segment_deviation(ts: pd.DataFrame, pressed: list[tuple[float, int]],
-                      board: dict[str, Any]) -> list[float]:
-    """For each movement to the next key, the largest distance (board plane) of the fingertip
-    the loop saw from the straight line joining where it was when the previous key was pressed
-    to the next key's centre (the path an exact P controller follows)."""
-    keys = key_positions(board)
-    out = []
-    t = ts.t.to_numpy()
-    P = to_board(ts[["x", "y", "z"]].to_numpy(), board)[:, [0, 2]]
-    for (t0, _), (t1, k1) in zip(pressed[:-1], pressed[1:], strict=True):
-        sel = (t >= t0) & (t <= t1)
-        seg = P[sel]
-        if len(seg) < 2:
-            out.append(float("nan"))
-            continue
-        a = seg[0]
-        b = to_board(keys[k1], board)[[0, 2]]
-        u = (b - a) / np.linalg.norm(b - a)
-        d = seg - a
-        out.append(float(np.max(np.abs(d[:, 0] * u[1] - d[:, 1] * u[0]))))
-    return out
-
-
 def numpad_metrics(ts: pd.DataFrame, pressed: list[tuple[float, int]], params: dict[str, Any],
                    case: str, model: str) -> dict[str, dict[str, Any]]:
     pre = f"ch5.{case}.{model}"
@@ -155,35 +111,6 @@ def run_circle(arm: ICubArm, backend: str, backend_params: dict, dt: float,
                            2.0 * np.pi / float(params["omega"]), plane=(1, 2))
     return _run(arm, backend, backend_params, dt, params, model, ref, _kp(params, backend),
                 float(params["duration"]))
-
-
-#: units of the circle's scores
-CIRCLE_UNITS = {"radius_mean": "m", "roundness": "1", "radius_rms_dev": "m", "plane_err_rms": "m",
-                "depth_err_rms": "m", "depth_err_max": "m", "true_depth_rms": "m",
-                "contact_force_max": "N"}
-
-
-def circle_scores(ts: pd.DataFrame, params: dict[str, Any]) -> dict[str, float]:
-    """After ``score_after`` s: roundness (std of the drawn radius about the board centre over
-    its mean), the in-plane distance to the moving reference (rms), the depth error (rms and
-    largest |y₀|), for what the loop saw; the true depth's rms beside (units: CIRCLE_UNITS)."""
-    b = params["board"]
-    keep = ts.t.to_numpy() >= float(params["score_after"])
-    P = to_board(ts[["x", "y", "z"]].to_numpy()[keep], b)
-    G = to_board(ts[["goal_x", "goal_y", "goal_z"]].to_numpy()[keep], b)
-    T = to_board(ts[["true_x", "true_y", "true_z"]].to_numpy()[keep], b)
-    c = np.array([float(b["centre_yz"][0]), float(b["centre_yz"][1])])
-    r = np.linalg.norm(P[:, [0, 2]] - c, axis=1)
-    return {
-        "radius_mean": float(r.mean()),
-        "roundness": float(r.std() / r.mean()),
-        "radius_rms_dev": float(r.std()),
-        "plane_err_rms": float(np.sqrt(np.mean(np.sum((P[:, [0, 2]] - G[:, [0, 2]]) ** 2, 1)))),
-        "depth_err_rms": float(np.sqrt(np.mean(P[:, 1] ** 2))),
-        "depth_err_max": float(np.max(np.abs(P[:, 1]))),
-        "true_depth_rms": float(np.sqrt(np.mean(T[:, 1] ** 2))),
-        "contact_force_max": float(ts.contact_force.max()),
-    }
 
 
 def circle_metrics(ts: pd.DataFrame, params: dict[str, Any], case: str, model: str

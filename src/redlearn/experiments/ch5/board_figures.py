@@ -9,23 +9,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-#: numpad layout as the robot sees it: key -> (row from the top, column from the left)
-KEYPAD = {7: (0, 0), 8: (0, 1), 9: (0, 2), 4: (1, 0), 5: (1, 1), 6: (1, 2),
-          1: (2, 0), 2: (2, 1), 3: (2, 2)}
-
-
-def key_positions(board: dict[str, Any]) -> dict[int, np.ndarray]:
-    """Centre of each key where the fingertip's centre touches it (root_link)."""
-    x = float(board["plane_x"])
-    cy, cz = (float(v) for v in board["centre_yz"])
-    sp = float(board["spacing"])
-    return {k: np.array([x, cy + (c - 1) * sp, cz + (1 - r) * sp]) for k, (r, c) in KEYPAD.items()}
-
-
-def to_board(xi: np.ndarray, board: dict[str, Any]) -> np.ndarray:
-    """root_link positions (..., 3) -> board coordinates (x₀, y₀, z₀) (..., 3)."""
-    xi = np.asarray(xi, dtype=float)
-    return np.stack([xi[..., 1], xi[..., 0] - float(board["plane_x"]), xi[..., 2]], axis=-1)
+from redlearn.experiments.common.board import key_positions, to_board
 
 
 def _series(runs: dict, backend: str, model: str, board: dict) -> list[np.ndarray]:

@@ -117,15 +117,7 @@ def run_scaling(run: ScalingRun) -> pd.DataFrame:
     goals, _ = goal_pairs(body, test_rng, run.n_goals)
     Q_test = body.random_configurations(test_rng, run.n_jacobian)
     q0 = 0.5 * (body.lower + body.upper)
-    models: dict = {}
-    if run.learner == ANALYTIC:
-        models = {h: ExactHand(J) for h, J in exact_models(body).items()}
-    else:
-        for i, task in enumerate(body.tasks):
-            cols = hand_columns(body, task)
-            models[task] = make_hand_model(run.learner, body.lower[cols], body.upper[cols],
-                                           run.params, 10 * run.seed + i, n_torso(body),
-                                           direction=task == GAZE)
+    models = make_models(body, run)
     rows: list[dict[str, Any]] = []
 
     clearance = ArmClearance(body) if has_two_arms(body) else None
@@ -152,25 +144,48 @@ def run_scaling(run: ScalingRun) -> pd.DataFrame:
                      # NaN for a body without the neck
                      "median_gaze_error_rad": float(np.median(gaze)) if gaze else np.nan})
 
-    n = max(run.budgets, default=0)
     if run.learner == ANALYTIC:
         test(0, 0.0)
-    elif run.exploration == "random":  # all samples drawn first: a budget's models do not
+    else:
+        explore(body, models, run, rng, test)
+    return pd.DataFrame(rows, columns=list(COLUMNS))
+
+
+def make_models(body: ICubBody, run: ScalingRun) -> dict[str, Any]:
+    """Each task's model for ``run``'s learner, before any sample (the exact ones for the
+    ``analytic`` baseline); the seed of task i is 10 × seed + i."""
+    if run.learner == ANALYTIC:
+        return {h: ExactHand(J) for h, J in exact_models(body).items()}
+    models = {}
+    for i, task in enumerate(body.tasks):
+        cols = hand_columns(body, task)
+        models[task] = make_hand_model(run.learner, body.lower[cols], body.upper[cols],
+                                       run.params, 10 * run.seed + i, n_torso(body),
+                                       direction=task == GAZE)
+    return models
+
+
+def explore(body: ICubBody, models: dict[str, Any], run: ScalingRun, rng: np.random.Generator,
+            at_budget=None) -> None:
+    """Feed the ``models`` ``run``'s exploration up to its largest budget (``rng`` the run's,
+    ``default_rng(seed)``), calling ``at_budget(budget, learn_seconds)`` at each budget."""
+    n = max(run.budgets)
+    if run.exploration == "random":  # all samples drawn first: a budget's models do not
         streams = hand_streams(body, *random_bootstrap(body, rng, n))  # depend on the others
         done, learning = 0, 0.0
         for budget in run.budgets:
             t0 = time.perf_counter()
-            for hand, (Q, Qd, X, V, (P, R)) in streams.items():
+            for task, (Q, Qd, X, V, (P, R)) in streams.items():
                 sl = slice(done, budget)
-                models[hand].learn(Q[sl], Qd[sl], X[sl], V[sl], (P[sl], R[sl]))
+                models[task].learn(Q[sl], Qd[sl], X[sl], V[sl], (P[sl], R[sl]))
             learning += time.perf_counter() - t0
             done = budget
-            test(budget, learning)
+            if at_budget is not None:
+                at_budget(budget, learning)
     else:  # one babbling, the models tested at each budget on the way
         goal_source = ReachableGoals(body) if run.exploration == "babbling" else \
             ProgressGoals(body, rng)
-        goal_babbling(body, models, goal_source, n, rng, run.babbling, run.budgets, test)
-    return pd.DataFrame(rows, columns=list(COLUMNS))
+        goal_babbling(body, models, goal_source, n, rng, run.babbling, run.budgets, at_budget)
 
 
 def run_from_config(dof: int, learner: str, exploration: str, seed: int,

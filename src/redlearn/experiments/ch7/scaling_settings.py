@@ -58,3 +58,22 @@ def stage_errors(cfg: dict[str, Any]) -> list[str]:
                           f"{model_name(*base)}; add {{learner: {base[0]}, exploration: "
                           f"{base[1]}}} to ch7.runs")
     return errors
+
+
+CH5_KEYS = {"numpad": ("sequence", "press_tol", "kp", "initial_posture_deg", "duration"),
+            "circle": ("radius", "omega", "kp", "initial_posture_deg", "duration",
+                       "score_after")}
+"""What a board job reads of chapter 5's experiment sections."""
+
+
+def board_settings(ch7: dict[str, Any], ch5: dict[str, Any], learner: str,
+                   experiment: str) -> dict[str, Any]:
+    """A board job's settings: its run's (the budgets, the learner's parameters, the
+    babbling's; the analytic baseline needs none), the loop's, and chapter 5's board and
+    experiment (only what the job reads)."""
+    run = {} if learner == ANALYTIC else {
+        "budgets": ch7["budgets"], "babbling": ch7["babbling"],
+        "params": ch7["xcsf" if learner == "xcsf" else "lwpr"]["params"]}
+    return {"run": run, "loop": ch7["board"]["loop"],
+            "ch5": {"board": ch5["board"],
+                    experiment: {k: ch5[experiment][k] for k in CH5_KEYS[experiment]}}}
