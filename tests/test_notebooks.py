@@ -158,10 +158,11 @@ def test_recomputed_ledger_number_matches_on_the_quick_run(tmp_path: Path, name:
 
 
 @pytest.mark.parametrize("name, figure", [("ch5_icub.ipynb", "fig5_init.png"),
-                                          ("ch6_dynamics.ipynb", "fig6_1.png")])
+                                          ("ch6_dynamics.ipynb", "fig6_1.png"),
+                                          ("ch7_scaling.ipynb", "scaling.png")])
 def test_chapter_notebook_is_parameterised_and_says_what_is_missing(tmp_path: Path, name: str,
                                                                     figure: str) -> None:
-    """On a project whose chapter 5 or 6 stages have not run, the notebook still runs and
+    """On a project whose chapter 5, 6 or 7 stages have not run, the notebook still runs and
     names each missing output instead of failing."""
     notebook = NOTEBOOKS / name
     nb = nbformat.read(notebook, as_version=4)

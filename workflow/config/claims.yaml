@@ -1364,7 +1364,13 @@
     (machine time, kept out of the bit-identical ledger; the notebook reads it). The reach
     closes the loop on measured hand positions, so it forgives a poor model: the reached
     fraction (ch7.scaling.reached_fraction) and the Jacobian error (scaling.csv) are the
-    finer measures.
+    finer measures. The criteria were written after a probe of the same grid had shown the
+    medians (docs/ch7.md); the threshold is the issue's, not chosen from them. Full profile
+    (3 seeds, 30,000 samples): not reproduced for every LWPR run, i.e. they go beyond 10
+    joints: medians 0.015 cm (per sub-chain, random), 0.05-0.09 cm (per sub-chain, goal
+    babbling or progress), 0.27 cm (whole chain); XCSF partly (0.80 ± 0.36 cm, one seed above
+    1 cm). Learning took 1.5-5.8 s per run on one core (learn_seconds), far within the
+    issue's 10 minutes. The 20-joint body (with the gaze) gives the same picture (scaling.csv).
 
 - id: ch7.scaling.reached_fraction
   chapter: 7
@@ -1387,7 +1393,9 @@
   note: >-
     No threshold: the exact models themselves leave some goal pairs short of 1 cm in the 3 s
     of a reach from the middle of the joint ranges (joint limits, the posture task), so a
-    learnt model is read against the analytic row rather than against a number.
+    learnt model is read against the analytic row rather than against a number. Full
+    profile: the exact models 93 %, the sub-chain models 89 % (random bootstrap), goal
+    babbling 73 %, goals by progress 78 %, the whole-chain LWPR 66 %, XCSF 52 %.
 
 - id: ch7.scaling.sub_models
   chapter: 7
@@ -1411,7 +1419,8 @@
   note: >-
     The composition needs one measurement more than the whole-chain model: the pose of the
     shoulder frame (redlearn.experiments.ch7.hand_models). With exact sub-models it equals the
-    whole chain's Jacobian to 1e-12 (tests/test_icub_body.py).
+    whole chain's Jacobian to 1e-12 (tests/test_icub_body.py). Full profile: reproduced, 0.33
+    ± 0.01 (Jacobian errors 0.23 against 0.69) with 4,136 receptive fields against 10,814.
 
 - id: ch7.scaling.active_exploration
   chapter: 7
@@ -1434,6 +1443,10 @@
   note: >-
     The same budget for each exploration; the learners see only what the exploration visits.
     The babbling runs act and learn at once, so their samples are the robot's own moves.
+    Full profile: not reproduced, −0.16 ± 0.02 (goal babbling) and −0.11 ± 0.02 (progress):
+    with 30,000 samples the random bootstrap, which a simulator makes safe, covers the joint
+    box better; the explorations grow 4x fewer receptive fields (1,077-1,780 against 4,136),
+    and at 10 joints reach as many goal pairs (88 % against 89 %).
 
 - id: ch7.scaling.reach_test_exact
   chapter: 7
