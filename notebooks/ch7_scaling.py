@@ -175,17 +175,20 @@ if rows is not None and not learnt.empty:
     top = learnt[learnt.dof == ledger_dof]
     last = top[top.samples == top.groupby(["learner", "exploration", "seed"]).samples
                .transform("max")]
+    # the goal, run by run: median <= 1 cm, <= 1e5 samples, <= 10 min of learning
+    last = last.assign(met=(last.median_error_m <= 0.01) & (last.samples <= 1e5)
+                       & (last.learn_seconds <= 600))
     goal = last.groupby(["learner", "exploration"]).agg(
-        dof=("dof", "first"), seeds=("seed", "count"), samples=("samples", "max"),
-        median_error_m=("median_error_m", "mean"), reached=("reached_fraction", "mean"),
-        jacobian_error=("jacobian_error", "mean"), learn_seconds_max=("learn_seconds", "max"),
-        arms_contact=("arms_contact_fraction", "mean"),
+        dof=("dof", "first"), seeds=("seed", "count"), seeds_met=("met", "sum"),
+        samples=("samples", "max"), median_error_m=("median_error_m", "mean"),
+        reached=("reached_fraction", "mean"), jacobian_error=("jacobian_error", "mean"),
+        learn_seconds_max=("learn_seconds", "max"), arms_contact=("arms_contact_fraction", "mean"),
         gaze_rad=("median_gaze_error_rad", "mean"))
-    goal["goal_met"] = ((goal.median_error_m <= 0.01) & (goal.samples <= 1e5)
-                        & (goal.learn_seconds_max <= 600))
     display(goal)
-    print("goal met by:", ", ".join(f"{a} ({b})" for a, b in goal.index[goal.goal_met])
-          or "none")
+    every = goal.index[goal.seeds_met == goal.seeds]
+    some = goal.index[(goal.seeds_met > 0) & (goal.seeds_met < goal.seeds)]
+    print("goal met on every seed by:", ", ".join(f"{a} ({b})" for a, b in every) or "none")
+    print("on some seeds by:", ", ".join(f"{a} ({b})" for a, b in some) or "none")
 
 # %% [markdown]
 # ## Chapter 5's numpad and circle on the bigger bodies
