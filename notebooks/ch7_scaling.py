@@ -26,8 +26,8 @@
 # v1's upper body reduced to 4 joints (chapter 5's left arm), 7 (with the wrist), 10 (torso +
 # left arm), 17 (+ right arm) and 20 (+ neck); each task's velocity kinematics (each hand's
 # position, and on 20 joints the head's gaze direction) learnt by LWPR (one model of the whole
-# chain), by LWPR per sub-chain composed by the chain rule (`lwpr_composed`) or by XCSF; from
-# the random bootstrap, from goal babbling, or from goals chosen by learning progress; and at
+# chain), by LWPR per sub-chain composed by the chain rule (`lwpr_composed`), by XCSF or by
+# SSGPR; from the random bootstrap, from goal babbling, or from goals chosen by learning progress; and at
 # each sample budget, learning off, held-out goal pairs for both hands reached by the k-task
 # projection (left hand, right hand, gaze, posture) and the learnt Jacobians' error on
 # held-out configurations. A stage not run in this profile is reported as missing; the last

@@ -212,3 +212,14 @@ def test_a_20_joint_run_learns_the_gaze_too(learner: str) -> None:
     assert np.isfinite(rows.arms_contact_fraction.iloc[0])
     exact = run_scaling(ScalingRun(20, "analytic", "none", 0, (), {}, n_goals=2, n_jacobian=3))
     assert exact.median_gaze_error_rad.iloc[0] < 0.05
+
+
+def test_ssgpr_learns_the_hands_jacobian_from_a_random_bootstrap() -> None:
+    """SSGPR (sin, cos of each joint) as a fourth learner: its Jacobian, the derivative of
+    the predictive mean, approaches the analytic one as the samples grow."""
+    params = dict(n_features=200, warmup=300, fit_samples=300, fit_maxiter=50)
+    rows = run_scaling(ScalingRun(4, "ssgpr", "random", 0, (300, 3000), params, n_goals=3,
+                                  n_jacobian=20))
+    err = rows.jacobian_error.to_numpy()
+    assert err[1] < err[0] and err[1] < 0.1, err
+    assert list(rows.model_size) == [200, 200]

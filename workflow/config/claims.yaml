@@ -1356,7 +1356,7 @@
     10⁵), at 17 joints, above the issue's 1 cm. A learner at or below 1 cm goes beyond 10
     joints: its verdict is not reproduced
   models: [lwpr-random, lwpr_composed-random, lwpr_composed-babbling, lwpr_composed-progress,
-           xcsf-random]
+           xcsf-random, ssgpr-random]
   must_hold: []
   note: >-
     The criterion is the issue's goal, set before the stage ran; the other half of the goal,
@@ -1388,7 +1388,7 @@
     reach over the held-out goal pairs, at 17 joints after the largest budget; the analytic
     row is what the reach test gives with the exact Jacobians
   models: [analytic, lwpr-random, lwpr_composed-random, lwpr_composed-babbling,
-           lwpr_composed-progress, xcsf-random]
+           lwpr_composed-progress, xcsf-random, ssgpr-random]
   must_hold: []
   note: >-
     No threshold: the exact models themselves leave some goal pairs short of 1 cm in the 3 s

@@ -392,6 +392,7 @@ ch7:                            # beyond the thesis (issue 28, §7.2.2): iCub's 
     - {learner: lwpr_composed, exploration: babbling}
     - {learner: lwpr_composed, exploration: progress}
     - {learner: xcsf, exploration: random}
+    - {learner: ssgpr, exploration: random}
   seeds: [0, 1, 2]
   budgets: [1000, 3000, 10000, 30000]   # samples at which the models are tested
   n_goals: 50                   # held-out goal pairs per test
@@ -402,6 +403,8 @@ ch7:                            # beyond the thesis (issue 28, §7.2.2): iCub's 
     params: {init_D: 2.0, update_D: true, init_alpha: 10000.0, w_gen: 0.2, penalty: 1.0e-6, meta: false}
   xcsf:
     params: {max_pop: 2000, eps0: 0.1, offset: 0.0}   # offset 0 as chapter 5's (ν = J q̇ has no constant term)
+  ssgpr:
+    params: {n_features: 600, length_scale: null, signal_std: null, noise_std: null, forgetting: 1.0, warmup: 1000, fit_samples: 1000, fit_maxiter: 200, noise_floor: 1.0e-3}   # the sincos encoding of every joint is the model's; D = 600: Ĵ's error 0.22 after 10,000 samples at 10 joints (300: 0.36), an update O(D²)
   reach: {gain: 5.0, posture_gain: 0.5, dt: 0.01, duration: 3.0, max_speed: 2.0}
   babbling: {steps_per_goal: 25, dt: 0.02, gain: 5.0, noise: 0.3, max_speed: 2.0, p_home: 0.1}
   criterion: {column: median_error_m, op: "<=", threshold: 0.01}   # the issue's: median error <= 1 cm
@@ -411,6 +414,7 @@ ch7:                            # beyond the thesis (issue 28, §7.2.2): iCub's 
       - {learner: lwpr, exploration: random}
       - {learner: lwpr_composed, exploration: random}
       - {learner: xcsf, exploration: random}
+      - {learner: ssgpr, exploration: random}
     numpad_dof: 17              # the left hand presses the keys while the right hand holds its start
     circle_dof: 10              # the left hand draws the circle, the torso free
     loop: {dt: 0.01, max_speed: 2.0, posture_gain: 0.5}

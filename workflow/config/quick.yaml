@@ -385,6 +385,8 @@ ch7:                            # beyond the thesis (issue 28, §7.2.2): iCub's 
     params: {init_D: 2.0, update_D: true, init_alpha: 10000.0, w_gen: 0.2, penalty: 1.0e-6, meta: false}
   xcsf:
     params: {max_pop: 2000, eps0: 0.1, offset: 0.0}
+  ssgpr:
+    params: {n_features: 600, length_scale: null, signal_std: null, noise_std: null, forgetting: 1.0, warmup: 1000, fit_samples: 1000, fit_maxiter: 200, noise_floor: 1.0e-3}
   reach: {gain: 5.0, posture_gain: 0.5, dt: 0.01, duration: 3.0, max_speed: 2.0}
   babbling: {steps_per_goal: 25, dt: 0.02, gain: 5.0, noise: 0.3, max_speed: 2.0, p_home: 0.1}
   criterion: {column: median_error_m, op: "<=", threshold: 0.01}

@@ -50,7 +50,7 @@ rule ch7_scaling_run:
         ch7_run_csv("{dof}", "{learner}", "{exploration}", "{seed}"),
     wildcard_constraints:
         dof=r"\d+",
-        learner="lwpr|lwpr_composed|xcsf|analytic",
+        learner="lwpr|lwpr_composed|xcsf|ssgpr|analytic",
         exploration="random|babbling|progress|none",
         seed=r"\d+",
     params:
@@ -119,7 +119,7 @@ rule ch7_board_run:
         metrics=f"{ch7_board_dir('{experiment}', '{learner}', '{exploration}', '{seed}')}/metrics.json",
     wildcard_constraints:
         experiment="numpad|circle",
-        learner="lwpr|lwpr_composed|xcsf|analytic",
+        learner="lwpr|lwpr_composed|xcsf|ssgpr|analytic",
         exploration="random|babbling|progress|none",
         seed=r"\d+",
     params:

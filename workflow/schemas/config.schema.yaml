@@ -1585,7 +1585,7 @@ properties:
           additionalProperties: false
           required: [learner, exploration]
           properties:
-            learner: {type: string, enum: [lwpr, lwpr_composed, xcsf]}
+            learner: {type: string, enum: [lwpr, lwpr_composed, xcsf, ssgpr]}
             exploration: {type: string, enum: [random, babbling, progress]}
         default:
           - {learner: lwpr, exploration: random}
@@ -1593,6 +1593,7 @@ properties:
           - {learner: lwpr_composed, exploration: babbling}
           - {learner: lwpr_composed, exploration: progress}
           - {learner: xcsf, exploration: random}
+          - {learner: ssgpr, exploration: random}
       seeds: {description: one job per seed, $ref: "#/definitions/seed_list", default: [0, 1, 2]}
       budgets:
         description: sample budgets at which the models are tested (increasing)
@@ -1652,6 +1653,22 @@ properties:
               max_pop: {type: integer, minimum: 1}
               eps0: {$ref: "#/definitions/positive"}
               offset: {$ref: "#/definitions/nonnegative"}
+      ssgpr:
+        description: the SSGPR models of each task's value (its joints as sin, cos; redlearn.experiments.ch7.hand_models.SSGPRHand)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          params:
+            description: SSGPR keywords but the encoding (sincos of every joint, set by the model) and the seed (the run's)
+            allOf:
+              - {$ref: "#/definitions/ssgpr_params"}
+              - properties:
+                  encoding: false
+                  angle_dims: false
+            default: {n_features: 600, length_scale: null, signal_std: null, noise_std: null,
+                      forgetting: 1.0, warmup: 1000, fit_samples: 1000, fit_maxiter: 200,
+                      noise_floor: 1.0e-3}
       reach:
         description: the reach test (redlearn.experiments.ch7.reach.ReachSettings)
         type: object
@@ -1703,12 +1720,13 @@ properties:
               additionalProperties: false
               required: [learner, exploration]
               properties:
-                learner: {type: string, enum: [lwpr, lwpr_composed, xcsf]}
+                learner: {type: string, enum: [lwpr, lwpr_composed, xcsf, ssgpr]}
                 exploration: {type: string, enum: [random, babbling, progress]}
             default:
               - {learner: lwpr, exploration: random}
               - {learner: lwpr_composed, exploration: random}
               - {learner: xcsf, exploration: random}
+              - {learner: ssgpr, exploration: random}
           numpad_dof:
             description: the body of the numpad (the left hand presses, the right hand, if any, holds)
             type: integer

@@ -8,6 +8,8 @@ hand's position x and velocity ν. Each uses what its method needs:
   the Jacobian as the derivative of the learnt model;
 * :class:`XCSFHand` learns ν = J(q) q̇ (Eq. 3.1; condition q within the limits, as chapter 5's
   XCSF), whose classifiers' linear models are the Jacobian (Eq. 3.2-3.5);
+* :class:`SSGPRHand` learns x = FK(q) with random Fourier features (the incremental SSGPR of
+  chapters 4 and 6), whose Jacobian is the derivative of its predictive mean;
 * :class:`ComposedHand`, the structured learner of §7.2.2's future work ("learning local models
   of sub-parts of systems and ... how these smaller models are coupled"): one LWPR model per
   sub-chain, composed by the chain rule. It needs one measurement more, the pose of the arm's
@@ -83,6 +85,32 @@ class XCSFHand:
     @property
     def size(self) -> int:
         return int(self.model.n_macro)
+
+
+class SSGPRHand:
+    """SSGPR (the random-feature GP of chapters 4 and 6) learning the hand's position (3
+    outputs) from its k joints, each entering as (sin q, cos q); its Jacobian is the derivative
+    of the predictive mean through the features."""
+
+    def __init__(self, lower: np.ndarray, upper: np.ndarray, params: dict[str, Any],
+                 seed: int) -> None:
+        from redlearn.learners.ssgpr import SSGPR
+
+        k = len(lower)
+        self.model = SSGPR(k, 3, encoding="sincos", angle_dims=list(range(k)), seed=int(seed),
+                           **params)
+
+    def learn(self, Q: np.ndarray, Qd: np.ndarray, X: np.ndarray, V: np.ndarray,
+              base: Base) -> None:
+        self.model.partial_fit(Q, X)
+
+    def jacobian(self, q: np.ndarray) -> np.ndarray:
+        return self.model.predict_J(q)[1]
+
+    @property
+    def size(self) -> int:
+        """Its random features (the model is their 3 output weights each)."""
+        return int(self.model.n_features)
 
 
 def polar_rotation_jacobian(r: np.ndarray, dr: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -177,7 +205,7 @@ class ComposedHand:
         return int(sum(sum(m.n_rfs) for m in models if m is not None))
 
 
-LEARNERS = ("lwpr", "xcsf", "lwpr_composed")
+LEARNERS = ("lwpr", "xcsf", "lwpr_composed", "ssgpr")
 
 
 def make_hand_model(learner: str, lower: np.ndarray, upper: np.ndarray,
@@ -190,6 +218,8 @@ def make_hand_model(learner: str, lower: np.ndarray, upper: np.ndarray,
         return LWPRHand(lower, upper, params)
     if learner == "xcsf":
         return XCSFHand(lower, upper, params, seed)
+    if learner == "ssgpr":
+        return SSGPRHand(lower, upper, params, seed)
     if learner == "lwpr_composed":
         return ComposedHand.lwpr(n_torso, lower, upper, params, direction)
     raise ValueError(f"unknown learner {learner!r}; expected one of {LEARNERS}")

@@ -18,8 +18,12 @@ def run_settings(cfg: dict[str, Any], learner: str) -> dict[str, Any]:
     baseline reads only the test's)."""
     if learner == ANALYTIC:
         return {k: cfg[k] for k in TEST_KEYS}
-    return {**{k: cfg[k] for k in RUN_KEYS},
-            "params": cfg["xcsf" if learner == "xcsf" else "lwpr"]["params"]}
+    return {**{k: cfg[k] for k in RUN_KEYS}, "params": learner_params(cfg, learner)}
+
+
+def learner_params(cfg: dict[str, Any], learner: str) -> dict[str, Any]:
+    """A learner's parameters from the ``ch7`` section (both LWPR learners share ``lwpr``)."""
+    return cfg[learner if learner in ("xcsf", "ssgpr") else "lwpr"]["params"]
 
 
 def model_name(learner: str, exploration: str) -> str:
@@ -73,7 +77,7 @@ def board_settings(ch7: dict[str, Any], ch5: dict[str, Any], learner: str,
     experiment (only what the job reads)."""
     run = {} if learner == ANALYTIC else {
         "budgets": ch7["budgets"], "babbling": ch7["babbling"],
-        "params": ch7["xcsf" if learner == "xcsf" else "lwpr"]["params"]}
+        "params": learner_params(ch7, learner)}
     return {"run": run, "loop": ch7["board"]["loop"],
             "ch5": {"board": ch5["board"],
                     experiment: {k: ch5[experiment][k] for k in CH5_KEYS[experiment]}}}
