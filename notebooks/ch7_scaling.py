@@ -27,10 +27,10 @@
 # left arm), 17 (+ right arm) and 20 (+ neck); each task's velocity kinematics (each hand's
 # position, and on 20 joints the head's gaze direction) learnt by LWPR (one model of the whole
 # chain), by LWPR per sub-chain composed by the chain rule (`lwpr_composed`), by XCSF or by
-# SSGPR; from the random bootstrap, from goal babbling, or from goals chosen by learning progress; and at
-# each sample budget, learning off, held-out goal pairs for both hands reached by the k-task
-# projection (left hand, right hand, gaze, posture) and the learnt Jacobians' error on
-# held-out configurations. A stage not run in this profile is reported as missing; the last
+# SSGPR; from the random bootstrap, from goal babbling, or from goals chosen by learning
+# progress; and at each sample budget, learning off, held-out goal pairs for both hands reached
+# by the k-task projection (left hand, right hand, gaze, posture) and the learnt Jacobians'
+# error on held-out configurations. A stage not run in this profile is reported as missing; the last
 # section reads the runs directly and recomputes one ledger number.
 #
 # Run the pipeline first (`make reproduce PROFILE=quick`), or execute this notebook with
