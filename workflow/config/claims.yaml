@@ -1366,11 +1366,11 @@
     fraction (ch7.scaling.reached_fraction) and the Jacobian error (scaling.csv) are the
     finer measures. The criteria were written after a probe of the same grid had shown the
     medians (docs/ch7.md); the threshold is the issue's, not chosen from them. Full profile
-    (3 seeds, 30,000 samples): not reproduced for every LWPR run, i.e. they go beyond 10
-    joints: medians 0.015 cm (per sub-chain, random), 0.05-0.09 cm (per sub-chain, goal
-    babbling or progress), 0.27 cm (whole chain); XCSF partly (0.80 ± 0.36 cm, one seed above
-    1 cm). Learning took 1.5-5.8 s per run on one core (learn_seconds), far within the
-    issue's 10 minutes. The 20-joint body (with the gaze) gives the same picture (scaling.csv).
+    (3 seeds, 30,000 samples): not reproduced for every LWPR and SSGPR run, i.e. they go
+    beyond 10 joints: medians 0.015 cm (per sub-chain, random), 0.016 cm (SSGPR), 0.05-0.09 cm
+    (per sub-chain, goal babbling or progress), 0.27 cm (whole chain); XCSF partly (0.80 ±
+    0.36 cm, one seed above 1 cm). Learning took 1.5-9.1 s per run on one core
+    (learn_seconds), far within the issue's 10 minutes. The 20-joint body (with the gaze) gives the same picture (scaling.csv).
 
 - id: ch7.scaling.reached_fraction
   chapter: 7
@@ -1394,7 +1394,7 @@
     No threshold: the exact models themselves leave some goal pairs short of 1 cm in the 3 s
     of a reach from the middle of the joint ranges (joint limits, the posture task), so a
     learnt model is read against the analytic row rather than against a number. Full
-    profile: the exact models 93 %, the sub-chain models 89 % (random bootstrap), goal
+    profile: the exact models 93 %, SSGPR 90 %, the sub-chain models 89 % (random bootstrap), goal
     babbling 73 %, goals by progress 78 %, the whole-chain LWPR 66 %, XCSF 52 %.
 
 - id: ch7.scaling.sub_models
