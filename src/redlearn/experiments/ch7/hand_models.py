@@ -87,10 +87,10 @@ class XCSFHand:
         return int(self.model.n_macro)
 
 
-class SSGPRHand:
+class SSGPRHand(LWPRHand):
     """SSGPR (the random-feature GP of chapters 4 and 6) learning the hand's position (3
     outputs) from its k joints, each entering as (sin q, cos q); its Jacobian is the derivative
-    of the predictive mean through the features."""
+    of the predictive mean through the features (it learns and answers as :class:`LWPRHand`)."""
 
     def __init__(self, lower: np.ndarray, upper: np.ndarray, params: dict[str, Any],
                  seed: int) -> None:
@@ -99,13 +99,6 @@ class SSGPRHand:
         k = len(lower)
         self.model = SSGPR(k, 3, encoding="sincos", angle_dims=list(range(k)), seed=int(seed),
                            **params)
-
-    def learn(self, Q: np.ndarray, Qd: np.ndarray, X: np.ndarray, V: np.ndarray,
-              base: Base) -> None:
-        self.model.partial_fit(Q, X)
-
-    def jacobian(self, q: np.ndarray) -> np.ndarray:
-        return self.model.predict_J(q)[1]
 
     @property
     def size(self) -> int:
