@@ -156,3 +156,45 @@ def test_the_k_task_projection_keeps_each_higher_priority_task(bodies) -> None:
 
 def test_chains_partition_the_20_joints() -> None:
     assert sorted(sum(CHAINS.values(), ())) == sorted(BODIES[20])
+
+
+@pytest.mark.parametrize("dof", [10, 17, 20])
+def test_pybullet_loads_the_body_as_pinocchio_models_it(dof: int, tmp_path) -> None:
+    """The tree URDF of the bigger bodies (torso, arms, neck; the locked links' inertias merged)
+    in PyBullet: the hands where Pinocchio puts them (to its single-precision link frames) and
+    the same inverse dynamics, over random configurations: the groundwork of the simulator and
+    robot backends beyond chapter 5's arm."""
+    import pybullet as pb
+
+    body = ICubBody(dof)
+    path = tmp_path / "body.urdf"
+    path.write_text(body.to_urdf())
+    cid = pb.connect(pb.DIRECT)
+    try:
+        pb.setGravity(0.0, 0.0, -9.81, physicsClientId=cid)
+        uid = pb.loadURDF(str(path), useFixedBase=True, flags=pb.URDF_USE_INERTIA_FROM_FILE,
+                          physicsClientId=cid)
+        index = {pb.getJointInfo(uid, j, physicsClientId=cid)[1].decode(): j
+                 for j in range(pb.getNumJoints(uid, physicsClientId=cid))}
+        assert sorted(index) == sorted(body.joints)
+        order = [index[n] for n in body.joints]  # PyBullet index of each of body.joints
+        rng = np.random.default_rng(dof)
+        for q in body.random_configurations(rng, 10):
+            for j, qj in zip(order, q, strict=True):
+                pb.resetJointState(uid, j, float(qj), 0.0, physicsClientId=cid)
+            for point in body.points:
+                joint, offset = body.link_offset(point)
+                state = pb.getLinkState(uid, index[joint], computeForwardKinematics=1,
+                                        physicsClientId=cid)
+                R = np.array(pb.getMatrixFromQuaternion(state[5])).reshape(3, 3)
+                np.testing.assert_allclose(np.array(state[4]) + R @ offset,
+                                           body.position(q, point), atol=1e-6)
+            qd, qdd = rng.normal(size=body.n), rng.normal(size=body.n)
+            pb_q = np.empty(body.n)
+            pb_q[order], pb_qd, pb_qdd = q, np.empty(body.n), np.empty(body.n)
+            pb_qd[order], pb_qdd[order] = qd, qdd
+            tau = np.array(pb.calculateInverseDynamics(uid, pb_q.tolist(), pb_qd.tolist(),
+                                                       pb_qdd.tolist(), physicsClientId=cid))
+            np.testing.assert_allclose(tau[order], body.inverse_dynamics(q, qd, qdd), atol=1e-8)
+    finally:
+        pb.disconnect(cid)

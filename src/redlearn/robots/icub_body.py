@@ -230,6 +230,62 @@ class ICubBody:
         """3×n Jacobian of :meth:`task_value`."""
         return self.gaze_direction_jacobian(q) if task == GAZE else self.jacobian(q, task)
 
+    # -- dynamics and the body PyBullet would simulate ---------------------------------------
+    def inverse_dynamics(self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> np.ndarray:
+        """τ = M(q) q̈ + C(q, q̇) q̇ + g(q) (Pinocchio's RNEA, gravity along -z), in the order of
+        :attr:`joints`."""
+        tau = pin.rnea(self.model, self.data, self._pin_q(q), self._pin_q(qd), self._pin_q(qdd))
+        return np.asarray(tau)[self._col].copy()
+
+    def joint_axis(self, i: int) -> np.ndarray:
+        """Axis (3,) of Pinocchio's joint ``i`` (1-based, tree order) in its joint frame."""
+        j = self.model.joints[i]
+        name = j.shortname()
+        if name in ("JointModelRX", "JointModelRY", "JointModelRZ"):
+            return np.eye(3)["XYZ".index(name[-1])]
+        return np.asarray(j.extract().axis, dtype=float)
+
+    def to_urdf(self) -> str:
+        """The body as a simulator would load it: one link per joint (``link_<joint>``) holding
+        the merged inertia of the locked links it carries (the reduced model's: mass, centre of
+        mass and rotational inertia in the joint frame), each joint at the reduced model's
+        placement on its parent (a tree: the torso carries both arms and the neck), its axis and
+        limits, a massless fixed base at ``root_link``; no meshes. Joints in Pinocchio's tree
+        order (a loader's joint i is :attr:`model`'s joint i + 1)."""
+        m = self.model
+        r = lambda x: repr(float(x))  # noqa: E731
+        f = lambda v: " ".join(r(x) for x in v)  # noqa: E731
+        names = list(m.names)
+        out = ['<?xml version="1.0"?>', f'<robot name="icub_upper_body_{self.dof}">',
+               '  <link name="base"><inertial><mass value="0"/>'
+               '<inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>']
+        for i in range(1, m.njoints):
+            inertia, I = m.inertias[i], m.inertias[i].inertia
+            out += [f'  <link name="link_{names[i]}">', '    <inertial>',
+                    f'      <origin xyz="{f(inertia.lever)}" rpy="0 0 0"/>',
+                    f'      <mass value="{r(inertia.mass)}"/>',
+                    f'      <inertia ixx="{r(I[0, 0])}" ixy="{r(I[0, 1])}" ixz="{r(I[0, 2])}" '
+                    f'iyy="{r(I[1, 1])}" iyz="{r(I[1, 2])}" izz="{r(I[2, 2])}"/>',
+                    '    </inertial>', '  </link>']
+            M, parent = m.jointPlacements[i], m.parents[i]
+            lo, hi = r(m.lowerPositionLimit[i - 1]), r(m.upperPositionLimit[i - 1])
+            out += [f'  <joint name="{names[i]}" type="revolute">',
+                    f'    <parent link="{"base" if parent == 0 else f"link_{names[parent]}"}"/>',
+                    f'    <child link="link_{names[i]}"/>',
+                    f'    <origin xyz="{f(M.translation)}" '
+                    f'rpy="{f(pin.rpy.matrixToRpy(M.rotation))}"/>',
+                    f'    <axis xyz="{f(self.joint_axis(i))}"/>',
+                    f'    <limit lower="{lo}" upper="{hi}" effort="1000" velocity="1000"/>',
+                    '  </joint>']
+        out.append('</robot>')
+        return "\n".join(out)
+
+    def link_offset(self, point: str) -> tuple[str, np.ndarray]:
+        """(the joint whose link carries a point or frame, the point's offset in that joint's
+        frame): where it sits on the body of :meth:`to_urdf`."""
+        fr = self.model.frames[self._fid(point)]
+        return self.model.names[fr.parentJoint], fr.placement.translation.copy()
+
     def random_configurations(self, rng: np.random.Generator, n: int) -> np.ndarray:
         """``n`` configurations drawn uniformly in the joint limits, shape (n, dof)."""
         return rng.uniform(self.lower, self.upper, size=(n, self.n))
