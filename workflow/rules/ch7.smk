@@ -135,11 +135,11 @@ rule ch7_board_run:
 
 
 rule ch7_board_figure:
-    """Each board experiment's paths in the board plane, seed 0 of every model."""
+    """Each board experiment's paths in the board plane, the first seed of every model."""
     input:
         lambda wc: [f"{ch7_board_dir(wc.experiment, l, e, s)}/timeseries.parquet"
-                    for x, l, e, s in CH7_BOARD_RUNS if x == wc.experiment and s == min(
-                        CH7["seeds"] + [0])],
+                    for x, l, e, s in CH7_BOARD_RUNS if x == wc.experiment
+                    and s == (0 if l == ANALYTIC else min(CH7["seeds"]))],
     output:
         png=report(
             f"{CH7_DIR}/{{experiment}}.png",

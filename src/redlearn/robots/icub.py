@@ -131,6 +131,15 @@ def _set_origin(joint: ET.Element, placement: pin.SE3) -> None:
     el.set("rpy", " ".join(repr(float(v)) for v in pin.rpy.matrixToRpy(placement.rotation)))
 
 
+def revolute_axis(joint) -> np.ndarray:
+    """Axis (3,) of a Pinocchio revolute joint model in its joint frame (RX, RY, RZ or an
+    unaligned revolute)."""
+    name = joint.shortname()
+    if name in ("JointModelRX", "JointModelRY", "JointModelRZ"):
+        return np.eye(3)["XYZ".index(name[-1])]
+    return np.asarray(joint.extract().axis, dtype=float)
+
+
 def reduced_urdf(spec: ICubArmSpec, source: Path | None = None) -> str:
     """The URDF PyBullet loads: the joints other than :data:`ARM_JOINTS` fixed at
     ``spec.locked`` (a revolute joint at angle θ about axis a becomes a fixed joint of origin
@@ -343,11 +352,7 @@ class ICubArm:
 
     def joint_axis(self, i: int) -> np.ndarray:
         """Axis (3,) of arm joint ``i`` (0-based) in its joint frame."""
-        j = self.model.joints[i + 1]
-        name = j.shortname()
-        if name in ("JointModelRX", "JointModelRY", "JointModelRZ"):
-            return np.eye(3)["XYZ".index(name[-1])]
-        return np.asarray(j.extract().axis, dtype=float)
+        return revolute_axis(self.model.joints[i + 1])
 
     def to_urdf(self) -> str:
         """The arm as PyBullet simulates it: 4 links, one per joint, each holding the merged

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from redlearn.robots.icub import icub_urdf_path
+from redlearn.robots.icub import icub_urdf_path, revolute_axis
 
 CHAINS: dict[str, tuple[str, ...]] = {
     "torso": ("torso_pitch", "torso_roll", "torso_yaw"),
@@ -133,6 +133,7 @@ class ICubBody:
         if "neck_yaw" in self.joints:
             self.frame_ids["head"] = self.model.getFrameId("head")
         self.data = self.model.createData()
+        self._q_kin: bytes | None = None  # the configuration data's kinematics are at
         self.n = self.model.nv
         lo, hi = self.model.lowerPositionLimit, self.model.upperPositionLimit
         self.lower = np.asarray(lo)[self._col].copy()
@@ -161,8 +162,14 @@ class ICubBody:
         return self.frame_ids[name]
 
     def _kinematics(self, q: np.ndarray) -> None:
-        pin.computeJointJacobians(self.model, self.data, self._pin_q(q))
-        pin.updateFramePlacements(self.model, self.data)
+        """Joint Jacobians and frame placements at q, once per configuration: the tasks'
+        values, Jacobians and poses at the same q (a control step, a sample) share them."""
+        pq = self._pin_q(q)
+        key = pq.tobytes()
+        if key != self._q_kin:
+            pin.computeJointJacobians(self.model, self.data, pq)
+            pin.updateFramePlacements(self.model, self.data)
+            self._q_kin = key
 
     def position(self, q: np.ndarray, point: str) -> np.ndarray:
         """Position (3) of a point or a frame's origin."""
@@ -181,7 +188,7 @@ class ICubBody:
     def frame_positions(self, q: np.ndarray, frames: np.ndarray) -> np.ndarray:
         """Positions (k, 3) of the frames of indices ``frames`` (:meth:`frame_index`), from one
         forward kinematics."""
-        pin.framesForwardKinematics(self.model, self.data, self._pin_q(q))
+        self._kinematics(q)
         return np.array([self.data.oMf[int(i)].translation for i in frames])
 
     def pose(self, q: np.ndarray, frame: str) -> Pose:
@@ -235,15 +242,12 @@ class ICubBody:
         """τ = M(q) q̈ + C(q, q̇) q̇ + g(q) (Pinocchio's RNEA, gravity along -z), in the order of
         :attr:`joints`."""
         tau = pin.rnea(self.model, self.data, self._pin_q(q), self._pin_q(qd), self._pin_q(qdd))
+        self._q_kin = None  # the RNEA rewrote the joint placements
         return np.asarray(tau)[self._col].copy()
 
     def joint_axis(self, i: int) -> np.ndarray:
         """Axis (3,) of Pinocchio's joint ``i`` (1-based, tree order) in its joint frame."""
-        j = self.model.joints[i]
-        name = j.shortname()
-        if name in ("JointModelRX", "JointModelRY", "JointModelRZ"):
-            return np.eye(3)["XYZ".index(name[-1])]
-        return np.asarray(j.extract().axis, dtype=float)
+        return revolute_axis(self.model.joints[i])
 
     def to_urdf(self) -> str:
         """The body as a simulator would load it: one link per joint (``link_<joint>``) holding

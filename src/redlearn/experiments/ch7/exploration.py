@@ -25,7 +25,7 @@ import numpy as np
 
 from redlearn.control.linalg import prioritized_stack
 from redlearn.experiments.ch7.hand_models import HandModel
-from redlearn.experiments.ch7.reach import base_frame, hand_columns, task_rows
+from redlearn.experiments.ch7.reach import base_frame, hand_columns, task_layout, task_rows
 from redlearn.robots.icub_body import ICubBody
 
 
@@ -175,9 +175,7 @@ def goal_babbling(body: ICubBody, models: Mapping[str, HandModel], goals, n: int
     tasks = body.tasks
     cols = {k: hand_columns(body, k) for k in tasks}
     home = 0.5 * (body.lower + body.upper)
-    dims = np.array([len(range(3)[task_rows(k)]) for k in tasks])
-    starts = np.concatenate([[0], np.cumsum(dims)])
-    rows = {k: slice(starts[i], starts[i + 1]) for i, k in enumerate(tasks)}
+    dims, rows = task_layout(tasks)
     Q, Qd = np.empty((n, body.n)), np.empty((n, body.n))
     J = np.zeros((dims.sum(), body.n))  # each task's rows: zero outside its joints' columns
     nu = np.empty(dims.sum())

@@ -72,6 +72,13 @@ def task_rows(task: str) -> slice:
     return GAZE_ROWS if task == GAZE else slice(0, 3)
 
 
+def task_layout(tasks) -> tuple[np.ndarray, dict[str, slice]]:
+    """The stacked tasks' row counts (a hand 3, the gaze 2) and each task's rows, in order."""
+    dims = np.array([len(range(3)[task_rows(t)]) for t in tasks], dtype=int)
+    starts = np.concatenate([[0], np.cumsum(dims)])
+    return dims, {t: slice(starts[i], starts[i + 1]) for i, t in enumerate(tasks)}
+
+
 def task_error(body: ICubBody, q: np.ndarray, task: str, goal: np.ndarray) -> np.ndarray:
     """The desired task value minus the current one (3): a hand's goal minus its position; for
     the gaze, whose goal is a point to look at, the unit direction from the head to it minus
@@ -116,21 +123,21 @@ def reach(body: ICubBody, models: Mapping[str, JacobianModel], goals: Mapping[st
     tasks = body.tasks
     cols = {t: hand_columns(body, t) for t in tasks}
     mid = 0.5 * (body.lower + body.upper)
-    dims = np.array([len(range(3)[task_rows(t)]) for t in tasks] + [body.n])
-    starts = np.concatenate([[0], np.cumsum(dims)])
-    rows = {t: slice(starts[i], starts[i + 1]) for i, t in enumerate(tasks)}
+    task_dims, rows = task_layout(tasks)
+    dims = np.append(task_dims, body.n)
+    posture = slice(int(task_dims.sum()), None)
     q = np.array(q0, dtype=float)
     steps = int(round(settings.duration / settings.dt))
     # the stacked task Jacobian: each task's rows are zero outside its joints' columns, the
     # posture's rows the identity; only the tasks' blocks change from one step to the next
     J = np.zeros((dims.sum(), body.n))
-    J[starts[len(tasks)]:] = np.eye(body.n)
+    J[posture] = np.eye(body.n)
     nu = np.empty(dims.sum())
     for _ in range(steps):
         for t in tasks:
             J[rows[t], cols[t]] = models[t](q[cols[t]])[task_rows(t)]
             nu[rows[t]] = settings.gain * task_error(body, q, t, goals[t])[task_rows(t)]
-        nu[starts[len(tasks)]:] = settings.posture_gain * (mid - q)
+        nu[posture] = settings.posture_gain * (mid - q)
         qd = np.clip(prioritized_stack(J, nu, dims), -settings.max_speed, settings.max_speed)
         q = np.clip(q + settings.dt * qd, body.lower, body.upper)
         if observe is not None:
