@@ -7,7 +7,13 @@ analytic models and with LWPR models bootstrapped on ``--samples`` random config
 (init_D 2, as docs/ch7.md's probe). The parts are timed in a copy of the loop that does the
 same calls: the models' Jacobians, the measured positions (Pinocchio), the projection.
 
+With ``--backend simulator`` or ``robot`` the loop drives the body on PyBullet instead
+(:class:`~redlearn.experiments.ch7.plants.PyBulletPlant`, the full profile's
+``ch7.backends``: 10 physics substeps per control step); the same target, per control step,
+and the share of the plant's step (the physics and its motors) in it.
+
     .venv/bin/python bench/bench_ch7.py [--dof 17] [--samples 10000] [--steps 3000]
+                                        [--backend kinematic|simulator|robot]
 """
 
 from __future__ import annotations
@@ -63,12 +69,46 @@ def parts(body: ICubBody, models, goals, q0, steps: int) -> dict[str, float]:
     return {k: v / steps for k, v in spent.items()}
 
 
+def on_backend(body: ICubBody, models, goals, q0, settings: ReachSettings, args) -> float:
+    """Steps/s of the reach on a PyBullet backend (best of ``--repeat``), and the plant's
+    share of a step."""
+    from pathlib import Path
+
+    import yaml
+
+    from redlearn.experiments.ch7.plants import PyBulletPlant
+
+    config = Path(__file__).resolve().parents[1] / "workflow/config/full.yaml"
+    params = yaml.safe_load(config.read_text())["ch7"]["backends"][args.backend]
+    best, plant_share = np.inf, 0.0
+    for _ in range(args.repeat):
+        with PyBulletPlant(body, args.backend, params, settings.dt, q0) as plant:
+            spent = [0.0]
+            step = plant.step
+
+            def timed(qd, step=step, spent=spent):
+                t = time.perf_counter()
+                step(qd)
+                spent[0] += time.perf_counter() - t
+
+            plant.step = timed
+            t = time.perf_counter()
+            reach(body, models, goals, q0, settings, plant=plant)
+            elapsed = time.perf_counter() - t
+        if elapsed < best:
+            best, plant_share = elapsed, spent[0] / elapsed
+    print(f"  {args.backend}: {args.steps / best:8.0f} steps/s, the plant's step (physics, "
+          f"motors) {100 * plant_share:.0f} %")
+    return args.steps / best
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--dof", type=int, default=17, choices=sorted(BODIES))
     ap.add_argument("--samples", type=int, default=10_000, help="LWPR bootstrap samples")
     ap.add_argument("--steps", type=int, default=3_000, help="loop steps timed per model")
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--backend", default="kinematic", choices=["kinematic", "simulator", "robot"])
     args = ap.parse_args()
     load0 = os.getloadavg()
     body = ICubBody(args.dof)
@@ -90,6 +130,9 @@ def main() -> None:
     for name, models in (("analytic", exact_models(body)),
                          ("lwpr", {h: m.jacobian for h, m in learnt.items()})):
         reach(body, models, goals, q0, ReachSettings(duration=0.05))  # warm-up
+        if args.backend != "kinematic":
+            results[name] = on_backend(body, models, goals, q0, settings, args)
+            continue
         best = np.inf
         for _ in range(args.repeat):
             t = time.perf_counter()

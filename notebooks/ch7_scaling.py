@@ -333,6 +333,46 @@ else:
     display(seed_rows[seed_rows.dof == top_dof].drop(columns=["dof", "seed"]))
 
 # %% [markdown]
+# ## On PyBullet: the same models under gravity
+#
+# The scaling grid's loop is kinematic. The `ch7.backends` jobs run the same reach (the first
+# `ch7.backends.n_goals` held-out goal pairs), chapter 5's numpad and circle with the same
+# learnt models (largest budget, learning off) on PyBullet: the `simulator` backend (stiff
+# position motors, the true joints) and the `robot` backend at 10 joints (quantised, delayed
+# encoders, torque-limited velocity motors, no gravity compensation). Each job's
+# `timeseries.parquet` holds, for the reach, every goal pair's final hand errors; the table
+# sets each seed's median beside the kinematic loop's on the same body and seed (which tests
+# all of its `ch7.n_goals` goal pairs).
+
+# %%
+show(CH7 / "backends.png")
+reach_jobs = sorted(CH7.glob("backends/*/reach_dof*/*/seed*/timeseries.parquet"))
+if not reach_jobs:
+    print(f"missing: no backend reach under {CH7 / 'backends'} (ch7.backends not run)")
+else:
+    scaling_rows = table(CH7 / "scaling.csv")
+    rows = []
+    for path in reach_jobs:
+        backend, case, run, seed = path.parts[-5:-1]
+        dof, seed = int(case.removeprefix("reach_dof")), int(seed.removeprefix("seed"))
+        learner, exploration = run.rsplit("_", 1)
+        errors = pd.read_parquet(path)
+        hands = errors[errors.task != "gaze"].error
+        row = {"backend": backend, "dof": dof, "learner": learner, "exploration": exploration,
+               "seed": seed, "median_error_m": hands.median(),
+               "reached_fraction": (hands < 0.01).mean()}
+        if scaling_rows is not None:
+            kin = scaling_rows[(scaling_rows.dof == dof) & (scaling_rows.learner == learner)
+                               & (scaling_rows.exploration == exploration)
+                               & (scaling_rows.seed == seed)]
+            if len(kin):
+                last = kin[kin.samples == kin.samples.max()].iloc[0]
+                row["kinematic_median_error_m"] = last.median_error_m
+                row["kinematic_reached_fraction"] = last.reached_fraction
+        rows.append(row)
+    display(pd.DataFrame(rows).sort_values(["backend", "dof", "learner", "seed"]))
+
+# %% [markdown]
 # ### One ledger number, recomputed
 #
 # `claims.csv` gives, per claim and model, the mean and the sample standard deviation (ddof=1;

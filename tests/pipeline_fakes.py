@@ -127,7 +127,8 @@ def write_ch6_results(results: Path, ee_err_max: float = 0.001) -> list[Path]:
 
 def write_ch7_results(results: Path, median_error_m: float = 1e-7) -> list[Path]:
     """Write the chapter-7 analytic baseline's ledger run (the exact Jacobians' reach), which the
-    must-hold claim ch7.scaling.reach_test_exact reads."""
+    must-hold claim ch7.scaling.reach_test_exact reads, and its reach on the PyBullet backends
+    (ch7.backends.reach_exact_simulator, _robot)."""
     run = results / "ch7" / "ledger" / "analytic" / "seed0"
     run.mkdir(parents=True, exist_ok=True)
     doc = {"chapter": 7, "case": "scaling", "model": "analytic", "seed": 0,
@@ -135,7 +136,17 @@ def write_ch7_results(results: Path, median_error_m: float = 1e-7) -> list[Path]
                                                                "unit": "m"},
                        "ch7.scaling.analytic.reached_fraction": {"value": 0.93, "unit": "1"}}}
     (run / "metrics.json").write_text(json.dumps(doc))
-    return [run / "metrics.json"]
+    files = [run / "metrics.json"]
+    # the exact models' reach on PyBullet (ch7.backends.reach_exact_*, must hold)
+    for backend, dof in (("simulator", 17), ("robot", 10)):
+        d = results / "ch7" / "backends" / backend / f"reach_dof{dof}" / "analytic_none" / "seed0"
+        d.mkdir(parents=True, exist_ok=True)
+        key = f"ch7.{backend}.reach_dof{dof}.analytic.median_error_m"
+        doc = {"chapter": 7, "case": f"{backend}.reach_dof{dof}", "model": "analytic",
+               "seed": 0, "metrics": {key: {"value": median_error_m, "unit": "m"}}}
+        (d / "metrics.json").write_text(json.dumps(doc))
+        files.append(d / "metrics.json")
+    return files
 
 
 #: the learnt inverse dynamics of the must-hold chapter 6 rows

@@ -343,13 +343,26 @@ def test_shipped_claims_file() -> None:
         "ch7.scaling.reached_fraction": "ch7.scaling.{model}.reached_fraction",
         "ch7.scaling.sub_models": "ch7.scaling.{model}.jacobian_error_over_baseline",
         "ch7.scaling.active_exploration": "ch7.scaling.{model}.reached_fraction_minus_baseline",
-        "ch7.scaling.reach_test_exact": "ch7.scaling.{model}.median_error_m"}
+        "ch7.scaling.reach_test_exact": "ch7.scaling.{model}.median_error_m",
+        # issue 28 §2: the same reach on PyBullet, the simulator at 17 joints, the robot at 10
+        "ch7.backends.beyond_10_dof_simulator": "ch7.simulator.reach_dof17.{model}.median_error_m",
+        "ch7.backends.beyond_10_dof_robot": "ch7.robot.reach_dof10.{model}.median_error_m",
+        "ch7.backends.reach_exact_simulator": "ch7.simulator.reach_dof17.{model}.median_error_m",
+        "ch7.backends.reach_exact_robot": "ch7.robot.reach_dof10.{model}.median_error_m"}
     assert set(ch7["ch7.scaling.beyond_10_dof"].models) == runs
     assert set(ch7["ch7.scaling.reached_fraction"].models) == runs | {"analytic"}
     assert ch7["ch7.scaling.beyond_10_dof"].criterion == Criterion(">", 0.01)  # the issue's 1 cm
+    # the backends' rows: the learners full.yaml runs on them, on the bodies it runs them on
+    backend_runs = {f"{r['learner']}-{r['exploration']}" for r in full["ch7"]["backends"]["runs"]}
+    reach = full["ch7"]["backends"]["experiments"]["reach"]
+    assert 17 in reach["simulator"] and 10 in reach["robot"]
+    for k in ("ch7.backends.beyond_10_dof_simulator", "ch7.backends.beyond_10_dof_robot"):
+        assert set(ch7[k].models) == backend_runs and ch7[k].criterion == Criterion(">", 0.01)
+    exact = {"ch7.scaling.reach_test_exact", "ch7.backends.reach_exact_simulator",
+             "ch7.backends.reach_exact_robot"}
     for k, c in ch7.items():
         assert c.chapter == 7 and set(c.models) <= runs | {"analytic"}
-        assert c.must_hold == (("analytic",) if k == "ch7.scaling.reach_test_exact" else ())
+        assert c.must_hold == (("analytic",) if k in exact else ())
     assert claims["ch4.over.task2_err_vs_optimum"].criterion == Criterion("abs<=", 0.001)
     assert claims["ch4.under.straightness_final"].criterion == Criterion("<=", 1.05)
 
@@ -417,9 +430,10 @@ def test_check_passes_on_good_run(tmp_path: Path, capsys) -> None:
     root = make_project(tmp_path, ALL_PASS, expected)
     assert cli.main(["check", "--profile", "quick", "--root", str(root)]) == 0
     out = capsys.readouterr().out
-    # 13 must-hold rows (7 of ch4; 5 of ch6: 3 analytic, Fig 6.4's for SSGPR and the
-    # semiparametric ID; 1 of ch7, the exact models' reach), 1 metric
-    assert "14 passed, 0 failed" in out
+    # 15 must-hold rows (7 of ch4; 5 of ch6: 3 analytic, Fig 6.4's for SSGPR and the
+    # semiparametric ID; 3 of ch7, the exact models' reach on the kinematic loop, the
+    # simulator and the robot), 1 metric
+    assert "16 passed, 0 failed" in out
 
 
 def test_check_catches_metric_out_of_tolerance(tmp_path: Path) -> None:
@@ -472,6 +486,7 @@ def test_claims_command_prints_ledger(tmp_path: Path, capsys) -> None:
     root = make_project(tmp_path, ALL_PASS, {})
     assert cli.main(["claims", "--profile", "quick", "--root", str(root)]) == 0
     out = capsys.readouterr().out
-    # the 13 must-hold rows the fake runs (7 of chapter 4; 3 analytic of chapter 6, and the
-    # Fig 6.4 rows of the two learnt IDs; chapter 7's exact reach)
-    assert "ch4.over.task2_err_vs_optimum" in out and "reproduced: 13" in out
+    # the 15 must-hold rows the fake runs (7 of chapter 4; 3 analytic of chapter 6, and the
+    # Fig 6.4 rows of the two learnt IDs; chapter 7's exact reach, kinematic and on PyBullet's
+    # simulator and robot)
+    assert "ch4.over.task2_err_vs_optimum" in out and "reproduced: 15" in out

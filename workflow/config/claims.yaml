@@ -1468,3 +1468,96 @@
   note: >-
     The baseline the learnt rows are read against: what the reach, the goal pairs and the
     projection give when the models are the truth.
+
+# Chapter 7 on PyBullet (issue 28 §2): the same reach test, the same held-out goal pairs (the
+# first ch7.backends.n_goals) and the same learnt models (largest budget), on the simulator
+# backend at 17 joints and on the robot backend at 10 (redlearn.experiments.ch7.backends).
+
+- id: ch7.backends.beyond_10_dof_simulator
+  chapter: 7
+  section: "7.2.2"
+  figure: null
+  statement: >-
+    preliminary investigations tend to indicate that going beyond 10 degrees of freedom,
+    within a reasonable amount of time, is still out of reach with the current methods
+  thesis_value: "out of reach"
+  unit: m
+  metric: "ch7.simulator.reach_dof17.{model}.median_error_m"
+  criterion: {op: ">", value: 0.01}
+  criterion_text: >-
+    out of reach: the median over the held-out goal pairs and both hands of the hand's final
+    distance to its goal (true joints), the 17-joint body under gravity on PyBullet's
+    simulator backend driven by the k-task projection of the learnt Jacobians (learning
+    off), above 1 cm. At or below 1 cm the learner goes beyond 10 joints on a dynamic body:
+    not reproduced
+  models: [lwpr_composed-random, ssgpr-random]
+  must_hold: []
+  note: >-
+    The row of ch7.scaling.beyond_10_dof with a dynamics in the loop: the commands go to
+    PyBullet's stiff position motors instead of being integrated (docs/ch7.md, "On the
+    PyBullet backends"). Criterion and threshold set before the full profile ran, after a
+    10-goal probe of one seed (0.1 mm per sub-chain).
+
+- id: ch7.backends.beyond_10_dof_robot
+  chapter: 7
+  section: "7.2.2"
+  figure: null
+  statement: >-
+    preliminary investigations tend to indicate that going beyond 10 degrees of freedom,
+    within a reasonable amount of time, is still out of reach with the current methods
+  thesis_value: "out of reach"
+  unit: m
+  metric: "ch7.robot.reach_dof10.{model}.median_error_m"
+  criterion: {op: ">", value: 0.01}
+  criterion_text: >-
+    out of reach: the median hand error at the end of the reach, as in
+    ch7.backends.beyond_10_dof_simulator, on the robot backend at 10 joints (torso and the
+    left arm with its wrist: the issue's robot case): quantised, delayed encoders,
+    torque-limited velocity motors, no gravity compensation; above 1 cm
+  models: [lwpr_composed-random, ssgpr-random]
+  must_hold: []
+  note: >-
+    The loop sees the encoders and computes the hands' positions from the analytic model at
+    them (KDL's part, §5.2); the error is at the true joints. 10 joints is the thesis's own
+    bound, so a reproduced row here would say the robot's imperfections, not the size, stop
+    the learner. Criterion set before the full profile ran, after a 10-goal probe of one seed
+    (0.2 mm per sub-chain).
+
+- id: ch7.backends.reach_exact_simulator
+  chapter: 7
+  section: "7.2.2"
+  figure: null
+  statement: >-
+    the limitations result more from computational limitations of the algorithms than from
+    fundamental flaws in the framework
+  thesis_value: "the framework is not the limit"
+  unit: m
+  metric: "ch7.simulator.reach_dof17.{model}.median_error_m"
+  criterion: {op: "<=", value: 1.0e-3}
+  criterion_text: >-
+    the reach with the exact Jacobians, the 17-joint body on PyBullet's simulator backend:
+    median final distance to the goals at most 1 mm
+  models: [analytic]
+  must_hold: [analytic]
+  note: >-
+    What the simulator's motors cost the exact models (their compliance, the joint stops).
+
+- id: ch7.backends.reach_exact_robot
+  chapter: 7
+  section: "7.2.2"
+  figure: null
+  statement: >-
+    the limitations result more from computational limitations of the algorithms than from
+    fundamental flaws in the framework
+  thesis_value: "the framework is not the limit"
+  unit: m
+  metric: "ch7.robot.reach_dof10.{model}.median_error_m"
+  criterion: {op: "<=", value: 1.0e-3}
+  criterion_text: >-
+    the reach with the exact Jacobians, the 10-joint body on the robot backend: median final
+    distance to the goals at most 1 mm
+  models: [analytic]
+  must_hold: [analytic]
+  note: >-
+    What the robot costs the exact models: the encoders' 0.088°, the 5 ms of latency, the
+    motors' torque limits, the sag under gravity.

@@ -418,3 +418,31 @@ ch7:                            # beyond the thesis (issue 28, §7.2.2): iCub's 
     numpad_dof: 17              # the left hand presses the keys while the right hand holds its start
     circle_dof: 10              # the left hand draws the circle, the torso free
     loop: {dt: 0.01, max_speed: 2.0, posture_gain: 0.5}
+  backends:                     # §2 on PyBullet (redlearn.experiments.ch7.backends): the experiments on the simulator and robot backends, the models learnt as in the scaling run
+    runs:                       # (learner, exploration) pairs, and the analytic baseline
+      - {learner: lwpr_composed, exploration: random}
+      - {learner: ssgpr, exploration: random}
+    seeds: [0, 1, 2]
+    experiments:                # experiment: {backend: bodies (joints)}; the robot at 10 joints (the issue's)
+      reach: {simulator: [17], robot: [10]}
+      numpad: {simulator: [17], robot: [10]}
+      circle: {simulator: [10], robot: [10]}
+    n_goals: 50                 # held-out goal pairs of the reach (the scaling test's first ones)
+    simulator:                  # PyBullet's implicit position motors on (q_ref, q̇*): chapter 5's explicit torque PID cannot be stiff on these bodies (docs/ch7.md)
+      sim_dt: 0.001
+      settle: 0.0               # s held still before each experiment: the motors hold the start (1 mrad under gravity)
+      solver_iterations: 10     # PyBullet's constraint solver (motors, contacts); its default 50 moves the reach by 1e-6 m at 2x the cost
+      position_gain: {torso: [1.0, 1.0, 1.0], arm: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0], neck: [1.0, 1.0, 1.0]}   # PyBullet's (dimensionless)
+      velocity_gain: {torso: [1.0, 1.0, 1.0], arm: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0], neck: [1.0, 1.0, 1.0]}
+      torque_limit: {torso: [100.0, 100.0, 100.0], arm: [20.0, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0], neck: [10.0, 10.0, 10.0]}   # Nm: stiff, as a simulator
+    robot:                      # chapter 5's encoders and latency, velocity motors of limited torque asked for q̇*_d + K_pos (q_ref − q̂), no model
+      sim_dt: 0.001
+      settle: 0.5               # s held still before each experiment: the robot sags into its controllers (~0.2 s)
+      solver_iterations: 10
+      k_pos: {torso: [20.0, 20.0, 20.0], arm: [20.0, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0], neck: [20.0, 20.0, 20.0]}   # 1/s
+      integral_limit: 0.3       # rad, anti-windup bound of q_ref − q̂
+      torque_limit: {torso: [40.0, 30.0, 15.0], arm: [5.0, 5.0, 2.5, 1.5, 0.5, 0.5, 0.5], neck: [3.0, 3.0, 1.0]}   # Nm (the largest gravity torques: torso 19, 11, 5; arm 3.1, 3.1, 1.1, 0.9, 0.15 at the wrist; neck 1.5, 1.4, 0.2)
+      latency: 0.005            # s, command delay (chapter 5's)
+      encoder_resolution_deg: 0.088   # chapter 5's 12-bit encoders
+      velocity_window: 10       # substeps of the encoder difference giving q̂̇
+      joint_damping: 0.0

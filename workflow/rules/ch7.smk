@@ -6,6 +6,7 @@
 
 from redlearn.experiments.ch7.scaling_settings import (
     ANALYTIC,
+    backend_settings,
     board_settings,
     ledger_baseline,
     model_name,
@@ -165,16 +166,95 @@ rule ch7_board_figure:
 CH7_BOARD_METRICS = [f"{ch7_board_dir(*r)}/metrics.json" for r in CH7_BOARD_RUNS]
 
 
+# the reach, numpad and circle on PyBullet's simulator and robot backends: one job per
+# (experiment, backend, body, learner, exploration, seed), the analytic baseline once each
+CH7_BACKENDS = CH7["backends"]
+CH7_BACKEND_RUNS = [
+    (exp, backend, dof, learner, exploration, seed)
+    for exp, per_backend in CH7_BACKENDS["experiments"].items()
+    for backend, dofs in per_backend.items()
+    for dof in dofs
+    for learner, exploration in [(r["learner"], r["exploration"]) for r in CH7_BACKENDS["runs"]]
+    + [(ANALYTIC, "none")]
+    for seed in (CH7_BACKENDS["seeds"] if learner != ANALYTIC else [0])
+]
+
+
+def ch7_backend_dir(experiment, backend, dof, learner, exploration, seed):
+    return (f"{CH7_DIR}/backends/{backend}/{experiment}_dof{dof}/{learner}_{exploration}/"
+            f"seed{seed}")
+
+
+rule ch7_backend_run:
+    """One experiment on a PyBullet backend: the body's models learnt as in the scaling run
+    (to the largest budget), then the reach (the held-out goal pairs), the numpad or the
+    circle with them, learning off."""
+    output:
+        ts=f"{ch7_backend_dir('{experiment}', '{backend}', '{dof}', '{learner}', '{exploration}', '{seed}')}/timeseries.parquet",
+        metrics=f"{ch7_backend_dir('{experiment}', '{backend}', '{dof}', '{learner}', '{exploration}', '{seed}')}/metrics.json",
+    wildcard_constraints:
+        experiment="reach|numpad|circle",
+        backend="simulator|robot",
+        dof=r"\d+",
+        learner="lwpr|lwpr_composed|xcsf|ssgpr|analytic",
+        exploration="random|babbling|progress|none",
+        seed=r"\d+",
+    params:
+        settings=lambda wc: backend_settings(CH7, config["ch5"], wc.learner, wc.experiment,
+                                             wc.backend),
+        seed=lambda wc: int(wc.seed),
+    log:
+        f"{RESULTS}/logs/ch7/backends/{{backend}}_{{experiment}}_dof{{dof}}_{{learner}}_{{exploration}}_seed{{seed}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch7/backends/{{backend}}_{{experiment}}_dof{{dof}}_{{learner}}_{{exploration}}_seed{{seed}}.tsv"
+    script:
+        "../scripts/ch7_backend_run.py"
+
+
+CH7_BACKEND_METRICS = [f"{ch7_backend_dir(*r)}/metrics.json" for r in CH7_BACKEND_RUNS]
+
+
+rule ch7_backends_figure:
+    """The backends' reach errors (every seed) and the left hand's paths of the board
+    experiments (the first seed of every model), beside the kinematic loop's."""
+    input:
+        series=[f"{ch7_backend_dir(*r)}/timeseries.parquet" for r in CH7_BACKEND_RUNS],
+    output:
+        png=report(
+            f"{CH7_DIR}/backends.png",
+            caption="../report/ch7_backends.rst",
+            category="Chapter 7",
+            subcategory="7.2.2 Beyond 10 degrees of freedom",
+            labels={"figure": "the experiments on the simulator and robot backends"},
+        ),
+        pdf=f"{CH7_DIR}/backends.pdf",
+    params:
+        board=config["ch5"]["board"],
+    log:
+        f"{RESULTS}/logs/ch7/backends_figure.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/ch7/backends_figure.tsv"
+    script:
+        "../scripts/ch7_backends_figure.py"
+
+
+CH7_BACKEND_TARGETS = CH7_BACKEND_METRICS + ([f"{CH7_DIR}/backends.png"] if CH7_BACKEND_RUNS
+                                             else [])
+
+
 rule ch7:
     """The chapter 7 stage."""
     input:
         rules.ch7_scaling_summary.output,
         CH7_BOARD_METRICS,
         [f"{CH7_DIR}/{exp}.png" for exp in CH7_BOARD_DOF],
+        CH7_BACKEND_TARGETS,
 
 
-RUN_METRICS += CH7_METRICS + CH7_BOARD_METRICS
+RUN_METRICS += CH7_METRICS + CH7_BOARD_METRICS + CH7_BACKEND_METRICS
 CHAPTER_TARGETS[7] = (list(rules.ch7_scaling_summary.output) + CH7_BOARD_METRICS
-                      + [f"{CH7_DIR}/{exp}.png" for exp in CH7_BOARD_DOF])
+                      + [f"{CH7_DIR}/{exp}.png" for exp in CH7_BOARD_DOF]
+                      + CH7_BACKEND_TARGETS)
 CHAPTER_MODELS[7] = sorted({model for model, _, _, _ in CH7_LEDGER}
-                           | {model_name(l, e) for _, l, e, _ in CH7_BOARD_RUNS})
+                           | {model_name(l, e) for _, l, e, _ in CH7_BOARD_RUNS}
+                           | {model_name(l, e) for _, _, _, l, e, _ in CH7_BACKEND_RUNS})

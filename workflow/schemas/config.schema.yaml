@@ -53,6 +53,24 @@ definitions:
     items: {$ref: "#/definitions/positive"}
     minItems: 4
     maxItems: 4
+  chain_gains:
+    description: one non-negative value per joint of each sub-chain of iCub's upper body (both arms take the arm's; redlearn.sim.icub_body_backend.joint_gains)
+    type: object
+    additionalProperties: false
+    required: [torso, arm, neck]
+    properties:
+      torso: {type: array, items: {$ref: "#/definitions/nonnegative"}, minItems: 3, maxItems: 3}
+      arm: {type: array, items: {$ref: "#/definitions/nonnegative"}, minItems: 7, maxItems: 7}
+      neck: {type: array, items: {$ref: "#/definitions/nonnegative"}, minItems: 3, maxItems: 3}
+  chain_positive:
+    description: one positive value per joint of each sub-chain of iCub's upper body (both arms take the arm's)
+    type: object
+    additionalProperties: false
+    required: [torso, arm, neck]
+    properties:
+      torso: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 3, maxItems: 3}
+      arm: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 7, maxItems: 7}
+      neck: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 3, maxItems: 3}
   icub_point:
     description: a controlled point of the iCub arm
     type: object
@@ -1746,3 +1764,66 @@ properties:
               dt: {description: time step, s, $ref: "#/definitions/control_period", default: 0.01}
               max_speed: {description: joint speed bound, rad/s, $ref: "#/definitions/positive", default: 2.0}
               posture_gain: {description: posture task gain, 1/s, $ref: "#/definitions/nonnegative", default: 0.5}
+      backends:
+        description: the reach, numpad and circle on PyBullet's simulator and robot backends (issue 28 §2; redlearn.experiments.ch7.backends), the models learnt as in the scaling run to the largest of ch7.budgets
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          runs:
+            description: the (learner, exploration) pairs run (and the analytic baseline)
+            type: array
+            items:
+              type: object
+              additionalProperties: false
+              required: [learner, exploration]
+              properties:
+                learner: {type: string, enum: [lwpr, lwpr_composed, xcsf, ssgpr]}
+                exploration: {type: string, enum: [random, babbling, progress]}
+            default:
+              - {learner: lwpr_composed, exploration: random}
+              - {learner: ssgpr, exploration: random}
+          seeds: {description: one job per seed, $ref: "#/definitions/seed_list", default: [0, 1, 2]}
+          experiments:
+            description: "for each experiment, the bodies (joints) it runs on each backend, e.g. reach: {simulator: [17], robot: [10]}"
+            type: object
+            additionalProperties: false
+            default: {reach: {simulator: [17], robot: [10]}, numpad: {simulator: [17], robot: [10]}, circle: {simulator: [10], robot: [10]}}
+            patternProperties:
+              "^(reach|numpad|circle)$":
+                type: object
+                additionalProperties: false
+                patternProperties:
+                  "^(simulator|robot)$":
+                    type: array
+                    items: {type: integer, enum: [7, 10, 17, 20]}
+                    uniqueItems: true
+          n_goals: {description: held-out goal pairs of the reach (the scaling test's first ones), type: integer, minimum: 1, default: 50}
+          simulator:
+            description: the simulator backend of the upper body (redlearn.sim.icub_body_backend), PyBullet's position motors on (q_ref, q̇*)
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              sim_dt: {description: physics step, s, $ref: "#/definitions/positive", default: 0.001}
+              settle: {description: s held still before each experiment, $ref: "#/definitions/nonnegative", default: 0.0}
+              solver_iterations: {description: iterations of PyBullet's constraint solver (the motors and the contacts), type: integer, minimum: 1, default: 10}
+              position_gain: {description: PyBullet's position gain of each motor (dimensionless), $ref: "#/definitions/chain_gains", default: {torso: [1.0, 1.0, 1.0], arm: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0], neck: [1.0, 1.0, 1.0]}}
+              velocity_gain: {description: PyBullet's velocity gain of each motor (dimensionless), $ref: "#/definitions/chain_gains", default: {torso: [1.0, 1.0, 1.0], arm: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0], neck: [1.0, 1.0, 1.0]}}
+              torque_limit: {description: each motor's torque limit, Nm, $ref: "#/definitions/chain_positive", default: {torso: [100.0, 100.0, 100.0], arm: [20.0, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0], neck: [10.0, 10.0, 10.0]}}
+          robot:
+            description: the robot backend of the upper body (redlearn.sim.icub_body_backend), encoders, latency and torque-limited velocity motors, no model
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              sim_dt: {description: physics step, s, $ref: "#/definitions/positive", default: 0.001}
+              settle: {description: s held still before each experiment (the robot sags into its controllers), $ref: "#/definitions/nonnegative", default: 0.5}
+              solver_iterations: {description: iterations of PyBullet's constraint solver (the motors and the contacts), type: integer, minimum: 1, default: 10}
+              k_pos: {description: 1/s on q_ref − q̂ added to the delayed command, $ref: "#/definitions/chain_gains", default: {torso: [20.0, 20.0, 20.0], arm: [20.0, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0], neck: [20.0, 20.0, 20.0]}}
+              integral_limit: {description: rad, anti-windup bound of q_ref − q̂, $ref: "#/definitions/positive", default: 0.3}
+              torque_limit: {description: the motors' torque limits, Nm, $ref: "#/definitions/chain_positive", default: {torso: [40.0, 30.0, 15.0], arm: [5.0, 5.0, 2.5, 1.5, 0.5, 0.5, 0.5], neck: [3.0, 3.0, 1.0]}}
+              latency: {description: s, command delay (a multiple of sim_dt), $ref: "#/definitions/nonnegative", default: 0.005}
+              encoder_resolution_deg: {description: the encoders' quantum, degrees, $ref: "#/definitions/positive", default: 0.088}
+              velocity_window: {description: substeps of the encoder difference giving q̂̇, type: integer, minimum: 1, default: 10}
+              joint_damping: {description: Nm·s/rad, viscous friction of the joints, $ref: "#/definitions/nonnegative", default: 0.0}

@@ -77,6 +77,10 @@ TASK_CHAINS: dict[str, str] = {"left_hand": "left_arm", "right_hand": "right_arm
                                GAZE: "neck"}
 """The sub-chain that moves each task (with the torso, if the body has it)."""
 
+NULL_INERTIA_RADIUS = 0.03
+"""m: the radius of the solid sphere given to a link with a mass and no rotational inertia
+(:class:`ICubBody`; a choice: the URDF's point masses cannot be simulated)."""
+
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 
 
@@ -111,6 +115,17 @@ class ICubBody:
         self._col = np.array([order.index(j) for j in self.joints])
         self.model = model
         self.model.gravity.linear = np.array([0.0, 0.0, -9.81])
+        #: the joints whose link the URDF gives a mass but no rotational inertia (the head, and
+        #: the wrist_pitch and neck links of 0.1 kg): each gets a solid sphere's, of radius
+        #: :data:`NULL_INERTIA_RADIUS` about its centre of mass, so that a simulator can move it
+        #: (the kinematics and the gravity torques do not change)
+        self.inertia_added: tuple[str, ...] = ()
+        for i in range(1, model.njoints):
+            Y = model.inertias[i]
+            if Y.mass > 0 and np.abs(Y.inertia).max() < 1e-12:
+                moment = 0.4 * Y.mass * NULL_INERTIA_RADIUS ** 2
+                model.inertias[i] = pin.Inertia(Y.mass, Y.lever, moment * np.eye(3))
+                self.inertia_added += (model.names[i],)
         self.frame_ids: dict[str, int] = {}
         for name, (chain, link, offset) in POINTS.items():
             if CHAINS[chain][0] not in self.joints:
@@ -245,18 +260,30 @@ class ICubBody:
         self._q_kin = None  # the RNEA rewrote the joint placements
         return np.asarray(tau)[self._col].copy()
 
+    def gravity_torques(self, q: np.ndarray) -> np.ndarray:
+        """g(q): the torques holding the body still against gravity (order of :attr:`joints`)."""
+        tau = pin.computeGeneralizedGravity(self.model, self.data, self._pin_q(q))
+        self._q_kin = None  # it rewrote the joint placements
+        return np.asarray(tau)[self._col].copy()
+
     def joint_axis(self, i: int) -> np.ndarray:
         """Axis (3,) of Pinocchio's joint ``i`` (1-based, tree order) in its joint frame."""
         return revolute_axis(self.model.joints[i])
 
-    def to_urdf(self) -> str:
+    def to_urdf(self, tips: dict[str, float] | None = None) -> str:
         """The body as a simulator would load it: one link per joint (``link_<joint>``) holding
         the merged inertia of the locked links it carries (the reduced model's: mass, centre of
         mass and rotational inertia in the joint frame), each joint at the reduced model's
         placement on its parent (a tree: the torso carries both arms and the neck), its axis and
         limits, a massless fixed base at ``root_link``; no meshes. Joints in Pinocchio's tree
-        order (a loader's joint i is :attr:`model`'s joint i + 1)."""
+        order (a loader's joint i is :attr:`model`'s joint i + 1). ``tips``: a collision sphere
+        (radius, m) centred on each of these points (a fingertip that touches a board); the
+        body has no other collision geometry."""
         m = self.model
+        spheres: dict[int, list[tuple[np.ndarray, float]]] = {}
+        for point, radius in (tips or {}).items():
+            fr = m.frames[self._fid(point)]
+            spheres.setdefault(fr.parentJoint, []).append((fr.placement.translation, radius))
         r = lambda x: repr(float(x))  # noqa: E731
         f = lambda v: " ".join(r(x) for x in v)  # noqa: E731
         names = list(m.names)
@@ -270,7 +297,12 @@ class ICubBody:
                     f'      <mass value="{r(inertia.mass)}"/>',
                     f'      <inertia ixx="{r(I[0, 0])}" ixy="{r(I[0, 1])}" ixz="{r(I[0, 2])}" '
                     f'iyy="{r(I[1, 1])}" iyz="{r(I[1, 2])}" izz="{r(I[2, 2])}"/>',
-                    '    </inertial>', '  </link>']
+                    '    </inertial>']
+            for centre, radius in spheres.get(i, []):
+                out += ['    <collision>', f'      <origin xyz="{f(centre)}" rpy="0 0 0"/>',
+                        f'      <geometry><sphere radius="{r(radius)}"/></geometry>',
+                        '    </collision>']
+            out.append('  </link>')
             M, parent = m.jointPlacements[i], m.parents[i]
             lo, hi = r(m.lowerPositionLimit[i - 1]), r(m.upperPositionLimit[i - 1])
             out += [f'  <joint name="{names[i]}" type="revolute">',

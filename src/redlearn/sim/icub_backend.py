@@ -60,31 +60,23 @@ class Board:
     friction: float = 0.3
 
 
-class ICubPyBullet(PyBulletClient):
-    """The left arm of iCub in PyBullet (fixed base, gravity along -z of root_link).
+class JointControlled(PyBulletClient):
+    """A fixed-base body in PyBullet whose joints take the control loop's q̇* through one of
+    the two joint-level controllers (module docstring): the parts that do not depend on which
+    body it is. A subclass gives the gravity torques of the ``simulator``'s compensation
+    (:meth:`gravity_torques`) and calls :meth:`_start`."""
 
-    Args:
-        arm: the analytic model (its spec gives the URDF; the simulator's gravity
-            compensation reads its g(q)).
-        backend: ``"simulator"`` or ``"robot"`` (module docstring).
-        params: that backend's config section (gains, limits, rates; see the schema).
-        dt: control period (s): one :meth:`step` runs ``round(dt / sim_dt)`` physics steps.
-        q0: initial joint positions (rad), at rest.
-        board: optional contact surface.
-        body: ``"reduced"`` or ``"pruned"`` (:data:`BODIES`).
-    """
+    backend: str
 
-    space_dim = 3  # positions of the controlled points are 3-D
-
-    def __init__(self, arm: ICubArm, backend: str, params: dict, dt: float,
-                 q0: np.ndarray, board: Board | None = None, body: str = "reduced") -> None:
+    def _start(self, urdf: str, joint_names: Sequence[str], gravity: float, backend: str,
+               params: dict, dt: float) -> dict[str, int]:
+        """Connect, load ``urdf`` (fixed base, its inertias, gravity along -z), find the
+        controlled joints by name, zero the damping, disable the default motors; returns the
+        links' indices by name."""
         if backend not in BACKENDS:
             raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
-        if body not in BODIES:
-            raise ValueError(f"body must be one of {BODIES}, got {body!r}")
-        self.arm = arm
         self.backend = backend
-        self.n = len(ARM_JOINTS)
+        self.n = len(joint_names)
         self.dt = float(dt)
         sim_dt = float(params["sim_dt"])
         if not (sim_dt > 0 and self.dt > 0):
@@ -99,14 +91,14 @@ class ICubPyBullet(PyBulletClient):
         if self.cid < 0:
             raise RuntimeError("could not start a PyBullet DIRECT client")
         p.resetSimulation(physicsClientId=self.cid)
-        p.setGravity(0.0, 0.0, -arm.spec.gravity, physicsClientId=self.cid)
+        p.setGravity(0.0, 0.0, -gravity, physicsClientId=self.cid)
         p.setTimeStep(sim_dt, physicsClientId=self.cid)
         p.setPhysicsEngineParameter(deterministicOverlappingPairs=1, numSubSteps=0,
                                     physicsClientId=self.cid)
         fd, path = tempfile.mkstemp(suffix=".urdf", prefix="redlearn_icub_")
         try:
             with os.fdopen(fd, "w") as fh:
-                fh.write(arm.to_urdf() if body == "reduced" else reduced_urdf(arm.spec))
+                fh.write(urdf)
             self.body = p.loadURDF(
                 path, useFixedBase=True,
                 flags=p.URDF_USE_INERTIA_FROM_FILE,
@@ -118,43 +110,52 @@ class ICubPyBullet(PyBulletClient):
             info = p.getJointInfo(self.body, j, physicsClientId=self.cid)
             joints[info[1].decode()] = j
             links[info[12].decode()] = j
-        self.joints = [joints[name] for name in ARM_JOINTS]
-        # the controlled points: a link of the URDF and an offset in its frame
-        self._point_link: dict[str, int] = {}
-        self._point_offset: dict[str, np.ndarray] = {}
-        for name, (link, offset) in arm.spec.points.items():
-            if body == "reduced":
-                i, off = arm.link_offset(name)
-                link, offset = f"link{i + 1}", off
-            if link not in links:
-                raise ValueError(f"points.{name}: no link {link!r} on the arm")
-            self._point_link[name] = links[link]
-            self._point_offset[name] = np.asarray(offset, dtype=float)
+        self.joints = [joints[name] for name in joint_names]
+        for name, gain in self.p.items():
+            if isinstance(gain, np.ndarray) and gain.shape != (self.n,):
+                raise ValueError(f"{backend}.{name}: one value per joint ({self.n}), got "
+                                 f"{gain.shape[0] if gain.ndim else 'a scalar'}")
         for j in range(-1, p.getNumJoints(self.body, physicsClientId=self.cid)):
             p.changeDynamics(self.body, j, linearDamping=0.0, angularDamping=0.0,
                              jointDamping=float(self.p.get("joint_damping", 0.0)),
                              maxJointVelocity=1.0e4, physicsClientId=self.cid)
         p.setJointMotorControlArray(self.body, self.joints, p.VELOCITY_CONTROL,
                                     forces=[0.0] * self.n, physicsClientId=self.cid)
-        self.board_id = None
-        if board is not None:
-            self._add_board(board)
         self.t = 0.0
         self.torque_saturated = 0  # substeps in which a joint's torque hit its limit
-        self.reset(q0)
+        return links
 
-    # ---------------------------------------------------------------- setup
-    def _add_board(self, board: Board) -> None:
+    def gravity_torques(self, q: np.ndarray) -> np.ndarray:
+        """g(q) of the analytic model, the ``simulator`` controller's compensation."""
+        raise NotImplementedError
+
+    # ---------------------------------------------------------------- the board
+    def _add_board(self, board: Board | None, tip_link: int) -> None:
+        """The static box of ``board`` (none if None), its face a contact surface for the
+        collision shape of link ``tip_link`` (the fingertip's sphere)."""
+        self.board_id = None
+        self.board = board
+        if board is None:
+            return
         half = [board.thickness / 2, board.size_yz[0] / 2, board.size_yz[1] / 2]
         shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=self.cid)
         centre = [board.surface_x - board.thickness / 2, board.centre_yz[0], board.centre_yz[1]]
         self.board_id = p.createMultiBody(0.0, shape, -1, centre, physicsClientId=self.cid)
         p.changeDynamics(self.board_id, -1, lateralFriction=board.friction,
                          physicsClientId=self.cid)
-        p.changeDynamics(self.body, self._point_link["fingertip"],
-                         lateralFriction=board.friction, physicsClientId=self.cid)
-        self.board = board
+        p.changeDynamics(self.body, tip_link, lateralFriction=board.friction,
+                         physicsClientId=self.cid)
+        self._tip_link = tip_link
 
+    def contact_force(self) -> float:
+        """Normal force (N) between the fingertip and the board, 0 without contact."""
+        if self.board_id is None:
+            return 0.0
+        pts = p.getContactPoints(self.body, self.board_id, self._tip_link, -1,
+                                 physicsClientId=self.cid)
+        return float(sum(c[9] for c in pts))
+
+    # ---------------------------------------------------------------- state
     def reset(self, q: np.ndarray) -> None:
         """At rest at q; the controllers' references, the encoders' history and the command
         queue restart there."""
@@ -180,7 +181,6 @@ class ICubPyBullet(PyBulletClient):
             self._qd_seen = np.zeros(self.n)
         self.t = 0.0
 
-    # ---------------------------------------------------------------- sensing
     def _read(self) -> None:
         states = p.getJointStates(self.body, self.joints, physicsClientId=self.cid)
         self._true = (np.array([s[0] for s in states]), np.array([s[1] for s in states]))
@@ -197,6 +197,83 @@ class ICubPyBullet(PyBulletClient):
             return self.true_state()
         return self._q_seen.copy(), self._qd_seen.copy()
 
+    # ---------------------------------------------------------------- stepping
+    def step(self, qd_cmd: np.ndarray) -> None:
+        """Hold the command q̇* for one control period: ``substeps`` physics steps, each with
+        the backend's joint controller (one compiled call, :mod:`redlearn.sim.icub_controllers`)."""
+        qd_cmd = np.asarray(qd_cmd, dtype=float)
+        if qd_cmd.shape != (self.n,) or not np.all(np.isfinite(qd_cmd)):
+            raise ValueError(f"q̇* must be {self.n} finite values, got {qd_cmd}")
+        par, tau, sim_dt = self.p, self._tau, self.sim_dt
+        robot = self.backend == "robot"
+        body, joints, cid = self.body, self.joints, self.cid
+        for _ in range(self.substeps):
+            q, qd = self._true
+            if robot:
+                self.torque_saturated += velocity_pid(
+                    q, qd_cmd, self._queue, self._head, self._enc, self._enc_head, self.q_ref,
+                    par["kv"], par["ki"], float(par["integral_limit"]), par["torque_limit"],
+                    self._res, sim_dt, self._q_seen, self._qd_seen, tau)
+            else:
+                torque_pid(q, qd, qd_cmd, self.q_ref, self._integral, par["kp"], par["kd"],
+                           par["ki"], self.gravity_torques(q), sim_dt, tau)
+            p.setJointMotorControlArray(body, joints, p.TORQUE_CONTROL, forces=tau.tolist(),
+                                        physicsClientId=cid)
+            p.stepSimulation(physicsClientId=cid)
+            self._read()
+        self.t += self.dt
+
+    def settle(self, duration: float) -> None:
+        """Hold still (q̇* = 0) for ``duration`` s, then restart the clock: the arm rests where
+        its controllers hold it (on ``robot``, sagged under gravity with the integral term
+        loaded), as a robot standing in its controllers before an experiment."""
+        for _ in range(int(round(float(duration) / self.dt))):
+            self.step(np.zeros(self.n))
+        self.t = 0.0
+
+
+class ICubPyBullet(JointControlled):
+    """The left arm of iCub in PyBullet (fixed base, gravity along -z of root_link).
+
+    Args:
+        arm: the analytic model (its spec gives the URDF; the simulator's gravity
+            compensation reads its g(q)).
+        backend: ``"simulator"`` or ``"robot"`` (module docstring).
+        params: that backend's config section (gains, limits, rates; see the schema).
+        dt: control period (s): one :meth:`step` runs ``round(dt / sim_dt)`` physics steps.
+        q0: initial joint positions (rad), at rest.
+        board: optional contact surface.
+        body: ``"reduced"`` or ``"pruned"`` (:data:`BODIES`).
+    """
+
+    space_dim = 3  # positions of the controlled points are 3-D
+
+    def __init__(self, arm: ICubArm, backend: str, params: dict, dt: float,
+                 q0: np.ndarray, board: Board | None = None, body: str = "reduced") -> None:
+        if body not in BODIES:
+            raise ValueError(f"body must be one of {BODIES}, got {body!r}")
+        self.arm = arm
+        links = self._start(arm.to_urdf() if body == "reduced" else reduced_urdf(arm.spec),
+                            ARM_JOINTS, arm.spec.gravity, backend, params, dt)
+        # the controlled points: a link of the URDF and an offset in its frame
+        self._point_link: dict[str, int] = {}
+        self._point_offset: dict[str, np.ndarray] = {}
+        for name, (link, offset) in arm.spec.points.items():
+            if body == "reduced":
+                i, off = arm.link_offset(name)
+                link, offset = f"link{i + 1}", off
+            if link not in links:
+                raise ValueError(f"points.{name}: no link {link!r} on the arm")
+            self._point_link[name] = links[link]
+            self._point_offset[name] = np.asarray(offset, dtype=float)
+        self._add_board(board, self._point_link["fingertip"])
+        self.reset(q0)
+
+    def gravity_torques(self, q: np.ndarray) -> np.ndarray:
+        """The arm's g(q) (:meth:`ICubArm.gravity_torques`)."""
+        return self.arm.gravity_torques(q)
+
+    # ---------------------------------------------------------------- sensing
     def point_positions(self, points: Sequence[str]) -> np.ndarray:
         """(k, 3) true positions of the controlled points, read from the simulator."""
         out = np.empty((len(points), 3))
@@ -243,46 +320,4 @@ class ICubPyBullet(PyBulletClient):
         (the analytic model, as the positions on ``robot``): what an XCSF task model learns."""
         q, qd = self.state()
         return np.array([self.arm.jacobian(q, f) @ qd for f in frames])
-
-    def contact_force(self) -> float:
-        """Normal force (N) between the fingertip and the board, 0 without contact."""
-        if self.board_id is None:
-            return 0.0
-        pts = p.getContactPoints(self.body, self.board_id, self._point_link["fingertip"], -1,
-                                 physicsClientId=self.cid)
-        return float(sum(c[9] for c in pts))
-
-    # ---------------------------------------------------------------- stepping
-    def step(self, qd_cmd: np.ndarray) -> None:
-        """Hold the command q̇* for one control period: ``substeps`` physics steps, each with
-        the backend's joint controller (one compiled call, :mod:`redlearn.sim.icub_controllers`)."""
-        qd_cmd = np.asarray(qd_cmd, dtype=float)
-        if qd_cmd.shape != (self.n,) or not np.all(np.isfinite(qd_cmd)):
-            raise ValueError(f"q̇* must be {self.n} finite values, got {qd_cmd}")
-        par, tau, sim_dt = self.p, self._tau, self.sim_dt
-        robot = self.backend == "robot"
-        body, joints, cid = self.body, self.joints, self.cid
-        for _ in range(self.substeps):
-            q, qd = self._true
-            if robot:
-                self.torque_saturated += velocity_pid(
-                    q, qd_cmd, self._queue, self._head, self._enc, self._enc_head, self.q_ref,
-                    par["kv"], par["ki"], float(par["integral_limit"]), par["torque_limit"],
-                    self._res, sim_dt, self._q_seen, self._qd_seen, tau)
-            else:
-                torque_pid(q, qd, qd_cmd, self.q_ref, self._integral, par["kp"], par["kd"],
-                           par["ki"], self.arm.gravity_torques(q), sim_dt, tau)
-            p.setJointMotorControlArray(body, joints, p.TORQUE_CONTROL, forces=tau.tolist(),
-                                        physicsClientId=cid)
-            p.stepSimulation(physicsClientId=cid)
-            self._read()
-        self.t += self.dt
-
-    def settle(self, duration: float) -> None:
-        """Hold still (q̇* = 0) for ``duration`` s, then restart the clock: the arm rests where
-        its controllers hold it (on ``robot``, sagged under gravity with the integral term
-        loaded), as a robot standing in its controllers before an experiment."""
-        for _ in range(int(round(float(duration) / self.dt))):
-            self.step(np.zeros(self.n))
-        self.t = 0.0
 

@@ -416,3 +416,23 @@ ch7.scaling.lwpr_composed-babbling.jacobian_error:
   rtol: 5.0e-02
   atol: 1.0e-06
   source: "quick run of 01e6917 with the ch7 stage, learnt models at 10 joints (n=1, 1)"
+ch7.simulator.reach_dof17.analytic.median_error_m:
+  value: 1.9735167404731763e-07
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of the ch7 backends (issue 28 §2), the exact Jacobians' reach at 17 joints on PyBullet's simulator, deterministic (n=1, m)"
+ch7.robot.reach_dof10.analytic.median_error_m:
+  value: 0.00037967050627417517
+  rtol: 1.0e-06
+  atol: 1.0e-09
+  source: "quick run of the ch7 backends (issue 28 §2), the exact Jacobians' reach at 10 joints on the robot backend, deterministic (n=1, m)"
+ch7.simulator.reach_dof17.lwpr_composed-random.median_error_m:
+  value: 0.0004932445700591288
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of the ch7 backends (issue 28 §2), learnt per-sub-chain models at 17 joints on the simulator (n=1, m)"
+ch7.robot.reach_dof10.lwpr_composed-random.median_error_m:
+  value: 0.0017834657700850243
+  rtol: 5.0e-02
+  atol: 1.0e-06
+  source: "quick run of the ch7 backends (issue 28 §2), learnt per-sub-chain models at 10 joints on the robot backend (n=1, m)"

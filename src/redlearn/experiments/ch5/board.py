@@ -36,17 +36,11 @@ from redlearn.experiments.common.board import (
     KeySequence,
     circle_scores,
     key_positions,
+    make_board,
     segment_deviation,
 )
 from redlearn.robots.icub import ICubArm
-from redlearn.sim.icub_backend import Board, ICubPyBullet
-
-
-def make_board(board: dict[str, Any], tip_radius: float) -> Board:
-    return Board(surface_x=float(board["plane_x"]) - tip_radius,
-                 centre_yz=tuple(float(v) for v in board["centre_yz"]),
-                 size_yz=tuple(float(v) for v in board["size_yz"]),
-                 friction=float(board["friction"]))
+from redlearn.sim.icub_backend import ICubPyBullet
 
 
 def _run(arm: ICubArm, backend: str, backend_params: dict, dt: float, params: dict[str, Any],

@@ -25,8 +25,9 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from redlearn.control.linalg import prioritized_stack
+from redlearn.control.linalg import DEFAULT_TOL, prioritized_stack
 from redlearn.control.task_controllers import circle_reference
+from redlearn.experiments.ch7.plants import KinematicPlant, PyBulletPlant
 from redlearn.experiments.ch7.reach import JacobianModel, hand_columns
 from redlearn.experiments.common.board import (
     CIRCLE_UNITS,
@@ -60,11 +61,13 @@ def start_posture(body: ICubBody, arm_deg) -> np.ndarray:
 
 
 def track(body: ICubBody, models: Mapping[str, JacobianModel], goals: Mapping[str, Goal],
-          q0: np.ndarray, kp: float, duration: float, loop: BoardLoop = BoardLoop()
-          ) -> pd.DataFrame:
+          q0: np.ndarray, kp: float, duration: float, loop: BoardLoop = BoardLoop(),
+          plant: PyBulletPlant | None = None) -> pd.DataFrame:
     """Drive the hands of ``goals`` (in priority order) to their goals, ν = K_p (ξ† − ξ), then
-    the posture (the middle of the joint ranges); one row per step: t, each hand's position
-    (``<hand>_x``, ...) and goal (``<hand>_goal_x``, ...)."""
+    the posture (the middle of the joint ranges); one row per step: t, each hand's measured
+    position (``<hand>_x``, ...) and goal (``<hand>_goal_x``, ...). On a PyBullet ``plant``
+    (started where it is), also each hand's true position (``<hand>_true_x``, ...) and the
+    left fingertip's contact force with the board (``contact_force``, N)."""
     hands = list(goals)
     cols = {h: hand_columns(body, h) for h in hands}
     mid = 0.5 * (body.lower + body.upper)
@@ -72,10 +75,11 @@ def track(body: ICubBody, models: Mapping[str, JacobianModel], goals: Mapping[st
     J = np.zeros((dims.sum(), body.n))
     J[3 * len(hands):] = np.eye(body.n)
     nu = np.empty(dims.sum())
-    q = np.array(q0, dtype=float)
+    kinematic = KinematicPlant(body, q0, loop.dt) if plant is None else None
     rows = []
     for k in range(int(round(duration / loop.dt))):
         t = k * loop.dt
+        q = kinematic.measured() if plant is None else plant.measured()
         row = [t]
         for i, h in enumerate(hands):
             x = body.position(q, h)
@@ -83,27 +87,50 @@ def track(body: ICubBody, models: Mapping[str, JacobianModel], goals: Mapping[st
             J[3 * i:3 * i + 3, cols[h]] = models[h](q[cols[h]])
             nu[3 * i:3 * i + 3] = kp * (g - x)
             row += [*x, *g]
+        if plant is not None:
+            q_true = plant.true()
+            row += [v for h in hands for v in body.position(q_true, h)]
+            row.append(plant.contact_force())
         rows.append(row)
         nu[3 * len(hands):] = loop.posture_gain * (mid - q)
-        qd = np.clip(prioritized_stack(J, nu, dims), -loop.max_speed, loop.max_speed)
-        q = np.clip(q + loop.dt * qd, body.lower, body.upper)
+        # tolerance and damping passed: numba's dispatch of omitted defaults costs ~30 µs
+        qd = np.clip(prioritized_stack(J, nu, dims, DEFAULT_TOL, 0.0), -loop.max_speed,
+                     loop.max_speed)
+        (kinematic if plant is None else plant).step(qd)
     names = ["t"] + [f"{h}_{c}" for h in hands for c in ("x", "y", "z", "goal_x", "goal_y",
                                                            "goal_z")]
+    if plant is not None:
+        names += [f"{h}_true_{c}" for h in hands for c in "xyz"] + ["contact_force"]
     return pd.DataFrame(rows, columns=names)
 
 
+PlantFactory = Callable[[np.ndarray], PyBulletPlant]
+"""Makes the PyBullet plant of an experiment, started at rest at the given posture."""
+
+
+def _track(body, models, goals, q0, kp, duration, loop, plant: PlantFactory | None):
+    """:func:`track` on the kinematic loop, or on the plant ``plant(q0)`` makes."""
+    if plant is None:
+        return track(body, models, goals, q0, kp, duration, loop)
+    with plant(q0) as sim:
+        return track(body, models, goals, q0, kp, duration, loop, sim)
+
+
 def _as_ch5(ts: pd.DataFrame, hand: str) -> pd.DataFrame:
-    """A hand's series in chapter 5's columns (measured = true on this loop, no contact)."""
+    """A hand's series in chapter 5's columns (on the kinematic loop measured = true and no
+    contact)."""
     out = pd.DataFrame({"t": ts.t})
     for c in ("x", "y", "z"):
-        out[c] = out[f"true_{c}"] = ts[f"{hand}_{c}"]
+        out[c] = ts[f"{hand}_{c}"]
+        out[f"true_{c}"] = ts.get(f"{hand}_true_{c}", ts[f"{hand}_{c}"])
         out[f"goal_{c}"] = ts[f"{hand}_goal_{c}"]
-    out["contact_force"] = 0.0
+    out["contact_force"] = ts.get("contact_force", 0.0)
     return out
 
 
 def run_numpad(body: ICubBody, models: Mapping[str, JacobianModel], ch5: dict[str, Any],
-               loop: BoardLoop = BoardLoop()) -> tuple[pd.DataFrame, dict[str, float]]:
+               loop: BoardLoop = BoardLoop(), plant: PlantFactory | None = None
+               ) -> tuple[pd.DataFrame, dict[str, float]]:
     """The numpad with the left hand while the right hand (if the body has it) holds its
     start; the series and the scores: keys pressed, the time of the last, the movements'
     largest and mean deviation from straight lines (m), the right hand's largest drift (m)."""
@@ -116,7 +143,8 @@ def run_numpad(body: ICubBody, models: Mapping[str, JacobianModel], ch5: dict[st
     if "right_hand" in body.points:
         hold = body.position(q0, "right_hand")
         goals["right_hand"] = lambda x, t: hold
-    ts = track(body, models, goals, q0, float(numpad["kp"]), float(numpad["duration"]), loop)
+    ts = _track(body, models, goals, q0, float(numpad["kp"]), float(numpad["duration"]), loop,
+                plant)
     pressed = keys.pressed
     dev = segment_deviation(_as_ch5(ts, "left_hand"), pressed, board)
     drift = (np.linalg.norm(ts[["right_hand_x", "right_hand_y", "right_hand_z"]].to_numpy()
@@ -134,7 +162,8 @@ NUMPAD_UNITS = {"keys_pressed": "keys", "sequence_time": "s", "segment_deviation
 
 
 def run_circle(body: ICubBody, models: Mapping[str, JacobianModel], ch5: dict[str, Any],
-               loop: BoardLoop = BoardLoop()) -> tuple[pd.DataFrame, dict[str, float]]:
+               loop: BoardLoop = BoardLoop(), plant: PlantFactory | None = None
+               ) -> tuple[pd.DataFrame, dict[str, float]]:
     """Chapter 5's circle with the left hand (the other tasks, if any, hold their start); the
     series and chapter 5's scores but the contact force (:data:`CIRCLE_SCORES`)."""
     circle, board = ch5["circle"], ch5["board"]
@@ -146,7 +175,8 @@ def run_circle(body: ICubBody, models: Mapping[str, JacobianModel], ch5: dict[st
     if "right_hand" in body.points:
         hold = body.position(q0, "right_hand")
         goals["right_hand"] = lambda x, t: hold
-    ts = track(body, models, goals, q0, float(circle["kp"]), float(circle["duration"]), loop)
+    ts = _track(body, models, goals, q0, float(circle["kp"]), float(circle["duration"]), loop,
+                plant)
     scores = circle_scores(_as_ch5(ts, "left_hand"), {**circle, "board": board})
     return ts, {k: scores[k] for k in CIRCLE_SCORES}
 

@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from redlearn.control.linalg import prioritized_stack
+from redlearn.control.linalg import DEFAULT_TOL, prioritized_stack
 from redlearn.experiments.ch7.hand_models import HandModel
 from redlearn.experiments.ch7.reach import base_frame, hand_columns, task_layout, task_rows
 from redlearn.robots.icub_body import ICubBody
@@ -198,7 +198,8 @@ def goal_babbling(body: ICubBody, models: Mapping[str, HandModel], goals, n: int
                 feed = (target[k] - start[k]) / (settings.steps_per_goal * settings.dt)
                 nu[rows[k]] = (feed + settings.gain * (path - body.task_value(q, k)))[
                     task_rows(k)]
-            qd = prioritized_stack(J, nu, dims) + settings.noise * rng.normal(size=body.n)
+            qd = (prioritized_stack(J, nu, dims, DEFAULT_TOL, 0.0)
+                  + settings.noise * rng.normal(size=body.n))
             qd = np.clip(qd, -settings.max_speed, settings.max_speed)
             Q[t], Qd[t] = q, qd
             for k in tasks:

@@ -6,9 +6,11 @@ point, 2 rows: lateral and vertical), then a posture task in the last null space
 joints towards the middle of their ranges; the joint velocities are the k-task projection
 solution (Eq. 1.34 applied recursively, :func:`redlearn.control.linalg.prioritized_stack`) of
 the *learnt* Jacobians, the task errors are measured (the hands' true positions and the head's
-true orientation, as the robot's loop measures them), learning is off. The simulation is
-kinematic (the joints follow the commanded velocity, clipped to the joint limits and a
-velocity bound): the models and the projection are what is tested, not a dynamics.
+true orientation, as the robot's loop measures them), learning is off. The scaling grid's
+plant is kinematic (the joints follow the commanded velocity, clipped to the joint limits and
+a velocity bound): the models and the projection are what is tested, not a dynamics; the
+same reach runs on PyBullet's ``simulator`` and ``robot`` (:mod:`redlearn.experiments.ch7.
+plants`, :mod:`redlearn.experiments.ch7.backends`).
 """
 
 from __future__ import annotations
@@ -18,7 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from redlearn.control.linalg import prioritized_stack
+from redlearn.control.linalg import DEFAULT_TOL, prioritized_stack
+from redlearn.experiments.ch7.plants import KinematicPlant, Plant
 from redlearn.robots.icub_body import CHAINS, GAZE, GAZE_ROWS, TASK_CHAINS, ICubBody
 
 GAZE_DISTANCE = 1.0
@@ -116,17 +119,19 @@ def exact_models(body: ICubBody) -> dict[str, JacobianModel]:
 
 def reach(body: ICubBody, models: Mapping[str, JacobianModel], goals: Mapping[str, np.ndarray],
           q0: np.ndarray, settings: ReachSettings = ReachSettings(),
-          observe: Callable[[np.ndarray], None] | None = None) -> dict[str, float]:
+          observe: Callable[[np.ndarray], None] | None = None,
+          plant: Plant | None = None) -> dict[str, float]:
     """Reach ``goals`` (a position per hand of the body, and the point the gaze looks at if the
-    body has the neck) from ``q0``; each task's :func:`final_error`. ``observe``, if given, is
-    called with q after every step."""
+    body has the neck) from ``q0`` on ``plant`` (by default the kinematic one, started at
+    ``q0``; a given plant starts where it is); each task's :func:`final_error` at the true
+    joints. ``observe``, if given, is called with the true q after every step."""
     tasks = body.tasks
     cols = {t: hand_columns(body, t) for t in tasks}
     mid = 0.5 * (body.lower + body.upper)
     task_dims, rows = task_layout(tasks)
     dims = np.append(task_dims, body.n)
     posture = slice(int(task_dims.sum()), None)
-    q = np.array(q0, dtype=float)
+    plant = KinematicPlant(body, q0, settings.dt) if plant is None else plant
     steps = int(round(settings.duration / settings.dt))
     # the stacked task Jacobian: each task's rows are zero outside its joints' columns, the
     # posture's rows the identity; only the tasks' blocks change from one step to the next
@@ -134,14 +139,17 @@ def reach(body: ICubBody, models: Mapping[str, JacobianModel], goals: Mapping[st
     J[posture] = np.eye(body.n)
     nu = np.empty(dims.sum())
     for _ in range(steps):
+        q = plant.measured()
         for t in tasks:
             J[rows[t], cols[t]] = models[t](q[cols[t]])[task_rows(t)]
             nu[rows[t]] = settings.gain * task_error(body, q, t, goals[t])[task_rows(t)]
         nu[posture] = settings.posture_gain * (mid - q)
-        qd = np.clip(prioritized_stack(J, nu, dims), -settings.max_speed, settings.max_speed)
-        q = np.clip(q + settings.dt * qd, body.lower, body.upper)
+        # tolerance and damping passed: numba's dispatch of omitted defaults costs ~30 µs
+        plant.step(np.clip(prioritized_stack(J, nu, dims, DEFAULT_TOL, 0.0),
+                           -settings.max_speed, settings.max_speed))
         if observe is not None:
-            observe(q)
+            observe(plant.true())
+    q = plant.true()
     return {t: final_error(body, q, t, goals[t]) for t in tasks}
 
 

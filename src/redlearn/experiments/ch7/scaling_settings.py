@@ -81,3 +81,22 @@ def board_settings(ch7: dict[str, Any], ch5: dict[str, Any], learner: str,
     return {"run": run, "loop": ch7["board"]["loop"],
             "ch5": {"board": ch5["board"],
                     experiment: {k: ch5[experiment][k] for k in CH5_KEYS[experiment]}}}
+
+
+def backend_settings(ch7: dict[str, Any], ch5: dict[str, Any], learner: str, experiment: str,
+                     backend: str) -> dict[str, Any]:
+    """A backend job's settings (:mod:`redlearn.experiments.ch7.backends`): its run's, the
+    backend's parameters (with its settling time), the reach's goals and settings (``reach``) or the
+    board loop's and chapter 5's board, experiment and fingertip radius (``numpad``,
+    ``circle``); only what the job reads."""
+    cfg = ch7["backends"]
+    run = {} if learner == ANALYTIC else {
+        "budgets": ch7["budgets"], "babbling": ch7["babbling"],
+        "params": learner_params(ch7, learner)}
+    out = {"run": run, "backends": {backend: cfg[backend]}, "n_goals": cfg["n_goals"],
+           "test_seed": ch7["test_seed"], "reach": ch7["reach"]}
+    if experiment != "reach":
+        out["loop"] = ch7["board"]["loop"]
+        out["ch5"] = {"board": ch5["board"], "tip_radius": ch5["arm"]["tip_radius"],
+                      experiment: {k: ch5[experiment][k] for k in CH5_KEYS[experiment]}}
+    return out

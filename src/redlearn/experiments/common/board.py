@@ -20,6 +20,18 @@ KEYPAD = {7: (0, 0), 8: (0, 1), 9: (0, 2), 4: (1, 0), 5: (1, 1), 6: (1, 2),
           1: (2, 0), 2: (2, 1), 3: (2, 2)}
 
 
+def make_board(board: dict[str, Any], tip_radius: float):
+    """The contact surface (:class:`~redlearn.sim.icub_backend.Board`) of chapter 5's ``board``
+    section for a fingertip sphere of radius ``tip_radius``: ``plane_x`` is where the sphere's
+    centre touches it. (The simulator is imported here: the figures read this module too.)"""
+    from redlearn.sim.icub_backend import Board
+
+    return Board(surface_x=float(board["plane_x"]) - tip_radius,
+                 centre_yz=tuple(float(v) for v in board["centre_yz"]),
+                 size_yz=tuple(float(v) for v in board["size_yz"]),
+                 friction=float(board["friction"]))
+
+
 def key_positions(board: dict[str, Any]) -> dict[int, np.ndarray]:
     """Centre of each key where the fingertip's centre touches it (root_link)."""
     x = float(board["plane_x"])
