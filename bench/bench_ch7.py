@@ -79,10 +79,11 @@ def on_backend(body: ICubBody, models, goals, q0, settings: ReachSettings, args)
     from redlearn.experiments.ch7.plants import PyBulletPlant
 
     config = Path(__file__).resolve().parents[1] / "workflow/config/full.yaml"
-    params = yaml.safe_load(config.read_text())["ch7"]["backends"][args.backend]
+    params = dict(yaml.safe_load(config.read_text())["ch7"]["backends"][args.backend])
+    settle = float(params.pop("settle"))
     best, plant_share = np.inf, 0.0
     for _ in range(args.repeat):
-        with PyBulletPlant(body, args.backend, params, settings.dt, q0) as plant:
+        with PyBulletPlant(body, args.backend, params, settings.dt, q0, settle) as plant:
             spent = [0.0]
             step = plant.step
 

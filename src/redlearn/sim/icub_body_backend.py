@@ -27,7 +27,8 @@ thesis's iCub simulator), each with a limited torque ``torque_limit``:
 
 What the loop sees is what :meth:`state` gives (the true joints on ``simulator``, the encoders
 on ``robot``); the experiments compute the tasks' measured values from the analytic model at
-those joints (Pinocchio plays KDL's part, §5.2) and score at the true joints.
+those joints (Pinocchio plays KDL's part, §5.2); the reach is scored at the true joints, the
+board experiments at the measured positions (chapter 5's).
 """
 
 from __future__ import annotations
@@ -88,7 +89,7 @@ class ICubBodyPyBullet(JointControlled):
     """
 
     def __init__(self, body: ICubBody, backend: str, params: Mapping[str, Any], dt: float,
-                 q0: np.ndarray, board: Board | None = None, tip_radius: float = 0.01) -> None:
+                 q0: np.ndarray, board: Board | None = None, tip_radius: float = 0.005) -> None:
         self.model = body
         tips = {"left_hand": float(tip_radius)} if board is not None else None
         links = self._start(body.to_urdf(tips), body.joints, 9.81, backend,
@@ -97,10 +98,6 @@ class ICubBodyPyBullet(JointControlled):
                                     physicsClientId=self.cid)
         self._add_board(board, links[f"link_{body.link_offset('left_hand')[0]}"])
         self.reset(q0)
-
-    def gravity_torques(self, q: np.ndarray) -> np.ndarray:
-        """The body's g(q) (:meth:`ICubBody.gravity_torques`; the motors need none)."""
-        return self.model.gravity_torques(q)
 
     def step(self, qd_cmd: np.ndarray) -> None:
         """Hold q̇* for one control period: each substep asks the motors, their torque limited

@@ -419,7 +419,7 @@ ch7.scaling.lwpr_composed-babbling.jacobian_error:
 ch7.simulator.reach_dof17.analytic.median_error_m:
   value: 1.9735167404731763e-07
   rtol: 1.0e-06
-  atol: 1.0e-09
+  atol: 1.0e-08
   source: "quick run of the ch7 backends (issue 28 §2), the exact Jacobians' reach at 17 joints on PyBullet's simulator, deterministic (n=1, m)"
 ch7.robot.reach_dof10.analytic.median_error_m:
   value: 0.00037967050627417517

@@ -9,7 +9,7 @@ runs on :class:`~redlearn.experiments.ch7.plants.PyBulletPlant` instead of the k
   from the middle of the joint ranges after the backend's ``settle`` s held still (the robot
   sags into its controllers; the simulator's motors hold the start); each hand's final distance
   to its goal at the true joints; ``saturated_fraction``: the share of physics substeps in which
-  a motor's torque hit its limit (0 on ``simulator``);
+  a motor's torque hit its limit;
 * ``numpad`` and ``circle``: :mod:`redlearn.experiments.ch7.board`'s, the board a contact
   surface for the left fingertip's sphere (chapter 5's), the scores on the measured positions
   as chapter 5's (``robot``: the encoders through the model).

@@ -8,12 +8,15 @@
 
 Both as chapter 5 commands them, ν* = K_p (ξ† − ξ) for the hands, through the k-task projection
 of the learnt Jacobians (learning off), and scored with chapter 5's scores (keys pressed, the
-movements' deviation from straight lines; roundness, in-plane and depth errors). The loop is
-kinematic, as the reach test's (:mod:`redlearn.experiments.ch7.reach`): the joints follow the
-commanded velocities (clipped to a speed bound and the joint limits), there is no contact with
-the board and the measured positions are the true ones; on this loop the models are tested, not
-a dynamics or a backend. The start: chapter 5's initial posture on the left arm's first four
-joints, every other joint at 0 (chapter 5's arm is this body with them locked at 0).
+movements' deviation from straight lines; roundness, in-plane and depth errors). By default the
+loop is kinematic, as the reach test's (:mod:`redlearn.experiments.ch7.reach`): the joints
+follow the commanded velocities (clipped to a speed bound and the joint limits), there is no
+contact with the board and the measured positions are the true ones; on this loop the models
+are tested, not a dynamics or a backend. Given a PyBullet plant
+(:mod:`redlearn.experiments.ch7.backends`), the board is a contact surface and the scores read
+the measured positions, as chapter 5's. The start: chapter 5's initial posture on the left
+arm's first four joints, every other joint at 0 (chapter 5's arm is this body with them locked
+at 0).
 """
 
 from __future__ import annotations

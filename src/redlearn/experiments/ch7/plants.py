@@ -3,14 +3,14 @@
 * :class:`KinematicPlant`: the joints follow the commanded velocity, q ← clip(q + dt q̇*, the
   joint limits); what the loop measures is the truth. The scaling grid's loop: it tests the
   models and the projection, not a dynamics.
-* :class:`PyBulletPlant`: the body in PyBullet under gravity, chapter 5's two backends
-  (:class:`~redlearn.sim.icub_body_backend.ICubBodyPyBullet`): ``simulator`` (torque PID,
-  gravity compensated) and ``robot`` (encoders, latency, torque-limited motors, no model).
-  The loop measures the joints the backend gives it (on ``robot`` the encoders) and computes the
-  tasks' values from the analytic model at them (Pinocchio playing KDL's part, §5.2); the
-  scores read the true joints. A command is clipped so that one control period does not ask a
-  joint past its limit (the kinematic plant's clip, moved to the command); the URDF's limits
-  are PyBullet's joint stops.
+* :class:`PyBulletPlant`: the body in PyBullet under gravity, on the upper body's two backends
+  (:class:`~redlearn.sim.icub_body_backend.ICubBodyPyBullet`): ``simulator`` (stiff position
+  motors on the true joints) and ``robot`` (chapter 5's encoders and latency, torque-limited
+  velocity motors, no model). The loop measures the joints the backend gives it (on ``robot``
+  the encoders) and computes the tasks' values from the analytic model at them (Pinocchio
+  playing KDL's part, §5.2); :meth:`PyBulletPlant.true` gives the true joints. A command is
+  clipped so that one control period does not ask a joint past its limit (the kinematic
+  plant's clip, moved to the command); the URDF's limits are PyBullet's joint stops.
 """
 
 from __future__ import annotations
@@ -81,8 +81,8 @@ class PyBulletPlant:
 
     @property
     def saturated_fraction(self) -> float:
-        """The fraction of physics substeps since the start in which a torque hit its limit
-        (``robot``; 0 on ``simulator``, whose torques are not limited)."""
+        """The fraction of physics substeps since the start (after the settling) in which a
+        motor's torque hit its limit (``torque_limit``, on both backends)."""
         substeps = self.steps * self.sim.substeps
         return self.sim.torque_saturated / substeps if substeps else 0.0
 
