@@ -69,7 +69,8 @@ def parts(body: ICubBody, models, goals, q0, steps: int) -> dict[str, float]:
     return {k: v / steps for k, v in spent.items()}
 
 
-def on_backend(body: ICubBody, models, goals, q0, settings: ReachSettings, args) -> float:
+def on_backend(name: str, body: ICubBody, models, goals, q0, settings: ReachSettings,
+               args) -> float:
     """Steps/s of the reach on a PyBullet backend (best of ``--repeat``), and the plant's
     share of a step."""
     from pathlib import Path
@@ -98,8 +99,8 @@ def on_backend(body: ICubBody, models, goals, q0, settings: ReachSettings, args)
             elapsed = time.perf_counter() - t
         if elapsed < best:
             best, plant_share = elapsed, spent[0] / elapsed
-    print(f"  {args.backend}: {args.steps / best:8.0f} steps/s, the plant's step (physics, "
-          f"motors) {100 * plant_share:.0f} %")
+    print(f"  {name:9s} {args.steps / best:8.0f} steps/s on {args.backend}, the plant's step "
+          f"(physics, motors) {100 * plant_share:.0f} %")
     return args.steps / best
 
 
@@ -132,7 +133,7 @@ def main() -> None:
                          ("lwpr", {h: m.jacobian for h, m in learnt.items()})):
         reach(body, models, goals, q0, ReachSettings(duration=0.05))  # warm-up
         if args.backend != "kinematic":
-            results[name] = on_backend(body, models, goals, q0, settings, args)
+            results[name] = on_backend(name, body, models, goals, q0, settings, args)
             continue
         best = np.inf
         for _ in range(args.repeat):
