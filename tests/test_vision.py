@@ -1,0 +1,126 @@
+"""Vision's groundwork (issue 29 §2): the cameras' matrices, triangulation, detection in a
+rendered image, the delayed Kalman filter."""
+
+from __future__ import annotations
+
+import numpy as np
+import pybullet as pb
+import pytest
+
+from redlearn.vision.cameras import Camera, pixel_matrix, project, render, view_matrix
+from redlearn.vision.detection import detect
+from redlearn.vision.state_estimation import DelayedKalman, constant_velocity, velocity_driven
+from redlearn.vision.triangulation import triangulate
+
+CAM = Camera()
+# two eyes 6.7 cm apart (the stereoCalib example's baseline), looking along -x (root_link's
+# forward) at a point 0.4 m ahead, z up
+LEFT, RIGHT = np.array([-0.05, -0.0335, 0.35]), np.array([-0.05, 0.0335, 0.35])
+TARGET = np.array([-0.45, 0.0, 0.2])
+
+
+def eye_matrix(eye: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    view = view_matrix(eye, TARGET - eye, [0.0, 0.0, 1.0])
+    return view, pixel_matrix(CAM, view)
+
+
+def test_triangulating_points_the_cameras_project_returns_them() -> None:
+    Ps = [eye_matrix(LEFT)[1], eye_matrix(RIGHT)[1]]
+    rng = np.random.default_rng(0)
+    X = TARGET + rng.uniform(-0.15, 0.15, size=(200, 3))
+    for x in X:
+        uvs = [project(P, x) for P in Ps]
+        assert all(np.all((uv >= 0) & (uv <= [CAM.width, CAM.height])) for uv in uvs)
+        np.testing.assert_allclose(triangulate(Ps, uvs), x, atol=1e-9)
+
+
+def test_pixel_noise_gives_a_depth_error_that_grows_with_depth() -> None:
+    Ps = [eye_matrix(LEFT)[1], eye_matrix(RIGHT)[1]]
+    rng = np.random.default_rng(1)
+    errors = []
+    for depth in (0.25, 0.5, 1.0):
+        x = LEFT + 0.5 * (RIGHT - LEFT) + depth * (TARGET - LEFT) / np.linalg.norm(TARGET - LEFT)
+        e = [np.linalg.norm(triangulate(Ps, [project(P, x) + rng.normal(0, 0.5, 2)
+                                             for P in Ps]) - x) for _ in range(200)]
+        errors.append(np.median(e))
+    assert errors[0] < errors[1] < errors[2]
+    assert errors[2] > 4 * errors[0]  # the stereo depth error grows as depth² / baseline
+
+
+def test_one_view_or_a_miss_cannot_triangulate() -> None:
+    Ps = [eye_matrix(LEFT)[1], eye_matrix(RIGHT)[1]]
+    uv = project(Ps[0], TARGET)
+    assert np.all(np.isnan(triangulate(Ps, [uv, np.full(2, np.nan)])))
+    assert np.all(np.isnan(project(Ps[0], LEFT + (LEFT - TARGET))))  # behind the camera
+
+
+def test_a_rendered_marker_is_found_where_the_matrices_project_it() -> None:
+    """The pixel matrix is PyBullet's own: the centroid of a red sphere rendered by
+    getCameraImage falls on the projection of its centre (within half a pixel), in both
+    eyes."""
+    cid = pb.connect(pb.DIRECT)
+    try:
+        centre = TARGET + np.array([0.02, 0.03, -0.01])
+        shape = pb.createVisualShape(pb.GEOM_SPHERE, radius=0.01, rgbaColor=[1, 0, 0, 1],
+                                     physicsClientId=cid)
+        pb.createMultiBody(0.0, -1, shape, centre.tolist(), physicsClientId=cid)
+        for eye in (LEFT, RIGHT):
+            view, P = eye_matrix(eye)
+            uv = detect(render(CAM, view, cid), (255, 0, 0))
+            assert np.all(np.isfinite(uv))
+            np.testing.assert_allclose(uv, project(P, centre), atol=0.5)
+        assert np.all(np.isnan(detect(np.zeros((CAM.height, CAM.width, 3), np.uint8),
+                                      (255, 0, 0))))
+    finally:
+        pb.disconnect(cid)
+
+
+def test_the_filter_equals_the_truth_without_noise_and_delay() -> None:
+    dt = 0.01
+    model = constant_velocity(dt, accel_std=1.0, meas_std=0.0)
+    kf = DelayedKalman(model, np.zeros(6), np.eye(6), horizon=0)
+    for k in range(100):
+        t = (k + 1) * dt
+        truth = np.array([0.1 * np.sin(2 * t), 0.05 * t, -0.02])
+        kf.predict()
+        np.testing.assert_allclose(kf.update(truth)[:3], truth, atol=1e-12)
+
+
+def test_a_late_measurement_is_applied_at_its_capture_time() -> None:
+    """With exact measurements captured d steps ago, the velocity-driven filter knows the
+    position at the capture time exactly and replays the inputs: it is the truth now (the
+    inputs are the true velocities); a miss changes nothing."""
+    dt, d = 0.01, 7
+    model = velocity_driven(dt, vel_std=0.1, meas_std=0.0)
+    kf = DelayedKalman(model, np.zeros(3), np.eye(3), horizon=10)
+    rng = np.random.default_rng(2)
+    truth = [np.array([0.3, -0.1, 0.2])]
+    for k in range(60):
+        v = rng.normal(0.0, 0.5, 3)
+        truth.append(truth[-1] + dt * v)
+        kf.predict(v)
+        if k >= d:
+            kf.update(truth[-1 - d], age=d)
+            np.testing.assert_allclose(kf.x, truth[-1], atol=1e-12)
+    before = kf.x.copy()
+    kf.update(np.full(3, np.nan), age=2)
+    np.testing.assert_array_equal(kf.x, before)
+    with pytest.raises(ValueError, match="beyond the filter's horizon"):
+        kf.update(truth[-1], age=11)
+
+
+def test_the_filter_reduces_the_noise_of_the_measurements() -> None:
+    dt, sigma = 0.01, 0.005
+    kf = DelayedKalman(constant_velocity(dt, accel_std=0.5, meas_std=sigma), np.zeros(6),
+                       np.eye(6), horizon=0)
+    rng = np.random.default_rng(3)
+    raw, filtered = [], []
+    for k in range(500):
+        truth = np.array([0.2 * np.sin(0.5 * k * dt), 0.0, 0.1])
+        z = truth + rng.normal(0.0, sigma, 3)
+        kf.predict()
+        x = kf.update(z)
+        if k > 100:
+            raw.append(np.linalg.norm(z - truth))
+            filtered.append(np.linalg.norm(x[:3] - truth))
+    assert np.mean(filtered) < 0.5 * np.mean(raw)
