@@ -124,3 +124,41 @@ def test_the_filter_reduces_the_noise_of_the_measurements() -> None:
             raw.append(np.linalg.norm(z - truth))
             filtered.append(np.linalg.norm(x[:3] - truth))
     assert np.mean(filtered) < 0.5 * np.mean(raw)
+
+
+def test_icubs_eyes_are_a_baseline_apart_and_look_ahead() -> None:
+    from redlearn.robots.icub_body import ICubBody
+    from redlearn.vision.icub_eyes import ICubEyes
+
+    eyes = ICubEyes()
+    body = ICubBody(20)
+    q = np.zeros(body.n)
+    head = body.pose(q, "head")
+    poses = eyes.poses(head.position, head.rotation)
+    assert np.linalg.norm(poses["left"].eye - poses["right"].eye) == pytest.approx(0.068)
+    assert poses["left"].eye[1] < poses["right"].eye[1]  # root_link's y is the robot's right
+    for pose in poses.values():
+        np.testing.assert_allclose(pose.forward, [-1.0, 0.0, 0.0], atol=1e-12)
+        np.testing.assert_allclose(pose.up, [0.0, 0.0, 1.0], atol=1e-12)
+    # turning the head turns the eyes with it: the yaw keeps them level (to the URDF's rounding
+    # of the yaw axis, 1e-6), the baseline kept
+    q[body.joints.index("neck_yaw")] = 0.4
+    head = body.pose(q, "head")
+    turned = eyes.poses(head.position, head.rotation)
+    assert np.linalg.norm(turned["left"].eye - turned["right"].eye) == pytest.approx(0.068)
+    assert turned["left"].forward[2] == pytest.approx(0.0, abs=1e-5)
+    assert abs(turned["left"].forward[1]) == pytest.approx(np.sin(0.4), abs=1e-5)
+    # straight ahead the board is 50° below the eyes (out of the 58° field); with the head
+    # pitched down 0.6 rad and turned 0.4 rad to its left, chapter 5's key 5 (the board's
+    # centre) is in view of both eyes
+    key5 = np.array([-0.28, -0.15, 0.05])
+    head0 = body.pose(np.zeros(body.n), "head")
+    for pose in eyes.poses(head0.position, head0.rotation).values():
+        uv = project(pixel_matrix(CAM, view_matrix(pose.eye, pose.forward, pose.up)), key5)
+        assert not np.all((uv > 0) & (uv < [CAM.width, CAM.height])), uv
+    q = np.zeros(body.n)
+    q[body.joints.index("neck_pitch")], q[body.joints.index("neck_yaw")] = -0.6, 0.4
+    head = body.pose(q, "head")
+    for pose in eyes.poses(head.position, head.rotation).values():
+        uv = project(pixel_matrix(CAM, view_matrix(pose.eye, pose.forward, pose.up)), key5)
+        assert np.all((uv > 0) & (uv < [CAM.width, CAM.height])), uv
