@@ -162,3 +162,83 @@ def test_icubs_eyes_are_a_baseline_apart_and_look_ahead() -> None:
     for pose in eyes.poses(head.position, head.rotation).values():
         uv = project(pixel_matrix(CAM, view_matrix(pose.eye, pose.forward, pose.up)), key5)
         assert np.all((uv > 0) & (uv < [CAM.width, CAM.height])), uv
+
+
+def _sensor_scene(settings):
+    from redlearn.robots.icub_body import ICubBody
+    from redlearn.vision.icub_eyes import ICubEyes
+    from redlearn.vision.sensor import StereoSensor
+
+    body = ICubBody(20)
+    q = np.zeros(body.n)
+    q[body.joints.index("neck_pitch")], q[body.joints.index("neck_yaw")] = -0.6, 0.4
+    head = body.pose(q, "head")
+    cid = pb.connect(pb.DIRECT)
+    sensor = StereoSensor(cid, CAM, ICubEyes().poses(head.position, head.rotation),
+                          {"fingertip": (255, 0, 0), "elbow": (0, 200, 0)}, settings,
+                          np.random.default_rng(0))
+    return cid, sensor
+
+
+def test_the_sensor_triangulates_its_markers_and_delivers_them_late() -> None:
+    from redlearn.vision.sensor import SensorSettings
+
+    cid, sensor = _sensor_scene(SensorSettings(rate=30.0, delay=0.07, pixel_noise=0.0))
+    try:
+        key5 = np.array([-0.26, -0.15, 0.05])
+        far = np.array([2.0, 3.0, 0.0])  # behind the robot: out of view
+        dt, got = 0.01, []
+        for k in range(12):
+            t = k * dt
+            if sensor.due(t):
+                sensor.capture(t, {"fingertip": key5, "elbow": far})
+            got += [(t, e) for e in sensor.ready(t)]
+        captured = [e.captured for _, e in got]
+        # 30 Hz on the loop's 100 Hz ticks: the frames due at 0, 1/30, 2/30, 1/10 s are taken at
+        # 0, 0.04, 0.07, 0.10 s; the first two are ready (70 ms later) by 0.11 s
+        np.testing.assert_allclose(captured, [0.0, 0.04], atol=1e-9)
+        for t, e in got:
+            assert t == pytest.approx(e.captured + 0.07, abs=0.01 + 1e-9)
+            assert np.linalg.norm(e.positions["fingertip"] - key5) < 1e-3
+            assert np.all(np.isnan(e.positions["elbow"]))
+        assert sensor.frames == 2 * 4  # captures at 0, 1/30, 2/30, 3/30 s
+    finally:
+        pb.disconnect(cid)
+
+
+def test_the_filter_takes_the_delay_out_of_the_sensors_estimate() -> None:
+    """A fingertip on chapter 5's circle (2 rad/s, 5 cm) seen at 30 Hz with 70 ms of delay and
+    0.5 px of noise: the raw estimate lags by ~7 mm, the velocity-driven filter (fed the true
+    velocity, as a perfect Ĵ q̇) applies each estimate at its capture time and is within ~1 mm."""
+    from redlearn.vision.sensor import SensorSettings
+
+    cid, sensor = _sensor_scene(SensorSettings(rate=30.0, delay=0.07, pixel_noise=0.5))
+    try:
+        dt, w, r = 0.01, 2.0, 0.05
+        centre = np.array([-0.26, -0.15, 0.05])
+
+        def pos(t):
+            return centre + r * np.array([0.0, np.cos(w * t), np.sin(w * t)])
+
+        def vel(t):
+            return r * w * np.array([0.0, -np.sin(w * t), np.cos(w * t)])
+
+        kf = DelayedKalman(velocity_driven(dt, vel_std=0.01, meas_std=0.001), pos(0.0),
+                           1e-4 * np.eye(3), horizon=20)
+        latest = None
+        raw, filt = [], []
+        for k in range(300):
+            t = k * dt
+            if sensor.due(t):
+                sensor.capture(t, {"fingertip": pos(t), "elbow": np.array([2.0, 3.0, 0.0])})
+            for e in sensor.ready(t):
+                kf.update(e.positions["fingertip"], age=int(round((t - e.captured) / dt)))
+                latest = e.positions["fingertip"]
+            if latest is not None and t > 1.0:
+                raw.append(np.linalg.norm(latest - pos(t)))
+                filt.append(np.linalg.norm(kf.x - pos(t)))
+            kf.predict(vel(t))
+        assert np.mean(raw) > 5e-3
+        assert np.mean(filt) < 1.5e-3 and np.mean(filt) < 0.25 * np.mean(raw)
+    finally:
+        pb.disconnect(cid)
