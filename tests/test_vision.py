@@ -208,8 +208,10 @@ def test_the_sensor_triangulates_its_markers_and_delivers_them_late() -> None:
 
 def test_the_filter_takes_the_delay_out_of_the_sensors_estimate() -> None:
     """A fingertip on chapter 5's circle (2 rad/s, 5 cm) seen at 30 Hz with 70 ms of delay and
-    0.5 px of noise: the raw estimate lags by ~7 mm, the velocity-driven filter (fed the true
-    velocity, as a perfect Ĵ q̇) applies each estimate at its capture time and is within ~1 mm."""
+    0.5 px of noise: the raw estimate is ~9 mm off (the lag and the noise), the velocity-driven
+    filter (fed the true velocity, as a perfect Ĵ q̇; the measurement's std 3 mm, the sensor's at
+    that noise, bench/bench_vision.py) applies each estimate at its capture time and is within
+    ~1 mm."""
     from redlearn.vision.sensor import SensorSettings
 
     cid, sensor = _sensor_scene(SensorSettings(rate=30.0, delay=0.07, pixel_noise=0.5))
@@ -223,7 +225,7 @@ def test_the_filter_takes_the_delay_out_of_the_sensors_estimate() -> None:
         def vel(t):
             return r * w * np.array([0.0, -np.sin(w * t), np.cos(w * t)])
 
-        kf = DelayedKalman(velocity_driven(dt, vel_std=0.01, meas_std=0.001), pos(0.0),
+        kf = DelayedKalman(velocity_driven(dt, vel_std=0.01, meas_std=0.003), pos(0.0),
                            1e-4 * np.eye(3), horizon=20)
         latest = None
         raw, filt = [], []
