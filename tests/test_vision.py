@@ -244,3 +244,48 @@ def test_the_filter_takes_the_delay_out_of_the_sensors_estimate() -> None:
         assert np.mean(filt) < 1.5e-3 and np.mean(filt) < 0.25 * np.mean(raw)
     finally:
         pb.disconnect(cid)
+
+
+def test_the_loop_reads_the_filtered_vision_estimate_on_chapter_5s_robot() -> None:
+    """Chapter 5's arm on the robot backend seen by iCub's eyes (the head turned to the
+    board): the points the loop reads are the filters' estimates, within a few mm of the
+    fingertip's true position while the arm moves (2.3 mm on average), closer to it than the
+    last delayed estimate itself (8 mm), and through the frames that miss it."""
+    from pathlib import Path
+
+    import yaml
+
+    from redlearn.robots.icub import ICubArm
+    from redlearn.robots.icub_body import ICubBody
+    from redlearn.sim.icub_backend import ICubPyBullet
+    from redlearn.vision.closed_loop import VisionBackend
+    from redlearn.vision.icub_eyes import ICubEyes
+    from redlearn.vision.sensor import SensorSettings, StereoSensor
+
+    cfg = yaml.safe_load((Path(__file__).resolve().parents[1]
+                          / "workflow/config/full.yaml").read_text())["ch5"]
+    body = ICubBody(20)
+    q = np.zeros(body.n)
+    q[body.joints.index("neck_pitch")], q[body.joints.index("neck_yaw")] = -0.6, 0.4
+    head = body.pose(q, "head")
+    arm = ICubArm()
+    q0 = np.deg2rad([-30.0, 30.0, 0.0, 45.0])
+    with ICubPyBullet(arm, "robot", cfg["backends"]["robot"], 0.01, q0) as sim:
+        sensor = StereoSensor(sim.cid, CAM, ICubEyes().poses(head.position, head.rotation),
+                              {"fingertip": (255, 0, 0)}, SensorSettings(pixel_noise=0.5),
+                              np.random.default_rng(0))
+        seen = VisionBackend(sim, sensor, ["fingertip"])
+        est, raw = [], []
+        for k in range(300):
+            seen.step(0.2 * np.sin(2.0 * k * 0.01) * np.array([1.0, -1.0, 0.5, 1.0]))
+            true = sim.point_positions(["fingertip"])[0]
+            if k > 100 and seen.estimates:
+                est.append(np.linalg.norm(seen.frame_positions(["fingertip"])[0] - true))
+                raw.append(np.linalg.norm(seen.estimates[-1].positions["fingertip"] - true))
+        # at the bottom of its swing the fingertip leaves the images (misses, NaN): the filters
+        # coast on J q̇ through them
+        assert sensor.frames > 150 and 0 < np.isnan(raw).sum() < 0.5 * len(raw)
+        assert np.mean(est) < 3e-3 and np.mean(est) < np.nanmean(raw)
+        # what the loop reads for another point is still the backend's own
+        np.testing.assert_array_equal(seen.frame_positions(["elbow"]),
+                                      sim.frame_positions(["elbow"]))
