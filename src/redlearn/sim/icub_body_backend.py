@@ -96,6 +96,12 @@ class ICubBodyPyBullet(JointControlled):
                             joint_gains(body, params), dt)
         p.setPhysicsEngineParameter(numSolverIterations=int(params["solver_iterations"]),
                                     physicsClientId=self.cid)
+        # what every substep passes to the motors and checks against, built once
+        limit = self.p["torque_limit"]
+        self._forces = limit.tolist()
+        self._saturated_at = (1.0 - 1e-6) * limit
+        if self.backend == "simulator":
+            self._gains = (self.p["position_gain"].tolist(), self.p["velocity_gain"].tolist())
         self._add_board(board, links[f"link_{body.link_offset('left_hand')[0]}"])
         self.reset(q0)
 
@@ -107,29 +113,31 @@ class ICubBodyPyBullet(JointControlled):
         qd_cmd = np.asarray(qd_cmd, dtype=float)
         if qd_cmd.shape != (self.n,) or not np.all(np.isfinite(qd_cmd)):
             raise ValueError(f"q̇* must be {self.n} finite values, got {qd_cmd}")
-        par, target = self.p, self._tau
-        limit = par["torque_limit"]
-        forces = limit.tolist()
+        par, target, forces = self.p, self._tau, self._forces
         robot = self.backend == "robot"
+        if robot:
+            k_pos, e_max = par["k_pos"], float(par["integral_limit"])
+        else:
+            ref_step, targets_v = qd_cmd * self.sim_dt, qd_cmd.tolist()
+            position_gains, velocity_gains = self._gains
         for _ in range(self.substeps):
             if robot:
                 velocity_servo(self._true[0], qd_cmd, self._queue, self._head, self._enc,
-                               self._enc_head, self.q_ref, par["k_pos"],
-                               float(par["integral_limit"]), self._res, self.sim_dt,
-                               self._q_seen, self._qd_seen, target)
+                               self._enc_head, self.q_ref, k_pos, e_max, self._res,
+                               self.sim_dt, self._q_seen, self._qd_seen, target)
                 p.setJointMotorControlArray(self.body, self.joints, p.VELOCITY_CONTROL,
                                             targetVelocities=target.tolist(), forces=forces,
                                             physicsClientId=self.cid)
             else:
-                self.q_ref += qd_cmd * self.sim_dt
+                self.q_ref += ref_step
                 p.setJointMotorControlArray(
                     self.body, self.joints, p.POSITION_CONTROL,
-                    targetPositions=self.q_ref.tolist(), targetVelocities=qd_cmd.tolist(),
-                    forces=forces, positionGains=par["position_gain"].tolist(),
-                    velocityGains=par["velocity_gain"].tolist(), physicsClientId=self.cid)
+                    targetPositions=self.q_ref.tolist(), targetVelocities=targets_v,
+                    forces=forces, positionGains=position_gains, velocityGains=velocity_gains,
+                    physicsClientId=self.cid)
             p.stepSimulation(physicsClientId=self.cid)
             states = p.getJointStates(self.body, self.joints, physicsClientId=self.cid)
             self._true = (np.array([st[0] for st in states]), np.array([st[1] for st in states]))
             applied = np.abs([st[3] for st in states])
-            self.torque_saturated += int(np.any(applied >= (1.0 - 1e-6) * limit))
+            self.torque_saturated += int(np.any(applied >= self._saturated_at))
         self.t += self.dt

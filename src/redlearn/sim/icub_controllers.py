@@ -42,27 +42,30 @@ def _read_encoders(q_true, enc, enc_head, resolution, sim_dt, q_seen, qd_seen) -
 
 
 @njit(cache=True)
-def _delayed_reference(cmd, queue, head, q_ref, q_seen, e_max, sim_dt, cmd_d, err) -> None:
-    """The command q̇* enters the latency ring ``queue`` (one row per substep of delay,
-    ``head[0]`` the oldest) and the oldest, q̇*_d, leaves it; then q_ref ← q_ref + q̇*_d sim_dt
-    with |q_ref − q̂| ≤ e_max (anti-windup). Writes q̇*_d and q_ref − q̂."""
-    L = queue.shape[0]
-    h = head[0]
-    for i in range(cmd.shape[0]):
-        if L > 0:
-            cmd_d[i] = queue[h, i]
-            queue[h, i] = cmd[i]
-        else:
-            cmd_d[i] = cmd[i]
-        e = q_ref[i] + cmd_d[i] * sim_dt - q_seen[i]
-        if e > e_max:
-            e = e_max
-        elif e < -e_max:
-            e = -e_max
-        q_ref[i] = q_seen[i] + e
-        err[i] = e
-    if L > 0:
-        head[0] = (h + 1) % L
+def _delayed_reference(i, cmd, queue, h, q_ref, q_seen, e_max, sim_dt):
+    """Joint i's command q̇*_i enters the latency ring ``queue`` (one row per substep of delay,
+    row ``h`` the oldest) and the oldest, q̇*_d, leaves it; then q_ref ← q_ref + q̇*_d sim_dt
+    with |q_ref − q̂| ≤ e_max (anti-windup). Returns (q̇*_d, q_ref − q̂); the caller moves the
+    ring on (:func:`_advance`) once every joint has been through."""
+    if queue.shape[0] > 0:
+        cmd_d = queue[h, i]
+        queue[h, i] = cmd[i]
+    else:
+        cmd_d = cmd[i]
+    e = q_ref[i] + cmd_d * sim_dt - q_seen[i]
+    if e > e_max:
+        e = e_max
+    elif e < -e_max:
+        e = -e_max
+    q_ref[i] = q_seen[i] + e
+    return cmd_d, e
+
+
+@njit(cache=True)
+def _advance(head, queue) -> None:
+    """The latency ring's oldest row moves on by one substep."""
+    if queue.shape[0] > 0:
+        head[0] = (head[0] + 1) % queue.shape[0]
 
 
 @njit(cache=True)
@@ -73,13 +76,12 @@ def velocity_pid(q_true, cmd, queue, head, enc, enc_head, q_ref, kv, ki, e_max, 
     τ = sat(K_v (q̇*_d − q̂̇) + K_i (q_ref − q̂), ±τ_max) (K_i (q_ref − q̂) is the integral term
     of the velocity error). Writes what the loop sees (q̂, q̂̇) and τ; returns 1 if a torque
     hit its limit, else 0."""
-    n = q_true.shape[0]
-    cmd_d, err = np.empty(n), np.empty(n)
     _read_encoders(q_true, enc, enc_head, resolution, sim_dt, q_seen, qd_seen)
-    _delayed_reference(cmd, queue, head, q_ref, q_seen, e_max, sim_dt, cmd_d, err)
+    h = head[0]
     sat = 0
-    for i in range(n):
-        t = kv[i] * (cmd_d[i] - qd_seen[i]) + ki[i] * err[i]
+    for i in range(q_true.shape[0]):
+        cmd_d, e = _delayed_reference(i, cmd, queue, h, q_ref, q_seen, e_max, sim_dt)
+        t = kv[i] * (cmd_d - qd_seen[i]) + ki[i] * e
         if t > tau_max[i]:
             t = tau_max[i]
             sat = 1
@@ -87,6 +89,7 @@ def velocity_pid(q_true, cmd, queue, head, enc, enc_head, q_ref, kv, ki, e_max, 
             t = -tau_max[i]
             sat = 1
         tau[i] = t
+    _advance(head, queue)
     return sat
 
 
@@ -98,9 +101,9 @@ def velocity_servo(q_true, cmd, queue, head, enc, enc_head, q_ref, k_pos, e_max,
     q̇*_d + K_pos (q_ref − q̂) (the motor, a stiff velocity servo with a limited torque, is the
     simulator's: PyBullet's implicit velocity motor). Writes what the loop sees (q̂, q̂̇) and
     the target velocities."""
-    n = q_true.shape[0]
-    cmd_d, err = np.empty(n), np.empty(n)
     _read_encoders(q_true, enc, enc_head, resolution, sim_dt, q_seen, qd_seen)
-    _delayed_reference(cmd, queue, head, q_ref, q_seen, e_max, sim_dt, cmd_d, err)
-    for i in range(n):
-        target[i] = cmd_d[i] + k_pos[i] * err[i]
+    h = head[0]
+    for i in range(q_true.shape[0]):
+        cmd_d, e = _delayed_reference(i, cmd, queue, h, q_ref, q_seen, e_max, sim_dt)
+        target[i] = cmd_d + k_pos[i] * e
+    _advance(head, queue)

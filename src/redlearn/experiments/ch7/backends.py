@@ -76,7 +76,7 @@ def _reach(body: ICubBody, fns, run, backend: str, params: dict[str, Any], settl
            ) -> tuple[pd.DataFrame, dict[str, float]]:
     """The held-out goal pairs on the backend: the per-goal rows and the scores."""
     from redlearn.experiments.ch7.reach import goal_pairs, reach
-    from redlearn.experiments.ch7.scaling import REACHED_M
+    from redlearn.experiments.ch7.scaling import hand_error_scores
 
     goals, _ = goal_pairs(body, np.random.default_rng(run.test_seed), run.n_goals)
     q0 = 0.5 * (body.lower + body.upper)
@@ -89,9 +89,7 @@ def _reach(body: ICubBody, fns, run, backend: str, params: dict[str, Any], settl
     ts = pd.DataFrame(rows, columns=["goal", "task", "error"])
     hands = ts[ts.task != GAZE].error.to_numpy()
     gaze = ts[ts.task == GAZE].error.to_numpy()
-    return ts, {"median_error_m": float(np.median(hands)),
-                "p90_error_m": float(np.percentile(hands, 90)),
-                "reached_fraction": float(np.mean(hands < REACHED_M)),
+    return ts, {**hand_error_scores(hands),
                 "saturated_fraction": float(np.mean(saturated)),
                 "median_gaze_error_rad": float(np.median(gaze)) if gaze.size else np.nan}
 

@@ -119,6 +119,15 @@ def _track(body, models, goals, q0, kp, duration, loop, plant: PlantFactory | No
         return track(body, models, goals, q0, kp, duration, loop, sim)
 
 
+def _left_hand_goals(body: ICubBody, q0: np.ndarray, left: Goal) -> dict[str, Goal]:
+    """The left hand's goal source, then, if the body has the right hand, its start held."""
+    goals: dict[str, Goal] = {"left_hand": left}
+    if "right_hand" in body.points:
+        hold = body.position(q0, "right_hand")
+        goals["right_hand"] = lambda x, t: hold
+    return goals
+
+
 def _as_ch5(ts: pd.DataFrame, hand: str) -> pd.DataFrame:
     """A hand's series in chapter 5's columns (on the kinematic loop measured = true and no
     contact)."""
@@ -142,16 +151,14 @@ def run_numpad(body: ICubBody, models: Mapping[str, JacobianModel], ch5: dict[st
     q0 = start_posture(body, numpad["initial_posture_deg"])
     keys = KeySequence(key_positions(board), list(numpad["sequence"]), numpad["press_tol"],
                        board)
-    goals: dict[str, Goal] = {"left_hand": lambda x, t: keys.reference(x, t).position}
-    if "right_hand" in body.points:
-        hold = body.position(q0, "right_hand")
-        goals["right_hand"] = lambda x, t: hold
+    goals = _left_hand_goals(body, q0, lambda x, t: keys.reference(x, t).position)
     ts = _track(body, models, goals, q0, float(numpad["kp"]), float(numpad["duration"]), loop,
                 plant)
     pressed = keys.pressed
     dev = segment_deviation(_as_ch5(ts, "left_hand"), pressed, board)
     drift = (np.linalg.norm(ts[["right_hand_x", "right_hand_y", "right_hand_z"]].to_numpy()
-                            - hold, axis=1).max() if "right_hand" in goals else np.nan)
+                            - body.position(q0, "right_hand"), axis=1).max()
+             if "right_hand" in goals else np.nan)
     done = len(pressed) == len(numpad["sequence"])
     return ts, {"keys_pressed": float(len(pressed)),
                 "sequence_time": pressed[-1][0] if done else np.nan,
@@ -174,10 +181,7 @@ def run_circle(body: ICubBody, models: Mapping[str, JacobianModel], ch5: dict[st
     centre = np.array([float(board["plane_x"]), *(float(v) for v in board["centre_yz"])])
     ref = circle_reference(centre, float(circle["radius"]), 2.0 * np.pi / float(circle["omega"]),
                            plane=(1, 2))
-    goals: dict[str, Goal] = {"left_hand": lambda x, t: ref.reference(x, t).position}
-    if "right_hand" in body.points:
-        hold = body.position(q0, "right_hand")
-        goals["right_hand"] = lambda x, t: hold
+    goals = _left_hand_goals(body, q0, lambda x, t: ref.reference(x, t).position)
     ts = _track(body, models, goals, q0, float(circle["kp"]), float(circle["duration"]), loop,
                 plant)
     scores = circle_scores(_as_ch5(ts, "left_hand"), {**circle, "board": board})

@@ -51,6 +51,15 @@ REACHED_M = 0.01
 """A hand within this distance of its goal at the end of the reach has reached it (1 cm)."""
 
 
+def hand_error_scores(errors: np.ndarray) -> dict[str, float]:
+    """The reach's scores of the hands' final distances to their goals (m): median, 90th
+    percentile, and the fraction within :data:`REACHED_M`."""
+    err = np.asarray(errors, dtype=float)
+    return {"median_error_m": float(np.median(err)),
+            "p90_error_m": float(np.percentile(err, 90)),
+            "reached_fraction": float(np.mean(err < REACHED_M))}
+
+
 @dataclass(frozen=True)
 class ScalingRun:
     """What one job runs: the body's degrees of freedom, the learner and its parameters, the
@@ -135,9 +144,7 @@ def run_scaling(run: ScalingRun) -> pd.DataFrame:
         rows.append({"dof": run.dof, "learner": run.learner, "exploration": run.exploration,
                      "seed": run.seed, "samples": budget, "learn_seconds": learning,
                      "model_size": sum(m.size for m in models.values()),
-                     "median_error_m": float(np.median(err)),
-                     "p90_error_m": float(np.percentile(err, 90)),
-                     "reached_fraction": float(np.mean(err < REACHED_M)),
+                     **hand_error_scores(err),
                      "jacobian_error": jacobian_error(body, models, Q_test),
                      # NaN for a body with one arm: nothing to collide
                      "arms_contact_fraction": contacts / len(goals) if clearance else np.nan,
