@@ -23,7 +23,8 @@
 # encoders and latency). This version holds §5.2 (the LWPR models of the fingertip and the elbow,
 # the tuning of init_D and the two readings of the unit of q) and §5.3 (Fig 5.2, two
 # incompatible tasks; Fig 5.4, the numpad; Fig 5.6-5.7, the circle; on both backends), then, not
-# in the thesis, XCSF beside LWPR, the refinement on the robot and a stiffness sweep. A stage
+# in the thesis, XCSF beside LWPR, the refinement on the robot, a stiffness sweep and vision
+# (§5.4, §7.2.3: the loop closed on iCub's eye cameras, issue 29). A stage
 # not run in this profile is reported as missing. The last section reads the runs directly: one
 # seed's time series on both backends, their scores side by side, and one ledger number
 # recomputed from the per-run values (and checked).
@@ -385,6 +386,88 @@ if chapter_runs is not None and chapter_runs.case.str.startswith("circle_").any(
             .pivot_table(index=["model", "seed"], columns=["metric", "backend"], values="value"))
 else:
     print("missing: no circle runs in metrics_runs.csv (the stage has not run in this profile)")
+
+# %% [markdown]
+# ### Vision (§5.4, §7.2.3, Fig 7.1; issue 29)
+#
+# iCub's two eye cameras (320×240 at 30 Hz, 70 ms of processing delay) watch a red marker on
+# the fingertip; each frame is rendered by PyBullet, the marker found by its colour and
+# triangulated, and a Kalman filter applies each late estimate at its capture time. The robot
+# backend runs on two bodies: one the analytic model describes (`exact`) and one whose hand
+# sits a few millimetres and degrees off (`hand_off`, the fingertip 7.9 mm from the model's).
+# Runs are named `<sensing>-<model>@<body>`: the task error from the filtered vision estimate
+# (`vision`) or from the analytic model at the encoders (`encoders`, chapter 5's loop).
+# The cells show one camera frame, the estimate's error against depth, the filtered estimate
+# beside the raw one through seed SEED's circle, and the scores vision against encoders.
+
+# %%
+# One camera frame of seed SEED's circle closed on vision (frame.npz: both eyes' images, the
+# detected marker, the loop's estimate and the truth reprojected, in pixels).
+import json  # noqa: E402
+
+VISION = CH5 / "vision"
+frames = sorted(VISION.glob(f"circle/*/vision-*/seed{SEED}/frame.npz"))
+if frames:
+    with np.load(frames[-1], allow_pickle=False) as npz:
+        frame = {k: npz[k] for k in npz.files}
+    header = json.loads(str(frame["header"]))
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    for ax, side in zip(axes, ("left", "right")):
+        ax.imshow(frame[f"image_{side}"])
+        for key, marker, color in (("truth", "x", "yellow"), ("detected", "+", "cyan"),
+                                   ("estimate", "o", "magenta")):
+            u, v = frame[f"{key}_{side}"]
+            ax.plot(u, v, marker, mfc="none", color=color, ms=9, label=key)
+        ax.set(xticks=[], yticks=[], title=f"{frames[-1].parts[-3]}@{frames[-1].parts[-4]}, "
+               f"{side} eye, t = {header['t']:.2f} s")
+    axes[0].legend(fontsize=7, loc="lower left")
+    plt.show()
+else:
+    print(f"missing: {VISION}/circle/*/vision-*/seed{SEED}/frame.npz (the stage has not run)")
+if (VISION / "accuracy.csv").is_file():
+    acc = pd.read_csv(VISION / "accuracy.csv")
+    display((acc.groupby(["depth", "pixel_noise"]).error.median() * 1e3).unstack()
+            .rename_axis(columns="pixel noise (px)").style.format("{:.2f}")
+            .set_caption("median triangulation error (mm) against depth (m)"))
+else:
+    print(f"missing: {VISION / 'accuracy.csv'}")
+
+# %%
+# Seed SEED's circle closed on vision: what the loop read (the filtered estimate) and the last
+# delivered raw estimate, each against the true fingertip.
+paths = sorted(VISION.glob(f"circle/*/vision-*/seed{SEED}/timeseries.parquet"))
+if paths:
+    fig, ax = plt.subplots(figsize=(9, 3.5))
+    for path in paths:
+        ts = pd.read_parquet(path)
+        truth = ts[["true_x", "true_y", "true_z"]].to_numpy()
+        name = f"{path.parts[-3]}@{path.parts[-4]}"
+        seen = ((ts[["x", "y", "z"]].to_numpy() - truth) ** 2).sum(axis=1) ** 0.5
+        raw = ((ts[["raw_x", "raw_y", "raw_z"]].to_numpy() - truth) ** 2).sum(axis=1) ** 0.5
+        line, = ax.plot(ts.t, 1e3 * seen, lw=0.8, label=f"{name}, filtered")
+        ax.plot(ts.t, 1e3 * raw, lw=0.6, ls=":", color=line.get_color(), label=f"{name}, raw")
+    ax.set(xlabel="t (s)", ylabel="distance to the true fingertip (mm)", yscale="log")
+    ax.legend(fontsize=6, ncol=2)
+    plt.show()
+else:
+    print(f"missing: {VISION}/circle/*/vision-*/seed{SEED}/timeseries.parquet")
+
+# %%
+# Vision against the encoders, per seed (metrics_runs.csv): the true fingertip's circle and the
+# numpad's keys, and what the models learnt from the babbling against the body's truth.
+if chapter_runs is not None and chapter_runs.case.str.startswith("vision.").any():
+    runs = chapter_runs[chapter_runs.case.isin(["vision.circle", "vision.numpad"])].copy()
+    runs["metric"] = [m.rsplit(".", 1)[1] for m in runs.metric_id]
+    keep = ["true_roundness", "true_depth_rms", "keys_pressed", "seen_over_raw"]
+    display(runs[runs.metric.isin(keep)].pivot_table(index=["case", "model"], columns="metric",
+                                                     values="value", aggfunc="mean"))
+    learn = chapter_runs[chapter_runs.case == "vision.learn"].copy()
+    learn["metric"] = [m.rsplit(".", 1)[1] for m in learn.metric_id]
+    learn = learn[learn.metric.str.endswith("pos_rmse_m") | learn.metric.str.endswith(
+        "error_vision_over_encoders")]
+    display(learn.pivot_table(index="metric", columns="model", values="value", aggfunc="mean"))
+else:
+    print("missing: no vision runs in metrics_runs.csv (the stage has not run in this profile)")
 
 # %% [markdown]
 # ### One ledger number, recomputed

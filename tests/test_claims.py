@@ -262,8 +262,32 @@ def test_shipped_claims_file() -> None:
     ch5_beyond = {"ch5.stiffness.stiffer_better":
                   "ch5.stiffness.{model}.roundness_stiffest_over_default",
                   "ch5.refine.no_gain": "ch5.refine.{model}.roundness_after_over_before"}
+    # issue 29: vision, each claim on the bodies it names (<config>@<body>, <learner>@<body>)
+    ch5_vision = {
+        "ch5.vision.filter_beats_raw": "ch5.vision.circle.{model}.seen_over_raw",
+        "ch5.vision.model_quality": "ch5.vision.learn.{model}.error_vision_over_encoders",
+        "ch5.vision.model_quality_exact": "ch5.vision.learn.{model}.error_vision_over_encoders",
+        "ch5.vision.velocities_from_vision_harder":
+            "ch5.vision.learn.{model}.error_vision_over_encoders",
+        "ch5.vision.control_circle":
+            "ch5.vision.compare.{model}.circle_true_roundness_vision_over_encoders",
+        "ch5.vision.control_circle_exact":
+            "ch5.vision.compare.{model}.circle_true_roundness_vision_over_encoders",
+        "ch5.vision.control_numpad":
+            "ch5.vision.compare.{model}.numpad_keys_pressed_vision_minus_encoders",
+    }
     assert {k: c.metric for k, c in claims.items() if k.startswith("ch5.")} == {
-        **ch5, **ch5_tasks, **ch5_beyond}
+        **ch5, **ch5_tasks, **ch5_beyond, **ch5_vision}
+    vision = yaml.safe_load((ROOT / "workflow" / "config" / "full.yaml").read_text("utf-8"))[
+        "ch5"]["vision"]
+    for k in ch5_vision:
+        c = claims[k]
+        body = "exact" if k.endswith("_exact") else "hand_off"
+        assert c.must_hold == () and all(m.endswith(f"@{body}") for m in c.models)
+        assert body in vision["run_bodies"]
+        names = (vision["learn"]["learners"] if ".learn." in c.metric
+                 else vision["loop"]["configs"])
+        assert all(m.split("@")[0] in names for m in c.models), k
     for k in ch5_tasks:
         assert claims[k].must_hold == () and "lwpr" in claims[k].models
     for k in ch5:

@@ -382,4 +382,33 @@ def _ch5_checks(ch5: dict[str, Any]) -> list[str]:
             if isinstance(lat, (int, float)) and not _multiple(float(lat), float(sim_dt)):
                 messages.append(f"config key 'ch5.backends.{name}.latency': {lat} must be a "
                                 f"multiple of its sim_dt ({sim_dt})")
+    messages += _ch5_vision_checks(ch5)
+    return messages
+
+
+def _ch5_vision_checks(ch5: dict[str, Any]) -> list[str]:
+    """The vision stage's bodies exist, its seeds have their §5.2 LWPR models, a vision-refined
+    model is learnt when a run uses it, the babbling posture is within the limits."""
+    vision = ch5.get("vision", {})
+    messages = []
+    bodies = vision.get("bodies", {})
+    for i, b in enumerate(vision.get("run_bodies", [])):
+        if b not in bodies:
+            messages.append(f"config key 'ch5.vision.run_bodies.{i}': {b!r} is not one of "
+                            f"ch5.vision.bodies ({', '.join(sorted(bodies))})")
+    init_seeds = set(ch5.get("init", {}).get("seeds", []))
+    for i, s in enumerate(vision.get("seeds", []) if "lwpr" in ch5.get("models", []) else []):
+        if s not in init_seeds:
+            messages.append(f"config key 'ch5.vision.seeds.{i}': seed {s} has no §5.2 model "
+                            f"(ch5.init.seeds: {sorted(init_seeds)})")
+    configs = vision.get("loop", {}).get("configs", [])
+    learners = vision.get("learn", {}).get("learners", [])
+    if any(c.endswith("-lwpr_vision") for c in configs) and "lwpr_refined" not in learners:
+        messages.append("config key 'ch5.vision.loop.configs': lwpr_vision runs need "
+                        "lwpr_refined in ch5.vision.learn.learners")
+    lims = ch5.get("arm", {}).get("limits_deg", [])
+    for i, v in enumerate(vision.get("babble", {}).get("posture_deg", [])):
+        if i < len(lims) and not lims[i][0] <= v <= lims[i][1]:
+            messages.append(f"config key 'ch5.vision.babble.posture_deg.{i}': {v} is outside "
+                            f"ch5.arm.limits_deg.{i} {lims[i]}")
     return messages

@@ -811,6 +811,164 @@
     Not a thesis measurement: §5.4's argument made measurable (issue 12). The in-plane error
     and the largest depth of the same runs are in the metrics (…_stiffest_over_default).
 
+- id: ch5.vision.filter_beats_raw
+  chapter: 5
+  section: "7.2.3"
+  figure: "Fig 7.1"
+  statement: >-
+    operational space positions would be estimated from noisy sensors with delays induced by
+    image processing. Taking into account the estimated nature of the operational state
+    information provided by sensors implies that we call upon specific state estimation tools
+    such as Kalman filters
+  thesis_value: a Kalman filter is needed
+  unit: "1"
+  metric: "ch5.vision.circle.{model}.seen_over_raw"
+  criterion: {op: "<", value: 0.75}
+  criterion_text: >-
+    on the circle on the robot backend closed on vision (30 Hz, 70 ms of processing delay,
+    0.5 px of noise), the mean distance of the filtered estimate the loop reads to the true
+    fingertip, over the last delivered raw estimate's, after score_after: below 0.75 (the
+    filter removes at least a quarter of the delayed, noisy estimate's error)
+  models: [vision-analytic@hand_off, vision-lwpr@hand_off, vision-lwpr_vision@hand_off]
+  must_hold: []
+  note: >-
+    Not in the thesis's experiments (issue 29). The filter is velocity-driven (ν̂ = Ĵ q̇ of
+    the task model itself at the encoders) and applies each estimate at its capture time.
+    Criterion set before the full profile ran, after a probe of seed 0 (0.35 with the exact
+    Jacobian, 0.45 with the §5.2 LWPR one), which also chose ch5.vision.filter.vel_std = 0.2.
+
+- id: ch5.vision.model_quality
+  chapter: 5
+  section: "5.4"
+  figure: null
+  statement: >-
+    closing the control loop at the task level using exteroceptive sensor information results
+    in the possibility to compensate for model uncertainties. It should improve both the
+    quality of the learnt model and the resulting control
+  thesis_value: a better model
+  unit: "1"
+  metric: "ch5.vision.learn.{model}.error_vision_over_encoders"
+  criterion: {op: "<", value: 0.95}
+  criterion_text: >-
+    on a robot whose hand sits 5.8 mm and 4.7° off what the analytic model says (the fingertip
+    7.9 mm off), the fingertip's LWPR model learnt from 60 s of babbling seen by the cameras
+    (filtered estimates) against the same model learnt from the analytic model at the same
+    encoders (chapter 5's way): the position RMSE against the true body on held-out frames,
+    vision over encoders, below 0.95
+  models: [lwpr@hand_off, lwpr_refined@hand_off]
+  must_hold: []
+  note: >-
+    lwpr: from scratch; lwpr_refined: the seed's §5.2 model refined. LWPR's own error at the
+    thesis's parameters is about 8 mm here (it fits its exact targets no better), the size of
+    the body's error, so the gain is bounded by the learner, not the data: the data's own
+    error is in the metrics (the filtered estimate about 3 mm from the truth, the encoders' 7.9
+    mm). Criterion set before the full profile ran, after a probe of seed 0 (0.82 and 0.83).
+
+- id: ch5.vision.model_quality_exact
+  chapter: 5
+  section: "5.4"
+  figure: null
+  statement: >-
+    It should improve both the quality of the learnt model and the resulting control
+  thesis_value: a better model
+  unit: "1"
+  metric: "ch5.vision.learn.{model}.error_vision_over_encoders"
+  criterion: {op: "<", value: 0.95}
+  criterion_text: >-
+    as ch5.vision.model_quality on a robot the analytic model describes exactly (the encoders'
+    positions then the truth to their quantisation): vision over encoders below 0.95
+  models: [lwpr@exact, lwpr_refined@exact]
+  must_hold: []
+  note: >-
+    The thesis's claim where the model has nothing to compensate: vision can only add its
+    noise. Criterion set before the full profile ran, not probed.
+
+- id: ch5.vision.velocities_from_vision_harder
+  chapter: 5
+  section: "7.2.1"
+  figure: null
+  statement: >-
+    a problem may appear when learning such model on a real robot from external sensors ...
+    Using velocity kinematic data, the learnt model depends on operational velocities which
+    can only be reconstructed from the operational positions using the derivative of a position
+    sensor signal
+  thesis_value: harder from vision
+  unit: "1"
+  metric: "ch5.vision.learn.{model}.error_vision_over_encoders"
+  criterion: {op: ">", value: 1.0}
+  criterion_text: >-
+    XCSF's velocity kinematics learnt from the filtered vision velocities (the constant-velocity
+    filter's, the derivative of the position signal), on the body with the hand off, against
+    the same learnt from ν = J(q) q̇ at the encoders: the velocity NMSE against the truth,
+    vision over encoders, above 1 (worse from vision, where LWPR's positions are better:
+    ch5.vision.model_quality)
+  models: [xcsf@hand_off]
+  must_hold: []
+  note: >-
+    Criterion set before the full profile ran, after a probe of seed 0 (5.0).
+
+- id: ch5.vision.control_circle
+  chapter: 5
+  section: "5.4"
+  figure: null
+  statement: >-
+    closing the control loop at the task level using exteroceptive sensor information results
+    in the possibility to compensate for model uncertainties. It should improve both the
+    quality of the learnt model and the resulting control
+  thesis_value: a better circle
+  unit: "1"
+  metric: "ch5.vision.compare.{model}.circle_true_roundness_vision_over_encoders"
+  criterion: {op: "<", value: 0.9}
+  criterion_text: >-
+    the circle on the robot backend whose hand is off, the true fingertip's roundness with the
+    task error from the filtered vision estimate over the same with chapter 5's (the analytic
+    model at the encoders; for lwpr_vision, chapter 5's loop with its §5.2 model), learning
+    on: below 0.9
+  models: [vision-analytic@hand_off, vision-lwpr@hand_off, vision-lwpr_vision@hand_off]
+  must_hold: []
+  note: >-
+    Criterion set before the full profile ran, after a probe of seed 0 (0.20 with the exact
+    model, 0.94 with the §5.2 LWPR one, whose Jacobian error dominates the circle).
+
+- id: ch5.vision.control_numpad
+  chapter: 5
+  section: "5.4"
+  figure: null
+  statement: >-
+    closing the control loop at the task level using exteroceptive sensor information results
+    in the possibility to compensate for model uncertainties
+  thesis_value: compensated
+  unit: keys
+  metric: "ch5.vision.compare.{model}.numpad_keys_pressed_vision_minus_encoders"
+  criterion: {op: ">", value: 0.0}
+  criterion_text: >-
+    the numpad (1-5-9-3, a key pressed within 1 mm of depth as the loop sees it) on the robot
+    backend whose hand is off: more keys pressed closed on vision than on the encoders
+  models: [vision-analytic@hand_off, vision-lwpr@hand_off, vision-lwpr_vision@hand_off]
+  must_hold: []
+  note: >-
+    On the encoders the loop's fingertip (the model's) stays short of the board while the true
+    one touches it, so no key reads pressed. Criterion set before the full profile ran, after
+    a probe of seed 0 (4 keys against 0, with the exact and the §5.2 LWPR models).
+
+- id: ch5.vision.control_circle_exact
+  chapter: 5
+  section: "5.4"
+  figure: null
+  statement: >-
+    It should improve both the quality of the learnt model and the resulting control
+  thesis_value: a better circle
+  unit: "1"
+  metric: "ch5.vision.compare.{model}.circle_true_roundness_vision_over_encoders"
+  criterion: {op: "<", value: 0.9}
+  criterion_text: >-
+    as ch5.vision.control_circle on a robot the analytic model describes exactly: below 0.9
+  models: [vision-analytic@exact, vision-lwpr@exact, vision-lwpr_vision@exact]
+  must_hold: []
+  note: >-
+    Where the model has nothing to compensate. Criterion set before the full profile ran,
+    after a probe of seed 0 (1.8 with the exact model, 1.8 with the §5.2 LWPR one).
+
 - id: ch6.id_bootstrap.nmae_tau1
   chapter: 6
   section: "6.1.1"

@@ -234,6 +234,44 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
   stiffness:                    # not in the thesis (§5.4's argument): the circle on the robot backend, exact kinematics
     gain_scales: [1.0, 2.0]   # × the velocity PID's K_v and K_i (1 = ch5.backends.robot)
     torque_scales: [1.0]           # × its torque limits
+  vision:                       # §5.4, §7.2.3, Fig 7.1 (issue 29): iCub's eye cameras watch the fingertip on the robot backend (redlearn.experiments.ch5.vision)
+    seeds: [0]                  # each needs the seed's §5.2 lwpr model (ch5.init.seeds)
+    camera: {width: 320, height: 240, focal: 215.5}   # pixels; iCub's cameras (the stereoCalib example: fx 215.5 at 320×240)
+    neck: {neck_pitch: -0.69, neck_roll: -0.3, neck_yaw: 0.5}   # rad, the head turned to the board (neck pitch at iCub's -40° limit)
+    sensor:
+      rate: 30.0                # Hz, frames per second of both eyes
+      delay: 0.07               # s from capture to estimate (image processing; 50-100 ms is typical)
+      pixel_noise: 0.5          # px, std of each detected centroid
+      marker_radius: 0.008      # m, the coloured spheres on the fingertip (red) and the elbow (green)
+    filter:
+      accel_std: 1.5            # m/s², the constant-velocity filter the models learn from (no model of the arm)
+      meas_std: 0.003           # m, the estimate's std at the board (ch5_vision_accuracy: 3.5 mm at 0.3 m, 0.5 px)
+      vel_std: 0.2              # m/s, the loop's filter: the error of its prediction ν̂ = Ĵ q̇ (the learnt Jacobian)
+    bodies:                     # the robot's body; the analytic model is always ch5.arm's
+      exact: {offset_mm: [0.0, 0.0, 0.0], rpy_deg: [0.0, 0.0, 0.0]}
+      hand_off: {offset_mm: [4.0, -3.0, 3.0], rpy_deg: [3.0, -3.0, 2.0]}   # the hand on the forearm off by 5.8 mm and 4.7° (the fingertip 7.9 mm from the model's)
+    run_bodies: [hand_off]      # the bodies of ch5.vision.bodies the stage runs
+    babble:                     # what the cameras see to learn from: random joint goals around the board posture
+      posture_deg: [-20.0, 68.0, 54.0, 92.0]
+      range_deg: [15.0, 15.0, 20.0, 20.0]
+      hold: 1.5                 # s per goal
+      gain: 2.0                 # s⁻¹, q̇* = gain (q_goal − q̂), clipped
+      max_speed: 0.5            # rad/s
+      settle: 1.0               # s at rest first
+      duration: 10.0            # s (full: 60)
+    learn:
+      learners: [lwpr, lwpr_refined, xcsf]   # from scratch, the seed's §5.2 model refined, XCSF from scratch
+      passes: 2                 # each stream fed this many times, in a seeded random order
+      test_fraction: 0.2        # the babbling's last 20 % held out
+    loop:                       # the numpad and the circle (ch5.numpad, ch5.circle) on the robot backend
+      experiments: [numpad, circle]
+      configs: [encoders-lwpr, vision-lwpr, vision-lwpr_vision]   # <sensing>-<model>; lwpr_vision: the §5.2 model refined on vision
+      snapshot_at: 3.0          # s, the camera frame kept for the figure
+    accuracy:                   # the estimate's error against depth and pixel noise
+      depths: [0.3, 0.6]
+      pixel_noise: [0.0, 0.5, 1.0, 2.0]
+      n_points: 5
+      draws: 5
   backends:                     # the joint-level controllers, PyBullet dynamics under gravity for both
     simulator:                  # the thesis's ODE simulator: torque PID tracking q̇*, stiff, gravity compensated
       sim_dt: 0.001             # s, physics and PID rate

@@ -1026,6 +1026,127 @@ properties:
             default: [lwpr, lwpr_fixed_D]
           seeds: {$ref: "#/definitions/seed_list", default: [0, 1, 2]}
           trials: {description: numpad runs on the robot, learning on, type: integer, minimum: 1, default: 5}
+      vision:
+        description: §5.4, §7.2.3, Fig 7.1 (issue 29), iCub's eye cameras watching the fingertip on the robot backend
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          seeds: {description: each needs the seed's §5.2 lwpr model (ch5.init.seeds), $ref: "#/definitions/seed_list", default: [0, 1, 2]}
+          camera:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              width: {type: integer, minimum: 16, maximum: 1280, default: 320}
+              height: {type: integer, minimum: 16, maximum: 960, default: 240}
+              focal: {description: pixels, $ref: "#/definitions/positive", default: 215.5}
+          neck:
+            description: rad, the head's neck joints (neck_pitch, neck_roll, neck_yaw); unlisted ones at 0
+            type: object
+            additionalProperties: false
+            default: {neck_pitch: -0.69, neck_roll: -0.3, neck_yaw: 0.5}
+            properties:
+              neck_pitch: {type: number, minimum: -1.6, maximum: 1.6}
+              neck_roll: {type: number, minimum: -1.6, maximum: 1.6}
+              neck_yaw: {type: number, minimum: -1.6, maximum: 1.6}
+          sensor:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              rate: {description: Hz, type: number, exclusiveMinimum: 0, maximum: 1000, default: 30.0}
+              delay: {description: s from capture to estimate, type: number, minimum: 0, maximum: 1.0, default: 0.07}
+              pixel_noise: {description: px, std of a centroid, type: number, minimum: 0, maximum: 50, default: 0.5}
+              marker_radius: {description: m, type: number, exclusiveMinimum: 0, maximum: 0.1, default: 0.008}
+          filter:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              accel_std: {description: m/s², the learning stream's constant-velocity filter, $ref: "#/definitions/positive", default: 1.5}
+              meas_std: {description: m, the estimate's std, $ref: "#/definitions/positive", default: 0.003}
+              vel_std: {description: m/s, the loop's filter, error of ν̂ = Ĵ q̇, $ref: "#/definitions/positive", default: 0.2}
+          bodies:
+            description: the robot's bodies by name, each a rigid error of the hand on the forearm that the analytic model does not know
+            type: object
+            minProperties: 1
+            additionalProperties: false
+            patternProperties:
+              "^[a-z][a-z0-9_]*$":
+                type: object
+                additionalProperties: false
+                required: [offset_mm, rpy_deg]
+                properties:
+                  offset_mm: {type: array, items: {type: number, minimum: -100, maximum: 100}, minItems: 3, maxItems: 3}
+                  rpy_deg: {type: array, items: {type: number, minimum: -90, maximum: 90}, minItems: 3, maxItems: 3}
+            default:
+              exact: {offset_mm: [0.0, 0.0, 0.0], rpy_deg: [0.0, 0.0, 0.0]}
+              hand_off: {offset_mm: [4.0, -3.0, 3.0], rpy_deg: [3.0, -3.0, 2.0]}
+          run_bodies:
+            description: the bodies of ch5.vision.bodies the stage runs
+            type: array
+            items: {type: string}
+            minItems: 1
+            uniqueItems: true
+            default: [exact, hand_off]
+          babble:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              posture_deg: {type: array, items: {type: number}, minItems: 4, maxItems: 4, default: [-20.0, 68.0, 54.0, 92.0]}
+              range_deg: {type: array, items: {type: number, minimum: 0, maximum: 180}, minItems: 4, maxItems: 4, default: [15.0, 15.0, 20.0, 20.0]}
+              hold: {description: s per goal, $ref: "#/definitions/positive", default: 1.5}
+              gain: {description: s⁻¹, $ref: "#/definitions/positive", default: 2.0}
+              max_speed: {description: rad/s, $ref: "#/definitions/positive", default: 0.5}
+              settle: {description: s, $ref: "#/definitions/nonnegative", default: 1.0}
+              duration: {description: s of babbling (30 frames a second are rendered), type: number, exclusiveMinimum: 0, maximum: 3600, default: 60.0}
+          learn:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              learners:
+                type: array
+                items: {type: string, enum: [lwpr, lwpr_refined, xcsf]}
+                minItems: 1
+                uniqueItems: true
+                default: [lwpr, lwpr_refined, xcsf]
+              passes: {type: integer, minimum: 1, maximum: 1000, default: 10}
+              test_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.2}
+          loop:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              experiments:
+                type: array
+                items: {type: string, enum: [numpad, circle]}
+                minItems: 1
+                uniqueItems: true
+                default: [numpad, circle]
+              configs:
+                description: <sensing>-<model>; sensing encoders or vision, model analytic, lwpr (the seed's §5.2 model) or lwpr_vision (it refined on vision)
+                type: array
+                items: {type: string, enum: [encoders-analytic, vision-analytic, encoders-lwpr, vision-lwpr, encoders-lwpr_vision, vision-lwpr_vision]}
+                minItems: 1
+                uniqueItems: true
+                default: [encoders-analytic, vision-analytic, encoders-lwpr, vision-lwpr, vision-lwpr_vision]
+              snapshot_at: {description: s into a run, the camera frame kept, $ref: "#/definitions/nonnegative", default: 3.0}
+          accuracy:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              depths: {description: m, $ref: "#/definitions/positive_list", default: [0.2, 0.3, 0.4, 0.5, 0.6, 0.8, 1.0]}
+              pixel_noise:
+                type: array
+                items: {$ref: "#/definitions/nonnegative"}
+                minItems: 1
+                default: [0.0, 0.5, 1.0, 2.0]
+              n_points: {type: integer, minimum: 1, maximum: 10000, default: 20}
+              draws: {type: integer, minimum: 1, maximum: 1000, default: 5}
       stiffness:
         description: not in the thesis (§5.4), the circle on the robot backend with scaled velocity-PID gains and torque limits
         type: object

@@ -244,23 +244,32 @@ class ICubPyBullet(JointControlled):
         q0: initial joint positions (rad), at rest.
         board: optional contact surface.
         body: ``"reduced"`` or ``"pruned"`` (:data:`BODIES`).
+        body_arm: the arm the simulator's body is built from, when it differs from the
+            model ``arm`` the loop computes with (issue 29 §3: a hand placed a few
+            millimetres and degrees off what the model says); ``reduced`` body only. The
+            controlled points' true positions are this arm's; ``frame_positions`` on ``robot``
+            stay the model's at the encoders.
     """
 
     space_dim = 3  # positions of the controlled points are 3-D
 
     def __init__(self, arm: ICubArm, backend: str, params: dict, dt: float,
-                 q0: np.ndarray, board: Board | None = None, body: str = "reduced") -> None:
+                 q0: np.ndarray, board: Board | None = None, body: str = "reduced",
+                 body_arm: ICubArm | None = None) -> None:
         if body not in BODIES:
             raise ValueError(f"body must be one of {BODIES}, got {body!r}")
+        if body_arm is not None and body != "reduced":
+            raise ValueError("body_arm needs the reduced body")
         self.arm = arm
-        links = self._start(arm.to_urdf() if body == "reduced" else reduced_urdf(arm.spec),
+        real = arm if body_arm is None else body_arm
+        links = self._start(real.to_urdf() if body == "reduced" else reduced_urdf(arm.spec),
                             ARM_JOINTS, arm.spec.gravity, backend, params, dt)
         # the controlled points: a link of the URDF and an offset in its frame
         self._point_link: dict[str, int] = {}
         self._point_offset: dict[str, np.ndarray] = {}
         for name, (link, offset) in arm.spec.points.items():
             if body == "reduced":
-                i, off = arm.link_offset(name)
+                i, off = real.link_offset(name)
                 link, offset = f"link{i + 1}", off
             if link not in links:
                 raise ValueError(f"points.{name}: no link {link!r} on the arm")

@@ -56,3 +56,17 @@ class ICubEyes:
         p = np.asarray(head_position, dtype=float)
         return {side: EyePose(p + R @ off, R @ self._forward, R @ self._up)
                 for side, off in self._offsets.items()}
+
+
+def eyes_at(neck: dict[str, float]) -> dict[str, EyePose]:
+    """Both eyes' poses with the head turned by the neck joints ``neck`` (name → rad, e.g.
+    ``{"neck_pitch": -0.6, "neck_yaw": 0.4}``; unlisted joints of the upper body at 0)."""
+    body = ICubBody(20)
+    q = np.zeros(body.n)
+    for name, angle in neck.items():
+        if name not in body.joints:
+            raise ValueError(f"no joint {name!r} on the upper body (neck joints: "
+                             f"{[j for j in body.joints if j.startswith('neck')]})")
+        q[body.joints.index(name)] = float(angle)
+    head = body.pose(q, "head")
+    return ICubEyes().poses(head.position, head.rotation)

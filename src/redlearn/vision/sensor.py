@@ -83,19 +83,7 @@ class StereoSensor:
     def capture(self, t: float, positions: Mapping[str, np.ndarray]) -> Estimate:
         """Place the markers at their true ``positions``, render both eyes, detect,
         triangulate; the estimate is delivered by :meth:`ready` from t + delay."""
-        for name, x in positions.items():
-            p.resetBasePositionAndOrientation(self._bodies[name], np.asarray(x).tolist(),
-                                              [0.0, 0.0, 0.0, 1.0], physicsClientId=self.client)
-        pixels: dict[str, dict[str, np.ndarray]] = {}
-        for side, view in self.views.items():
-            image = render(self.camera, view, self.client)
-            self.frames += 1
-            pixels[side] = {}
-            for name, rgb in self.colors.items():
-                uv = detect(image, rgb)
-                if self.settings.pixel_noise > 0 and np.all(np.isfinite(uv)):
-                    uv = uv + self.rng.normal(0.0, self.settings.pixel_noise, 2)
-                pixels[side][name] = uv
+        pixels, _ = self.look(positions)
         sides = list(self.views)
         estimate = Estimate(t, {name: triangulate([self.P[s] for s in sides],
                                                   [pixels[s][name] for s in sides])
@@ -103,6 +91,29 @@ class StereoSensor:
         self._pending.append((t + self.settings.delay, estimate))
         self._next += 1.0 / self.settings.rate
         return estimate
+
+    def look(self, positions: Mapping[str, np.ndarray], keep: bool = False
+             ) -> tuple[dict[str, dict[str, np.ndarray]], dict[str, np.ndarray]]:
+        """Place the markers at ``positions``, render both eyes and find each marker in each
+        image (the centroid plus the pixel noise; NaN: a miss). Returns the detections (eye →
+        marker → pixel) and, with ``keep``, the images (eye → H×W×3 RGB), for the figures."""
+        for name, x in positions.items():
+            p.resetBasePositionAndOrientation(self._bodies[name], np.asarray(x).tolist(),
+                                              [0.0, 0.0, 0.0, 1.0], physicsClientId=self.client)
+        pixels: dict[str, dict[str, np.ndarray]] = {}
+        images: dict[str, np.ndarray] = {}
+        for side, view in self.views.items():
+            image = render(self.camera, view, self.client)
+            self.frames += 1
+            if keep:
+                images[side] = image
+            pixels[side] = {}
+            for name, rgb in self.colors.items():
+                uv = detect(image, rgb)
+                if self.settings.pixel_noise > 0 and np.all(np.isfinite(uv)):
+                    uv = uv + self.rng.normal(0.0, self.settings.pixel_noise, 2)
+                pixels[side][name] = uv
+        return pixels, images
 
     def ready(self, t: float) -> list[Estimate]:
         """The estimates whose processing has finished by ``t``, oldest first."""
