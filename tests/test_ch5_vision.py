@@ -34,9 +34,13 @@ def test_the_hand_off_body_moves_the_fingertip_only_by_its_rigid_error() -> None
     assert np.std(d, axis=0).max() > 1e-3
     for q in Q[:5]:  # the elbow is before the wrist: untouched
         np.testing.assert_array_equal(real.position(q, "elbow"), model.position(q, "elbow"))
-    # no error: the same positions, bit for bit
-    np.testing.assert_array_equal(vision.body_arm(CH5["arm"], ZERO).position(Q[0]),
-                                  model.position(Q[0]))
+    # no error: chapter 5's own arm, bit for bit
+    from redlearn.robots.icub import ICubArm, ICubArmSpec
+
+    ch5_arm = ICubArm(ICubArmSpec.from_config(CH5["arm"]))
+    for q in Q[:5]:
+        for point in ("fingertip", "elbow"):
+            np.testing.assert_array_equal(model.position(q, point), ch5_arm.position(q, point))
 
 
 def test_the_robot_body_is_the_real_arm_and_the_loop_sees_the_model() -> None:
@@ -100,7 +104,7 @@ def test_the_streams_are_the_filter_the_raw_estimate_and_the_model_at_the_encode
     data = _synthetic_babble(model, real, 20.0, 0.002, 0)
     s = vision_learn.streams(data, model, 0.01, VISION["filter"])
     Q, _, X_enc, _ = s["encoders"]
-    np.testing.assert_array_equal(X_enc, model.positions_velocities(Q, Q)[0])
+    np.testing.assert_allclose(X_enc, [model.position(q) for q in Q], atol=1e-12)
     err = {k: np.sqrt(np.mean(np.sum((v[2] - data["true_fingertip"]) ** 2, axis=1)))
            for k, v in s.items()}
     # the encoders' targets are the model's, 7.9 mm off the body; the filter is closer to the
@@ -222,7 +226,8 @@ def test_bad_vision_config_values_are_named() -> None:
     assert "config key 'ch5.vision.run_bodies.1'" in errors(cfg)
     cfg = copy.deepcopy(FULL)
     cfg["ch5"]["vision"]["learn"]["learners"] = ["lwpr", "xcsf"]
-    assert "ch5.vision.loop.configs" in errors(cfg) and "lwpr_refined" in errors(cfg)
+    assert "config key 'ch5.vision.learn.learners'" in errors(cfg)
+    assert "lwpr_refined" in errors(cfg)
     cfg = copy.deepcopy(FULL)
     cfg["ch5"]["vision"]["seeds"] = [0, 7]
     assert "config key 'ch5.vision.seeds.1'" in errors(cfg)
@@ -237,16 +242,70 @@ def test_bad_vision_config_values_are_named() -> None:
 def test_the_exact_body_on_the_encoders_is_chapter_5s_robot_circle() -> None:
     """The vision stage's baseline on the body the model knows is chapter 5's own robot loop:
     the same commands, the same arm, bit for bit."""
+    from redlearn.control.models import AnalyticTaskModel
     from redlearn.experiments.ch5 import board
+    from redlearn.robots.icub import ICubArm, ICubArmSpec
 
-    model = vision.body_arm(CH5["arm"], ZERO)
     short = {**CH5["circle"], "duration": 1.5, "settle": 0.5}
-    tm = vision_loop.task_model(model, "analytic", None, 1.0)
-    ours = vision_loop.run(model, vision.body_arm(CH5["arm"], ZERO), CH5["backends"]["robot"],
-                           CH5["dt"], short, CH5["board"], VISION, "encoders", tm, 0)["ts"]
-    theirs = board.run_circle(model, "robot", CH5["backends"]["robot"], CH5["dt"],
-                              {**short, "board": CH5["board"]}, tm)
+    model, real = vision.arms(CH5["arm"], VISION, "exact")
+    ours = vision_loop.run(model, real, CH5["backends"]["robot"], CH5["dt"], short,
+                           CH5["board"], VISION, "encoders",
+                           vision_loop.task_model(model, "analytic", None, 1.0), 0)["ts"]
+    ch5_arm = ICubArm(ICubArmSpec.from_config(CH5["arm"]))  # as chapter 5's jobs build it
+    theirs = board.run_circle(ch5_arm, "robot", CH5["backends"]["robot"], CH5["dt"],
+                              {**short, "board": CH5["board"]},
+                              AnalyticTaskModel(ch5_arm, "fingertip"))
     for col in ("x", "y", "z", "true_x", "true_y", "true_z", "goal_x", "q1", "q4",
                 "contact_force"):
         np.testing.assert_array_equal(ours[col].to_numpy(), theirs[col].to_numpy(), err_msg=col)
     assert np.isnan(ours[["raw_x", "raw_y", "raw_z"]].to_numpy()).all()  # no camera
+
+
+def test_the_loops_scores_compare_the_estimate_with_the_truth_of_its_time() -> None:
+    """What the loop read at t is scored against the fingertip at t, the last raw estimate
+    against the fingertip when it was delivered; the numpad's true keys by the numpad's own
+    rule on the true fingertip."""
+    import pandas as pd
+
+    from redlearn.experiments.common.board import key_positions
+
+    b = CH5["board"]
+    keys = key_positions(b)
+    t = np.arange(0.0, 4.0, 0.01)
+    now = np.array([keys[[1, 5, 9, 3][min(int(tk), 3)]] for tk in t])  # on each key for 1 s
+    after = np.roll(now, -1, axis=0)
+    after[-1] = now[-1]
+    ts = pd.DataFrame({"t": t, "now_x": now[:, 0], "now_y": now[:, 1], "now_z": now[:, 2],
+                       "true_x": after[:, 0], "true_y": after[:, 1], "true_z": after[:, 2]})
+    ts[["x", "y", "z"]] = now + [0.0, 0.002, 0.0]  # the loop's estimate 2 mm off in y
+    ts[["raw_x", "raw_y", "raw_z"]] = after + [0.0, 0.0, 0.004]  # the raw one 4 mm off in z
+    ts[["goal_x", "goal_y", "goal_z"]] = now
+    ts["contact_force"] = 0.0
+    errors = vision_loop.estimate_errors(ts, 0.0)
+    assert errors["seen_err_mean"] == pytest.approx(0.002)
+    assert errors["raw_err_mean"] == pytest.approx(0.004)
+    params = CH5["numpad"]
+    assert vision_loop.true_keys(ts, params, b) == 4
+    result = {"ts": ts, "pressed": [(0.0, 1), (1.0, 5)], "counts": {}}
+    m = vision_loop.metrics("numpad", result, params, b, "hand_off", "vision-lwpr")
+    pre = "ch5.vision.numpad.vision-lwpr@hand_off."
+    assert m[pre + "keys_pressed"]["value"] == 2 and m[pre + "true_keys_pressed"]["value"] == 4
+    assert m[pre + "seen_over_raw"]["value"] == pytest.approx(0.5)
+    assert m[pre + "true_press_error_mean"]["value"] == pytest.approx(0.0, abs=1e-12)
+    ts_off = ts.copy()
+    ts_off[["now_x", "now_y", "now_z"]] = now + [0.0, 0.0, 0.02]  # 2 cm above every key
+    assert vision_loop.true_keys(ts_off, params, b) == 0
+
+
+def test_the_camera_frame_kept_for_the_figure_changes_nothing_in_the_run() -> None:
+    model, real = vision.arms(CH5["arm"], VISION, "hand_off")
+    short = {**CH5["circle"], "duration": 0.4, "settle": 0.2}
+    tm = vision_loop.task_model(model, "analytic", None, 1.0)
+    runs = [vision_loop.run(model, real, CH5["backends"]["robot"], CH5["dt"], short,
+                            CH5["board"], VISION, "vision", tm, 0, snapshot_at=at)
+            for at in (None, 0.15)]
+    assert runs[0]["snapshot"] is None and runs[1]["snapshot"] is not None
+    assert runs[1]["snapshot"]["images"]["left"].shape == (240, 320, 3)
+    import pandas as pd
+
+    pd.testing.assert_frame_equal(runs[0]["ts"], runs[1]["ts"])

@@ -275,6 +275,8 @@ def test_shipped_claims_file() -> None:
             "ch5.vision.compare.{model}.circle_true_roundness_vision_over_encoders",
         "ch5.vision.control_numpad":
             "ch5.vision.compare.{model}.numpad_keys_pressed_vision_minus_encoders",
+        "ch5.vision.control_numpad_true":
+            "ch5.vision.compare.{model}.numpad_true_keys_pressed_vision_minus_encoders",
     }
     assert {k: c.metric for k, c in claims.items() if k.startswith("ch5.")} == {
         **ch5, **ch5_tasks, **ch5_beyond, **ch5_vision}

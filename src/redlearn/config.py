@@ -401,11 +401,10 @@ def _ch5_vision_checks(ch5: dict[str, Any]) -> list[str]:
         if s not in init_seeds:
             messages.append(f"config key 'ch5.vision.seeds.{i}': seed {s} has no §5.2 model "
                             f"(ch5.init.seeds: {sorted(init_seeds)})")
-    configs = vision.get("loop", {}).get("configs", [])
     learners = vision.get("learn", {}).get("learners", [])
-    if any(c.endswith("-lwpr_vision") for c in configs) and "lwpr_refined" not in learners:
-        messages.append("config key 'ch5.vision.loop.configs': lwpr_vision runs need "
-                        "lwpr_refined in ch5.vision.learn.learners")
+    if learners and "lwpr_refined" not in learners:
+        messages.append("config key 'ch5.vision.learn.learners': must include lwpr_refined "
+                        "(the §5.2 model refined on vision: the loops' lwpr_vision model)")
     lims = ch5.get("arm", {}).get("limits_deg", [])
     for i, v in enumerate(vision.get("babble", {}).get("posture_deg", [])):
         if i < len(lims) and not lims[i][0] <= v <= lims[i][1]:

@@ -951,6 +951,28 @@
     one touches it, so no key reads pressed. Criterion set before the full profile ran, after
     a probe of seed 0 (4 keys against 0, with the exact and the §5.2 LWPR models).
 
+- id: ch5.vision.control_numpad_true
+  chapter: 5
+  section: "5.4"
+  figure: null
+  statement: >-
+    closing the control loop at the task level using exteroceptive sensor information results
+    in the possibility to compensate for model uncertainties
+  thesis_value: compensated
+  unit: keys
+  metric: "ch5.vision.compare.{model}.numpad_true_keys_pressed_vision_minus_encoders"
+  criterion: {op: ">", value: 0.0}
+  criterion_text: >-
+    as ch5.vision.control_numpad, the keys judged on the true fingertip instead of on what the
+    loop sees (the numpad's own rule replayed on the true path): more keys pressed closed on
+    vision than on the encoders
+  models: [vision-analytic@hand_off, vision-lwpr@hand_off, vision-lwpr_vision@hand_off]
+  must_hold: []
+  note: >-
+    Added after the first full run, on a review's point that ch5.vision.control_numpad judges
+    each loop by its own view (the encoders' loop never believes it pressed while its true
+    fingertip touches the board); criterion set before this metric was computed.
+
 - id: ch5.vision.control_circle_exact
   chapter: 5
   section: "5.4"

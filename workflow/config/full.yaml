@@ -265,7 +265,7 @@ ch5:                            # chapter 5: the left arm of iCub (§5.1-5.4)
       test_fraction: 0.2        # the babbling's last 20 % held out
     loop:                       # the numpad and the circle (ch5.numpad, ch5.circle) on the robot backend
       experiments: [numpad, circle]
-      configs: [encoders-analytic, vision-analytic, encoders-lwpr, vision-lwpr, vision-lwpr_vision]   # <sensing>-<model>; lwpr_vision: the §5.2 model refined on vision
+      configs: [encoders-analytic, vision-analytic, encoders-lwpr, vision-lwpr, encoders-lwpr_vision, vision-lwpr_vision]   # <sensing>-<model>; lwpr_vision: the §5.2 model refined on vision
       snapshot_at: 3.0          # s, the camera frame kept for the figure
     accuracy:                   # the estimate's error against depth and pixel noise
       depths: [0.2, 0.3, 0.4, 0.5, 0.6, 0.8, 1.0]

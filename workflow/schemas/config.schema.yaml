@@ -1132,7 +1132,7 @@ properties:
                 items: {type: string, enum: [encoders-analytic, vision-analytic, encoders-lwpr, vision-lwpr, encoders-lwpr_vision, vision-lwpr_vision]}
                 minItems: 1
                 uniqueItems: true
-                default: [encoders-analytic, vision-analytic, encoders-lwpr, vision-lwpr, vision-lwpr_vision]
+                default: [encoders-analytic, vision-analytic, encoders-lwpr, vision-lwpr, encoders-lwpr_vision, vision-lwpr_vision]
               snapshot_at: {description: s into a run, the camera frame kept, $ref: "#/definitions/nonnegative", default: 3.0}
           accuracy:
             type: object

@@ -30,7 +30,8 @@ with logged(smk.log[0]):
     vision_figures.learning_figure(curves).savefig(smk.output.learning, dpi=150)
     circle = {r: pd.read_parquet(path) for r, path in zip(runs, smk.input.ts, strict=True)
               if r[0] == "circle"}
-    ch5 = pd.read_parquet(smk.input.ch5_circle[0]) if smk.input.ch5_circle else None
+    ch5 = ((int(p.ch5_seeds[0]), pd.read_parquet(smk.input.ch5_circle[0]))
+           if smk.input.ch5_circle else None)
     if circle:
         fig = vision_figures.circle_figure(circle, ch5, {**p.circle, "board": p.board})
     else:

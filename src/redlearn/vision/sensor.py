@@ -92,11 +92,13 @@ class StereoSensor:
         self._next += 1.0 / self.settings.rate
         return estimate
 
-    def look(self, positions: Mapping[str, np.ndarray], keep: bool = False
+    def look(self, positions: Mapping[str, np.ndarray], keep: bool = False,
+             noisy: bool = True
              ) -> tuple[dict[str, dict[str, np.ndarray]], dict[str, np.ndarray]]:
         """Place the markers at ``positions``, render both eyes and find each marker in each
-        image (the centroid plus the pixel noise; NaN: a miss). Returns the detections (eye →
-        marker → pixel) and, with ``keep``, the images (eye → H×W×3 RGB), for the figures."""
+        image (the centroid plus the pixel noise, ``noisy``; NaN: a miss). Returns the
+        detections (eye → marker → pixel) and, with ``keep``, the images (eye → H×W×3 RGB),
+        for the figures. A look without noise draws nothing from the sensor's generator."""
         for name, x in positions.items():
             p.resetBasePositionAndOrientation(self._bodies[name], np.asarray(x).tolist(),
                                               [0.0, 0.0, 0.0, 1.0], physicsClientId=self.client)
@@ -110,7 +112,7 @@ class StereoSensor:
             pixels[side] = {}
             for name, rgb in self.colors.items():
                 uv = detect(image, rgb)
-                if self.settings.pixel_noise > 0 and np.all(np.isfinite(uv)):
+                if noisy and self.settings.pixel_noise > 0 and np.all(np.isfinite(uv)):
                     uv = uv + self.rng.normal(0.0, self.settings.pixel_noise, 2)
                 pixels[side][name] = uv
         return pixels, images

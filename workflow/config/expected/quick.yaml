@@ -437,12 +437,12 @@ ch7.robot.reach_dof10.lwpr_composed-random.median_error_m:
   atol: 1.0e-06
   source: "quick run of the ch7 backends (issue 28 §2), learnt per-sub-chain models at 10 joints on the robot backend (n=1, m)"
 ch5.vision.learn.lwpr@hand_off.error_vision_over_encoders:
-  value: 0.7108295436321008
+  value: 0.7104851129511037
   rtol: 5.0e-02
   atol: 1.0e-06
   source: "quick run of the vision stage (issue 29), LWPR learnt from 10 s of babbling seen by the cameras over from the encoders, the body with the hand off (n=1)"
 ch5.vision.circle.vision-lwpr@hand_off.seen_over_raw:
-  value: 0.5336666004964025
+  value: 0.430358605989147
   rtol: 5.0e-02
   atol: 1.0e-06
   source: "quick run of the vision stage (issue 29), the loop's filtered estimate over the raw delayed one on the circle closed on vision (n=1)"

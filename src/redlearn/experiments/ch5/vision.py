@@ -15,8 +15,8 @@ The setting every vision job shares:
   joints to random goals around the board posture (``ch5.vision.babble``); at each captured
   frame the encoders' q, q̇ and the triangulated markers are recorded with the truth beside;
 * the state estimate learnt from (:func:`filtered`): a constant-velocity Kalman filter over
-  the frames, model-free (the learnt models are what is being learnt), its posterior at each
-  frame with a measurement.
+  the frames, model-free (the learnt models are what is being learnt), its estimate at each
+  frame (the learning keeps the frames that saw the fingertip).
 """
 
 from __future__ import annotations
@@ -79,13 +79,19 @@ def sensor_settings(params: dict[str, Any]) -> SensorSettings:
                           marker_radius=float(s["marker_radius"]))
 
 
-def make_sensor(client: int, params: dict[str, Any], seed: int,
+SENSOR_STREAMS = {"babble": 0, "loop": 1, "accuracy": 2}
+"""Each use of the cameras draws its pixel noise from its own stream of the job's seed."""
+
+
+def make_sensor(client: int, params: dict[str, Any], seed: int, use: str,
                 markers: Mapping[str, tuple[int, int, int]] = MARKERS) -> StereoSensor:
-    """The two eyes of ``ch5.vision`` in a PyBullet client, their pixel noise seeded."""
+    """The two eyes of ``ch5.vision`` in a PyBullet client, their pixel noise seeded by the
+    job's ``seed`` and the ``use`` (:data:`SENSOR_STREAMS`)."""
     from redlearn.vision.icub_eyes import eyes_at
 
     return StereoSensor(client, camera(params), eyes_at(params["neck"]), markers,
-                        sensor_settings(params), np.random.default_rng([int(seed), 29]))
+                        sensor_settings(params),
+                        np.random.default_rng([int(seed), 29, SENSOR_STREAMS[use]]))
 
 
 # ----------------------------------------------------------------------------- babbling
@@ -119,7 +125,7 @@ def collect(model_arm: ICubArm, real_arm: ICubArm, robot: dict, dt: float,
     points = ["fingertip", "elbow"]
     with ICubPyBullet(model_arm, "robot", robot, dt, q0, body_arm=real_arm) as sim:
         sim.settle(float(babble["settle"]))
-        sensor = make_sensor(sim.cid, params, seed)
+        sensor = make_sensor(sim.cid, params, seed, "babble")
         n = int(round(duration / dt))
         for k in tqdm(range(n), desc="ch5 vision babbling", disable=not progress,
                       mininterval=1.0):
@@ -155,8 +161,10 @@ def filtered(t: np.ndarray, z: np.ndarray, dt: float, accel_std: float, meas_std
              ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The constant-velocity Kalman filter (no model of the arm) run at the control period
     over measurements ``z`` (n, 3; NaN: a miss) captured at times ``t``, each applied at its
-    capture step: (position, velocity) posteriors at each frame, and which frames had a
-    measurement. Offline the delay only postpones the learning, not the estimate."""
+    capture step, started at the first measurement (at rest, the velocity's variance 1 m²/s²):
+    the (position, velocity) estimate at each frame from the first seen on (NaN before; the
+    prediction at a miss), and which frames had a measurement. Offline the delay only
+    postpones the learning, not the estimate."""
     ok = np.all(np.isfinite(z), axis=1)
     if not ok.any():
         raise ValueError("no frame saw the marker: nothing to filter")
@@ -167,12 +175,13 @@ def filtered(t: np.ndarray, z: np.ndarray, dt: float, accel_std: float, meas_std
                        np.diag([meas_std ** 2] * 3 + [1.0] * 3), horizon=0)
     pos = np.full((len(t), 3), np.nan)
     vel = np.full((len(t), 3), np.nan)
+    pos[first], vel[first] = kf.x[:3], kf.x[3:]  # the first measurement is the start
     k = steps[first]
-    for i in range(first, len(t)):
+    for i in range(first + 1, len(t)):
         while k < steps[i]:
             kf.predict()
             k += 1
-        kf.update(z[i])
+        kf.update(z[i])  # a miss (NaN) changes nothing: the prediction
         pos[i], vel[i] = kf.x[:3], kf.x[3:]
     return pos, vel, ok
 
@@ -194,7 +203,7 @@ def estimate_accuracy(params: dict[str, Any], depths: list[float], noises: list[
     quiet = {**params, "sensor": {**params["sensor"], "pixel_noise": 0.0}}
     cid = p.connect(p.DIRECT)
     try:
-        sensor = make_sensor(cid, quiet, seed, {"fingertip": MARKERS["fingertip"]})
+        sensor = make_sensor(cid, quiet, seed, "accuracy", {"fingertip": MARKERS["fingertip"]})
         from redlearn.vision.icub_eyes import eyes_at
 
         eyes = eyes_at(params["neck"])

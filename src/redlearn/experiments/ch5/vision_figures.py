@@ -120,11 +120,11 @@ def learning_figure(curves: dict[tuple[str, int], pd.DataFrame]):
     return fig
 
 
-def circle_figure(runs: dict[tuple, pd.DataFrame], ch5: pd.DataFrame | None,
+def circle_figure(runs: dict[tuple, pd.DataFrame], ch5: tuple[int, pd.DataFrame] | None,
                   params: dict[str, Any]):
     """Per body (columns): the true fingertip's circle in the board plane (top) and its depth
-    (bottom) for each config of the first seed, chapter 5's robot circle (its lwpr model, the
-    body it knows) beside."""
+    (bottom) for each config of the first seed; ``ch5`` (seed, time series), chapter 5's robot
+    circle with its lwpr model, drawn beside the ``exact`` body's (the body it ran)."""
     plt = _plt()
     b = params["board"]
     bodies = list(dict.fromkeys(r[1] for r in runs))
@@ -134,8 +134,9 @@ def circle_figure(runs: dict[tuple, pd.DataFrame], ch5: pd.DataFrame | None,
         ax, axd = axes[0, col], axes[1, col]
         seed = min(r[3] for r in runs if r[1] == body)
         shown = [(r, ts) for r, ts in runs.items() if r[1] == body and r[3] == seed]
-        if ch5 is not None:
-            shown.append((("circle", body, "chapter 5 robot, lwpr", seed), ch5))
+        if ch5 is not None and body == "exact":
+            shown.append((("circle", body, f"chapter 5 robot, lwpr, seed {ch5[0]}", ch5[0]),
+                          ch5[1]))
         for (_, _, config, _), ts in shown:
             T = to_board(ts[["true_x", "true_y", "true_z"]].to_numpy(), b)
             keep = ts.t.to_numpy() >= after

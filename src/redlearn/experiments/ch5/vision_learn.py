@@ -90,8 +90,9 @@ def learn(data: dict[str, np.ndarray], model_arm: ICubArm, real_arm: ICubArm, dt
           scale: float, ch5_model, seed: int, learners: tuple[str, ...] = LEARNERS
           ) -> tuple[pd.DataFrame, dict[str, Any]]:
     """Every learner on every stream it can learn: the accuracy after each pass (one row per
-    learner, stream, pass; pass 0 = before learning, only for ``lwpr_refined``) and the final
-    models (``"<learner>_<stream>"``)."""
+    learner, stream, pass; pass 0 = before learning, only for ``lwpr_refined``; with the
+    stream's own position error against the body's truth at the training frames,
+    ``target_rmse_m``) and the final models (``"<learner>_<stream>"``)."""
     from redlearn.experiments.ch5.xcsf import make_xcsf
     from redlearn.experiments.common.learners import make_lwpr
 
@@ -102,6 +103,10 @@ def learn(data: dict[str, np.ndarray], model_arm: ICubArm, real_arm: ICubArm, dt
     train, held_out = split(data, float(lp["test_fraction"]))
     test = test_set(real_arm, held_out, seed)
     data_streams = streams(train, model_arm, dt, params["filter"])
+    truth = real_arm.positions_velocities(data_streams["vision"][0], data_streams["vision"][1],
+                                          "fingertip")
+    target_rmse = {k: float(np.sqrt(np.mean(np.sum((v[2] - truth[0]) ** 2, axis=1))))
+                   for k, v in data_streams.items()}
     rows, models = [], {}
     lo, hi = model_arm.spec.lower, model_arm.spec.upper
     for learner in learners:
@@ -114,7 +119,8 @@ def learn(data: dict[str, np.ndarray], model_arm: ICubArm, real_arm: ICubArm, dt
             elif learner == "lwpr_refined":
                 m = copy.deepcopy(ch5_model)
                 rows.append({"learner": learner, "stream": stream, "pass": 0, "samples": 0,
-                             "frames": len(Q), **_score(kind, m, scale, test, (lo, hi))})
+                             "frames": len(Q), "target_rmse_m": target_rmse[stream],
+                             **_score(kind, m, scale, test, (lo, hi))})
             else:
                 m = make_xcsf(model_arm, xcsf_params, seed, "fingertip")
             order_rng = np.random.default_rng([int(seed), 292, LEARNERS.index(learner),
@@ -128,6 +134,7 @@ def learn(data: dict[str, np.ndarray], model_arm: ICubArm, real_arm: ICubArm, dt
                                   np.ascontiguousarray(X[idx]))
                 rows.append({"learner": learner, "stream": stream, "pass": k,
                              "samples": k * len(Q), "frames": len(Q),
+                             "target_rmse_m": target_rmse[stream],
                              **_score(kind, m, scale, test, (lo, hi))})
             models[f"{learner}_{stream}"] = m
     return pd.DataFrame(rows), models
@@ -135,7 +142,8 @@ def learn(data: dict[str, np.ndarray], model_arm: ICubArm, real_arm: ICubArm, dt
 
 def learn_metrics(curve: pd.DataFrame, body: str) -> dict[str, dict[str, dict[str, Any]]]:
     """Per learner (one per-run metrics file each, model ``<learner>@<body>``): the final
-    pass's accuracy of each stream, ``ch5.vision.learn.<learner>@<body>.<stream>_<score>``,
+    pass's accuracy of each stream and the stream's own error (``target_rmse_m``: the data it
+    learnt from against the truth), ``ch5.vision.learn.<learner>@<body>.<stream>_<score>``,
     the refined model's start beside it, and the error learnt from vision over the encoders'
     (``error_vision_over_encoders``: the position's RMSE for LWPR, the velocity NMSE for
     XCSF)."""
@@ -145,7 +153,7 @@ def learn_metrics(curve: pd.DataFrame, body: str) -> dict[str, dict[str, dict[st
         pre = f"ch5.vision.learn.{learner}@{body}"
         mine: dict[str, dict[str, Any]] = {}
         for _, r in last[last.learner == learner].iterrows():
-            for score, unit in (("pos_rmse_m", "m"), ("vel_nmse", "1")):
+            for score, unit in (("pos_rmse_m", "m"), ("vel_nmse", "1"), ("target_rmse_m", "m")):
                 if np.isfinite(r[score]):
                     mine[f"{pre}.{r.stream}_{score}"] = {"value": float(r[score]), "unit": unit}
         start = curve[(curve["pass"] == 0) & (curve.learner == learner)]

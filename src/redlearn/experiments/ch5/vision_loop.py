@@ -52,10 +52,12 @@ def run(model_arm, real_arm, robot: dict, dt: float, exp_params: dict[str, Any],
         board_params: dict[str, Any], vision: dict[str, Any], sensing: str, task_model,
         seed: int, snapshot_at: float | None = None, progress: bool = False
         ) -> dict[str, Any]:
-    """One run: the time series (t, q, what the loop saw x, y, z, the true fingertip, the goal,
-    the contact force, the last delivered raw estimate), the keys pressed, the estimate's
-    counts, and (``snapshot_at`` s into the run, vision only) both eyes' images with the
-    detections and the reprojected estimates. ``progress``: a bar over the control steps."""
+    """One run: the time series (t, q, what the loop saw x, y, z at t, the true fingertip after
+    the step (``true_*``, chapter 5's convention) and at t (``now_*``, when the loop read its
+    estimate), the goal, the contact force, the last raw estimate delivered by t + dt), the keys
+    pressed, the estimate's counts, and (``snapshot_at`` s into the run, vision only) both
+    eyes' images with the detections and the reprojected estimates. ``progress``: a bar over
+    the control steps."""
     from tqdm import tqdm
 
     from redlearn.control import ControlLoop, Task, TaskController
@@ -77,7 +79,7 @@ def run(model_arm, real_arm, robot: dict, dt: float, exp_params: dict[str, Any],
         sim.settle(float(exp_params["settle"]))
         backend = sim
         if sensing == "vision":
-            sensor = make_sensor(sim.cid, vision, seed)
+            sensor = make_sensor(sim.cid, vision, seed, "loop")
 
             def predicted(points):  # ν̂ = Ĵ(q) q̇ of the task model at the encoders
                 q, qd = sim.state()
@@ -93,17 +95,20 @@ def run(model_arm, real_arm, robot: dict, dt: float, exp_params: dict[str, Any],
         for k in tqdm(range(n), desc=f"ch5 vision, {sensing}", disable=not progress,
                       mininterval=1.0):
             t = k * dt
+            now = sim.point_positions(["fingertip"])[0]  # when the loop reads its estimate
             q, _, _, _, xi_meas, goals, _ = loop.step(t)
             true = sim.point_positions(["fingertip"])[0]
             if sensing == "vision" and backend.estimates:
                 raw = backend.estimates[-1].positions["fingertip"]
                 if snapshot is None and snapshot_at is not None and t >= snapshot_at:
-                    pixels, images = sensor.look({"fingertip": true}, keep=True)
+                    # a look without noise: the run's own draws are not touched
+                    pixels, images = sensor.look({"fingertip": true}, keep=True, noisy=False)
                     est = backend.frame_positions(["fingertip"])[0]
-                    snapshot = {"t": t, "images": images, "pixels": pixels,
+                    snapshot = {"t": t + dt, "images": images, "pixels": pixels,
                                 "estimate": {s: project(sensor.P[s], est) for s in sensor.P},
                                 "truth": {s: project(sensor.P[s], true) for s in sensor.P}}
-            rows.append((t, *q, *xi_meas[0], *true, *goals[0], sim.contact_force(), *raw))
+            rows.append((t, *q, *xi_meas[0], *true, *goals[0], sim.contact_force(), *raw,
+                         *now))
         counts = {}
         if sensing == "vision":
             est = [e.positions["fingertip"] for e in backend.estimates]
@@ -111,27 +116,41 @@ def run(model_arm, real_arm, robot: dict, dt: float, exp_params: dict[str, Any],
                       "missed": float(sum(not np.all(np.isfinite(e)) for e in est))}
     cols = (["t"] + [f"q{i + 1}" for i in range(4)]
             + ["x", "y", "z", "true_x", "true_y", "true_z", "goal_x", "goal_y", "goal_z",
-               "contact_force", "raw_x", "raw_y", "raw_z"])
+               "contact_force", "raw_x", "raw_y", "raw_z", "now_x", "now_y", "now_z"])
     pressed = list(goal.pressed) if isinstance(goal, KeySequence) else []
     return {"ts": pd.DataFrame(rows, columns=cols), "pressed": pressed, "counts": counts,
             "snapshot": snapshot}
 
 
 def _as_true(ts: pd.DataFrame) -> pd.DataFrame:
+    """The run with the true fingertip at t (``now_*``) in place of what the loop saw."""
     out = ts.copy()
-    out[["x", "y", "z"]] = ts[["true_x", "true_y", "true_z"]].to_numpy()
+    out[["x", "y", "z"]] = ts[["now_x", "now_y", "now_z"]].to_numpy()
     return out
 
 
 def estimate_errors(ts: pd.DataFrame, after: float) -> dict[str, float]:
-    """Mean distance to the true fingertip, after ``after`` s, of what the loop saw and of the
-    last delivered raw estimate (NaN rows: misses, left out)."""
+    """Mean distance to the true fingertip, after ``after`` s, of what the loop saw (at t,
+    against the truth at t) and of the last raw estimate delivered (by t + dt, against the truth
+    then); NaN rows (misses, or none delivered yet) left out."""
     keep = ts.t.to_numpy() >= after
-    T = ts[["true_x", "true_y", "true_z"]].to_numpy()[keep]
-    seen = np.linalg.norm(ts[["x", "y", "z"]].to_numpy()[keep] - T, axis=1)
-    raw = np.linalg.norm(ts[["raw_x", "raw_y", "raw_z"]].to_numpy()[keep] - T, axis=1)
+    now = ts[["now_x", "now_y", "now_z"]].to_numpy()[keep]
+    after_step = ts[["true_x", "true_y", "true_z"]].to_numpy()[keep]
+    seen = np.linalg.norm(ts[["x", "y", "z"]].to_numpy()[keep] - now, axis=1)
+    raw = np.linalg.norm(ts[["raw_x", "raw_y", "raw_z"]].to_numpy()[keep] - after_step, axis=1)
     return {"seen_err_mean": float(np.mean(seen)),
             "raw_err_mean": float(np.nanmean(raw)) if np.isfinite(raw).any() else float("nan")}
+
+
+def true_keys(ts: pd.DataFrame, exp_params: dict[str, Any], board_params: dict[str, Any]
+              ) -> int:
+    """The keys of the sequence the true fingertip pressed, in order, by the numpad's own rule
+    (within ``press_tol`` of the key's centre along the board's axes), whatever the loop saw."""
+    seq = KeySequence(key_positions(board_params), list(exp_params["sequence"]),
+                      exp_params["press_tol"], board_params)
+    for t, x in zip(ts.t.to_numpy(), ts[["now_x", "now_y", "now_z"]].to_numpy(), strict=True):
+        seq.reference(x, float(t))
+    return len(seq.pressed)
 
 
 def metrics(exp: str, result: dict[str, Any], exp_params: dict[str, Any],
@@ -139,8 +158,9 @@ def metrics(exp: str, result: dict[str, Any], exp_params: dict[str, Any],
             ) -> dict[str, dict[str, Any]]:
     """Per-run metrics ``ch5.vision.<exp>.<config>@<body>.<score>`` (config
     ``<sensing>-<model>``; the ledger's model is ``<config>@<body>``): chapter 5's scores for
-    what the loop saw and, prefixed ``true_``, for the true fingertip; the estimate's error
-    against the truth."""
+    what the loop saw and, prefixed ``true_``, for the true fingertip (at the time the loop read
+    its estimate; the numpad's keys the true fingertip pressed); the estimate's error against
+    the truth."""
     from redlearn.experiments.common.board import (
         CIRCLE_UNITS,
         circle_scores,
@@ -170,12 +190,15 @@ def metrics(exp: str, result: dict[str, Any], exp_params: dict[str, Any],
                 "value": max(dev) if dev else float("nan"), "unit": "m"}
         keys = key_positions(board_params)
         t = ts.t.to_numpy()
-        T = ts[["true_x", "true_y", "true_z"]].to_numpy()
+        T = ts[["now_x", "now_y", "now_z"]].to_numpy()
         miss = [np.linalg.norm((to_board(T[np.searchsorted(t, tp)], board_params)
                                 - to_board(keys[k], board_params))[[0, 2]])
                 for tp, k in pressed]
         out[f"{pre}.true_press_error_mean"] = {
             "value": float(np.mean(miss)) if miss else float("nan"), "unit": "m"}
+        out[f"{pre}.true_keys_pressed"] = {"value": float(true_keys(ts, exp_params,
+                                                                    board_params)),
+                                           "unit": "keys"}
         out[f"{pre}.contact_force_max"] = {"value": float(ts.contact_force.max()), "unit": "N"}
         after = 0.0
     errors = estimate_errors(ts, after)
@@ -216,7 +239,7 @@ def compare_metrics(runs: dict[tuple[str, str, str], str]
             else:
                 value = float("nan") if nan else float(v) - float(b)
                 key = f"{exp}_{score}_vision_minus_encoders"
-                unit = "keys" if score == "keys_pressed" else "m"
+                unit = "keys" if score.endswith("keys_pressed") else "m"
             out[f"{config}@{body}"][f"ch5.vision.compare.{config}@{body}.{key}"] = {
                 "value": value, "unit": unit}
     return out

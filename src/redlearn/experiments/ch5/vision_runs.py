@@ -9,7 +9,8 @@ BASELINE = {"analytic": "encoders-analytic", "lwpr": "encoders-lwpr",
             "lwpr_vision": "encoders-lwpr"}
 COMPARED = {"circle": {"true_roundness": "ratio", "true_plane_err_rms": "ratio",
                        "true_depth_err_max": "difference", "contact_force_max": "ratio"},
-            "numpad": {"keys_pressed": "difference", "true_segment_deviation_max": "ratio",
+            "numpad": {"keys_pressed": "difference", "true_keys_pressed": "difference",
+                       "true_segment_deviation_max": "ratio", "true_press_error_mean": "ratio",
                        "contact_force_max": "ratio"}}
 
 
