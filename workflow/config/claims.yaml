@@ -835,7 +835,9 @@
     Not in the thesis's experiments (issue 29). The filter is velocity-driven (ν̂ = Ĵ q̇ of
     the task model itself at the encoders) and applies each estimate at its capture time.
     Criterion set before the full profile ran, after a probe of seed 0 (0.35 with the exact
-    Jacobian, 0.45 with the §5.2 LWPR one), which also chose ch5.vision.filter.vel_std = 0.2.
+    Jacobian, 0.45 with the §5.2 LWPR one, the estimate then scored against the truth one step
+    late; since a review, against the truth at the same instant), which also chose
+    ch5.vision.filter.vel_std = 0.2.
 
 - id: ch5.vision.model_quality
   chapter: 5
