@@ -29,6 +29,7 @@ import numpy as np
 import pandas as pd
 
 from redlearn.experiments.ch5.vision import filtered
+from redlearn.metrics import nmse
 from redlearn.robots.icub import ICubArm
 
 STREAMS = ("vision", "raw", "encoders")
@@ -70,19 +71,15 @@ def streams(data: dict[str, np.ndarray], model_arm: ICubArm, dt: float,
             "encoders": (Q, Qd, X_enc, V_enc)}
 
 
-def _nmse(y: np.ndarray, y_hat: np.ndarray) -> float:
-    return float(np.mean(np.mean((y - y_hat) ** 2, axis=0) / np.var(y, axis=0)))
-
-
 def _score(kind: str, model, scale: float, test: tuple, limits: tuple) -> dict[str, float]:
     Q, Qd, X, V = test
     if kind == "xcsf":
         V_hat = model.predict(np.clip(Q, *limits), Qd)
-        return {"pos_rmse_m": float("nan"), "vel_nmse": _nmse(V, V_hat)}
+        return {"pos_rmse_m": float("nan"), "vel_nmse": nmse(V, V_hat)}
     Y, J = model.predict_J(Q * scale)
     V_hat = np.einsum("tij,tj->ti", J, Qd * scale)
     return {"pos_rmse_m": float(np.sqrt(np.mean(np.sum((Y - X) ** 2, axis=1)))),
-            "vel_nmse": _nmse(V, V_hat)}
+            "vel_nmse": nmse(V, V_hat)}
 
 
 def learn(data: dict[str, np.ndarray], model_arm: ICubArm, real_arm: ICubArm, dt: float,

@@ -92,10 +92,11 @@ def run(model_arm, real_arm, robot: dict, dt: float, exp_params: dict[str, Any],
         loop = ControlLoop(backend, [task], None, record_frames=("fingertip",))
         n = int(round(float(exp_params["duration"]) / dt))
         raw = np.full(3, np.nan)
+        true = sim.point_positions(["fingertip"])[0]
         for k in tqdm(range(n), desc=f"ch5 vision, {sensing}", disable=not progress,
                       mininterval=1.0):
             t = k * dt
-            now = sim.point_positions(["fingertip"])[0]  # when the loop reads its estimate
+            now = true  # the fingertip when the loop reads its estimate: the last step's end
             q, _, _, _, xi_meas, goals, _ = loop.step(t)
             true = sim.point_positions(["fingertip"])[0]
             if sensing == "vision" and backend.estimates:
