@@ -31,7 +31,10 @@ venv: $(STAMP)
 ## reproduce: run the pipeline of PROFILE (cores from profiles/default), then its report.
 reproduce: $(NB_STAMP)
 	$(BIN)/python -m redlearn.locks   # a killed run's stale lock is removed; a live run's kept
-	$(BIN)/python -m redlearn.warm $(BIN)/snakemake --configfile workflow/config/$(PROFILE).yaml
+	@# corrupted data or models (not what their job wrote, redlearn.integrity): removed, regenerated
+	repaired="$$($(BIN)/python -m redlearn.integrity --profile $(PROFILE))"; \
+	$(BIN)/python -m redlearn.warm $(BIN)/snakemake --configfile workflow/config/$(PROFILE).yaml \
+		$${repaired:+all $$repaired}
 	$(BIN)/snakemake --configfile workflow/config/$(PROFILE).yaml --report $(RESULTS)/report.html
 	@echo "report: $(RESULTS)/report.html   ledger: $(RESULTS)/claims.md"
 	@echo "notebooks: $(BIN)/jupyter lab notebooks/"
@@ -50,11 +53,16 @@ e2e: $(STAMP)
 	tools/e2e.sh quick
 
 ## test-slurm: the quick profile's chapter 4 jobs through a local single-node Slurm (root,
-## Debian's slurm-wlm; not part of `test`): tools/slurm_test.sh, which starts tools/slurm_local.sh.
+## Debian's slurm-wlm; not part of `test`): tools/slurm_test.sh, which starts tools/slurm_local.sh;
+## then tools/slurm_faults.sh: a job scancelled and slurmd killed under a running job, the retries
+## complete the run, byte-identical to a local run. First, the tests that need root (a full
+## tmpfs under a job and under the ledger, tests/test_faults.py).
 test-slurm: $(STAMP)
 	$(BIN)/python -c "import snakemake_executor_plugin_slurm" 2>/dev/null \
 		|| $(BIN)/python -m pip install -e ".[dev,slurm]"
+	REDLEARN_ROOT_TESTS=1 $(BIN)/python -m pytest -q tests/test_faults.py -k tmpfs -rs
 	tools/slurm_test.sh
+	tools/slurm_faults.sh
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

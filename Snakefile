@@ -87,3 +87,15 @@ include: "workflow/rules/ch6.smk"
 include: "workflow/rules/ch6_readings.smk"
 include: "workflow/rules/ch7.smk"
 include: "workflow/rules/ledger.smk"
+
+
+# Per-rule resources (mem_mb, runtime; Slurm's --mem and -t) measured on a full run:
+# workflow/resources.yaml, made by `redlearn resources` (docs/pipeline.md). A rule it leaves out
+# keeps default-resources and --set-resources wins; a rule it names that this workflow does not
+# have (a stale file) stops Snakemake here. REDLEARN_RESOURCES=off applies none.
+from redlearn.resources import ResourcesError, apply_resources
+
+try:
+    apply_resources(workflow, Path(workflow.basedir) / "workflow/resources.yaml")
+except ResourcesError as exc:
+    raise WorkflowError(str(exc)) from None

@@ -33,3 +33,6 @@ echo "e2e: profile $profile in $tmp"
 "$bin/python" -m redlearn.warm "$bin/snakemake" --configfile "workflow/config/$profile.yaml"
 "$bin/redlearn" report --profile "$profile" --root "$tmp"
 "$bin/redlearn" check --profile "$profile" --root "$tmp"
+# no job above its rule's mem_mb or runtime in workflow/resources.yaml (the jobs ran warm: their
+# benchmarks' memory is the waiting process's, so this checks their wall time)
+"$bin/redlearn" resources --check --profile "$profile" --root "$tmp"

@@ -16,6 +16,13 @@ latency-wait: 5                   # s, the "shared" filesystem is this machine's
 retries: 0                        # a failure must fail the test
 rerun-triggers: [mtime, params, input, software-env, code]
 slurm-init-seconds-before-status-checks: 5   # s (plugin default 40, for big clusters)
+# As in profiles/slurm: the rules of workflow/resources.yaml get their measured mem_mb and runtime;
+# runtime and mem_mb below are for the rules it leaves out.
+# The jobs' states from squeue, not sacct: sacct reports a cancelled job as "CANCELLED by <uid>",
+# which snakemake-executor-plugin-slurm 2.8.0 does not take for a failure, so a run whose job
+# was scancel'ed would wait forever; squeue says "CANCELLED" and the job is retried
+# (tools/slurm_faults.sh).
+slurm-status-command: squeue
 default-resources:
   slurm_account: "redlearn"
   slurm_partition: "debug"

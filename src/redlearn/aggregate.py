@@ -23,6 +23,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from redlearn.atomic import write_text, write_together
+
 __all__ = [
     "RUN_COLUMNS",
     "MetricsFormatError",
@@ -130,8 +132,12 @@ def _json_safe(x: Any) -> Any:
 
 def write_summary(summary: dict[str, dict[str, Any]], path: str | Path) -> None:
     """Write the summary as standard JSON (NaN as null)."""
+    write_text(path, _summary_text(summary))
+
+
+def _summary_text(summary: dict[str, dict[str, Any]]) -> str:
     safe = {k: {f: _json_safe(v) for f, v in entry.items()} for k, entry in summary.items()}
-    Path(path).write_text(json.dumps(safe, indent=2, sort_keys=True) + "\n", encoding="utf-8")
+    return json.dumps(safe, indent=2, sort_keys=True) + "\n"
 
 
 def read_summary(path: str | Path) -> dict[str, dict[str, Any]]:
@@ -166,6 +172,6 @@ def write_aggregate(
         run_files = [run_files]
     table = runs_table(run_files)
     summary = aggregate(table)
-    write_summary(summary, summary_path)
-    table.to_csv(runs_csv, index=False, float_format="%.17g")
+    write_together({summary_path: _summary_text(summary).encode(),
+                    runs_csv: table.to_csv(index=False, float_format="%.17g").encode()})
     return summary

@@ -30,6 +30,7 @@ import pandas as pd
 import yaml
 
 from redlearn.aggregate import summarise
+from redlearn.atomic import write_together
 
 __all__ = [
     "LEDGER_COLUMNS",
@@ -360,8 +361,8 @@ def ledger_markdown(ledger: pd.DataFrame, title: str = "Claims ledger") -> str:
 
 def write_ledger(ledger: pd.DataFrame, csv_path: str | Path, md_path: str | Path) -> None:
     """Write ``claims.csv`` (full precision) and ``claims.md``."""
-    ledger.to_csv(csv_path, index=False, float_format="%.17g")
-    Path(md_path).write_text(ledger_markdown(ledger), encoding="utf-8")
+    write_together({csv_path: ledger.to_csv(index=False, float_format="%.17g").encode(),
+                    md_path: ledger_markdown(ledger).encode()})
 
 
 def read_ledger(csv_path: str | Path) -> pd.DataFrame:

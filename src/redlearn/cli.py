@@ -6,10 +6,13 @@
     redlearn report [--profile full]
     redlearn check [--profile full] [--root DIR]
     redlearn timings [--profile full] [--top N] [--against RESULTS]
+    redlearn resources [--profile full] [--from RESULTS ...] [--check] [--note TEXT]
 
 Every command works from anywhere inside the project: the root is the nearest folder above the
 current one that holds the ``Snakefile``. ``run`` first removes a stale Snakemake lock (a killed
-run's; :mod:`redlearn.locks`), and stops when a live run holds the directory.
+run's; :mod:`redlearn.locks`), and stops when a live run holds the directory; then it removes
+every data set or model whose content no longer matches the checksum its job recorded
+(:mod:`redlearn.integrity`), so that the run regenerates it.
 """
 
 from __future__ import annotations
@@ -23,6 +26,7 @@ from pathlib import Path
 
 from redlearn.check import CheckError, run_check
 from redlearn.claims import ClaimsError, read_ledger
+from redlearn.integrity import repair
 from redlearn.locks import clear_stale_lock
 from redlearn.paths import (
     claims_path,
@@ -67,6 +71,13 @@ def _run(args: argparse.Namespace, extra: list[str]) -> int:
     targets = [f"ch{n}" for n in args.chapter or []] + list(args.target or [])
     if not args.dry_run and clear_stale_lock(root) == "live":
         return 3
+    if not args.dry_run:  # corrupted data or models: removed, and the run regenerates them
+        removed = [str(p.path.relative_to(root)) for p in repair(root, args.profile)]
+        for path in removed:
+            print(f"redlearn: removed {path} (not what its job wrote); the run regenerates it",
+                  file=sys.stderr)
+        if removed:
+            targets = (targets or ["all"]) + removed
     cmd = snakemake_command(args.profile, *opts, *extra, targets=targets)
     print("+", " ".join(cmd[1:]), flush=True)
     if not args.dry_run:  # the jobs start warm (redlearn.warm; REDLEARN_WARM=off: they do not)
@@ -158,6 +169,39 @@ def _timings(args: argparse.Namespace, extra: list[str]) -> int:
     return 0
 
 
+def _resources(args: argparse.Namespace, extra: list[str]) -> int:
+    from redlearn import resources
+
+    root = _root(args.root)
+    runs = [Path(r) for r in args.runs] or [results_path(root, args.profile)]
+    try:
+        if not args.check:
+            text, missing = resources.generate(root, runs, args.profile, note=args.note)
+            sys.stdout.write(text)
+            if missing:
+                print(f"resources: no benchmark of {', '.join(missing)}: they keep the "
+                      "default resources", file=sys.stderr)
+            return 0
+        failed = 0
+        for run in runs:
+            result = resources.check_run(root, run, args.profile)
+            for v in result.violations:
+                print(f"FAIL {v}", file=sys.stderr)
+            for path in result.unmatched:
+                print(f"resources: {path} belongs to no rule (an older run's?): not checked",
+                      file=sys.stderr)
+            warm = (f"; {result.warm} measured warm (redlearn.warm): their memory is the "
+                    "waiting process's" if result.warm else "")
+            print(f"resources: {result.files} benchmark files of {run} against "
+                  f"{resources.RESOURCES_FILE}: {len(result.violations)} above their rule's "
+                  f"mem_mb or runtime{warm}")
+            failed += bool(result.violations)
+        return 1 if failed else 0
+    except resources.ResourcesError as exc:
+        print(f"resources: {exc}", file=sys.stderr)
+        return 2
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="redlearn", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -195,6 +239,14 @@ def _parser() -> argparse.ArgumentParser:
     timings.add_argument("--against", default=None, metavar="RESULTS",
                          help="another run's results folder: job-seconds per chapter beside it")
     timings.set_defaults(func=_timings)
+    res = add("resources", "per-rule mem_mb and runtime from benchmark files (print the "
+              "resources.yaml), or --check a run against them")
+    res.add_argument("--from", dest="runs", action="append", default=[], metavar="RESULTS",
+                     help="a run's results folder (repeatable; default: the profile's)")
+    res.add_argument("--check", action="store_true",
+                     help="list the jobs above their rule's declared mem_mb or runtime")
+    res.add_argument("--note", default="", help="a line for the file's header (the runs)")
+    res.set_defaults(func=_resources)
     return parser
 
 

@@ -14,6 +14,8 @@ again as YAML before validation; anything that still has the wrong type is an er
 from __future__ import annotations
 
 import copy
+import functools
+import math
 import re
 from collections.abc import Iterator, Mapping
 from pathlib import Path
@@ -23,6 +25,8 @@ import jsonschema
 import yaml
 from jsonschema import Draft7Validator, validators
 
+from redlearn.budget import budget_messages
+
 __all__ = ["ConfigError", "load_schema", "validate_config", "key_path"]
 
 
@@ -31,11 +35,21 @@ class ConfigError(ValueError):
 
 
 def load_schema(schema_path: str | Path) -> dict[str, Any]:
-    """Read a JSON schema written in YAML (or JSON)."""
-    with open(schema_path, encoding="utf-8") as fh:
-        schema = yaml.safe_load(fh)
+    """Read a JSON schema written in YAML (or JSON); a fresh copy on every call."""
+    path = Path(schema_path)
+    stat = path.stat()
+    return copy.deepcopy(_read_schema(str(path.resolve()), stat.st_mtime_ns, stat.st_size))
+
+
+@functools.lru_cache(maxsize=4)
+def _read_schema(path: str, mtime_ns: int, size: int) -> dict[str, Any]:
+    """A YAML mapping's content (the schema, the full profile), parsed once per version of the
+    file (libyaml's parser when PyYAML has it: the schema is 2,000 lines)."""
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    with open(path, encoding="utf-8") as fh:
+        schema = yaml.load(fh, Loader=loader)  # noqa: S506 - a safe loader
     if not isinstance(schema, dict):
-        raise ConfigError(f"schema {schema_path} is not a mapping")
+        raise ConfigError(f"{path} is not a mapping")
     return schema
 
 
@@ -133,14 +147,47 @@ def validate_config(config: dict[str, Any], schema_path: str | Path) -> dict[str
     messages: list[str] = []
     for error in sorted(validator.iter_errors(config), key=lambda e: key_path(e.absolute_path)):
         messages.extend(_describe(error))
+    messages = _non_finite(config) + messages
     if not messages:
         messages = (_cross_checks(config) + _ch6_reading_checks(config, schema)
                     + _ch6_ssgpr_checks(config.get("ch6", {})))
+    if not messages and not config.get("force", False):
+        messages = budget_messages(config, _reference_config(schema_path),
+                                   config.get("budget_cpu_hours", 24.0))
     if messages:
         raise ConfigError(
             f"invalid configuration ({len(messages)} problem(s)):\n  " + "\n  ".join(messages)
         )
     return config
+
+
+def _non_finite(node: Any, path: tuple[Any, ...] = ()) -> list[str]:
+    """A message for every NaN or infinite number of the config: no key takes one (JSON
+    schema's bounds let NaN through, as every comparison with it is false)."""
+    if isinstance(node, dict):
+        return [m for k, v in node.items() for m in _non_finite(v, (*path, k))]
+    if isinstance(node, list):
+        return [m for i, v in enumerate(node) for m in _non_finite(v, (*path, i))]
+    if isinstance(node, float) and not math.isfinite(node):
+        return [f"config key '{key_path(path)}': {node} is not a finite number"]
+    return []
+
+
+def _reference_config(schema_path: str | Path) -> dict[str, Any]:
+    """The full profile as shipped: the schema's defaults (which are full.yaml's values,
+    tests/test_config.py), the reference of :mod:`redlearn.budget`'s estimate; not the
+    user's full.yaml, which may be the very file that asks too much."""
+    path = Path(schema_path)
+    stat = path.stat()
+    return copy.deepcopy(_defaults(str(path.resolve()), stat.st_mtime_ns, stat.st_size))
+
+
+@functools.lru_cache(maxsize=4)
+def _defaults(path: str, mtime_ns: int, size: int) -> dict[str, Any]:
+    defaults: dict[str, Any] = {}
+    for _ in _DefaultFillingValidator(_read_schema(path, mtime_ns, size)).iter_errors(defaults):
+        pass
+    return defaults
 
 
 def _cross_checks(config: dict[str, Any]) -> list[str]:
@@ -214,7 +261,8 @@ def _cross_checks(config: dict[str, Any]) -> list[str]:
             if not inner < r < outer:
                 messages.append(
                     f"config key 'ch6.perturbation.goals_x.{i}': the goal ({x}, {h}) is {r:.3f} m "
-                    f"from the base, outside the 2-DOF arm's reach ({inner:.3f}, {outer:.3f}) m"
+                    f"from the base (ch6.perturbation.height {h}), outside the reach "
+                    f"({inner:.3f}, {outer:.3f}) m of the 2-DOF arm of robot.lengths"
                 )
     xid = config.get("ch6", {}).get("xcsf_id", {})
     window, n = xid.get("stability_window"), xid.get("iterations")

@@ -4,25 +4,65 @@ from __future__ import annotations
 
 import contextlib
 import traceback
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from typing import TextIO
 
+from redlearn.atomic import NO_SPACE, DiskFullError, write_parquet, write_text
 from redlearn.blas import check_cores
+from redlearn.integrity import record, regenerate_hint
+
+__all__ = ["logged", "write_parquet", "write_run_metrics"]
 
 
 @contextlib.contextmanager
-def logged(path: str) -> Iterator[TextIO]:
+def logged(path: str, outputs: Iterable[str] = ()) -> Iterator[TextIO]:
     """Send stdout and stderr to the rule's log file, and write the traceback of any error
-    there too before re-raising it (so a failing job's log says why)."""
+    there too before re-raising it (so a failing job's log says why). When the job succeeds,
+    record the checksums of its ``outputs`` under ``data/`` and ``models/``
+    (:mod:`redlearn.integrity`); an error naming such a file says how to regenerate it."""
     with open(path, "w") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
         try:
             yield log
+        except ValueError as exc:
+            _print_traceback(log)
+            hint = regenerate_hint(str(exc))
+            if hint is None:
+                raise
+            print(hint, file=log)
+            try:
+                explained = type(exc)(f"{exc}\n{hint}")
+            except TypeError:  # a subclass with another constructor
+                explained = ValueError(f"{exc}\n{hint}")
+            raise explained from exc
+        except OSError as exc:
+            if exc.errno not in NO_SPACE or isinstance(exc, DiskFullError):
+                _print_traceback(log)
+                raise
+            # a write outside redlearn.atomic's helpers (a figure, a table): say so plainly
+            full = DiskFullError(
+                exc.errno, f"the disk is full: this job's write to "
+                f"{exc.filename or 'one of its outputs'} failed ({exc.strerror or exc}). Free "
+                "some space and rerun the same command (Snakemake removes a failed job's "
+                "outputs)", exc.filename)
+            _print_traceback(log)
+            raise full from exc
         except BaseException:
-            traceback.print_exc(file=log)
-            log.flush()
+            _print_traceback(log)
             raise
         # the kernels the job's SVDs ran with (a warning if not the pinned ones, redlearn.blas)
         print(f"OpenBLAS kernels: {check_cores() or 'none loaded'}")
+        for side in record(outputs):
+            print(f"checksum recorded: {side}")
+
+
+def _print_traceback(log: TextIO) -> None:
+    """The traceback of the error being handled, to the log (not at all if the log cannot be
+    written, e.g. on a full disk: the error itself still reaches Snakemake)."""
+    try:
+        traceback.print_exc(file=log)
+        log.flush()
+    except OSError:
+        pass
 
 
 def write_run_metrics(path: str, chapter: int, case: str, model: str, seed: int,
@@ -35,8 +75,7 @@ def write_run_metrics(path: str, chapter: int, case: str, model: str, seed: int,
 
     out = {k: {**m, "value": None if isinstance(m["value"], float) and math.isnan(m["value"])
                else m["value"]} for k, m in metrics.items()}
-    with open(path, "w") as fh:
-        json.dump({"chapter": chapter, "case": case, "model": model, "seed": int(seed),
-                   "metrics": out}, fh, indent=2)
+    write_text(path, json.dumps({"chapter": chapter, "case": case, "model": model,
+                                 "seed": int(seed), "metrics": out}, indent=2))
     for key, m in out.items():
         print(key, m["value"])

@@ -1,6 +1,8 @@
 # Full profile: the thesis's settings. Every value reaches a script through a rule's params:.
 profile: full
 results_dir: results            # outputs go to <results_dir>/<profile>/
+force: false                     # true: run a configuration even when redlearn.budget estimates it over budget_cpu_hours or this machine's memory
+budget_cpu_hours: 24             # CPU-hours of jobs (estimated from the full profile's) over which a configuration stops before any job
 
 robot:                          # ARBORIS simplearm (§4.1, Fig 4.1)
   lengths: [0.50, 0.40, 0.20]   # m

@@ -229,6 +229,15 @@ properties:
     type: string
     minLength: 1
     default: results
+  force:
+    description: run a configuration even when redlearn.budget estimates it over budget_cpu_hours or this machine's memory (--config force=true)
+    type: boolean
+    default: false
+  budget_cpu_hours:
+    description: the job time (CPU-hours, redlearn.budget's estimate from the full profile's measured job-seconds) over which a configuration stops before any job unless force is true
+    type: number
+    exclusiveMinimum: 0
+    default: 24
 
   robot:
     description: ARBORIS simplearm (§4.1, Fig 4.1)

@@ -8,7 +8,7 @@ from redlearn.aggregate import write_aggregate
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     summary = write_aggregate(smk.input.runs, smk.output.summary, smk.output.runs)
     print(f"{len(smk.input.runs)} run files, {len(summary)} metrics")
     for metric_id, entry in summary.items():

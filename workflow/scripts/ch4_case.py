@@ -16,7 +16,7 @@ from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     factory, reference = None, None
     if smk.params.learner in ("lwpr", "ssgpr"):  # bootstrapped models, learning on (§4.3)

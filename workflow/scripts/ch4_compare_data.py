@@ -10,7 +10,7 @@ from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     streams = ch4_compare.comparison_data(setup, dict(smk.params.compare), smk.params.seed)
     ch4_data.save_compare_data(streams, smk.params.seed, smk.output[0])

@@ -12,7 +12,7 @@ from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     curves, metrics = ch4_compare.run_comparison(
         setup, dict(smk.params.compare), {m: dict(p) for m, p in smk.params.lwpr.items()},

@@ -11,7 +11,7 @@ from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     curves = pd.concat([pd.read_csv(p) for p in smk.input], ignore_index=True)
     table = ch4_compare_fig.summary_table(curves)
     table.to_csv(smk.output.table, index=False)

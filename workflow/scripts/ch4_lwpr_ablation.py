@@ -15,7 +15,7 @@ from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     model, case = smk.wildcards.model, smk.wildcards.case
     for (setting, spec), out in zip(smk.params.settings.items(), smk.output.metrics, strict=True):

@@ -11,7 +11,7 @@ from redlearn.robots import analytic_arm
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     analytic = analytic_arm(smk.params.robot)
     paths = dict(zip(smk.params.budgets, smk.output, strict=True))
     for n, model in ch4_lwpr.bootstrap_models(

@@ -11,7 +11,7 @@ from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     summaries = {
         f"{smk.params.labels[m]} ({m})": pd.read_csv(path)
         for m, path in zip(smk.params.models, smk.input, strict=True)

@@ -12,7 +12,7 @@ from redlearn.robots import analytic_arm
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     analytic = analytic_arm(smk.params.robot)
     data = {d.seed: d for d in map(ch4_data.load_random_data, smk.input.data)}
     with open(smk.input.selected) as fh:

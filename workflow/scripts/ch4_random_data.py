@@ -9,7 +9,7 @@ from redlearn.robots import analytic_arm
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     n_train, n_test = smk.params.sizes
     data = ch4_data.make_random_data(analytic_arm(smk.params.robot), smk.params.seed, n_train,
                                      n_test)

@@ -9,7 +9,7 @@ from redlearn.robots import planar_arm
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = smk.params
     data = ch4_xcsf_data.make_xcsf_data(p.stream, planar_arm(p.robot), dict(p.spec),
                                         int(p.seed))

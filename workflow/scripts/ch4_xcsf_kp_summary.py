@@ -11,7 +11,7 @@ from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     att = pd.concat([pd.read_csv(p).assign(seed=s)
                      for s, p in zip(smk.params.seeds, smk.input.goals, strict=True)],
                     ignore_index=True)

@@ -11,7 +11,7 @@ from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     curves = [pd.read_csv(p) for p in smk.input.curves]
     allc = pd.concat([c.assign(seed=i) for i, c in enumerate(curves)], ignore_index=True)
     g = allc.groupby("iteration")

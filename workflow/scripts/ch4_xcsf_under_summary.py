@@ -11,7 +11,7 @@ from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     runs = {
         s: (pd.read_parquet(ts), pd.read_csv(r))
         for s, ts, r in zip(smk.params.seeds, smk.input.timeseries, smk.input.reaches,

@@ -9,7 +9,7 @@ from redlearn.experiments.ch5 import tasks_figures as ch5_tasks_fig
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = smk.params
     runs = ch5_tasks_fig.read_runs(p.runs, smk.input.ts)
     params = {**p.exp_params, "board": p.board}

@@ -9,10 +9,10 @@ import json
 
 from redlearn.experiments.ch5 import board as ch5_board
 from redlearn.experiments.ch5 import tasks as ch5_tasks
-from redlearn.smk import logged, write_run_metrics
+from redlearn.smk import logged, write_parquet, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = smk.params
     arm, models = ch5_tasks.script_models(p.arm, p.model, p.reading, smk.input)
     model = models[0]  # the fingertip's
@@ -26,7 +26,7 @@ with logged(smk.log[0]):
         ts = ch5_board.run_circle(arm, p.backend, p.backend_params, p.dt, params, model)
         pressed = []
         metrics = ch5_board.circle_metrics(ts, params, case, p.model)
-    ts.to_parquet(smk.output.ts, index=False)
+    write_parquet(ts, smk.output.ts, index=False)
     with open(smk.output.events, "w") as fh:
         json.dump({"pressed": pressed}, fh)
     write_run_metrics(smk.output.metrics, 5, case, p.model, p.seed, metrics)

@@ -9,7 +9,7 @@ from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = smk.params
     arm = ICubArm(ICubArmSpec.from_config(p.arm))
     data = ch5_data.make_icub_data(arm, p.seed, dict(p.sizes), int(p.n_test))

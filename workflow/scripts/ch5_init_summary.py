@@ -10,7 +10,7 @@ from redlearn.experiments.ch5 import init_figures as ch5_init_fig
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     sweeps = pd.concat([pd.read_csv(f) for f in smk.input.sweeps], ignore_index=True)
     curves = pd.concat([pd.read_csv(f) for f in smk.input.curves], ignore_index=True)
     keys = ["point", "reading", "init_D"]

@@ -10,7 +10,7 @@ from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = smk.params
     arm = ICubArm(ICubArmSpec.from_config(p.arm))
     sweep = ch5_init.init_D_sweep(arm, dict(p.lwpr), list(p.init["sweep"]["init_D"]),

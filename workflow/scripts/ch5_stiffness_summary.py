@@ -10,7 +10,7 @@ from redlearn.experiments.ch5 import board_figures as ch5_board_fig
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = smk.params
     rows = []
     for (g, t), path in zip(p.settings, smk.input.metrics, strict=True):

@@ -11,7 +11,7 @@ from redlearn.robots.icub import ICubArm, ICubArmSpec
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = smk.params
     runs = ch5_tasks_fig.read_runs(p.runs, smk.input.ts)
     fig = ch5_tasks_fig.figure(runs)

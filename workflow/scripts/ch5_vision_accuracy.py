@@ -8,7 +8,7 @@ from redlearn.experiments.ch5 import vision
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = smk.params
     a = p.vision["accuracy"]
     df = vision.estimate_accuracy(p.vision, list(a["depths"]), list(a["pixel_noise"]),

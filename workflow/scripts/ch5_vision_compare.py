@@ -9,7 +9,7 @@ from redlearn.experiments.ch5 import vision_loop
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = smk.params
     metrics = vision_loop.compare_metrics(
         {tuple(run): path for run, path in zip(p.runs, smk.input.runs, strict=True)})

@@ -10,7 +10,7 @@ from redlearn.experiments.ch5 import vision
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = smk.params
     model_arm, real_arm = vision.arms(p.arm, p.vision, p.body)
     data = vision.collect(model_arm, real_arm, p.robot, p.dt, p.vision,

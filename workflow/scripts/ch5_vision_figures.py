@@ -14,7 +14,7 @@ from redlearn.experiments.ch5 import vision, vision_figures
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = smk.params
     runs = [tuple(r) for r in p.runs]
     frame_paths = dict(zip(runs, smk.input.frames, strict=True))

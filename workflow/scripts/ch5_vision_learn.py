@@ -11,7 +11,7 @@ from redlearn.learners.lwpr import LWPR
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = smk.params
     model_arm, real_arm = vision.arms(p.arm, p.vision, p.body)
     data = vision.load_data(smk.input.data)

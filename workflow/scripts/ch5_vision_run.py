@@ -9,10 +9,10 @@ import json
 
 from redlearn.experiments.ch5 import vision, vision_loop
 from redlearn.experiments.ch5.init import input_scale
-from redlearn.smk import logged, write_run_metrics
+from redlearn.smk import logged, write_parquet, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = smk.params
     sensing, model = p.config.split("-", 1)
     model_arm, real_arm = vision.arms(p.arm, p.vision, p.body)
@@ -22,7 +22,7 @@ with logged(smk.log[0]):
                              p.vision, sensing, task_model, p.seed,
                              snapshot_at=float(p.vision["loop"]["snapshot_at"]),
                              progress=sensing == "vision")
-    result["ts"].to_parquet(smk.output.ts, index=False)
+    write_parquet(result["ts"], smk.output.ts, index=False)
     with open(smk.output.events, "w") as fh:
         json.dump({"pressed": result["pressed"], **result["counts"]}, fh)
     vision.save_snapshot(smk.output.frame, result["snapshot"])

@@ -9,7 +9,7 @@ from redlearn.robots import planar_arm
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = smk.params
     data = ch6_data.make_states(p.stream, planar_arm(p.robot), dict(p.spec), int(p.seed))
     ch6_data.save_states(data, smk.output[0])

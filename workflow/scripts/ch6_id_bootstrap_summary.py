@@ -11,7 +11,7 @@ from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     summary = ch6_id_fig.summarise_trials([pd.read_csv(p) for p in smk.input])
     summary.to_csv(smk.output.summary, index=False)
     save_figure(ch6_id_fig.fig_id_bootstrap(summary), smk.output.png[: -len(".png")])

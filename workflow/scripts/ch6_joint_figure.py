@@ -11,7 +11,7 @@ from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     series = {name: [pd.read_parquet(f) for f in getattr(smk.input, name)]
               for name in ch6_joint_fig.SCHEDULES}
     save_figure(ch6_joint_fig.fig_schedules(series), smk.output.png[: -len(".png")])

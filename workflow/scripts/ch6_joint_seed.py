@@ -9,10 +9,10 @@ from redlearn.experiments.ch6 import data as ch6_data
 from redlearn.experiments.ch6 import joint as ch6_joint
 from redlearn.experiments.ch6.readings import PRINTED, Reading
 from redlearn.experiments.common.setup import Setup
-from redlearn.smk import logged, write_run_metrics
+from redlearn.smk import logged, write_parquet, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     section = getattr(smk.params, "reading", None)
     reading = PRINTED if section is None else Reading.from_config(smk.params.name, section)
@@ -24,7 +24,7 @@ with logged(smk.log[0]):
         data=ch6_data.load_states(smk.input.data, "joint", seed=smk.params.seed,
                                   spec=smk.params.data_spec, robot=smk.params.robot),
         reading=reading)
-    series["simultaneous"].to_parquet(smk.output.simultaneous, index=False)
-    series["sequential"].to_parquet(smk.output.sequential, index=False)
+    write_parquet(series["simultaneous"], smk.output.simultaneous, index=False)
+    write_parquet(series["sequential"], smk.output.sequential, index=False)
     write_run_metrics(smk.output.metrics, 6, "joint", reading.name, int(smk.params.seed),
                       metrics)

@@ -9,7 +9,7 @@ from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     _, reaches, metrics = ch6_perturb.run_analytic(setup, dict(smk.params.perturbation))
     reaches.to_csv(smk.output.reaches, index=False)

@@ -11,7 +11,7 @@ from redlearn.experiments.ch6 import perturb_figures as ch6_perturb_fig
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     runs = {}
     for name in ("lwpr", "xcsf"):
         with open(getattr(smk.input, name)) as fh:

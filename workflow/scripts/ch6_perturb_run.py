@@ -9,10 +9,10 @@ from redlearn.experiments.ch6 import data as ch6_data
 from redlearn.experiments.ch6 import perturb as ch6_perturb
 from redlearn.experiments.ch6.readings import Reading
 from redlearn.experiments.common.setup import Setup
-from redlearn.smk import logged, write_run_metrics
+from redlearn.smk import logged, write_parquet, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     section = getattr(smk.params, "reading", None)
     reading = None if section is None else Reading.from_config(smk.params.name, section)
@@ -25,10 +25,10 @@ with logged(smk.log[0]):
                                   spec=smk.params.data_spec, robot=smk.params.robot),
         reading=reading, learner_params=getattr(smk.params, "learner_params", None),
         stability=stability, stability_every=int(smk.params.stability_every))
-    series["on"].to_parquet(smk.output.on, index=False)
-    series["off"].to_parquet(smk.output.off, index=False)
-    stability["on"].to_parquet(smk.output.stability_on, index=False)
-    stability["off"].to_parquet(smk.output.stability_off, index=False)
+    write_parquet(series["on"], smk.output.on, index=False)
+    write_parquet(series["off"], smk.output.off, index=False)
+    write_parquet(stability["on"], smk.output.stability_on, index=False)
+    write_parquet(stability["off"], smk.output.stability_off, index=False)
     reaches.insert(0, "seed", int(smk.params.seed))
     reaches.to_csv(smk.output.reaches, index=False)
     write_run_metrics(smk.output.metrics, 6, "perturb", name, int(smk.params.seed), metrics)

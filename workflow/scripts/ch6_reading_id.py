@@ -12,7 +12,7 @@ from redlearn.robots import analytic_arm
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     b = smk.params.bootstrap
     reading = Reading.from_config(smk.params.name, smk.params.reading)
     analytic = analytic_arm(smk.params.robot)

@@ -11,7 +11,7 @@ from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = dict(smk.params.xcsf_id)
     setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     reading = Reading.from_config(smk.params.name, smk.params.reading)

@@ -12,10 +12,10 @@ from redlearn.experiments.ch6.readings import Reading
 from redlearn.experiments.common.plotting import save_figure
 from redlearn.experiments.common.setup import Setup
 from redlearn.robots.analytic import AnalyticArm
-from redlearn.smk import logged, write_run_metrics
+from redlearn.smk import logged, write_parquet, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = dict(smk.params.p2p)
     setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     reading = Reading.from_config(smk.params.name, smk.params.reading)
@@ -27,8 +27,8 @@ with logged(smk.log[0]):
                                               dynamics=reading.dynamics(learner),
                                               name=reading.name, reading=reading,
                                               monitor=monitor)
-    ts.to_parquet(smk.output.series, index=False)
-    monitor.frame().to_parquet(smk.output.stability, index=False)
+    write_parquet(ts, smk.output.series, index=False)
+    write_parquet(monitor.frame(), smk.output.stability, index=False)
     fig = ch6_xcsf_fig.fig_point_to_point(ts, p["windows"], p["goal"], p["start"],
                                           float(p["precision"]))
     fig.suptitle(f"Fig 6.6 with the {reading.name} inverse dynamics (learning on)", fontsize=10)

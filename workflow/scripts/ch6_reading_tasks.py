@@ -11,10 +11,10 @@ from redlearn.experiments.ch6 import data as ch6_data
 from redlearn.experiments.ch6 import tasks as ch6_tasks
 from redlearn.experiments.ch6.readings import Reading
 from redlearn.experiments.common.setup import Setup
-from redlearn.smk import logged, write_run_metrics
+from redlearn.smk import logged, write_parquet, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     reading = Reading.from_config(smk.params.name, smk.params.reading)
     boot = {**dict(smk.params.bootstrap), "n_samples": smk.params.tasks["bootstrap_samples"]}
@@ -27,9 +27,9 @@ with logged(smk.log[0]):
         stability_every=int(smk.params.stability_every))
     refined[0].save(smk.output.model)  # the learnt-kinematics condition starts from it
     table.to_csv(smk.output.table, index=False)
-    series["analytic"].to_parquet(smk.output.analytic, index=False)
-    series[reading.name].to_parquet(smk.output.series, index=False)
-    pd.concat(stability, ignore_index=True).to_parquet(smk.output.stability, index=False)
+    write_parquet(series["analytic"], smk.output.analytic, index=False)
+    write_parquet(series[reading.name], smk.output.series, index=False)
+    write_parquet(pd.concat(stability, ignore_index=True), smk.output.stability, index=False)
     write_run_metrics(smk.output.metrics, 6, "tasks", reading.name, int(smk.params.seed),
                       {**metrics[reading.name],
                        **{k.replace("ch6.tasks.analytic.", f"ch6.tasks.{reading.name}.analytic_"):

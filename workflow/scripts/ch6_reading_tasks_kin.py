@@ -13,10 +13,10 @@ from redlearn.experiments.ch6.readings import Reading
 from redlearn.experiments.common.setup import Setup
 from redlearn.learners.lwpr import LWPR
 from redlearn.robots.analytic import AnalyticArm
-from redlearn.smk import logged, write_run_metrics
+from redlearn.smk import logged, write_parquet, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     reading = Reading.from_config(smk.params.name, smk.params.reading)
     with open(smk.input.metrics_id) as fh:
@@ -30,6 +30,6 @@ with logged(smk.log[0]):
         setup, tasks, reading.load_learner(smk.input.id_model),
         {"ee": LWPR.load(smk.input.ee), "wrist": LWPR.load(smk.input.wrist)}, condition,
         learnt_id, reading=reading, monitor=monitor)
-    ts.to_parquet(smk.output.series, index=False)
-    monitor.frame().to_parquet(smk.output.stability, index=False)
+    write_parquet(ts, smk.output.series, index=False)
+    write_parquet(monitor.frame(), smk.output.stability, index=False)
     write_run_metrics(smk.output.metrics, 6, "tasks", condition, int(smk.params.seed), metrics)

@@ -11,7 +11,7 @@ from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     summaries = {"lwpr": rf.id_summary([pd.read_csv(f) for f in smk.input.lwpr])}
     for name in smk.params.names:
         summaries[name] = rf.id_summary([pd.read_csv(f) for f in smk.params.files[name]])

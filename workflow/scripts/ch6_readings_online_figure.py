@@ -11,7 +11,7 @@ from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     curves = {"xcsf": [pd.read_csv(f) for f in smk.input.xcsf]}
     p2p = {"xcsf": [pd.read_parquet(f) for f in smk.input.p2p_xcsf]}
     for name in smk.params.names:

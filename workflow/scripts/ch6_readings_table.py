@@ -12,7 +12,7 @@ from redlearn.smk import logged
 from redlearn.texttable import markdown_table
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     runs = []
     for path in smk.input.runs:
         with open(path) as fh:

@@ -13,7 +13,7 @@ from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     names = list(smk.params.names)
     tables = {m: pd.concat([pd.read_csv(f) for f in smk.params.tables[m]], ignore_index=True)
               for m in names}

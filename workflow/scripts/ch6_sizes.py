@@ -9,7 +9,7 @@ from redlearn.experiments.ch6 import sizes as ch6_sizes
 from redlearn.smk import logged, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     summary = aggregate(runs_table(list(smk.input)))
     table = ch6_sizes.size_table(summary)
     table.to_csv(smk.output.csv, index=False)

@@ -12,7 +12,7 @@ from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     pert = dict(smk.params.perturbation)
     rows, task_groups, eig_groups = [], {}, {}
     for name, files in dict(smk.params.tasks_files).items():

@@ -13,7 +13,7 @@ from redlearn.robots.analytic import AnalyticArm
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = dict(smk.params.tasks)
     setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     runs = {"analytic": [pd.read_parquet(f) for f in smk.input.analytic],

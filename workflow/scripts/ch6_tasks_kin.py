@@ -9,10 +9,10 @@ import json
 from redlearn.experiments.ch6 import tasks as ch6_tasks
 from redlearn.experiments.common.setup import Setup
 from redlearn.learners.lwpr import LWPR
-from redlearn.smk import logged, write_run_metrics
+from redlearn.smk import logged, write_parquet, write_run_metrics
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     with open(smk.input.metrics_lwpr) as fh:
         learnt_id = json.load(fh)["metrics"]
@@ -21,5 +21,5 @@ with logged(smk.log[0]):
         setup, dict(smk.params.tasks), LWPR.load(smk.input.id_model),
         {"ee": LWPR.load(smk.input.ee), "wrist": LWPR.load(smk.input.wrist)}, condition,
         learnt_id)
-    ts.to_parquet(smk.output.series, index=False)
+    write_parquet(ts, smk.output.series, index=False)
     write_run_metrics(smk.output.metrics, 6, "tasks", condition, int(smk.params.seed), metrics)

@@ -14,10 +14,10 @@ from redlearn.experiments.ch6 import tasks as ch6_tasks
 from redlearn.experiments.ch6 import tasks_figures as ch6_tasks_fig
 from redlearn.experiments.common.plotting import save_figure
 from redlearn.experiments.common.setup import Setup
-from redlearn.smk import logged
+from redlearn.smk import logged, write_parquet
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     boot = {**dict(smk.params.bootstrap), "n_samples": smk.params.tasks["bootstrap_samples"]}
     refined, stability = [], []
@@ -26,11 +26,11 @@ with logged(smk.log[0]):
         data=ch6_data.load_states(smk.input.data, "tasks", seed=smk.params.seed,
                                   spec=smk.params.data_spec, robot=smk.params.robot),
         stability=stability, stability_every=int(smk.params.stability_every))
-    pd.concat(stability, ignore_index=True).to_parquet(smk.output.stability, index=False)
+    write_parquet(pd.concat(stability, ignore_index=True), smk.output.stability, index=False)
     refined[0].save(smk.output.model)  # the learnt-kinematics condition starts from it
     table.to_csv(smk.output.table, index=False)
-    series["analytic"].to_parquet(smk.output.analytic, index=False)
-    series["lwpr"].to_parquet(smk.output.lwpr, index=False)
+    write_parquet(series["analytic"], smk.output.analytic, index=False)
+    write_parquet(series["lwpr"], smk.output.lwpr, index=False)
     save_figure(ch6_tasks_fig.fig_errors(series), smk.output.png[: -len(".png")])
     for model, out in (("analytic", smk.output.metrics_analytic),
                        ("lwpr", smk.output.metrics_lwpr)):

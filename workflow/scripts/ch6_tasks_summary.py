@@ -14,7 +14,7 @@ from redlearn.experiments.common.plotting import save_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     table = pd.concat([pd.read_csv(p) for p in smk.input.tables], ignore_index=True)
     table.to_csv(smk.output.table, index=False)
     analytic = [json.load(open(p))["metrics"]["ch6.tasks.analytic.ee_err_max"]["value"]

@@ -11,7 +11,7 @@ from redlearn.experiments.common.setup import Setup
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = dict(smk.params.xcsf_id)
     setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     curve, model = ch6_xcsf.run_learning_curve(setup, p, dict(p["params"]), smk.params.seed,

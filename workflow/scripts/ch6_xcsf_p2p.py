@@ -14,10 +14,10 @@ from redlearn.experiments.common.plotting import save_figure
 from redlearn.experiments.common.setup import Setup
 from redlearn.learners.xcsf import XCSF
 from redlearn.robots.analytic import AnalyticArm
-from redlearn.smk import logged
+from redlearn.smk import logged, write_parquet
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     p = dict(smk.params.p2p)
     setup = Setup.from_params(smk.params.robot, smk.params.sim, smk.params.control)
     analytic = AnalyticArm(setup.arm())
@@ -25,8 +25,8 @@ with logged(smk.log[0]):
                                int(smk.params.stability_every))
     ts, metrics = ch6_xcsf.run_point_to_point(setup, p, XCSF.load(smk.input.model),
                                               float(smk.params.qd_max), monitor=monitor)
-    ts.to_parquet(smk.output.series, index=False)
-    monitor.frame().to_parquet(smk.output.stability, index=False)
+    write_parquet(ts, smk.output.series, index=False)
+    write_parquet(monitor.frame(), smk.output.stability, index=False)
     save_figure(ch6_xcsf_fig.fig_point_to_point(ts, p["windows"], p["goal"], p["start"],
                                                 float(p["precision"])),
                 smk.output.png[: -len(".png")])

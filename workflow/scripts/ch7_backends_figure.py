@@ -10,6 +10,6 @@ from redlearn.experiments.ch7.backends import backends_figure
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     backends_figure(list(smk.input.series), smk.params.board,
                     Path(smk.output.png).with_suffix(""))

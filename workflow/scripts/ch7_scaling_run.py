@@ -8,7 +8,7 @@ from redlearn.experiments.ch7.scaling import run_from_config
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     w = smk.wildcards
     rows = run_from_config(int(w.dof), w.learner, w.exploration, smk.params.seed,
                            smk.params.run)

@@ -12,7 +12,7 @@ from redlearn.experiments.ch7.scaling_figure import summarise
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     rows = summarise(list(smk.input), smk.params.criterion, smk.output.csv,
                      smk.output.criterion, Path(smk.output.png).with_suffix(""))
     print(f"{len(rows)} rows from {len(smk.input)} runs")

@@ -9,7 +9,7 @@ from redlearn.claims import evaluate, load_claims, write_ledger
 from redlearn.smk import logged
 
 smk = snakemake  # noqa: F821 (injected by Snakemake)
-with logged(smk.log[0]):
+with logged(smk.log[0], smk.output):
     runs = read_runs(smk.input.runs)
     ledger = evaluate(load_claims(smk.input.claims), runs, smk.params.chapter_models)
     write_ledger(ledger, smk.output.csv, smk.output.md)

@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from redlearn.atomic import write_parquet
 from redlearn.control import (
     AnalyticDynamics,
     AnalyticTaskModel,
@@ -274,7 +275,7 @@ def write_case(result: CaseResult, out_dir: str | Path) -> dict[str, Path]:
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     paths = {"timeseries": out / "timeseries.parquet", "metrics": out / "metrics.json"}
-    result.timeseries.to_parquet(paths["timeseries"], index=False)
+    write_parquet(result.timeseries, paths["timeseries"], index=False)
     for name, table in result.tables.items():
         paths[name] = out / f"{name}.csv"
         table.to_csv(paths[name], index=False)
