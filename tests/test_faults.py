@@ -196,6 +196,24 @@ def test_a_corrupted_generated_file_is_found_and_removed(tmp_path: Path, monkeyp
     assert untouched.read_bytes() == good and integrity.verify(tmp_path, "quick") == []
 
 
+def test_a_job_forgets_the_records_of_what_it_rewrites_until_it_succeeds(
+        tmp_path: Path, monkeypatch) -> None:
+    from redlearn.smk import logged
+
+    monkeypatch.chdir(tmp_path)
+    rel = "models/quick/ch5/m.npz"
+    path = _generated(tmp_path, rel, b"old")
+    integrity.record([rel])
+    with pytest.raises(RuntimeError), logged(str(tmp_path / "a.log"), [rel]):
+        path.write_bytes(b"new, being written")  # another run checks now: no record, no removal
+        assert integrity.repair(tmp_path, "quick") == [] and path.exists()
+        raise RuntimeError("the job fails")
+    assert not integrity.sidecar(path).exists()  # a failed job records nothing
+    with logged(str(tmp_path / "b.log"), [rel]):
+        path.write_bytes(b"new")
+    assert integrity.verify(tmp_path, "quick") == [] and integrity.sidecar(path).exists()
+
+
 def test_a_bad_generated_file_is_named_with_the_command_that_regenerates_it(
         tmp_path: Path, monkeypatch) -> None:
     from redlearn.smk import logged

@@ -1,9 +1,11 @@
 """Checksums of the generated data sets and learnt models, so that a corrupted one (truncated,
 bit-flipped, another profile's copied in its place) is found and regenerated, not read.
 
-Every job that writes under ``data/<profile>/`` or ``models/<profile>/`` records, when it
-succeeds, a sidecar ``.<name>.sha256`` beside each such file: its path, size and SHA-256
-(:func:`record`, called by :func:`redlearn.smk.logged`). Before a run, ``redlearn run`` and
+Every job that writes under ``data/<profile>/`` or ``models/<profile>/`` removes the records
+of its outputs when it starts (:func:`forget`) and records, when it succeeds, a sidecar
+``.<name>.sha256`` beside each such file: its path, size and SHA-256 (:func:`record`; both
+called by :func:`redlearn.smk.logged`), so that a check during another run never takes a file
+being rewritten for a corrupted one. Before a run, ``redlearn run`` and
 ``make reproduce`` call :func:`repair`: a file whose content no longer matches its record is
 removed with its sidecar and named, and the run asks Snakemake for it (which then reruns
 what reads it, its input being newer). A file without a record (written by hand, or by an
@@ -29,7 +31,8 @@ from pathlib import Path
 
 from redlearn.atomic import write_text
 
-__all__ = ["GENERATED", "sidecar", "record", "Problem", "verify", "repair", "regenerate_hint"]
+__all__ = ["GENERATED", "sidecar", "record", "forget", "Problem", "verify", "repair",
+           "regenerate_hint"]
 
 FORMAT, VERSION = "redlearn.checksum", 1
 #: the folders of generated inputs: data sets and learnt models, one subfolder per profile
@@ -68,6 +71,14 @@ def record(paths: Iterable[str | Path]) -> list[Path]:
         write_text(sidecar(path), json.dumps(entry, sort_keys=True) + "\n")
         written.append(sidecar(path))
     return written
+
+
+def forget(paths: Iterable[str | Path]) -> None:
+    """Remove the records of ``paths`` (a job about to rewrite them): while the job runs, a
+    file it has replaced is never checked against the record of the file before it."""
+    for p in paths:
+        if _generated(p):
+            sidecar(p).unlink(missing_ok=True)
 
 
 @dataclass(frozen=True)

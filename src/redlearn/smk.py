@@ -9,7 +9,7 @@ from typing import TextIO
 
 from redlearn.atomic import NO_SPACE, DiskFullError, write_parquet, write_text
 from redlearn.blas import check_cores
-from redlearn.integrity import record, regenerate_hint
+from redlearn.integrity import forget, record, regenerate_hint
 
 __all__ = ["logged", "write_parquet", "write_run_metrics"]
 
@@ -20,6 +20,8 @@ def logged(path: str, outputs: Iterable[str] = ()) -> Iterator[TextIO]:
     there too before re-raising it (so a failing job's log says why). When the job succeeds,
     record the checksums of its ``outputs`` under ``data/`` and ``models/``
     (:mod:`redlearn.integrity`); an error naming such a file says how to regenerate it."""
+    outputs = list(outputs)
+    forget(outputs)
     with open(path, "w") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
         try:
             yield log
