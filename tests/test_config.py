@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import copy
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -11,6 +10,7 @@ from typing import Any
 
 import pytest
 import yaml
+from trees import copy_project
 
 from redlearn.config import ConfigError, key_path, load_schema, validate_config
 
@@ -162,16 +162,6 @@ def test_key_path() -> None:
 
 
 # ------------------------------------------------------------------ through Snakemake
-def _copy_project(dest: Path) -> Path:
-    for name in ("Snakefile", "workflow", "profiles", "notebooks"):
-        src = ROOT / name
-        if src.is_dir():
-            shutil.copytree(src, dest / name, ignore=shutil.ignore_patterns("__pycache__"))
-        else:
-            shutil.copy2(src, dest / name)
-    return dest
-
-
 def _snakemake(cwd: Path, *args: str) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
         [sys.executable, "-m", "snakemake", "--cores", "1", *args],
@@ -180,7 +170,7 @@ def _snakemake(cwd: Path, *args: str) -> subprocess.CompletedProcess[str]:
 
 
 def test_snakemake_stops_on_bad_config_before_any_job(tmp_path: Path) -> None:
-    project = _copy_project(tmp_path)
+    project = copy_project(tmp_path)
     good = _snakemake(project, "-n", "--configfile", "workflow/config/quick.yaml")
     assert good.returncode == 0, good.stderr + good.stdout  # the copy itself is sound
 
@@ -197,7 +187,7 @@ def test_snakemake_stops_on_bad_config_before_any_job(tmp_path: Path) -> None:
 
 
 def test_command_line_configfile_wins_over_directive(tmp_path: Path) -> None:
-    project = _copy_project(tmp_path)
+    project = copy_project(tmp_path)
     cfg = load("quick")
     cfg["profile"] = "probe"
     cfg["ch4"]["seeds"] = [7]

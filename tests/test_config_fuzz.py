@@ -26,6 +26,8 @@ from pathlib import Path
 import pytest
 import yaml
 from config_mutations import Mutation, apply, pair_mutations, single_mutations
+from trees import SKIP as TREE_SKIP
+from trees import copy_tree
 
 from redlearn.config import ConfigError, validate_config
 from redlearn.paths import profile_config
@@ -38,8 +40,7 @@ N_SINGLE = None if _single == "all" else int(_single)
 N_PAIRS = int(os.environ.get("REDLEARN_FUZZ_PAIRS", "60"))
 N_DRY = int(os.environ.get("REDLEARN_FUZZ_DRY", "2"))
 SEED = int(os.environ.get("REDLEARN_FUZZ_SEED", "0"))
-SKIP = {".venv", ".git", "results", "models", "data", ".snakemake", "__pycache__",
-        ".pytest_cache", ".ruff_cache", "reference", "tests", "bench"}
+SKIP = TREE_SKIP | {"tests", "bench"}  # a dry run reads neither
 
 
 def _dotted(text: str) -> str:
@@ -104,9 +105,7 @@ def _dry_cases(profile: str) -> list[tuple[str, tuple[Mutation, ...]]]:
 @pytest.fixture(scope="module")
 def tree(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """The workflow without tests, docs, outputs (what a dry run reads)."""
-    dest = tmp_path_factory.mktemp("fuzz") / "tree"
-    shutil.copytree(ROOT, dest, ignore=lambda d, names: [n for n in names if n in SKIP])
-    return dest
+    return copy_tree(tmp_path_factory.mktemp("fuzz") / "tree", SKIP)
 
 
 def dry_run(tree: Path, config: dict, *args: str) -> subprocess.CompletedProcess:

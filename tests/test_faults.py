@@ -27,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from trees import copy_tree
 
 from redlearn import integrity
 from redlearn.learners import LWPR
@@ -35,8 +36,6 @@ ROOT = Path(__file__).resolve().parents[1]
 CHILD = Path(__file__).with_name("disk_full_child.py")
 KINDS = {"lwpr": "model.npz", "xcsf": "model.npz", "data": "seed0.npz",
          "parquet": "timeseries.parquet", "ledger": "claims.csv", "metrics": "metrics.json"}
-SKIP = {".venv", ".git", "results", "models", "data", ".snakemake", "__pycache__",
-        ".pytest_cache", ".ruff_cache", "reference"}
 #: the quick profile's cheap stochastic jobs (those of test_reliability) and their files
 QUICK = ["results/quick/ch6/lwpr/id_bootstrap/trial1/metrics.json",
          "results/quick/ch5/init/seed0/metrics_lwpr_elbow.json"]
@@ -59,11 +58,6 @@ def _child(kind: str, path: Path, *flags: str) -> dict:
                           capture_output=True, text=True, cwd=path.parent)
     assert done.returncode == 0, done.stderr[-3000:]
     return json.loads(done.stdout.strip().splitlines()[-1])
-
-
-def copy_tree(dest: Path) -> Path:
-    shutil.copytree(ROOT, dest, ignore=lambda d, names: [n for n in names if n in SKIP])
-    return dest
 
 
 def run(root: Path, profile: str, targets: list[str], **env: str) -> subprocess.Popen:

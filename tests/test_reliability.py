@@ -15,11 +15,9 @@
 
 from __future__ import annotations
 
-import dataclasses
 import hashlib
 import json
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -28,10 +26,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from trees import copy_tree
 
 from redlearn import locks
-from redlearn.aggregate import read_runs, write_aggregate
-from redlearn.claims import evaluate, load_claims, write_ledger
+from redlearn.claims import write_subset_ledger
 from redlearn.config import ConfigError, validate_config
 from redlearn.control import (
     AnalyticDynamics,
@@ -57,14 +55,6 @@ JOBS = {
         ["results/quick/ch5/init/seed0/curve_lwpr_elbow.csv"],
 }
 MODEL = "models/quick/ch5/lwpr/elbow_seed0.npz"
-SKIP = {".venv", ".git", "results", "models", "data", ".snakemake", "__pycache__",
-        ".pytest_cache", ".ruff_cache", "reference"}
-
-
-def copy_tree(dest: Path) -> Path:
-    """The project without its outputs, caches and venv (the package is the editable install)."""
-    shutil.copytree(ROOT, dest, ignore=lambda d, names: [n for n in names if n in SKIP])
-    return dest
 
 
 def run_cmd(root: Path) -> list[str]:
@@ -84,18 +74,7 @@ def outputs(root: Path) -> dict[str, bytes]:
 def ledger_bytes(root: Path, out: Path) -> dict[str, bytes]:
     """metrics.json and claims.csv built from the subset's runs, as the ledger rules do (the
     claims of the subset's metrics, each with the models the subset ran)."""
-    out.mkdir()
-    runs = [str(root / f) for f in JOBS]
-    write_aggregate(runs, out / "metrics.json", out / "metrics_runs.csv")
-    table = read_runs(out / "metrics_runs.csv")
-    measured = set(table.metric_id)
-    claims = []
-    for claim in load_claims(root / "workflow/config/claims.yaml"):
-        models = tuple(m for m in claim.models if claim.metric_id(m) in measured)
-        if models:
-            claims.append(dataclasses.replace(claim, models=models))
-    assert claims, "the subset's metrics are in no claim"
-    write_ledger(evaluate(claims, table), out / "claims.csv", out / "claims.md")
+    write_subset_ledger([root / f for f in JOBS], root / "workflow/config/claims.yaml", out)
     return {n: (out / n).read_bytes() for n in ("metrics.json", "claims.csv")}
 
 

@@ -5,7 +5,6 @@ was measured, and the Snakefile's declarations reach Snakemake's jobs."""
 from __future__ import annotations
 
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -13,6 +12,7 @@ from pathlib import Path
 import pytest
 from snakemake.resources import Resources
 from snakemake.settings.types import ResourceSettings
+from trees import copy_project
 
 from redlearn import resources as res
 
@@ -204,22 +204,12 @@ def test_a_stale_or_missing_table_stops_the_workflow(tmp_path: Path,
         res.apply_resources(_Workflow(["a"]), tmp_path / "none.yaml")
 
 
-def _copy_project(dest: Path) -> Path:
-    for name in ("Snakefile", "workflow", "profiles", "notebooks"):
-        src = ROOT / name
-        if src.is_dir():
-            shutil.copytree(src, dest / name, ignore=shutil.ignore_patterns("__pycache__"))
-        else:
-            shutil.copy2(src, dest / name)
-    return dest
-
-
 def test_the_declarations_reach_snakemakes_jobs(tmp_path: Path,
                                                 table: dict[str, res.Entry]) -> None:
     """A dry run with profiles/slurm's default-resources: each job shows its rule's declared
     mem_mb and runtime (what the Slurm executor turns into sbatch's --mem and -t), a rule
     left out the defaults; --set-resources wins."""
-    project = _copy_project(tmp_path)
+    project = copy_project(tmp_path)
     proc = subprocess.run(
         [sys.executable, "-m", "snakemake", "-n", "ch4", "--configfile",
          "workflow/config/quick.yaml", "--default-resources", "mem_mb=2000",

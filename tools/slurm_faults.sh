@@ -282,27 +282,14 @@ for copy in local slurm; do
         || die "the subset ledger of copy $copy failed"
 """metrics.json, metrics_runs.csv, claims.csv and claims.md of the subset's runs (the claims
 of their metrics, each with the models the subset ran), as tests/test_reliability.py does."""
-import dataclasses
 import sys
 from pathlib import Path
 
-from redlearn.aggregate import read_runs, write_aggregate
-from redlearn.claims import evaluate, load_claims, write_ledger
+from redlearn.claims import write_subset_ledger
 
 root, runs = Path(sys.argv[1]), sys.argv[2:]
-out = root / "ledger_subset"
-out.mkdir()
-write_aggregate([str(root / f) for f in runs], out / "metrics.json", out / "metrics_runs.csv")
-table = read_runs(out / "metrics_runs.csv")
-measured = set(table.metric_id)
-claims = []
-for claim in load_claims(root / "workflow/config/claims.yaml"):
-    models = tuple(m for m in claim.models if claim.metric_id(m) in measured)
-    if models:
-        claims.append(dataclasses.replace(claim, models=models))
-if not claims:
-    sys.exit("the subset's metrics are in no claim")
-write_ledger(evaluate(claims, table), out / "claims.csv", out / "claims.md")
+write_subset_ledger([root / f for f in runs], root / "workflow/config/claims.yaml",
+                    root / "ledger_subset")
 EOF
     (cd "$tmp/$copy" && find "$res" "data/$profile" "models/$profile" ledger_subset -type f \
         ! -path "$res/benchmarks/*" ! -path "$res/logs/*" ! -name '*.png' ! -name '*.pdf' \

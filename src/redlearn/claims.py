@@ -19,9 +19,10 @@ dropped. Values are reported as measured; a NaN run (not measurable) fails the c
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import operator
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -29,7 +30,7 @@ from typing import Any
 import pandas as pd
 import yaml
 
-from redlearn.aggregate import summarise
+from redlearn.aggregate import read_runs, summarise, write_aggregate
 from redlearn.atomic import write_together
 
 __all__ = [
@@ -43,6 +44,7 @@ __all__ = [
     "parse_claims",
     "evaluate",
     "write_ledger",
+    "write_subset_ledger",
     "ledger_markdown",
     "read_ledger",
 ]
@@ -363,6 +365,27 @@ def write_ledger(ledger: pd.DataFrame, csv_path: str | Path, md_path: str | Path
     """Write ``claims.csv`` (full precision) and ``claims.md``."""
     write_together({csv_path: ledger.to_csv(index=False, float_format="%.17g").encode(),
                     md_path: ledger_markdown(ledger).encode()})
+
+
+def write_subset_ledger(run_files: Sequence[str | Path], claims_path: str | Path,
+                        out: str | Path) -> int:
+    """The ledger of some runs only, in ``out`` (``metrics.json``, ``metrics_runs.csv``,
+    ``claims.csv``, ``claims.md``): the claims of their metrics, each with the models they ran,
+    as the ledger rules do for all. Returns the number of claims; none is a ClaimsError."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    write_aggregate([str(f) for f in run_files], out / "metrics.json", out / "metrics_runs.csv")
+    table = read_runs(out / "metrics_runs.csv")
+    measured = set(table.metric_id)
+    claims = []
+    for claim in load_claims(claims_path):
+        models = tuple(m for m in claim.models if claim.metric_id(m) in measured)
+        if models:
+            claims.append(dataclasses.replace(claim, models=models))
+    if not claims:
+        raise ClaimsError(f"the metrics of {len(run_files)} runs are in no claim")
+    write_ledger(evaluate(claims, table), out / "claims.csv", out / "claims.md")
+    return len(claims)
 
 
 def read_ledger(csv_path: str | Path) -> pd.DataFrame:
