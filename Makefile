@@ -32,9 +32,9 @@ venv: $(STAMP)
 reproduce: $(NB_STAMP)
 	$(BIN)/python -m redlearn.locks   # a killed run's stale lock is removed; a live run's kept
 	@# corrupted data or models (not what their job wrote, redlearn.integrity): removed, regenerated
-	repaired="$$($(BIN)/python -m redlearn.integrity --profile $(PROFILE))"; \
-	$(BIN)/python -m redlearn.warm $(BIN)/snakemake --configfile workflow/config/$(PROFILE).yaml \
-		$${repaired:+all $$repaired}
+	repaired="$$($(BIN)/python -m redlearn.integrity --profile $(PROFILE))" && \
+	$(BIN)/python -m redlearn.warm $(BIN)/snakemake $${repaired:+all $$repaired} \
+		--configfile workflow/config/$(PROFILE).yaml
 	$(BIN)/snakemake --configfile workflow/config/$(PROFILE).yaml --report $(RESULTS)/report.html
 	@echo "report: $(RESULTS)/report.html   ledger: $(RESULTS)/claims.md"
 	@echo "notebooks: $(BIN)/jupyter lab notebooks/"

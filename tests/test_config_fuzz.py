@@ -48,13 +48,16 @@ def _dotted(text: str) -> str:
 
 
 def names(message: str, mutation: Mutation) -> bool:
-    """Whether ``message`` names the mutated key, or a key holding it below the top level
-    (the list ``ch4.seeds`` for its item ``ch4.seeds[1]``)."""
+    """Whether ``message`` names the mutated key, or the list holding a mutated item
+    (``ch4.seeds`` for ``ch4.seeds[1]``), as a whole key (``ch6.tasks.duration`` is not named
+    by ``ch6.tasks.duration_max``)."""
     message = _dotted(message)
-    path = mutation.path
-    if len(path) == 1:
-        return str(path[0]) in message
-    return any(".".join(map(str, path[:n])) in message for n in range(len(path), 1, -1))
+    path = list(mutation.path)
+    keys = [".".join(map(str, path))]
+    while len(path) > 1 and isinstance(path[-1], int):
+        path.pop()
+        keys.append(".".join(map(str, path)))
+    return any(re.search(re.escape(k) + r"(?![A-Za-z0-9_])", message) for k in keys)
 
 
 def outcome(config: dict, *mutations: Mutation) -> tuple[str, str]:

@@ -23,6 +23,7 @@ import os
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -208,6 +209,19 @@ def test_a_job_forgets_the_records_of_what_it_rewrites_until_it_succeeds(
     assert integrity.verify(tmp_path, "quick") == [] and integrity.sidecar(path).exists()
 
 
+def test_a_job_whose_log_is_on_a_full_disk_still_says_the_disk_is_full() -> None:
+    import errno
+
+    from redlearn.atomic import DiskFullError
+    from redlearn.smk import logged
+
+    with pytest.raises(DiskFullError, match="the disk is full.*models/quick/m.npz"), \
+            logged("/dev/full"):
+        raise OSError(errno.ENOSPC, "No space left on device", "models/quick/m.npz")
+    with pytest.raises(DiskFullError, match="the log /dev/full"), logged("/dev/full"):
+        print("a job that succeeds, its log on a full disk")
+
+
 def test_a_bad_generated_file_is_named_with_the_command_that_regenerates_it(
         tmp_path: Path, monkeypatch) -> None:
     from redlearn.smk import logged
@@ -244,7 +258,16 @@ def test_redlearn_run_regenerates_a_bit_flipped_model_bit_for_bit(tmp_path: Path
 
 def test_two_profiles_at_once_in_one_tree(tmp_path: Path, quick_alone: Path) -> None:
     root = copy_tree(tmp_path / "tree")
-    quick, full = run(root, "quick", QUICK), run(root, "full", [FULL])
+    quick = run(root, "quick", QUICK)
+    locks = root / ".snakemake" / "locks"
+    for _ in range(600):  # the second starts once the first holds its lock
+        if proc_done := quick.poll() is not None:
+            break
+        if locks.is_dir() and any(locks.glob("*.lock")):
+            break
+        time.sleep(0.1)
+    assert not proc_done, "the quick run ended before it was seen holding its lock"
+    full = run(root, "full", [FULL])
     finished(quick)
     finished(full)
     assert digests(root, QUICK_FILES) == digests(quick_alone, QUICK_FILES)

@@ -57,10 +57,18 @@ class Cost:
 
     cpu_hours: float
     memory_bytes: float
-    #: (dotted key, its factor on its section's time), largest first
+    #: (dotted key, its factor on its section's time), those of the costliest section first
     time_keys: tuple[tuple[str, float], ...]
     #: (dotted key, the bytes it needs at least), largest first
     memory_keys: tuple[tuple[str, float], ...]
+
+
+def _float(v: int | float) -> float:
+    """``v`` as a float; an integer too large for one is infinite (over any budget)."""
+    try:
+        return float(v)
+    except OverflowError:
+        return math.inf
 
 
 def _numbers(value: Any) -> list[float] | None:
@@ -68,10 +76,10 @@ def _numbers(value: Any) -> list[float] | None:
     if isinstance(value, bool):
         return None
     if isinstance(value, (int, float)):
-        return [float(value)]
+        return [_float(value)]
     if isinstance(value, list) and all(isinstance(v, (int, float)) and not isinstance(v, bool)
                                        for v in value):
-        return [float(v) for v in value]
+        return [_float(v) for v in value]
     return None
 
 
@@ -81,8 +89,8 @@ def _factor(value: Any, reference: Any, length_only: bool = False) -> float:
     new, ref = _numbers(value), _numbers(reference)
     if new is None or ref is None or not new or not ref:
         return 1.0
-    if not all(math.isfinite(v) for v in new):
-        return 1.0  # the schema's finiteness check reports it
+    if any(math.isinf(v) for v in new):
+        return math.inf  # an integer beyond a float (NaN and inf floats are refused before)
     factor = 1.0
     if isinstance(reference, list):
         factor *= max(1.0, len(new) / len(ref))
@@ -132,7 +140,7 @@ def _memory(config: Mapping[str, Any]) -> dict[str, float]:
                 visit(value, (*path, str(key)))
             return
         numbers = _numbers(node)
-        if not numbers or not path or not all(math.isfinite(v) for v in numbers):
+        if not numbers or not path or any(math.isnan(v) for v in numbers):
             return
         name, parent = path[-1], path[-2] if len(path) > 1 else ""
         for unit, need in MEMORY_BYTES.items():
@@ -142,7 +150,7 @@ def _memory(config: Mapping[str, Any]) -> dict[str, float]:
     width = _find(config, ("ch5", "vision", "camera"))
     if isinstance(width, Mapping):
         w, h = _numbers(width.get("width")), _numbers(width.get("height"))
-        if w and h and math.isfinite(w[0] * h[0]):
+        if w and h and not math.isnan(w[0] * h[0]):
             out["ch5.vision.camera.width"] = 4.0 * w[0] * h[0]
     return out
 
@@ -167,12 +175,18 @@ def estimate(config: Mapping[str, Any], reference: Mapping[str, Any]) -> Cost:
         if stage is not None:
             stage_factor[stage] = max(stage_factor[stage], f)
     seconds = sum(STAGE_JOB_SECONDS[s] * stage_factor[s] for s in STAGE_JOB_SECONDS)
+
+    def weight(path: tuple[str, ...]) -> float:
+        """The job-seconds the key's section asks for: the keys that drive the total first."""
+        stage = _stage(path[:-1])
+        return STAGE_JOB_SECONDS[stage] * sections[path[:-1]] if stage else 0.0
+
     memory = _memory(config)
     return Cost(
         cpu_hours=seconds / 3600.0,
         memory_bytes=max(memory.values(), default=0.0),
-        time_keys=tuple(sorted(((".".join(p), f) for p, f in factors.items()),
-                               key=lambda kv: -kv[1])),
+        time_keys=tuple((".".join(p), factors[p])
+                        for p in sorted(factors, key=lambda p: (-weight(p), -factors[p]))),
         memory_keys=tuple(sorted(memory.items(), key=lambda kv: -kv[1])),
     )
 

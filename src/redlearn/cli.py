@@ -69,9 +69,10 @@ def _run(args: argparse.Namespace, extra: list[str]) -> int:
     if args.dry_run:
         opts.append("--dry-run")
     targets = [f"ch{n}" for n in args.chapter or []] + list(args.target or [])
-    if not args.dry_run and clear_stale_lock(root) == "live":
-        return 3
-    if not args.dry_run:  # corrupted data or models: removed, and the run regenerates them
+    dry = args.dry_run or any(a in ("-n", "--dry-run", "--dryrun") for a in extra)
+    if not dry:  # a stale lock removed; a live run's kept (Snakemake runs both if it can)
+        clear_stale_lock(root)
+    if not dry:  # corrupted data or models: removed, and the run regenerates them
         removed = [str(p.path.relative_to(root)) for p in repair(root, args.profile)]
         for path in removed:
             print(f"redlearn: removed {path} (not what its job wrote); the run regenerates it",

@@ -96,7 +96,11 @@ def _check(root: Path, side: Path) -> Problem | None:
     target = side.with_name(side.name[1:-len(".sha256")])
     rel = target.relative_to(root).as_posix()
     try:
-        entry = json.loads(side.read_text(encoding="utf-8"))
+        text = side.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        return None  # its job has just forgotten it: the file is being rewritten
+    try:
+        entry = json.loads(text)
         ok = (entry["format"] == FORMAT and entry["format_version"] == VERSION
               and isinstance(entry["sha256"], str) and isinstance(entry["size"], int))
     except (OSError, ValueError, KeyError, TypeError):
@@ -136,6 +140,8 @@ def repair(root: str | Path, profile: str) -> list[Problem]:
     for side in _sidecars(root, profile):
         problem = _check(root, side)
         target = side.with_name(side.name[1:-len(".sha256")])
+        if problem is not None and not side.exists():
+            continue  # forgotten while it was read: a job is rewriting the file
         if problem is not None:
             target.unlink(missing_ok=True)
             problems.append(problem)

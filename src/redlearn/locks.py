@@ -6,8 +6,9 @@ node) cannot remove them, and the next run stops with "Directory cannot be locke
 user runs ``snakemake --unlock``. ``redlearn run`` and ``make reproduce`` call
 :func:`clear_stale_lock` first: when the directory is locked but no process of a Snakemake run
 (the Snakemake process itself, or a job it started) is alive in it, the locks are stale and are
-removed, with a message. When such a process is alive the locks are left alone: Snakemake then
-refuses to start, as it should. Processes are found through ``/proc`` (Linux); where there is
+removed, with a message. When such a process is alive the locks are left alone, and the new
+run goes on: Snakemake runs it beside the live one when they write different files (two
+profiles, two chapters) and refuses it, as it should, when they would write the same ones. Processes are found through ``/proc`` (Linux); where there is
 no ``/proc``, nothing is unlocked.
 """
 
@@ -75,7 +76,7 @@ def clear_stale_lock(root: str | Path, say: Callable[[str], None] | None = None)
         return "unknown"
     if pids:
         say(f"redlearn: a Snakemake run is alive in {root} (pid {', '.join(map(str, pids))}); "
-            "its lock is kept")
+            "its lock is kept (Snakemake refuses this run only if it would write the same files)")
         return "live"
     for path in locks:
         path.unlink(missing_ok=True)
@@ -85,13 +86,14 @@ def clear_stale_lock(root: str | Path, say: Callable[[str], None] | None = None)
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m redlearn.locks [ROOT]``: clear a stale lock; exit 1 when a live run holds the
-    directory, else 0 (Snakemake itself still refuses a lock it cannot take)."""
+    """``python -m redlearn.locks [ROOT]``: clear a stale lock; exit 0 (a live run's lock is
+    kept, and Snakemake itself refuses a run whose files another run has locked)."""
     argv = sys.argv[1:] if argv is None else argv
     from redlearn.paths import find_project_root
 
     root = find_project_root(argv[0] if argv else None)
-    return 1 if clear_stale_lock(root) == "live" else 0
+    clear_stale_lock(root)
+    return 0
 
 
 if __name__ == "__main__":

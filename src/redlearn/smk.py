@@ -22,39 +22,58 @@ def logged(path: str, outputs: Iterable[str] = ()) -> Iterator[TextIO]:
     (:mod:`redlearn.integrity`); an error naming such a file says how to regenerate it."""
     outputs = list(outputs)
     forget(outputs)
-    with open(path, "w") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
-        try:
-            yield log
-        except ValueError as exc:
-            _print_traceback(log)
-            hint = regenerate_hint(str(exc))
-            if hint is None:
-                raise
-            print(hint, file=log)
+    log = open(path, "w")  # noqa: SIM115 - closed below, whatever the job's error
+    done = False
+    try:
+        with contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
             try:
-                explained = type(exc)(f"{exc}\n{hint}")
-            except TypeError:  # a subclass with another constructor
-                explained = ValueError(f"{exc}\n{hint}")
-            raise explained from exc
-        except OSError as exc:
-            if exc.errno not in NO_SPACE or isinstance(exc, DiskFullError):
+                yield log
+            except ValueError as exc:
+                _print_traceback(log)
+                hint = regenerate_hint(str(exc))
+                if hint is None:
+                    raise
+                _say(log, hint)
+                try:
+                    explained = type(exc)(f"{exc}\n{hint}")
+                except TypeError:  # a subclass with another constructor
+                    explained = ValueError(f"{exc}\n{hint}")
+                raise explained from exc
+            except OSError as exc:
+                _print_traceback(log)
+                if exc.errno not in NO_SPACE or isinstance(exc, DiskFullError):
+                    raise
+                # a write outside redlearn.atomic's helpers (a figure, a table): say so plainly
+                raise DiskFullError(
+                    exc.errno, f"the disk is full: this job's write to "
+                    f"{exc.filename or 'one of its outputs'} failed ({exc.strerror or exc}). "
+                    "Free some space and rerun the same command (Snakemake removes a failed "
+                    "job's outputs)", exc.filename) from exc
+            except BaseException:
                 _print_traceback(log)
                 raise
-            # a write outside redlearn.atomic's helpers (a figure, a table): say so plainly
-            full = DiskFullError(
-                exc.errno, f"the disk is full: this job's write to "
-                f"{exc.filename or 'one of its outputs'} failed ({exc.strerror or exc}). Free "
-                "some space and rerun the same command (Snakemake removes a failed job's "
-                "outputs)", exc.filename)
-            _print_traceback(log)
-            raise full from exc
-        except BaseException:
-            _print_traceback(log)
-            raise
-        # the kernels the job's SVDs ran with (a warning if not the pinned ones, redlearn.blas)
-        print(f"OpenBLAS kernels: {check_cores() or 'none loaded'}")
-        for side in record(outputs):
-            print(f"checksum recorded: {side}")
+            # the kernels the job's SVDs ran with (a warning if not the pinned ones,
+            # redlearn.blas)
+            print(f"OpenBLAS kernels: {check_cores() or 'none loaded'}")
+            for side in record(outputs):
+                print(f"checksum recorded: {side}")
+        done = True
+    finally:
+        try:
+            log.close()
+        except OSError as exc:  # the log itself on a full disk
+            if done:  # the job's work is done but its log is not whole: fail, saying why
+                raise DiskFullError(exc.errno, f"the disk is full: writing the log {path} "
+                                    f"failed ({exc.strerror or exc})", path) from exc
+            # else the job's own error, already propagating, is the one to see
+
+
+def _say(log: TextIO, text: str) -> None:
+    """``text`` to the log, if the log can still be written."""
+    try:
+        print(text, file=log)
+    except OSError:
+        pass
 
 
 def _print_traceback(log: TextIO) -> None:
