@@ -257,7 +257,8 @@ def test_bad_chapter_6_learner_values_are_named() -> None:
     assert "'ch6.learners.ssgpr.params.angle_dims" not in errors
     cfg = load("quick")
     cfg["ch6"]["learners"]["ssgpr"]["online_params"]["warmup"] = 0
-    assert "'ch6.learners.ssgpr.online_params.length_scale': warmup 0" in errors_of(cfg)
+    assert ("'ch6.learners.ssgpr.online_params.length_scale': "
+            "ch6.learners.ssgpr.online_params.warmup 0") in errors_of(cfg)
     cfg = load("quick")
     cfg["ch6"]["learners"]["ssgpr"]["params"]["encoding"] = "sincos"
     assert "'ch6.learners.ssgpr.params.angle_dims': encoding sincos needs" in errors_of(cfg)

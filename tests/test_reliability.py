@@ -145,8 +145,9 @@ def test_sigkill_mid_job_then_the_same_command_completes(clean_run: Path, tmp_pa
 
 
 def test_a_live_run_is_never_unlocked(tmp_path: Path) -> None:
-    """Locks with a process of a run alive in the directory are kept, and ``redlearn run``
-    stops; once the process is gone they are stale and removed."""
+    """Locks with a process of a run alive in the directory are kept (``redlearn run`` says
+    so and goes on: Snakemake refuses it only if it would write files the live run locked);
+    once the process is gone they are stale and removed."""
     lockdir = tmp_path / ".snakemake" / "locks"
     lockdir.mkdir(parents=True)
     (lockdir / "0.input.lock").write_text("x")
@@ -163,7 +164,7 @@ def test_a_live_run_is_never_unlocked(tmp_path: Path) -> None:
         assert locks.clear_stale_lock(tmp_path, say=lambda m: None) == "live"
         rc = subprocess.run([sys.executable, "-m", "redlearn.cli", "run", "--profile", "quick",
                              "--root", str(tmp_path)], capture_output=True, text=True)
-        assert rc.returncode == 3 and "is alive" in rc.stderr
+        assert "is alive" in rc.stderr and "lock is kept" in rc.stderr
         assert (lockdir / "0.input.lock").is_file()
     finally:
         live.kill()

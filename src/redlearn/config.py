@@ -301,7 +301,7 @@ def _ssgpr_param_checks(params: Mapping[str, Any], key: str, n_joints: int,
     if params.get("warmup") == 0:
         for k in ("length_scale", "signal_std", "noise_std"):
             if params.get(k) is None:
-                messages.append(f"config key '{key}.{k}': warmup 0 learns from the first "
+                messages.append(f"config key '{key}.{k}': {key}.warmup 0 learns from the first "
                                 "sample, so it must be given (null asks for a fit)")
     return messages
 
@@ -375,7 +375,7 @@ def _ch6_reading_checks(config: dict[str, Any], schema: Mapping[str, Any]) -> li
             messages.append(f"config key '{where}': {err.message} (a {learner} parameter)")
         if section.get("impedance") and section.get("integration", "pybullet") != "arboris":
             messages.append(f"config key '{key}.impedance': ARBORIS's controller impedance needs "
-                            "integration: arboris (PyBullet takes torques only)")
+                            f"{key}.integration: arboris (PyBullet takes torques only)")
         refine = section.get("refine", {}) or {}
         if learner != "lwpr" and ({"w_gen", "init_D"} & set(refine)):
             messages.append(f"config key '{key}.refine': w_gen and init_D are LWPR settings")
