@@ -8,8 +8,9 @@ user runs ``snakemake --unlock``. ``redlearn run`` and ``make reproduce`` call
 (the Snakemake process itself, or a job it started) is alive in it, the locks are stale and are
 removed, with a message. When such a process is alive the locks are left alone, and the new
 run goes on: Snakemake runs it beside the live one when they write different files (two
-profiles, two chapters) and refuses it, as it should, when they would write the same ones. Processes are found through ``/proc`` (Linux); where there is
-no ``/proc``, nothing is unlocked.
+profiles, two chapters) and refuses it, as it should, when they would write the same ones.
+Processes are found through ``/proc`` (Linux); where there is no ``/proc``, nothing is
+unlocked.
 """
 
 from __future__ import annotations
