@@ -113,10 +113,7 @@ trap finish EXIT
 
 # shellcheck source=tools/tree_archive.sh
 source "$root/tools/tree_archive.sh"
-tree_archive "$root" >"$tmp/tree.tar"
-mkdir "$tmp/local" "$tmp/slurm"
-tar -C "$tmp/local" -xf "$tmp/tree.tar"
-tar -C "$tmp/slurm" -xf "$tmp/tree.tar"
+two_copies "$root" "$tmp"
 export PYTHONPATH="$tmp/local/src"
 job_python=$(srun -A redlearn -p debug -n1 "$bin/python" -c "import redlearn; print(redlearn.__file__)")
 [[ $job_python == "$tmp/local/src/"* ]] || die "a Slurm job imports redlearn from $job_python"

@@ -59,10 +59,7 @@ trap finish EXIT
 # cannot make them differ.
 # shellcheck source=tools/tree_archive.sh
 source "$root/tools/tree_archive.sh"
-tree_archive "$root" >"$tmp/tree.tar"
-mkdir "$tmp/local" "$tmp/slurm"
-tar -C "$tmp/local" -xf "$tmp/tree.tar"
-tar -C "$tmp/slurm" -xf "$tmp/tree.tar"
+two_copies "$root" "$tmp"
 # Both runs (and the Slurm jobs, sbatch --export=ALL) import redlearn from the snapshot, not from
 # the venv's editable install of $root/src; they share its numba cache.
 export PYTHONPATH="$tmp/local/src"

@@ -86,13 +86,8 @@ def write_together(contents: Mapping[str | Path, bytes]) -> None:
         for path, data in contents.items():
             fh = stack.enter_context(atomic_write(path))
             fh.write(data)
-            try:
-                fh.flush()
-                os.fsync(fh.fileno())
-            except OSError as exc:
-                if exc.errno in NO_SPACE:
-                    raise _disk_full(exc, Path(path)) from exc
-                raise
+            fh.flush()  # no room: its atomic_write says so, naming this file
+            os.fsync(fh.fileno())
 
 
 def write_parquet(frame: pd.DataFrame, path: str | Path, **kwargs: Any) -> None:

@@ -132,6 +132,8 @@ def size_factors(config: Mapping[str, Any], reference: Mapping[str, Any]
 
 
 def _memory(config: Mapping[str, Any]) -> dict[str, float]:
+    """Per key that sizes an array (:data:`MEMORY_BYTES`, a camera frame), the bytes it needs
+    at least."""
     out: dict[str, float] = {}
 
     def visit(node: Any, path: tuple[str, ...]) -> None:
@@ -147,20 +149,12 @@ def _memory(config: Mapping[str, Any]) -> dict[str, float]:
             if name == unit or name.endswith("_" + unit) or parent == unit:
                 out[".".join(path)] = need(max(numbers))
     visit(config, ())
-    width = _find(config, ("ch5", "vision", "camera"))
-    if isinstance(width, Mapping):
-        w, h = _numbers(width.get("width")), _numbers(width.get("height"))
+    camera = config.get("ch5", {}).get("vision", {}).get("camera")
+    if isinstance(camera, Mapping):
+        w, h = _numbers(camera.get("width")), _numbers(camera.get("height"))
         if w and h and not math.isnan(w[0] * h[0]):
-            out["ch5.vision.camera.width"] = 4.0 * w[0] * h[0]
+            out["ch5.vision.camera.width"] = 4.0 * w[0] * h[0]  # a frame, 4 bytes a pixel
     return out
-
-
-def _find(node: Any, path: tuple[str, ...]) -> Any:
-    for part in path:
-        if not isinstance(node, Mapping) or part not in node:
-            return None
-        node = node[part]
-    return node
 
 
 def estimate(config: Mapping[str, Any], reference: Mapping[str, Any]) -> Cost:

@@ -10,9 +10,9 @@
 
 Every command works from anywhere inside the project: the root is the nearest folder above the
 current one that holds the ``Snakefile``. ``run`` first removes a stale Snakemake lock (a killed
-run's; :mod:`redlearn.locks`), and stops when a live run holds the directory; then it removes
-every data set or model whose content no longer matches the checksum its job recorded
-(:mod:`redlearn.integrity`), so that the run regenerates it.
+run's; :mod:`redlearn.locks`; a live run's is kept, and Snakemake runs beside it what writes
+other files); then it removes every data set or model whose content no longer matches the
+checksum its job recorded (:mod:`redlearn.integrity`), so that the run regenerates it.
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ from pathlib import Path
 
 from redlearn.check import CheckError, run_check
 from redlearn.claims import ClaimsError, read_ledger
-from redlearn.integrity import repair
+from redlearn.integrity import repair_named
 from redlearn.locks import clear_stale_lock
 from redlearn.paths import (
     claims_path,
@@ -70,14 +70,10 @@ def _run(args: argparse.Namespace, extra: list[str]) -> int:
         opts.append("--dry-run")
     targets = [f"ch{n}" for n in args.chapter or []] + list(args.target or [])
     dry = args.dry_run or any(a in ("-n", "--dry-run", "--dryrun") for a in extra)
-    if not dry:  # a stale lock removed; a live run's kept (Snakemake runs both if it can)
-        clear_stale_lock(root)
-    if not dry:  # corrupted data or models: removed, and the run regenerates them
-        removed = [str(p.path.relative_to(root)) for p in repair(root, args.profile)]
-        for path in removed:
-            print(f"redlearn: removed {path} (not what its job wrote); the run regenerates it",
-                  file=sys.stderr)
-        if removed:
+    if not dry:
+        clear_stale_lock(root)  # a stale lock removed; a live run's kept
+        removed = repair_named(root, args.profile)  # corrupted data or models
+        if removed:  # asked for by name: Snakemake does not remake a missing intermediate
             targets = (targets or ["all"]) + removed
     cmd = snakemake_command(args.profile, *opts, *extra, targets=targets)
     print("+", " ".join(cmd[1:]), flush=True)

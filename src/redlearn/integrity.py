@@ -32,7 +32,7 @@ from pathlib import Path
 from redlearn.atomic import write_text
 
 __all__ = ["GENERATED", "sidecar", "record", "forget", "Problem", "verify", "repair",
-           "regenerate_hint"]
+           "repair_named", "regenerate_hint"]
 
 FORMAT, VERSION = "redlearn.checksum", 1
 #: the folders of generated inputs: data sets and learnt models, one subfolder per profile
@@ -165,6 +165,18 @@ def regenerate_hint(message: str) -> str | None:
             "model file that no longer matches its recorded checksum")
 
 
+def repair_named(root: str | Path, profile: str) -> list[str]:
+    """:func:`repair`, each removed file named on stderr; returns their paths relative to
+    ``root``, for the run to ask Snakemake for them."""
+    root = Path(root).resolve()
+    removed = []
+    for p in repair(root, profile):
+        rel = p.path.relative_to(root).as_posix()
+        print(f"redlearn: removed {rel} ({p.why}); the run regenerates it", file=sys.stderr)
+        removed.append(rel)
+    return removed
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m redlearn.integrity",
                                      description="check (and repair) the generated data "
@@ -179,10 +191,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         for p in problems:
             print(f"redlearn.integrity: {p}", file=sys.stderr)
         return 1 if problems else 0
-    for p in repair(args.root, args.profile):
-        rel = p.path.relative_to(Path(args.root).resolve())
-        print(f"redlearn.integrity: removed {rel} ({p.why}); the run regenerates it",
-              file=sys.stderr)
+    for rel in repair_named(args.root, args.profile):
         print(rel)  # stdout: the files to ask Snakemake for (make reproduce does)
     return 0
 

@@ -61,10 +61,12 @@ def logged(path: str, outputs: Iterable[str] = ()) -> Iterator[TextIO]:
     finally:
         try:
             log.close()
-        except OSError as exc:  # the log itself on a full disk
-            if done:  # the job's work is done but its log is not whole: fail, saying why
+        except OSError as exc:  # the log itself not whole (on a full disk)
+            if done and exc.errno in NO_SPACE:
                 raise DiskFullError(exc.errno, f"the disk is full: writing the log {path} "
                                     f"failed ({exc.strerror or exc})", path) from exc
+            if done:
+                raise
             # else the job's own error, already propagating, is the one to see
 
 

@@ -4,10 +4,11 @@ one sees it."""
 
 from __future__ import annotations
 
-import csv
 import re
 from dataclasses import dataclass
 from pathlib import Path
+
+from redlearn.resources import read_benchmark
 
 __all__ = ["StageTime", "by_chapter", "stage_times"]
 
@@ -23,14 +24,6 @@ class StageTime:
     max_seconds: float
 
 
-def _seconds(path: Path) -> float:
-    with open(path, newline="") as fh:
-        rows = list(csv.reader(fh, delimiter="\t"))
-    if len(rows) < 2 or not rows[0] or rows[0][0] != "s":
-        raise ValueError(f"{path}: not a Snakemake benchmark file")
-    return float(rows[1][0])
-
-
 def stage_times(results: str | Path) -> list[StageTime]:
     """Per stage (benchmark files that differ only in their numbers: seeds, trials, gains),
     the jobs, their total and largest wall seconds; the costliest stage first. Every file
@@ -41,7 +34,7 @@ def stage_times(results: str | Path) -> list[StageTime]:
     groups: dict[str, list[float]] = {}
     for path in sorted(bench.rglob("*.tsv")):
         stage = _NUMBER.sub("N", str(path.relative_to(bench).with_suffix("")))
-        groups.setdefault(stage, []).append(_seconds(path))
+        groups.setdefault(stage, []).append(read_benchmark(path).seconds)
     out = [StageTime(k, len(v), sum(v), max(v)) for k, v in groups.items()]
     return sorted(out, key=lambda s: (-s.seconds, s.stage))
 
