@@ -75,6 +75,59 @@ def test_a_rendered_marker_is_found_where_the_matrices_project_it() -> None:
         pb.disconnect(cid)
 
 
+def _detect_by_array_expressions(rgb: np.ndarray, color: tuple[int, int, int],
+                                 tolerance: float = 0.1, min_brightness: int = 60,
+                                 min_pixels: int = 3) -> np.ndarray:
+    """The whole-image numpy expressions :func:`detect` was first written with."""
+    total = rgb.astype(np.float64).sum(axis=2)
+    target = np.asarray(color, dtype=np.float64)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        chroma = rgb / total[..., None]
+    close = np.abs(chroma - target / target.sum()).max(axis=2) <= tolerance
+    rows, cols = np.nonzero(close & (total >= min_brightness))
+    if rows.size < min_pixels:
+        return np.full(2, np.nan)
+    return np.array([cols.mean() + 0.5, rows.mean() + 0.5])
+
+
+@pytest.mark.parametrize("min_brightness", [0, 60])
+def test_the_compiled_detection_gives_the_bits_of_the_array_expressions(
+        min_brightness: int) -> None:
+    """Random images (with black pixels, pixels on the tolerance's edge, shades of the
+    marker's colour) and rendered ones: the same centroid, bit for bit, or the same miss."""
+    rng = np.random.default_rng(3)
+    colors = [(255, 0, 0), (0, 200, 0), (30, 60, 90)]
+    images = []
+    for k in range(60):
+        img = rng.integers(0, 256, size=(48, 64, 3), dtype=np.uint8)
+        img[rng.random((48, 64)) < 0.2] = 0
+        shade = rng.integers(1, 256, size=(48, 64, 1))
+        base = np.asarray(colors[k % 3])
+        mask = rng.random((48, 64)) < 0.3
+        img[mask] = np.minimum(base * shade // 255 + rng.integers(0, 30, size=(48, 64, 3)),
+                               255)[mask]
+        images.append(img)
+    cid = pb.connect(pb.DIRECT)
+    try:
+        for k, color in enumerate([[1, 0, 0, 1], [0, 200 / 255, 0, 1]]):
+            shape = pb.createVisualShape(pb.GEOM_SPHERE, radius=0.01 + 0.01 * k,
+                                         rgbaColor=color, physicsClientId=cid)
+            pb.createMultiBody(0.0, -1, shape, (TARGET + [0.02 * k, -0.03 * k, 0.01]).tolist(),
+                               physicsClientId=cid)
+        images += [render(CAM, eye_matrix(eye)[0], cid) for eye in (LEFT, RIGHT)]
+    finally:
+        pb.disconnect(cid)
+    found = 0
+    for img in images:
+        for color in colors:
+            for tolerance in (0.02, 0.1, 0.25):
+                want = _detect_by_array_expressions(img, color, tolerance, min_brightness)
+                got = detect(img, color, tolerance, min_brightness)
+                assert np.array_equal(got, want, equal_nan=True)
+                found += bool(np.all(np.isfinite(got)))
+    assert found > 100  # most cases find a marker: the comparison is not of misses only
+
+
 def test_the_filter_equals_the_truth_without_noise_and_delay() -> None:
     dt = 0.01
     model = constant_velocity(dt, accel_std=1.0, meas_std=0.0)

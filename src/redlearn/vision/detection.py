@@ -6,11 +6,44 @@ not change, is within ``tolerance`` of the marker colour's, and it is not too da
 centres (pixel (row r, column c) has its centre at (c + 0.5, r + 0.5), the convention of
 :mod:`redlearn.vision.cameras`); it is missed (NaN) when fewer than ``min_pixels`` pixels match
 (occluded, out of view, too far).
+
+The test runs in one compiled pass over the pixels (:func:`_marker_pixels`). It gives the bits
+of the whole-image array expressions it replaced (kept in the tests as the reference): the sums
+of colour values and of pixel indices are sums of integers, exact in any order, and each pixel
+divides, subtracts and compares as those expressions did.
 """
 
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
+
+
+@njit(cache=True, error_model="numpy")  # 0/0 is NaN, as in numpy, not an exception
+def _marker_pixels(rgb: np.ndarray, chroma: np.ndarray, tolerance: float,
+                   min_brightness: float) -> tuple[int, int, int]:
+    """(count, Σ row, Σ column) of the pixels of ``rgb`` (H, W, 3) whose chromaticity is
+    within ``tolerance`` of ``chroma`` in every channel and whose r + g + b ≥
+    ``min_brightness``. A black pixel's chromaticity is 0/0 = NaN: never within."""
+    count = 0
+    sum_rows = 0
+    sum_cols = 0
+    for r in range(rgb.shape[0]):
+        for c in range(rgb.shape[1]):
+            red = np.float64(rgb[r, c, 0])
+            green = np.float64(rgb[r, c, 1])
+            blue = np.float64(rgb[r, c, 2])
+            total = red + green + blue
+            if not total >= min_brightness:
+                continue
+            if not (abs(red / total - chroma[0]) <= tolerance
+                    and abs(green / total - chroma[1]) <= tolerance
+                    and abs(blue / total - chroma[2]) <= tolerance):
+                continue
+            count += 1
+            sum_rows += r
+            sum_cols += c
+    return count, sum_rows, sum_cols
 
 
 def detect(rgb: np.ndarray, color: tuple[int, int, int], tolerance: float = 0.1,
@@ -19,14 +52,11 @@ def detect(rgb: np.ndarray, color: tuple[int, int, int], tolerance: float = 0.1,
     rgb = np.asarray(rgb)
     if rgb.ndim != 3 or rgb.shape[2] != 3:
         raise ValueError(f"rgb must be (H, W, 3), got {rgb.shape}")
-    total = rgb.astype(np.float64).sum(axis=2)
     target = np.asarray(color, dtype=np.float64)
     if not target.sum() > 0:
         raise ValueError(f"the marker's colour must not be black, got {color}")
-    with np.errstate(invalid="ignore", divide="ignore"):
-        chroma = rgb / total[..., None]
-    close = np.abs(chroma - target / target.sum()).max(axis=2) <= tolerance
-    rows, cols = np.nonzero(close & (total >= min_brightness))
-    if rows.size < min_pixels:
+    count, sum_rows, sum_cols = _marker_pixels(rgb, target / target.sum(), float(tolerance),
+                                               float(min_brightness))
+    if count < min_pixels:
         return np.full(2, np.nan)
-    return np.array([cols.mean() + 0.5, rows.mean() + 0.5])
+    return np.array([sum_cols / count + 0.5, sum_rows / count + 0.5])
