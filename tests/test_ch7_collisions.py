@@ -36,6 +36,45 @@ def test_segment_distances_equal_a_dense_search() -> None:
     np.testing.assert_allclose(d, brute, atol=0.02)  # and the grid's spacing bounds the rest
 
 
+def _segment_distances_by_array_expressions(p0, p1, q0, q1) -> np.ndarray:
+    """The row-wise numpy expressions :func:`segment_distances` was first written with."""
+    d1, d2, r = p1 - p0, q1 - q0, p0 - q0
+    a = np.einsum("ij,ij->i", d1, d1)
+    e = np.einsum("ij,ij->i", d2, d2)
+    b = np.einsum("ij,ij->i", d1, d2)
+    c = np.einsum("ij,ij->i", d1, r)
+    f = np.einsum("ij,ij->i", d2, r)
+    denom = a * e - b * b
+    parallel = denom <= 1e-12 * a * e
+    s = np.where(parallel, 0.0, np.clip((b * f - c * e) / np.where(parallel, 1.0, denom), 0, 1))
+    t = (b * s + f) / e
+    s = np.where(t < 0, np.clip(-c / a, 0, 1), np.where(t > 1, np.clip((b - c) / a, 0, 1), s))
+    t = np.clip(t, 0, 1)
+    gap = (p0 + s[:, None] * d1) - (q0 + t[:, None] * d2)
+    return np.sqrt(np.einsum("ij,ij->i", gap, gap))
+
+
+def test_the_compiled_segment_distances_give_the_bits_of_the_array_expressions() -> None:
+    """Random segments at four scales, parallel ones and ones sharing an end, and the arms'
+    own segments: the same distances, bit for bit."""
+    rng = np.random.default_rng(4)
+    for scale in (1e-3, 0.1, 1.0, 10.0):
+        p0, p1, q0, q1 = (scale * rng.normal(size=(5000, 3)) for _ in range(4))
+        p1[:500] = p0[:500] + 1.7 * (q1[:500] - q0[:500])  # parallel
+        q0[500:1000] = p1[500:1000]  # touching at an end
+        want = _segment_distances_by_array_expressions(p0, p1, q0, q1)
+        np.testing.assert_array_equal(segment_distances(p0, p1, q0, q1), want)
+    body = ICubBody(17)
+    clearance = ArmClearance(body)
+    i, j = clearance._i, clearance._j
+    for q in body.random_configurations(np.random.default_rng(5), 200):
+        P = body.frame_positions(q, clearance._frames)
+        left, right = P[:4], P[4:]
+        args = (left[i], left[i + 1], right[j], right[j + 1])
+        np.testing.assert_array_equal(segment_distances(*args),
+                                      _segment_distances_by_array_expressions(*args))
+
+
 def test_the_clearance_is_the_closest_approach_of_the_arms_axes() -> None:
     body = ICubBody(17)
     clearance = ArmClearance(body)

@@ -12,6 +12,7 @@ has no such contact. The torso, the head and the hands' own volumes are not mode
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 from redlearn.robots.icub_body import ICubBody
 
@@ -23,25 +24,49 @@ ARM_AXES: dict[str, tuple[str, ...]] = {
 fingertip (the Pinocchio frames of the elbow and wrist joints)."""
 
 
+@njit(cache=True, inline="always")
+def _unit_clip(x: float) -> float:
+    """x clamped to [0, 1] as ``np.clip(x, 0, 1)`` does (−0.0 becomes +0.0)."""
+    x = x if x > 0.0 else 0.0
+    return x if x < 1.0 else 1.0
+
+
+@njit(cache=True, inline="always")
+def _dot3(u: np.ndarray, v: np.ndarray) -> float:
+    """u · v summed in the order of numpy's ``einsum("ij,ij->i")`` on rows of 3 (numpy 2.4 here,
+    measured: the first and last products, then the middle one)."""
+    return (u[0] * v[0] + u[2] * v[2]) + u[1] * v[1]
+
+
+@njit(cache=True)
 def segment_distances(p0: np.ndarray, p1: np.ndarray, q0: np.ndarray,
                       q1: np.ndarray) -> np.ndarray:
     """The smallest distance between segments [p0, p1] and [q0, q1], row by row (arrays of
     shape (k, 3); segments of nonzero length): the closest points minimise |p(s) - q(t)|² over
-    s, t in [0, 1], s first on the infinite lines, then each clamped to its segment."""
-    d1, d2, r = p1 - p0, q1 - q0, p0 - q0
-    a = np.einsum("ij,ij->i", d1, d1)
-    e = np.einsum("ij,ij->i", d2, d2)
-    b = np.einsum("ij,ij->i", d1, d2)
-    c = np.einsum("ij,ij->i", d1, r)
-    f = np.einsum("ij,ij->i", d2, r)
-    denom = a * e - b * b
-    parallel = denom <= 1e-12 * a * e
-    s = np.where(parallel, 0.0, np.clip((b * f - c * e) / np.where(parallel, 1.0, denom), 0, 1))
-    t = (b * s + f) / e
-    s = np.where(t < 0, np.clip(-c / a, 0, 1), np.where(t > 1, np.clip((b - c) / a, 0, 1), s))
-    t = np.clip(t, 0, 1)
-    gap = (p0 + s[:, None] * d1) - (q0 + t[:, None] * d2)
-    return np.sqrt(np.einsum("ij,ij->i", gap, gap))
+    s, t in [0, 1], s first on the infinite lines, then each clamped to its segment. Compiled,
+    with the operations and their order of the row-wise numpy expressions it replaced (the
+    tests compare the bits)."""
+    out = np.empty(p0.shape[0])
+    d1, d2, r, gap = np.empty(3), np.empty(3), np.empty(3), np.empty(3)
+    for k in range(p0.shape[0]):
+        for j in range(3):
+            d1[j] = p1[k, j] - p0[k, j]
+            d2[j] = q1[k, j] - q0[k, j]
+            r[j] = p0[k, j] - q0[k, j]
+        a, e, b = _dot3(d1, d1), _dot3(d2, d2), _dot3(d1, d2)
+        c, f = _dot3(d1, r), _dot3(d2, r)
+        denom = a * e - b * b
+        s = 0.0 if denom <= 1e-12 * a * e else _unit_clip((b * f - c * e) / denom)
+        t = (b * s + f) / e
+        if t < 0:
+            s = _unit_clip(-c / a)
+        elif t > 1:
+            s = _unit_clip((b - c) / a)
+        t = _unit_clip(t)
+        for j in range(3):
+            gap[j] = (p0[k, j] + s * d1[j]) - (q0[k, j] + t * d2[j])
+        out[k] = np.sqrt(_dot3(gap, gap))
+    return out
 
 
 class ArmClearance:
