@@ -29,9 +29,9 @@ from typing import Any
 __all__ = ["STAGE_JOB_SECONDS", "Cost", "size_factors", "estimate", "budget_messages"]
 
 #: job-seconds of the full profile per stage, by the config section that sizes it (a fresh
-#: clone at 6c3eebb, ``redlearn timings``, 2 cores, on a day the machine ran 1.3x slow)
+#: clone at 7cbf188, ``redlearn timings``, 2 cores, on a day the machine ran 1.3x slow)
 STAGE_JOB_SECONDS: dict[str, float] = {
-    "ch4": 855.0, "ch5": 246.0, "ch5.vision": 1171.0, "ch6": 957.0, "ch7": 2218.0,
+    "ch4": 790.0, "ch5": 232.0, "ch5.vision": 416.0, "ch6": 952.0, "ch7": 2244.0,
 }
 
 #: the names of the keys that size the work (a key also counts when its parent's name does)
