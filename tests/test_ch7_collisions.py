@@ -36,7 +36,8 @@ def test_segment_distances_equal_a_dense_search() -> None:
     np.testing.assert_allclose(d, brute, atol=0.02)  # and the grid's spacing bounds the rest
 
 
-def _segment_distances_by_array_expressions(p0, p1, q0, q1) -> np.ndarray:
+def _segment_distances_by_array_expressions(p0: np.ndarray, p1: np.ndarray, q0: np.ndarray,
+                                            q1: np.ndarray) -> np.ndarray:
     """The row-wise numpy expressions :func:`segment_distances` was first written with."""
     d1, d2, r = p1 - p0, q1 - q0, p0 - q0
     a = np.einsum("ij,ij->i", d1, d1)
@@ -62,6 +63,12 @@ def test_the_compiled_segment_distances_give_the_bits_of_the_array_expressions()
         p0, p1, q0, q1 = (scale * rng.normal(size=(5000, 3)) for _ in range(4))
         p1[:500] = p0[:500] + 1.7 * (q1[:500] - q0[:500])  # parallel
         q0[500:1000] = p1[500:1000]  # touching at an end
+        # nearly parallel: sin² of the angle from 1e-15 to 1e-9, across the 1e-12 threshold
+        d2 = q1[1000:1500] - q0[1000:1500]
+        tilt = np.cross(d2, rng.normal(size=(500, 3)))
+        tilt *= (np.sqrt(np.logspace(-15, -9, 500)) * np.linalg.norm(d2, axis=1)
+                 / np.linalg.norm(tilt, axis=1))[:, None]
+        p1[1000:1500] = p0[1000:1500] + 0.8 * (d2 + tilt)
         want = _segment_distances_by_array_expressions(p0, p1, q0, q1)
         np.testing.assert_array_equal(segment_distances(p0, p1, q0, q1), want)
     body = ICubBody(17)

@@ -57,6 +57,8 @@ GROUPS: dict[str, tuple[str, ...]] = {
     "semiparametric": ("numba_cache.py", "learners/semiparametric/kernels.py"),
     "control": ("numba_cache.py", "control/linalg.py", "control/loop.py"),
     "sim": ("numba_cache.py", "sim/arboris_backend.py", "sim/icub_controllers.py"),
+    "vision": ("numba_cache.py", "vision/detection.py"),
+    "ch7": ("numba_cache.py", "experiments/ch7/collisions.py"),
 }
 _GROUP_FILES = {g: tuple(_DIR / f for f in files) for g, files in GROUPS.items()}
 #: the group of each kernel file (a file of every group, i.e. this one, defines no kernel)

@@ -8,15 +8,17 @@ centres (pixel (row r, column c) has its centre at (c + 0.5, r + 0.5), the conve
 (occluded, out of view, too far).
 
 The test runs in one compiled pass over the pixels (:func:`_marker_pixels`). It gives the bits
-of the whole-image array expressions it replaced (kept in the tests as the reference): the sums
-of colour values and of pixel indices are sums of integers, exact in any order, and each pixel
-divides, subtracts and compares as those expressions did.
+of the whole-image array expressions it replaced (kept in the tests as the reference): each
+pixel sums its three channels in the same order, divides, subtracts and compares as those
+expressions did, and the centroid's sums are of pixel indices, integers, exact in any order.
 """
 
 from __future__ import annotations
 
 import numpy as np
 from numba import njit
+
+from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
 
 
 @njit(cache=True, error_model="numpy")  # 0/0 is NaN, as in numpy, not an exception
@@ -52,11 +54,13 @@ def detect(rgb: np.ndarray, color: tuple[int, int, int], tolerance: float = 0.1,
     rgb = np.asarray(rgb)
     if rgb.ndim != 3 or rgb.shape[2] != 3:
         raise ValueError(f"rgb must be (H, W, 3), got {rgb.shape}")
+    if rgb.dtype == np.float16 or not rgb.dtype.isnative:
+        rgb = rgb.astype(np.float64)  # types the kernel does not compile for; exact
     target = np.asarray(color, dtype=np.float64)
     if not target.sum() > 0:
         raise ValueError(f"the marker's colour must not be black, got {color}")
     count, sum_rows, sum_cols = _marker_pixels(rgb, target / target.sum(), float(tolerance),
                                                float(min_brightness))
-    if count < min_pixels:
+    if count < max(min_pixels, 1):
         return np.full(2, np.nan)
     return np.array([sum_cols / count + 0.5, sum_rows / count + 0.5])

@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from redlearn import numba_cache  # noqa: F401  (grouped cache stamp, first)
 from redlearn.robots.icub_body import ICubBody
 
 ARM_AXES: dict[str, tuple[str, ...]] = {
@@ -26,26 +27,28 @@ fingertip (the Pinocchio frames of the elbow and wrist joints)."""
 
 @njit(cache=True, inline="always")
 def _unit_clip(x: float) -> float:
-    """x clamped to [0, 1] as ``np.clip(x, 0, 1)`` does (−0.0 becomes +0.0)."""
-    x = x if x > 0.0 else 0.0
-    return x if x < 1.0 else 1.0
+    """x clamped to [0, 1] as ``np.clip(x, 0, 1)`` does (−0.0 becomes +0.0, NaN stays)."""
+    x = 0.0 if x <= 0.0 else x
+    return 1.0 if x >= 1.0 else x
 
 
 @njit(cache=True, inline="always")
 def _dot3(u: np.ndarray, v: np.ndarray) -> float:
-    """u · v summed in the order of numpy's ``einsum("ij,ij->i")`` on rows of 3 (numpy 2.4 here,
-    measured: the first and last products, then the middle one)."""
+    """u · v summed in the order of numpy's ``einsum("ij,ij->i")`` on C-ordered float64 rows of
+    3 (numpy 2.4's x86-64 wheel here, two lanes and no fused multiply-add; measured: the first
+    and last products, then the middle one). Another layout or build of numpy may sum otherwise;
+    the tests compare the bits."""
     return (u[0] * v[0] + u[2] * v[2]) + u[1] * v[1]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")  # a zero length gives inf or NaN, as in numpy
 def segment_distances(p0: np.ndarray, p1: np.ndarray, q0: np.ndarray,
                       q1: np.ndarray) -> np.ndarray:
     """The smallest distance between segments [p0, p1] and [q0, q1], row by row (arrays of
     shape (k, 3); segments of nonzero length): the closest points minimise |p(s) - q(t)|² over
     s, t in [0, 1], s first on the infinite lines, then each clamped to its segment. Compiled,
-    with the operations and their order of the row-wise numpy expressions it replaced (the
-    tests compare the bits)."""
+    with the operations and their order of the row-wise numpy expressions it replaced, the
+    same bits on C-ordered float64 rows (what :class:`ArmClearance` passes; the tests compare)."""
     out = np.empty(p0.shape[0])
     d1, d2, r, gap = np.empty(3), np.empty(3), np.empty(3), np.empty(3)
     for k in range(p0.shape[0]):
