@@ -6,7 +6,10 @@
 #                            this script started it; RETRIES, CANCEL_AFTER, KILL_AFTER, KILL_BEFORE,
 #                            SLURMD_DOWN: see below)
 # The subset: two chapter 5 vision runs of the quick profile (numpad and circle, hand_off,
-# vision-lwpr, seed 0: 20-45 s each here) and the §5.2 model and data they need: 4 jobs.
+# vision-lwpr, seed 0: 4-6 s each here since the marker detection is compiled, 20-45 s before)
+# and the §5.2 model and data they need: 4 jobs. The faults' timings below fit such short jobs:
+# at the earlier 5 s before the cancel and a kill 2-4 s into a step with slurmd down 3 s, one
+# run in three found the job ended before slurmd was back ("the faults could not be made").
 # Steps, in temporary copies of the working tree made like tools/slurm_test.sh's:
 #   1. tools/slurm_local.sh up
 #   2. reference: the subset locally (profiles/default), in copy local/
@@ -25,8 +28,9 @@
 #      timing_*.json; data/quick, models/quick) and a ledger of the subset's runs (metrics.json,
 #      metrics_runs.csv, claims.csv, claims.md, as tests/test_reliability.py's ledger_bytes)
 #      byte-identical between the two copies
-# Took 2.6-3 min here (2 cores shared with other work: local run ~50 s, Slurm run 100-115 s, the
-# job under the slurmd restart COMPLETED each time). Exits non-zero on any failure or difference.
+# Took 1.8-4 min here (local run ~7 s since the detection is compiled, Slurm run 90-220 s: a
+# retry waits for the plugin's next status check; the job under the slurmd restart COMPLETED
+# each time). Exits non-zero on any failure or difference.
 # Why squeue: with the plugin's default status command, sacct, snakemake-executor-plugin-slurm
 # 2.8.0 waits forever for a cancelled job: sacct says "CANCELLED by 0", which the plugin matches
 # against its failure states ("CANCELLED", ...) exactly, so it takes the job for still running
@@ -48,10 +52,10 @@ runs=("$res/ch5/init/seed0/metrics_lwpr_fingertip.json" "${targets[@]}")
 fault_rule=ch5_vision_run
 retries="${RETRIES:-2}"
 status_command="${STATUS_COMMAND:-squeue}"
-cancel_after="${CANCEL_AFTER:-5}"  # s the step has run when it is cancelled
-kill_after="${KILL_AFTER:-2}"      # slurmd is killed under a step that has run this long...
-kill_before="${KILL_BEFORE:-4}"    # ...and not longer (so that it still runs once slurmd is back)
-slurmd_down="${SLURMD_DOWN:-3}"    # s between the kill and the restart
+cancel_after="${CANCEL_AFTER:-2}"  # s the step has run when it is cancelled
+kill_after="${KILL_AFTER:-1}"      # slurmd is killed under a step that has run this long...
+kill_before="${KILL_BEFORE:-2}"    # ...and not longer (so that it still runs once slurmd is back)
+slurmd_down="${SLURMD_DOWN:-1}"    # s between the kill and the restart
 watch_timeout=600                  # s the watcher waits for each job it needs
 run_timeout=1200                   # s the Slurm run may take
 slurmd_pidfile=/run/slurm/slurmd.pid
@@ -61,15 +65,9 @@ t0=$SECONDS
 log() { echo "slurm_faults: $*"; }
 die() { echo "slurm_faults: FAIL: $*" >&2; exit 1; }
 
-[[ $(id -u) -eq 0 ]] || die "needs root (it starts munge, MariaDB and the Slurm daemons)"
-"$bin/python" -c "import snakemake_executor_plugin_slurm" 2>/dev/null \
-    || die "snakemake-executor-plugin-slurm missing: $bin/pip install -e '$root[slurm]'"
-
-started_slurm=0
-if ! scontrol ping >/dev/null 2>&1; then
-    started_slurm=1
-fi
-"$root/tools/slurm_local.sh" up >/dev/null
+# shellcheck source=tools/slurm_common.sh
+source "$root/tools/slurm_common.sh"
+slurm_up >/dev/null
 
 # pid of the running slurmd (empty when none)
 slurmd_pid() {
@@ -111,13 +109,7 @@ finish() {
 }
 trap finish EXIT
 
-# shellcheck source=tools/tree_archive.sh
-source "$root/tools/tree_archive.sh"
-two_copies "$root" "$tmp"
-export PYTHONPATH="$tmp/local/src"
-job_python=$(srun -A redlearn -p debug -n1 "$bin/python" -c "import redlearn; print(redlearn.__file__)")
-[[ $job_python == "$tmp/local/src/"* ]] || die "a Slurm job imports redlearn from $job_python"
-log "tree copied to $tmp/{local,slurm}; Slurm jobs import redlearn from $job_python"
+slurm_copies "$root" "$tmp" "$bin/python"
 
 # 2. the local reference
 t=$SECONDS

@@ -30,15 +30,9 @@ t0=$SECONDS
 log() { echo "slurm_test: $*"; }
 die() { echo "slurm_test: FAIL: $*" >&2; exit 1; }
 
-[[ $(id -u) -eq 0 ]] || die "needs root (it starts munge, MariaDB and the Slurm daemons)"
-"$bin/python" -c "import snakemake_executor_plugin_slurm" 2>/dev/null \
-    || die "snakemake-executor-plugin-slurm missing: $bin/pip install -e '$root[slurm]'"
-
-started_slurm=0
-if ! scontrol ping >/dev/null 2>&1; then
-    started_slurm=1
-fi
-"$root/tools/slurm_local.sh" up
+# shellcheck source=tools/slurm_common.sh
+source "$root/tools/slurm_common.sh"
+slurm_up
 
 tmp="$(mktemp -d "${TMPDIR:-/tmp}/redlearn-slurm.XXXXXX")"
 finish() {
@@ -57,15 +51,7 @@ trap finish EXIT
 
 # One snapshot of the tree for both runs, so that edits to the working tree during the test
 # cannot make them differ.
-# shellcheck source=tools/tree_archive.sh
-source "$root/tools/tree_archive.sh"
-two_copies "$root" "$tmp"
-# Both runs (and the Slurm jobs, sbatch --export=ALL) import redlearn from the snapshot, not from
-# the venv's editable install of $root/src; they share its numba cache.
-export PYTHONPATH="$tmp/local/src"
-job_python=$(srun -A redlearn -p debug -n1 "$bin/python" -c "import redlearn; print(redlearn.__file__)")
-[[ $job_python == "$tmp/local/src/"* ]] || die "a Slurm job imports redlearn from $job_python"
-log "tree copied to $tmp/{local,slurm}; Slurm jobs import redlearn from $job_python"
+slurm_copies "$root" "$tmp" "$bin/python"
 
 # 2. the local reference
 t=$SECONDS

@@ -1,4 +1,4 @@
-# Sourced by tools/e2e.sh, tools/slurm_test.sh and tools/slurm_faults.sh: the working tree as a tar
+# Sourced by tools/e2e.sh and tools/slurm_common.sh (the Slurm tests): the working tree as a tar
 # stream, without what a run makes or reuses (venv, results, models, data, Snakemake's state, git,
 # caches).
 #   tree_archive ROOT > tree.tar

@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Any, BinaryIO
 if TYPE_CHECKING:
     import pandas as pd
 
-__all__ = ["DiskFullError", "NO_SPACE", "atomic_write", "write_bytes", "write_text",
+__all__ = ["DiskFullError", "NO_SPACE", "disk_full", "atomic_write", "write_bytes", "write_text",
            "write_parquet", "write_together"]
 
 #: the errors of a write that found no room: no space, a quota, a file-size limit
@@ -30,13 +30,17 @@ class DiskFullError(OSError):
     """A file could not be written for want of space; the message names it."""
 
 
+def disk_full(exc: OSError, what: str, after: str = "",
+              filename: str | Path | None = None) -> DiskFullError:
+    """The :class:`DiskFullError` of ``exc`` (a write that found no room): "the disk is full:
+    <what> failed (<the system's reason>)<after>"."""
+    return DiskFullError(exc.errno, f"the disk is full: {what} failed ({exc.strerror or exc})"
+                         f"{after}", None if filename is None else str(filename))
+
+
 def _disk_full(exc: OSError, path: Path) -> DiskFullError:
-    return DiskFullError(
-        exc.errno,
-        f"the disk is full: writing {path} failed ({exc.strerror or exc}); the file is as "
-        "it was before (no partial file is left). Free some space and rerun the same command",
-        str(path),
-    )
+    return disk_full(exc, f"writing {path}", "; the file is as it was before (no partial file "
+                     "is left). Free some space and rerun the same command", path)
 
 
 @contextmanager

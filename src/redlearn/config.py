@@ -36,9 +36,15 @@ class ConfigError(ValueError):
 
 def load_schema(schema_path: str | Path) -> dict[str, Any]:
     """Read a JSON schema written in YAML (or JSON); a fresh copy on every call."""
-    path = Path(schema_path)
+    return _per_version(_read_schema, schema_path)
+
+
+def _per_version(read: Any, path: str | Path) -> dict[str, Any]:
+    """A fresh copy of ``read(path, mtime_ns, size)``, a function cached per version of the
+    file."""
+    path = Path(path)
     stat = path.stat()
-    return copy.deepcopy(_read_schema(str(path.resolve()), stat.st_mtime_ns, stat.st_size))
+    return copy.deepcopy(read(str(path.resolve()), stat.st_mtime_ns, stat.st_size))
 
 
 @functools.lru_cache(maxsize=4)
@@ -177,9 +183,7 @@ def _reference_config(schema_path: str | Path) -> dict[str, Any]:
     """The full profile as shipped: the schema's defaults (which are full.yaml's values,
     tests/test_config.py), the reference of :mod:`redlearn.budget`'s estimate; not the
     user's full.yaml, which may be the very file that asks too much."""
-    path = Path(schema_path)
-    stat = path.stat()
-    return copy.deepcopy(_defaults(str(path.resolve()), stat.st_mtime_ns, stat.st_size))
+    return _per_version(_defaults, schema_path)
 
 
 @functools.lru_cache(maxsize=4)

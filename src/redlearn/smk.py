@@ -7,7 +7,7 @@ import traceback
 from collections.abc import Iterable, Iterator
 from typing import TextIO
 
-from redlearn.atomic import NO_SPACE, DiskFullError, write_parquet, write_text
+from redlearn.atomic import NO_SPACE, DiskFullError, disk_full, write_parquet, write_text
 from redlearn.blas import check_cores
 from redlearn.integrity import forget, record, regenerate_hint
 
@@ -44,10 +44,9 @@ def logged(path: str, outputs: Iterable[str] = ()) -> Iterator[TextIO]:
                 if exc.errno not in NO_SPACE or isinstance(exc, DiskFullError):
                     raise
                 # a write outside redlearn.atomic's helpers (a figure, a table): say so plainly
-                raise DiskFullError(
-                    exc.errno, f"the disk is full: this job's write to "
-                    f"{exc.filename or 'one of its outputs'} failed ({exc.strerror or exc}). "
-                    "Free some space and rerun the same command (Snakemake removes a failed "
+                raise disk_full(
+                    exc, f"this job's write to {exc.filename or 'one of its outputs'}",
+                    ". Free some space and rerun the same command (Snakemake removes a failed "
                     "job's outputs)", exc.filename) from exc
             except BaseException:
                 _print_traceback(log)
@@ -63,8 +62,7 @@ def logged(path: str, outputs: Iterable[str] = ()) -> Iterator[TextIO]:
             log.close()
         except OSError as exc:  # the log itself not whole (on a full disk)
             if done and exc.errno in NO_SPACE:
-                raise DiskFullError(exc.errno, f"the disk is full: writing the log {path} "
-                                    f"failed ({exc.strerror or exc})", path) from exc
+                raise disk_full(exc, f"writing the log {path}", filename=path) from exc
             if done:
                 raise
             # else the job's own error, already propagating, is the one to see
