@@ -16,6 +16,7 @@ from snakemake.exceptions import WorkflowError
 
 from redlearn.config import ConfigError, validate_config
 from redlearn.blas import pin_core, pin_threads
+from redlearn.snakemake_locks import share_lock_folder
 from redlearn.snakemake_timers import cancel_pending_timers
 
 # Every job inherits OPENBLAS_CORETYPE: one OpenBLAS kernel set on every CPU, so the SVDs
@@ -23,6 +24,9 @@ from redlearn.snakemake_timers import cancel_pending_timers
 # one BLAS thread (every job has one core), so SSGPR's products do not depend on the core count.
 pin_core()
 pin_threads()
+# Two runs in one tree (two profiles): the run that ends first removes only its own locks, not
+# the other's (Snakemake 9 removes the whole .snakemake/locks folder; redlearn.snakemake_locks).
+share_lock_folder()
 
 
 configfile: "workflow/config/full.yaml"

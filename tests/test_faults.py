@@ -280,6 +280,25 @@ def test_two_profiles_at_once_in_one_tree(tmp_path: Path, quick_alone: Path) -> 
     assert _sha(root / FULL) == _sha(alone / FULL)
 
 
+def test_a_snakemake_run_that_ends_leaves_another_runs_lock(tmp_path: Path,
+                                                            quick_alone: Path) -> None:
+    """The Snakefile's redlearn.snakemake_locks: plain Snakemake removes the whole locks folder
+    when a run ends (test_two_profiles_at_once_in_one_tree failed in CI when the quick run
+    ended while the full one was building its DAG: its lock could not be written)."""
+    root = tmp_path / "tree"
+    shutil.copytree(quick_alone, root, symlinks=True)
+    other = root / ".snakemake" / "locks" / "7.output.lock"  # a live full-profile run's
+    other.parent.mkdir(parents=True, exist_ok=True)
+    other.write_text(f"{root / FULL}\n")
+    done = subprocess.run([sys.executable, "-m", "snakemake", *QUICK, "--configfile",
+                           "workflow/config/quick.yaml", "--cores", "1"],
+                          cwd=root, capture_output=True, text=True)
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    assert "Nothing to be done" in done.stdout + done.stderr  # it locked, and unlocked
+    assert [p.name for p in other.parent.iterdir()] == [other.name]
+    assert other.read_text() == f"{root / FULL}\n"
+
+
 def test_two_trees_at_once_sharing_one_empty_numba_cache(tmp_path: Path,
                                                          quick_alone: Path) -> None:
     cache = tmp_path / "numba"

@@ -1,16 +1,15 @@
 """Stale Snakemake locks: found, reported and removed, never under a live run.
 
-Snakemake locks its working directory (``.snakemake/locks/*.lock``) for a run and removes the
-locks when it exits. A run killed with SIGKILL (an out-of-memory kill, a ``kill -9``, a lost
-node) cannot remove them, and the next run stops with "Directory cannot be locked" until the
-user runs ``snakemake --unlock``. ``redlearn run`` and ``make reproduce`` call
-:func:`clear_stale_lock` first: when the directory is locked but no process of a Snakemake run
-(the Snakemake process itself, or a job it started) is alive in it, the locks are stale and are
-removed, with a message. When such a process is alive the locks are left alone, and the new
-run goes on: Snakemake runs it beside the live one when they write different files (two
-profiles, two chapters) and refuses it, as it should, when they would write the same ones.
-Processes are found through ``/proc`` (Linux); where there is no ``/proc``, nothing is
-unlocked.
+Snakemake locks its working directory (``.snakemake/locks/*.lock``) for a run and removes the locks
+when it exits (only its own: :mod:`redlearn.snakemake_locks`). A run killed with SIGKILL (an
+out-of-memory kill, a ``kill -9``, a lost node) cannot remove them, and the next run stops with
+"Directory cannot be locked" until the user runs ``snakemake --unlock``. ``redlearn run`` and ``make
+reproduce`` call :func:`clear_stale_lock` first: when the directory is locked but no process of a
+Snakemake run (the Snakemake process itself, or a job it started) is alive in it, the locks are
+stale and are removed, with a message. When such a process is alive the locks are left alone, and
+the new run goes on: Snakemake runs it beside the live one when they write different files (two
+profiles, two chapters) and refuses it, as it should, when they would write the same ones. Processes
+are found through ``/proc`` (Linux); where there is no ``/proc``, nothing is unlocked.
 """
 
 from __future__ import annotations
