@@ -9,6 +9,7 @@ removes only its own locks; ``snakemake --unlock`` removes them all.
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -42,16 +43,24 @@ def test_a_run_that_ends_leaves_the_other_runs_locks(tmp_path: Path) -> None:
     assert shared["files"] == ["1.input.lock", "1.output.lock"]
 
 
-def test_a_lock_file_taken_is_never_overwritten(tmp_path: Path) -> None:
+def _shared(path: Path):
+    """A lock holder of the shared backend in ``path``."""
     from snakemake.persistence.file import FilePersistence
 
     from redlearn.snakemake_locks import share_lock_folder
 
     share_lock_folder()
+    return FilePersistence(path=path / ".snakemake")
+
+
+def test_a_lock_file_taken_is_never_overwritten(tmp_path: Path,
+                                                monkeypatch: pytest.MonkeyPatch) -> None:
+    run = _shared(tmp_path)
     locks = tmp_path / ".snakemake" / "locks"
-    run = FilePersistence(path=tmp_path / ".snakemake")
     (locks / "0.output.lock").write_text("results/other.json\n")
-    run._write_locks("output", ["results/mine.json"])
+    with monkeypatch.context() as m:  # as if the other run took 0 just after a check
+        m.setattr(os.path, "exists", lambda p: False)
+        run._write_locks("output", ["results/mine.json"])
     assert (locks / "0.output.lock").read_text() == "results/other.json\n"
     assert (locks / "1.output.lock").read_text() == "results/mine.json\n"
     run.unlock()
@@ -63,17 +72,26 @@ def test_a_lock_file_taken_is_never_overwritten(tmp_path: Path) -> None:
     assert (locks / "0.input.lock").read_text() == "data/mine.npz\n"
 
 
-def test_unlock_still_removes_every_lock(tmp_path: Path) -> None:
+def test_a_lock_file_removed_while_the_locks_are_read_is_skipped(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    run = _shared(tmp_path)
+    run._write_locks("output", ["results/mine.json"])
+    listdir = os.listdir
+    with monkeypatch.context() as m:  # listed, then removed by its run before it is read
+        m.setattr(os, "listdir", lambda p: [*listdir(p), "5.output.lock"])
+        assert list(run._read_locks()) == [("output", "results/mine.json")]
+
+
+def test_unlock_still_removes_every_lock_and_nolock_none(tmp_path: Path) -> None:
     from snakemake.persistence.file import FilePersistence
 
-    from redlearn.snakemake_locks import share_lock_folder
-
-    share_lock_folder()
-    a, b = (FilePersistence(path=tmp_path / ".snakemake") for _ in range(2))
+    a, b = _shared(tmp_path), _shared(tmp_path)
     a._write_locks("output", ["results/a.json"])
     b._write_locks("output", ["results/b.json"])
+    FilePersistence(path=tmp_path / ".snakemake", nolock=True).cleanup_locks()  # a no-op
+    assert len(list(_shared(tmp_path)._read_locks())) == 2
     FilePersistence(path=tmp_path / ".snakemake").cleanup_locks()  # what --unlock calls
-    assert list(FilePersistence(path=tmp_path / ".snakemake")._read_locks()) == []
+    assert list(_shared(tmp_path)._read_locks()) == []
 
 
 def test_installing_twice_is_a_no_op_and_a_foreign_backend_is_refused(
@@ -89,5 +107,8 @@ def test_installing_twice_is_a_no_op_and_a_foreign_backend_is_refused(
         pass
 
     monkeypatch.setattr(file, "FilePersistence", Other)
-    with pytest.raises(RuntimeError, match="_write_locks, _delete_locks, cleanup_locks"):
+    with pytest.raises(RuntimeError, match="_write_locks, _read_locks, _delete_locks, cleanup"):
+        snakemake_locks.share_lock_folder()
+    monkeypatch.setitem(sys.modules, "snakemake.persistence.file", None)  # before 9.19
+    with pytest.raises(RuntimeError, match="written for Snakemake 9.19-9.27"):
         snakemake_locks.share_lock_folder()
