@@ -44,7 +44,8 @@ from collections.abc import Iterable, Iterator
 
 __all__ = ["share_lock_folder"]
 
-_MARK = "_redlearn_shared_lock_folder"
+#: a lock file's name, as Snakemake's pattern ``{n,[0-9]+}.<input|output>.lock`` matches it
+_LOCK_NAME = re.compile(r"[0-9]+\.(input|output)\.lock")
 
 
 def _write_locks(self, lock_type: str, keys: Iterable[str]) -> None:
@@ -71,16 +72,17 @@ def _write_locks(self, lock_type: str, keys: Iterable[str]) -> None:
 
 
 def _read_locks(self) -> Iterator[tuple[str, str]]:
-    """Every run's locks as ``(kind, file)``; a lock file removed meanwhile is skipped."""
+    """Every run's locks as ``(kind, file)``, the input locks first as in Snakemake; a lock file
+    removed meanwhile is skipped."""
+    try:
+        names = sorted(os.listdir(self._lockdir))
+    except FileNotFoundError:
+        return
     for lock_type in ("input", "output"):
-        pattern = re.compile(rf"[0-9]+\.{lock_type}\.lock")
-        try:
-            names = sorted(os.listdir(self._lockdir))
-        except FileNotFoundError:
-            return
         for name in names:
+            match = _LOCK_NAME.fullmatch(name)
             path = os.path.join(self._lockdir, name)
-            if not pattern.fullmatch(name) or os.path.isdir(path):
+            if match is None or match[1] != lock_type or os.path.isdir(path):
                 continue
             try:
                 with open(path) as lock:
@@ -121,16 +123,15 @@ def share_lock_folder() -> bool:
         raise RuntimeError(f"{exc}: redlearn.snakemake_locks was written for Snakemake "
                            "9.19-9.27 (snakemake/persistence/file.py)") from None
 
-    if getattr(FilePersistence, _MARK, False):
-        return False
     missing = [name for name in ("_write_locks", "_read_locks", "_delete_locks", "cleanup_locks")
                if not hasattr(FilePersistence, name)]
     if missing:
         raise RuntimeError(f"snakemake's FilePersistence has no {', '.join(missing)}: "
                            "redlearn.snakemake_locks was written for Snakemake 9.19-9.27")
+    if FilePersistence._write_locks is _write_locks:
+        return False
     FilePersistence._write_locks = _write_locks
     FilePersistence._read_locks = _read_locks
     FilePersistence._delete_locks = _delete_locks
     FilePersistence.cleanup_locks = _cleanup_locks
-    setattr(FilePersistence, _MARK, True)
     return True
